@@ -25,7 +25,7 @@ from trackmodel.params import G
 from trackmodel.pipeline import format_frame
 
 __all__ = ["G", "LIMITS_G", "setup", "save_csv", "save_json", "show", "every", "g_axis",
-           "limit_lines", "load_runs", "tag_for", "md_table", "md_escape"]
+           "limit_lines", "load_runs", "build_params", "md_table", "md_escape"]
 
 LIMITS_G = (3.2, 4.0)
 """The article's acceleration limits [g]: 4 g allowed (section 3.4), 3.2 g = 20 % below it (sec. 9)."""
@@ -45,13 +45,6 @@ def setup() -> None:
     except Exception:  # pragma: no cover - outside a kernel
         pass
     pd.set_option("display.precision", 4)
-
-
-def tag_for(speed_kmh: float | None) -> str:
-    """Run folder name: ``v10`` for 10 km/h, ``once`` without a speed (see run_notebook.py)."""
-    if speed_kmh is None:
-        return "once"
-    return "v" + f"{float(speed_kmh):g}".replace(".", "p")
 
 
 def every(df: pd.DataFrame, dt_s: float) -> pd.DataFrame:
@@ -83,9 +76,35 @@ def _clean(x):
     return x
 
 
+def build_params() -> dict:
+    """The parameter set of this build, as ``scripts/run_notebook.py`` announces it.
+
+    ``name`` (the set's name: a shipped set or the stem of the user's file), ``digest``
+    (:meth:`trackmodel.params.VehicleParams.digest` of its values) and ``file`` (the user's
+    file name, or ``'shipped'``). Outside the runner (a notebook opened by hand) the reference set.
+    """
+    import os
+
+    from trackmodel.params import reference_params
+
+    if "TRACKRIDE_PARAMS_NAME" in os.environ:
+        return {"name": os.environ["TRACKRIDE_PARAMS_NAME"],
+                "digest": os.environ["TRACKRIDE_PARAMS_DIGEST"],
+                "file": os.environ.get("TRACKRIDE_PARAMS_SOURCE", "shipped")}
+    ref = reference_params()
+    return {"name": ref.name, "digest": ref.digest(), "file": "shipped"}
+
+
 def save_json(name: str, data: dict) -> dict:
-    """Write ``<name>.json`` in the run folder (sorted keys; NaN/inf written as null)."""
-    Path(f"{name}.json").write_text(json.dumps(_clean(data), indent=2, sort_keys=True) + "\n",
+    """Write ``<name>.json`` in the run folder (sorted keys; NaN/inf written as null).
+
+    A run's ``metrics.json`` also records the build's parameter set (:func:`build_params`)
+    under ``build_params``, so every run says which vehicle it belongs to.
+    """
+    out = dict(data)
+    if name == "metrics":
+        out["build_params"] = build_params()
+    Path(f"{name}.json").write_text(json.dumps(_clean(out), indent=2, sort_keys=True) + "\n",
                                     encoding="utf-8", newline="\n")
     return data
 

@@ -27,7 +27,6 @@ Bad input (config or parameters): one line naming the file and the field, exit s
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import os
 import platform
@@ -273,18 +272,17 @@ def write_build_info(src: Path, params: str) -> None:
             versions.append(f"{dist} {metadata.version(dist)}")
         except metadata.PackageNotFoundError:
             versions.append(f"{dist} (not installed)")
+    from trackmodel.params import load_params
+
     p = Path(params)
-    if p.is_file():
-        pname, digest = _rel(p), hashlib.sha256(p.read_bytes()).hexdigest()[:12]
-    else:
-        from importlib import resources
-        f = resources.files("trackmodel.data.params").joinpath(f"{params}.toml")
-        pname = f"{params} (shipped set)"
-        digest = hashlib.sha256(f.read_bytes()).hexdigest()[:12] if f.is_file() else "?"
+    vp = load_params(params)
+    # the file's name only: a page never shows a path of the machine it was built on
+    pname = f"{vp.name} (file {p.name})" if p.is_file() else f"{params} (shipped set)"
+    digest = vp.digest()
     text = (
         f"- **git commit**: `{commit}`"
         + (" (with uncommitted changes to the sources)" if dirty else "") + "\n"
-        f"- **parameter set**: `{pname}` (sha256 `{digest}`)\n"
+        f"- **parameter set**: `{pname}` (values digest `{digest}`, as in every run's `metrics.json`)\n"
         f"- **Python** {platform.python_version()}; " + "; ".join(versions) + "\n")
     _write_if_changed(src / "generated" / "build_info.inc", text)
 

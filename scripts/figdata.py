@@ -1,33 +1,45 @@
-"""Regression guard of the book's figure data: compare saved runs with committed references.
+"""The book's figure data as tables for ``pytest-regressions``, with tolerances tied to physics.
 
 Every CSV and JSON file that the notebook runs save under ``book/generated/`` (figure data and
-metrics) has a reference copy at the same relative path under ``tests/reference/``.  Files and
-folders whose name starts with ``_`` or ``.`` (build information, timestamps, checkpoints) and
-executed notebooks are not compared.
+metrics) has a reference under ``tests/reference/`` at the same relative path (a JSON file's
+reference is its flattened table, ``<name>.json.csv``).  Files and folders whose name starts
+with ``_`` or ``.`` (build information, a copied parameter file, checkpoints) and executed
+notebooks are not compared.  The comparison itself is ``pytest-regressions``'
+``dataframe_regression`` (``tests/test_figure_regression.py``); this module only says what is
+compared and how closely.
 
-Tolerances (documented in the README):
+What is compared
+----------------
+* A CSV file: its table, first column as the index (so the stored reference has the same
+  columns as the figure data).
+* A JSON file: one row per leaf, ``key`` (the path, e.g. ``contact/min_track_force_N/2``),
+  ``value`` (numbers) and ``text`` (strings, booleans and null), in the file's order.
 
-* CSV, numeric columns: a point differs when ``|new - ref| > RTOL * |ref| + ATOL_REL * max|ref|``
-  with ``RTOL = 1e-6`` and ``ATOL_REL = 1e-9`` (the absolute floor, scaled by the column's
-  largest magnitude, keeps round-off around zero crossings from failing the test).  Text columns
-  must match exactly; column names, their order and the row count must match.
-* JSON: numbers as above (floor ``ATOL_REL * |ref|`` replaced by 1e-12), everything else exactly.
+Tolerances (per column: :func:`tolerances`)
+--------------------------------------------
+A point passes when ``|new - ref| <= atol + RTOL |ref|`` (numpy's ``isclose``) with
 
-Usage::
+* ``RTOL = 1e-6``: a real change of the model (a 1 % change of one stiffness moves the peaks by
+  1e-3 and more) is three orders above it, while round-off of another CPU, BLAS kernel or thread
+  count (1e-13 to 1e-9 relative on these data) is three orders below;
+* ``atol = FLOOR * max|ref column|`` with ``FLOOR = 1e-7``: the round-off floor of a column is set
+  by its physical scale, its largest magnitude, so a value that is zero in exact arithmetic (an
+  acceleration at ``t = 0``, a force where the road is flat) cannot fail on round-off;
+* a JSON ``value`` column mixes quantities of different units, so its floor is absolute,
+  ``JSON_ATOL = 1e-9`` (SI units: 1 nm, 1 ns, 1e-9 N), and the notebooks write quantities that are
+  zero in exact arithmetic as exactly zero or leave them out (e.g. the derivation page's
+  verdict instead of its residual);
+* :data:`OVERRIDES` lists the columns with a floor of their own, each with its reason.
 
-    python scripts/figdata.py compare [--generated DIR] [--reference DIR]   # exit 1 on change
-    python scripts/figdata.py regen   [--generated DIR] [--reference DIR]   # on purpose only
+Text, integer and boolean columns must match exactly; they are never derived from round-off
+(mode names list coordinates in coordinate order, mode shapes are normalised by a documented
+rule, :func:`trackmodel.model.canonical_shape`).
 """
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import os
-import shutil
-import sys
-import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -37,19 +49,13 @@ ROOT = Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "book" / "generated"
 REFERENCE = ROOT / "tests" / "reference"
 RTOL = 1e-6
-ATOL_REL = 1e-9
-JSON_ATOL = 1e-12
+FLOOR = 1e-7
+JSON_ATOL = 1e-9
 
-
-@dataclass
-class Difference:
-    """One failed comparison, printable as one line."""
-
-    path: str
-    what: str
-
-    def __str__(self) -> str:
-        return f"{self.path}: {self.what}"
+OVERRIDES: dict[tuple[str, str], tuple[float, str]] = {
+    # (file name, column): (absolute floor in the column's unit, reason)
+}
+"""Columns whose floor is not ``FLOOR * max|ref|``: ``(file name, column) -> (atol, reason)``."""
 
 
 def data_files(top: Path) -> list[Path]:
@@ -66,138 +72,80 @@ def data_files(top: Path) -> list[Path]:
     return out
 
 
-def _read_csv(path: Path) -> pd.DataFrame:
-    return pd.read_csv(path, comment="#")
+def reference_path(rel: Path, reference: Path = REFERENCE) -> Path:
+    """Where the reference of the data file ``rel`` is stored."""
+    rel = Path(rel)
+    return reference / (str(rel) + ".csv" if rel.suffix == ".json" else rel)
 
 
-def compare_csv(rel: str, ref: Path, new: Path, rtol: float = RTOL,
-                atol_rel: float = ATOL_REL) -> list[Difference]:
-    a, b = _read_csv(ref), _read_csv(new)
-    if list(a.columns) != list(b.columns):
-        return [Difference(rel, f"columns changed: {list(a.columns)} -> {list(b.columns)}")]
-    if len(a) != len(b):
-        return [Difference(rel, f"row count changed: {len(a)} -> {len(b)}")]
-    diffs = []
-    for col in a.columns:
-        x, y = a[col], b[col]
-        if pd.api.types.is_numeric_dtype(x) and pd.api.types.is_numeric_dtype(y):
-            xv, yv = x.to_numpy(float), y.to_numpy(float)
-            same = (xv == yv) | (np.isnan(xv) & np.isnan(yv))     # includes equal infinities
-            fin = np.isfinite(xv)
-            scale = np.abs(xv[fin]).max() if fin.any() else 0.0
-            tol = rtol * np.abs(xv) + atol_rel * scale
-            with np.errstate(invalid="ignore"):
-                d = np.abs(yv - xv)
-            bad = ~same & ~(d <= tol)
-            if bad.any():
-                k = int(np.nanargmax(np.where(bad, d, -1.0)))
-                rel_d = d[k] / abs(xv[k]) if xv[k] != 0 else math.inf
-                diffs.append(Difference(
-                    rel, f"column {col}: {int(bad.sum())} of {len(xv)} points differ, largest "
-                         f"|diff| {d[k]:.3g} at row {k + 1} (ref {xv[k]:.9g}, new {yv[k]:.9g}, "
-                         f"rel {rel_d:.2g})"))
-        elif not x.astype(str).equals(y.astype(str)):
-            n = int((x.astype(str) != y.astype(str)).sum())
-            diffs.append(Difference(rel, f"column {col}: {n} of {len(x)} text values differ"))
-    return diffs
+def generated_of(ref_rel: Path) -> Path:
+    """The data file (relative path) whose reference is ``ref_rel`` (inverse of the above)."""
+    s = str(ref_rel)
+    return Path(s[:-4]) if s.endswith(".json.csv") else Path(s)
 
 
-def _walk_json(a, b, where: str, rtol: float, out: list[str]) -> None:
-    if isinstance(a, bool) or isinstance(b, bool) or a is None or b is None:
-        if a != b:
-            out.append(f"{where or '/'}: {a!r} -> {b!r}")
-    elif isinstance(a, (int, float)) and isinstance(b, (int, float)):
-        if not (math.isclose(a, b, rel_tol=rtol, abs_tol=JSON_ATOL)
-                or (isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b))):
-            out.append(f"{where or '/'}: {a!r} -> {b!r}")
-    elif isinstance(a, dict) and isinstance(b, dict):
-        for k in sorted(set(a) | set(b)):
-            if k not in a or k not in b:
-                out.append(f"{where}/{k}: {'added' if k not in a else 'removed'}")
-            else:
-                _walk_json(a[k], b[k], f"{where}/{k}", rtol, out)
-    elif isinstance(a, list) and isinstance(b, list):
-        if len(a) != len(b):
-            out.append(f"{where or '/'}: length {len(a)} -> {len(b)}")
+def _flatten(x, key: str, rows: list) -> None:
+    if isinstance(x, dict):
+        for k in x:
+            _flatten(x[k], f"{key}/{k}" if key else str(k), rows)
+    elif isinstance(x, list):
+        if not x:
+            rows.append((key, math.nan, "[]"))
+        for i, v in enumerate(x):
+            _flatten(v, f"{key}/{i}", rows)
+    elif isinstance(x, bool) or x is None or isinstance(x, str):
+        rows.append((key, math.nan, json.dumps(x) if not isinstance(x, str) else x))
+    else:
+        rows.append((key, float(x), ""))
+
+
+def frame_of(path: Path) -> pd.DataFrame:
+    """The table that is compared for one data file (see the module docstring)."""
+    path = Path(path)
+    if path.suffix == ".json":
+        rows: list = []
+        _flatten(json.loads(path.read_text(encoding="utf-8")), "", rows)
+        df = pd.DataFrame(rows, columns=["key", "value", "text"])
+        return df.set_index("key")
+    df = pd.read_csv(path, comment="#")
+    for c in df.columns:                      # text columns: no NaN (pytest-regressions wants str)
+        if df[c].dtype == object:
+            df[c] = df[c].fillna("")
+    return df.set_index(df.columns[0])
+
+
+def tolerances(ref: pd.DataFrame, name: str, is_json: bool) -> dict[str, dict[str, float]]:
+    """Per-column ``{'rtol', 'atol'}`` for ``dataframe_regression.check``, from the reference."""
+    out = {}
+    table = ref.reset_index()
+    for c in table.columns:
+        col = table[c]
+        if not pd.api.types.is_numeric_dtype(col) or pd.api.types.is_bool_dtype(col):
+            continue
+        if is_json:
+            atol = JSON_ATOL
+        elif (name, c) in OVERRIDES:
+            atol = OVERRIDES[(name, c)][0]
         else:
-            for i, (x, y) in enumerate(zip(a, b)):
-                _walk_json(x, y, f"{where}[{i}]", rtol, out)
-    elif a != b:
-        out.append(f"{where or '/'}: {a!r} -> {b!r}")
+            v = col.to_numpy(float)
+            v = v[np.isfinite(v)]
+            atol = FLOOR * float(np.abs(v).max()) if v.size else 0.0
+        out[str(c)] = {"rtol": RTOL, "atol": atol}
+    return out
 
 
-def compare_json(rel: str, ref: Path, new: Path, rtol: float = RTOL) -> list[Difference]:
-    out: list[str] = []
-    _walk_json(json.loads(ref.read_text()), json.loads(new.read_text()), "", rtol, out)
-    if not out:
-        return []
-    more = f" (+{len(out) - 5} more)" if len(out) > 5 else ""
-    return [Difference(rel, f"{len(out)} value(s) differ: " + "; ".join(out[:5]) + more)]
+def read_reference(path: Path) -> pd.DataFrame:
+    """A stored reference table (as ``dataframe_regression`` wrote it)."""
+    return pd.read_csv(path)
 
 
-def compare_trees(reference: Path = REFERENCE, generated: Path = GENERATED,
-                  rtol: float = RTOL, atol_rel: float = ATOL_REL) -> list[Difference]:
-    """All differences between the reference tree and the generated tree."""
-    ref_files = set(data_files(reference))
-    new_files = set(data_files(generated))
-    diffs = [Difference(str(p), "missing from the new run (reference has it)")
-             for p in sorted(ref_files - new_files)]
-    diffs += [Difference(str(p), "new file without a reference copy (run make regen)")
-              for p in sorted(new_files - ref_files)]
-    for rel in sorted(ref_files & new_files):
-        a, b = reference / rel, generated / rel
-        if rel.suffix == ".csv":
-            diffs += compare_csv(str(rel), a, b, rtol, atol_rel)
-        else:
-            diffs += compare_json(str(rel), a, b, rtol)
-    return diffs
-
-
-def regen(reference: Path = REFERENCE, generated: Path = GENERATED) -> int:
-    """Replace the reference tree by the generated data files (atomically). Returns the count."""
-    files = data_files(generated)
-    if not files:
-        raise SystemExit(f"figdata: no data files under {generated}; run the sweep first")
-    reference.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=reference.parent, prefix=".reference-"))
-    try:
-        for rel in files:
-            (tmp / rel).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(generated / rel, tmp / rel)
-        old = None
-        if reference.exists():
-            old = reference.with_name(reference.name + ".old")
-            shutil.rmtree(old, ignore_errors=True)
-            reference.rename(old)
-        tmp.rename(reference)
-        if old is not None:
-            shutil.rmtree(old, ignore_errors=True)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return len(files)
-
-
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("command", choices=["compare", "regen"])
-    ap.add_argument("--generated", type=Path, default=GENERATED)
-    ap.add_argument("--reference", type=Path, default=REFERENCE)
-    a = ap.parse_args(argv)
-    if a.command == "regen":
-        n = regen(a.reference, a.generated)
-        print(f"figdata: wrote {n} reference files to {a.reference}")
-        return 0
-    diffs = compare_trees(a.reference, a.generated)
-    n = len(data_files(a.reference))
-    if diffs:
-        print(f"figdata: {len(diffs)} difference(s) against {a.reference}:")
-        for d in diffs:
-            print(f"  {d}")
-        return 1
-    print(f"figdata: {n} files match the reference (rtol {RTOL:g})")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+PLATFORM_HINT = (
+    "How to read this failure, before anything else:\n"
+    "  * a platform difference (another CPU, BLAS kernel or thread count) is round-off: a few\n"
+    "    points near zero, or a quantity whose sign, order or text depends on round-off (a mode\n"
+    "    shape, a cluster of equal frequencies, a value that is zero in exact arithmetic). That is\n"
+    "    a bug in how the data are made canonical: fix the notebook or the library, do NOT\n"
+    "    regenerate. Check: `OPENBLAS_CORETYPE=Haswell make sweep` and `OPENBLAS_NUM_THREADS=2\n"
+    "    make sweep` must give the same data (tests/test_portability.py does this);\n"
+    "  * a real change moves many points of a column by far more than 1e-6 of its values.\n"
+    "Only when the change is real and intended: `make regen`, then review `git diff tests/reference`.")

@@ -40,6 +40,7 @@ KERNEL = "trackride"
 CELL_TIMEOUT_S = 600
 EXIT_BAD_INPUT = 2
 EXIT_NOTEBOOK_FAILED = 1
+INPUT_DIR = "_input"     # a user's parameter file, copied into the run (not figure data)
 
 
 class BadInput(Exception):
@@ -82,7 +83,8 @@ def check_params(value: str) -> str:
             raise BadInput(f"params {value}: the model is not asymptotically stable (largest real "
                            f"part of an eigenvalue {lam.real.max():.3g} 1/s); allowed: all < 0")
     except ParameterError as exc:
-        raise BadInput(f"params: {str(exc).splitlines()[0]}") from None
+        msg = str(exc).splitlines()[0]
+        raise BadInput(msg if msg.startswith("params") else f"params: {msg}") from None
     return arg
 
 
@@ -170,13 +172,19 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.write(f"run_notebook: error: {exc}\n")
         return EXIT_BAD_INPUT
 
+    # a user's parameter file is copied into the run (``_input/<file name>``) and the notebook
+    # gets that relative path: the run is self-contained and no page shows a path of this machine
+    params_file = Path(params) if os.sep in params else None
+    params_arg = f"{INPUT_DIR}/{params_file.name}" if params_file else params
     parameters = {}
     if speed is not None:
         parameters["speed_kmh"] = speed
     if "params" in declared:
-        parameters["params"] = params
+        parameters["params"] = params_arg
+    from trackmodel.params import load_params
+    build_set = load_params(params)
     fill_placeholders(nb, {"speed_kmh": "" if speed is None else speed_text(speed), "tag": tag,
-                           "params": Path(params).stem if os.sep in params else params})
+                           "params": build_set.name})
     nb.metadata["kernelspec"] = {"name": KERNEL, "display_name": "Python (trackride)",
                                  "language": "python"}
     nb.metadata.pop("jupytext", None)
@@ -189,6 +197,10 @@ def main(argv: list[str] | None = None) -> int:
     out = out.resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    os.chmod(tmp, 0o777 & ~_umask())       # mkdtemp makes 0700; a run folder follows the umask
+    if params_file:
+        (tmp / INPUT_DIR).mkdir()
+        shutil.copyfile(params_file, tmp / params_arg)
     env_backup = dict(os.environ)
     os.environ["PYTHONPATH"] = os.pathsep.join(
         [str(NOTEBOOKS)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
@@ -196,6 +208,10 @@ def main(argv: list[str] | None = None) -> int:
     os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
     os.environ["JUPYTER_PLATFORM_DIRS"] = "1"
     os.environ["TRACKRIDE_RUN_TAG"] = tag
+    # the build's parameter set, recorded by booktools.save_json in every run's metrics.json
+    os.environ["TRACKRIDE_PARAMS_NAME"] = build_set.name
+    os.environ["TRACKRIDE_PARAMS_DIGEST"] = build_set.digest()
+    os.environ["TRACKRIDE_PARAMS_SOURCE"] = params_file.name if params_file else "shipped"
     import logging
     import papermill
     from papermill.exceptions import PapermillExecutionError
@@ -251,6 +267,12 @@ def main(argv: list[str] | None = None) -> int:
           f"{out.relative_to(ROOT) if out.is_relative_to(ROOT) else out}: {', '.join(files)}",
           flush=True)
     return 0
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def _ipc_kernel_manager():

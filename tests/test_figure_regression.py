@@ -1,9 +1,12 @@
-"""CI regression of the book's figure data, and proof that the guard can fail.
+"""CI regression of the book's figure data (pytest-regressions), and proof that the guard can fail.
 
-``make test`` runs the notebook sweep first (the same code path as ``make book``), then this
-file compares every saved figure-data CSV and metrics JSON under ``book/generated/`` with its
-committed reference under ``tests/reference/`` (tolerances: ``scripts/figdata.py``).  After a
-deliberate change, ``make regen`` rewrites the references; review their diff like code.
+``make test`` runs the notebook sweep first (the same code path as ``make book``), then this file
+compares every saved figure-data CSV and metrics JSON under ``book/generated/`` with its
+reference under ``tests/reference/`` through ``dataframe_regression``, one test per file, with the
+per-column tolerances of ``scripts/figdata.py`` (relative 1e-6, a round-off floor tied to each
+column's physical scale).  ``tests/test_portability.py`` proves that another BLAS kernel and
+thread count give the same data.  After a deliberate change, ``make regen`` rewrites the
+references (``--force-regen``); review their diff like code.
 """
 import os
 import subprocess
@@ -16,11 +19,42 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 import figdata  # noqa: E402
 
-GEN = ROOT / "book" / "generated"
-REF = ROOT / "tests" / "reference"
+GEN = figdata.GENERATED
+REF = figdata.REFERENCE
 RUNNER = ROOT / "scripts" / "run_notebook.py"
 REQUIRE = os.environ.get("CI", "").lower() not in ("", "0", "false", "no") or \
     os.environ.get("TRACKRIDE_REQUIRE_FIGURES") == "1"
+
+
+def check_data_file(dataframe_regression, rel: Path, generated: Path, reference: Path = REF):
+    """Compare one data file of a run tree with its reference (AssertionError on a change)."""
+    ref_path = figdata.reference_path(rel, reference)
+    new = figdata.frame_of(generated / rel)
+    tol = {}
+    if ref_path.is_file():
+        ref = figdata.read_reference(ref_path)
+        tol = figdata.tolerances(ref, Path(rel).name, Path(rel).suffix == ".json")
+        have, want = list(new.reset_index().columns), list(ref.columns)
+        if have != want:
+            raise AssertionError(f"{rel}: columns changed: {want} -> {have}\n"
+                                 + figdata.PLATFORM_HINT)
+    try:
+        dataframe_regression.check(new, fullpath=ref_path, tolerances=tol)
+    except AssertionError as exc:
+        raise AssertionError(f"figure data changed: {rel}\n{figdata.PLATFORM_HINT}\n\n{exc}") \
+            from None
+
+
+def _generated_files():
+    return {str(p) for p in figdata.data_files(GEN)}
+
+
+def _reference_files():
+    return {str(figdata.generated_of(p)) for p in figdata.data_files(REF)
+            if not str(p).endswith(".obtained.csv")}
+
+
+FILES = sorted(_generated_files() | _reference_files())
 
 
 def _need_sweep():
@@ -32,16 +66,25 @@ def _need_sweep():
 
 
 def test_references_exist():
-    assert figdata.data_files(REF), "tests/reference is empty: run `make regen` once"
+    assert _reference_files(), "tests/reference is empty: run `make regen` once"
 
 
-def test_sweep_matches_reference():
+@pytest.mark.parametrize("rel", FILES)
+def test_figure_data(rel, dataframe_regression, request):
     _need_sweep()
-    diffs = figdata.compare_trees(REF, GEN)
-    assert not diffs, "figure data changed (make regen if intended):\n" + "\n".join(
-        f"  {d}" for d in diffs)
+    rel = Path(rel)
+    regen = request.config.getoption("force_regen")
+    if not (GEN / rel).is_file():
+        ref_path = figdata.reference_path(rel)
+        if regen:
+            ref_path.unlink()
+            pytest.fail(f"{rel}: no longer generated; its reference {ref_path} was removed")
+        pytest.fail(f"{rel}: the reference has it but the sweep no longer writes it "
+                    "(make regen if intended)")
+    check_data_file(dataframe_regression, rel, GEN)
 
 
+# -- the guard can fail ---------------------------------------------------------------------------
 def _run(tmp: Path, params: str, tag: str) -> Path:
     out = tmp / tag
     p = subprocess.run([sys.executable, str(RUNNER), "hill", "--speed", "10", "--params",
@@ -66,21 +109,30 @@ def hill10_runs(tmp_path_factory):
     return _run(tmp, "reference", "a"), _run(tmp, "reference", "b"), _run(tmp, str(f), "k3")
 
 
-def _compare_run(run_dir: Path):
-    return figdata.compare_trees(REF / "hill" / "v10", run_dir)
+def _changed(dataframe_regression, run_dir: Path) -> list[str]:
+    """The data files of a hill@10 run that differ from the references (same comparator)."""
+    bad = []
+    for rel in figdata.data_files(run_dir):
+        try:
+            check_data_file(dataframe_regression, rel, run_dir, REF / "hill" / "v10")
+        except AssertionError as exc:
+            bad.append(f"{rel}: {exc}")
+    return bad
 
 
-def test_guard_passes_when_nothing_changes(hill10_runs):
+def test_guard_passes_when_nothing_changes(hill10_runs, dataframe_regression):
     a, _, _ = hill10_runs
-    assert _compare_run(a) == []
+    assert _changed(dataframe_regression, a) == []
 
 
-def test_guard_fails_on_a_one_percent_parameter_change(hill10_runs):
+def test_guard_fails_on_a_one_percent_parameter_change(hill10_runs, dataframe_regression):
     _, _, k3 = hill10_runs
-    diffs = _compare_run(k3)
-    assert diffs, "a 1 % change of k_3 went unnoticed"
-    text = "\n".join(map(str, diffs))
-    assert "points differ" in text and "largest |diff|" in text
+    bad = _changed(dataframe_regression, k3)
+    assert any(b.startswith("fig_outputs.csv") for b in bad), "a 1 % change of k_3 went unnoticed"
+    text = "\n".join(bad)
+    assert "Values are not sufficiently close" in text and "platform difference" in text
+    # the hint comes before any mention of regenerating
+    assert text.index("platform difference") < text.index("make regen")
 
 
 def test_two_clean_runs_are_byte_identical(hill10_runs):

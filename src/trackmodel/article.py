@@ -80,6 +80,13 @@ class PeakTable:
         return pd.DataFrame({"speed_kmh": self.speeds_kmh, "accel_min_mps2": self.accel_min,
                              "accel_max_mps2": self.accel_max, "settling_s": self.settling_s})
 
+    def by_speed(self) -> dict[float, dict[str, float]]:
+        """``{speed [km/h]: {'hull_accel_min', 'hull_accel_max' [m/s^2], 'settling_time' [s]}}``,
+        the keys of a run's saved metrics."""
+        return {v: {"hull_accel_min": lo, "hull_accel_max": hi, "settling_time": ts}
+                for v, lo, hi, ts in zip(self.speeds_kmh, self.accel_min, self.accel_max,
+                                         self.settling_s)}
+
     @property
     def peak_abs(self) -> np.ndarray:
         """max(|min|, |max|) per speed [m/s^2]."""

@@ -42,13 +42,14 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+import pandas as pd
 
 from . import comfort
-from .model import OUTPUT_NAMES, state_space, modal_analysis
+from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 from .roughness import N_BAND, gd_n0, road_psd
 
-__all__ = ["modes", "mode_shape_on_vehicle", "station_responses", "transmissibility",
+__all__ = ["modes", "mode_table", "mode_shape_on_vehicle", "station_responses", "transmissibility",
            "SpectralRide", "spectral_ride", "ride_limited_speed", "simulated_ride",
            "HULL_HALF_LENGTH_M"]
 
@@ -93,12 +94,42 @@ def modes(params: "VehicleParams | str | None" = None) -> dict:
     return out
 
 
+COORDINATE_LABELS = ("hull bounce", "hull pitch") + tuple(f"wheel {i}" for i in range(1, 6))
+"""Names of the 7 coordinates ``[y_o, theta, y_w1..y_w5]`` in mode descriptions."""
+
+DOMINANT_SHARE = 0.15
+"""A coordinate is named among a mode's dominant motions when it holds more than this share of
+the mode's kinetic energy [-]."""
+
+
+def mode_table(params: "VehicleParams | str | None" = None) -> pd.DataFrame:
+    """One row per oscillatory mode, described so that round-off cannot change the text.
+
+    Columns: ``mode`` (1-based, ascending frequency), ``cluster`` (modes whose frequencies lie
+    within :data:`trackmodel.model.MODE_CLUSTER_RTOL` of each other share it),
+    ``f_n_Hz``, ``f_d_Hz`` [Hz], ``zeta`` [-], ``label`` (``bounce``/``pitch``/``wheel hop``)
+    and ``dominant`` (the coordinates holding more than :data:`DOMINANT_SHARE` of the mode's
+    kinetic energy, listed in coordinate order, not by share: equal shares, as those of two
+    symmetric stations, then give the same text on every machine) and ``in_cluster`` (how many
+    modes its cluster holds).
+    """
+    m = modes(params)
+    e = m["energy"]
+    dom = [" + ".join(COORDINATE_LABELS[c] for c in range(e.shape[0]) if e[c, j] > DOMINANT_SHARE)
+           for j in range(e.shape[1])]
+    cl = np.asarray(m["cluster"])
+    size = np.array([int((cl == c).sum()) for c in cl])
+    return pd.DataFrame({"mode": np.arange(1, len(dom) + 1), "cluster": cl, "in_cluster": size,
+                         "f_n_Hz": m["f_n_Hz"], "f_d_Hz": m["f_d_Hz"], "zeta": m["zeta"],
+                         "label": m["label"], "dominant": dom})
+
+
 def mode_shape_on_vehicle(params: "VehicleParams | str | None" = None, mode: int = 0,
                           scale: float = 0.3, half_length: float = HULL_HALF_LENGTH_M) -> dict:
     """Coordinates to draw one mode shape on the side view of the vehicle.
 
-    The complex shape is rotated so that its largest component is real and positive and its
-    real part is drawn, scaled so that the largest vertical displacement on the drawing (hull
+    The complex shape is scaled by :func:`trackmodel.model.canonical_shape` (its reference
+    component, the first of the largest moduli, becomes exactly 1) and its real part is drawn, scaled so that the largest vertical displacement on the drawing (hull
     ends or wheels) is ``scale`` [m].  The hull is rigid: its height at ``x`` is
     ``y_o + x theta``.
 
@@ -117,9 +148,7 @@ def mode_shape_on_vehicle(params: "VehicleParams | str | None" = None, mode: int
         raise ValueError(f"mode: got {mode!r}; allowed: an integer 0..{n_modes - 1}")
     if not (math.isfinite(scale) and scale > 0):
         raise ValueError(f"scale: got {scale!r} m; allowed: finite and > 0")
-    s = m["shape"][:, mode]
-    s = s * np.exp(-1j * np.angle(s[np.argmax(np.abs(s))]))
-    s = s.real
+    s = canonical_shape(m["shape"][:, mode]).real   # reference component exactly 1 + 0j
     hx = np.array([half_length, -half_length])
     L = np.asarray(p.L)
     hy = s[0] + hx * s[1]

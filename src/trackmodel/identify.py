@@ -403,6 +403,10 @@ def profile(name: str, values: Sequence[float], geometry: str = "beta45", sign: 
 
 
 # -- sensitivity -------------------------------------------------------------------------------
+ELASTICITY_FLOOR = 1e-8
+"""Elasticities of smaller magnitude are zero in exact arithmetic: :func:`sensitivity` writes 0."""
+
+
 def sensitivity(p: VehicleParams, road: RoadProfile,
                 speeds_kmh: Sequence[float] = TABLE1.speeds_kmh, sign: str = "up",
                 names: Sequence[str] = ("M_o", "J_o", "M_w", "K_w", "D_w", "span"),
@@ -430,7 +434,8 @@ def sensitivity(p: VehicleParams, road: RoadProfile,
     d = math.log((1 + rel_step) / (1 - rel_step))
     for j, n in enumerate(names):
         up, dn = np.abs(m[2 * j]), np.abs(m[2 * j + 1])
-        out[n] = (np.log(up) - np.log(dn)).ravel() / d
+        e = (np.log(up) - np.log(dn)).ravel() / d
+        out[n] = np.where(np.abs(e) < ELASTICITY_FLOOR, 0.0, e)
     idx = [f"{lab}@{v:g} km/h" for lab in ("min", "max") for v in speeds_kmh]
     return pd.DataFrame(out, index=idx)
 

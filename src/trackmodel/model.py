@@ -86,6 +86,8 @@ __all__ = [
     "mass_damping_stiffness",
     "static_equilibrium",
     "modal_analysis",
+    "canonical_shape",
+    "mode_clusters",
 ]
 
 STATE_NAMES: tuple[str, ...] = ("y_o", "y_o_dot", "theta", "theta_dot") + tuple(
@@ -268,26 +270,91 @@ def static_equilibrium(p: VehicleParams, g: float = G) -> dict[str, np.ndarray]:
     return {"q": q, "track_load_N": track, "spring_load_N": np.asarray(p.k) * defl}
 
 
+MODE_TIE_RTOL = 1e-6
+"""Components of a mode shape whose moduli agree to this relative tolerance count as equal
+when the reference component of the shape is chosen (:func:`canonical_shape`)."""
+
+MODE_CLUSTER_RTOL = 1e-3
+"""Oscillatory modes whose natural frequencies differ by less than this fraction form a
+cluster (:func:`modal_analysis`): their order and shapes inside the cluster are reported, but a
+page should name the cluster rather than rely on an order inside it."""
+
+
+def canonical_shape(shape: np.ndarray, tie_rtol: float = MODE_TIE_RTOL) -> np.ndarray:
+    """A complex mode shape scaled by the documented rule, so round-off cannot flip it.
+
+    The rule: the reference component is the **first** coordinate, in the order
+    ``[y_o, theta, y_w1..y_w5]``, whose modulus is within ``tie_rtol`` of the largest modulus
+    (so that two components of equal modulus, as wheels 2 and 4 of a symmetric layout, are
+    not chosen between by round-off); the shape is divided by that component, which becomes
+    exactly ``1 + 0j``.  Every other component is then fixed in sign and phase.
+
+    Parameters
+    ----------
+    shape : ndarray (n_dof,) or (n_dof, n_modes), complex
+        Eigenvector(s), any scaling.
+    tie_rtol : float
+        Relative tolerance for equal moduli [-].
+
+    Returns
+    -------
+    ndarray, same shape, complex: the normalised shape(s) (largest modulus 1 up to ``tie_rtol``).
+    """
+    s = np.asarray(shape, complex)
+    one = s.ndim == 1
+    s2 = s[:, None] if one else s
+    mod = np.abs(s2)
+    ref = np.argmax(mod >= (1.0 - tie_rtol) * mod.max(axis=0, keepdims=True), axis=0)
+    out = s2 / s2[ref, np.arange(s2.shape[1])]
+    out[ref, np.arange(s2.shape[1])] = 1.0
+    return out[:, 0] if one else out
+
+
+def mode_clusters(f_n_Hz: np.ndarray, rtol: float = MODE_CLUSTER_RTOL) -> np.ndarray:
+    """Cluster number (1, 2, ...) of each mode in ascending frequency order [-].
+
+    Consecutive modes (sorted by frequency) whose natural frequencies differ by less than
+    ``rtol`` times the higher one share a cluster; a well-separated mode is a cluster alone.
+    """
+    f = np.asarray(f_n_Hz, float)
+    if f.size == 0:
+        return np.zeros(0, int)
+    new = np.r_[True, np.diff(f) > rtol * f[1:]]
+    return np.cumsum(new)
+
+
 def modal_analysis(p: VehicleParams) -> dict[str, np.ndarray]:
     """Natural frequencies, damping ratios and mode shapes of the consistent model.
+
+    Round-off cannot change what this returns beyond its own size: the oscillatory modes are
+    sorted by natural frequency, each shape is scaled by :func:`canonical_shape` (sign and
+    phase fixed by a documented rule), near-equal frequencies are grouped by
+    :func:`mode_clusters`, and eigenvalues whose imaginary part is below ``1e-9`` of their
+    modulus are real (overdamped).
 
     Returns
     -------
     dict
-        ``eigenvalues`` (14,) complex [1/s]; for each oscillatory mode (one per conjugate pair,
-        sorted by frequency) ``f_n_Hz`` undamped natural frequency, ``f_d_Hz`` damped frequency,
-        ``zeta`` damping ratio and ``shape`` (7, n_modes) complex displacement shape of
-        ``[y_o, theta, y_w1..y_w5]`` normalised to unit largest modulus.  Overdamped real
-        eigenvalues are reported in ``real_eigenvalues``.
+        ``eigenvalues`` (14,) complex [1/s], sorted by (modulus, imaginary part);
+        for each oscillatory mode (one per conjugate pair, sorted by frequency) ``f_n_Hz``
+        undamped natural frequency [Hz], ``f_d_Hz`` damped frequency [Hz], ``zeta`` damping
+        ratio [-], ``cluster`` (int, 1-based, see :func:`mode_clusters`) and ``shape``
+        (7, n_modes) complex displacement shape of ``[y_o, theta, y_w1..y_w5]`` [m, rad, m..]
+        normalised by :func:`canonical_shape`.  Overdamped real eigenvalues [1/s], ascending,
+        in ``real_eigenvalues``.
     """
     ss = state_space(p)
     lam, vec = np.linalg.eig(ss.A)
-    osc = np.where(lam.imag > 1e-9)[0]
-    osc = osc[np.argsort(np.abs(lam[osc]))]
+    scale = np.abs(lam)
+    is_real = np.abs(lam.imag) <= 1e-9 * np.maximum(scale, 1e-300)
+    osc = np.where(~is_real & (lam.imag > 0))[0]
+    osc = osc[np.argsort(np.abs(lam[osc]), kind="stable")]
     wn = np.abs(lam[osc])
     zeta = -lam[osc].real / wn
-    shapes = vec[0::2][:, osc]
-    shapes = shapes / shapes[np.argmax(np.abs(shapes), axis=0), np.arange(len(osc))]
-    real = lam[np.abs(lam.imag) <= 1e-9].real
-    return {"eigenvalues": lam, "f_n_Hz": wn / (2 * np.pi), "f_d_Hz": lam[osc].imag / (2 * np.pi),
-            "zeta": zeta, "shape": shapes, "real_eigenvalues": np.sort(real)}
+    shapes = canonical_shape(vec[0::2][:, osc])
+    real = np.sort(lam[is_real].real)
+    order = np.lexsort((lam.imag, np.abs(lam)))
+    f_n = wn / (2 * np.pi)
+    return {"eigenvalues": lam[order], "f_n_Hz": f_n, "f_d_Hz": lam[osc].imag / (2 * np.pi),
+            "zeta": zeta, "cluster": mode_clusters(f_n), "shape": shapes,
+            "real_eigenvalues": real}

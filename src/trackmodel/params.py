@@ -31,6 +31,7 @@ set chooses the others from public sources (see ``reference.toml``):
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import math
 import tomllib
@@ -119,6 +120,12 @@ class VehicleParams:
     def to_json(self) -> str:
         """JSON text of :meth:`to_dict` (stable key order), loadable again by :func:`load_params`."""
         return json.dumps(self.to_dict(), indent=2)
+
+    def digest(self) -> str:
+        """SHA-256 (hex, first 16 digits) of the values in the file schema: two sets with the
+        same values have the same digest, whatever their name or file format."""
+        text = json.dumps(self.to_dict(), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 
     def replace(self, **changes: Any) -> "VehicleParams":
         """A validated copy with some fields changed (``name`` defaults to ``'custom'``)."""
@@ -263,6 +270,90 @@ def load_params(source: "str | Path | Mapping[str, Any] | VehicleParams | None" 
         return params_from_dict(data, name=path.stem)
     except ParameterError as exc:
         raise ParameterError(f"{path}: {exc}") from None
+
+
+UNITS: dict[str, str] = {"M_o": "kg", "J_o": "kg m²", "M_w": "kg", "K_w": "N/m",
+                         "D_w": "N s/m", "k": "N/m", "D": "N s/m", "L": "m"}
+"""Unit of each field (SI)."""
+
+MEANINGS: dict[str, str] = {
+    "M_o": "half sprung (hull) mass", "J_o": "half hull pitch inertia",
+    "M_w": "unsprung mass per station", "K_w": "track/tyre stiffness per station",
+    "D_w": "track/tyre damping per station", "k": "suspension stiffness per station",
+    "D": "suspension damping per station", "L": "station position, forward positive"}
+"""What each field is (the article's nomenclature, section 11)."""
+
+
+def _toml_comments(text: str) -> dict[str, str]:
+    """The comment block directly above each ``key = ...`` line of a TOML text."""
+    out: dict[str, str] = {}
+    block: list[str] = []
+    for line in text.splitlines():
+        st = line.strip()
+        if st.startswith("#"):
+            block.append(st.lstrip("#").strip())
+            continue
+        key = st.split("=", 1)[0].strip() if "=" in st else ""
+        if key.isidentifier():
+            out[key] = " ".join(block)
+        block = []
+    return out
+
+
+def _shipped_text(name: str) -> str:
+    return resources.files(_DATA).joinpath(f"{name}.toml").read_text(encoding="utf-8")
+
+
+def parameter_sources(source: "str | Path | None" = None):
+    """Each value of a set with its unit, meaning and where it comes from.
+
+    A shipped set shows the source written beside each of its values.  A user's file
+    (``.toml`` or ``.json``) shows every value it changes as ``SET IN <file name>`` (with the
+    file's own comment when the value differs from the reference set's and the comment is not
+    the reference's copied one), so a changed value is never shown beside the shipped value's
+    source; values it leaves out, or that equal the reference set's, show the reference set's
+    source.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``field``; columns ``meaning``, ``value (stations 1-5)``, ``unit``, ``source``.
+    """
+    import pandas as pd
+
+    p = load_params(source)
+    ref = reference_params().to_dict()
+    ref_src = _toml_comments(_shipped_text("reference"))
+    text = str(source) if source is not None else "reference"
+    path = Path(text)
+    user_file = path.suffix.lower() in (".toml", ".json") and path.is_file()
+    if user_file:
+        raw = path.read_text(encoding="utf-8")
+        given = set(_read_mapping(path))
+        own = _toml_comments(raw) if path.suffix.lower() == ".toml" else {}
+    else:
+        given = set(FIELDS)
+        own = _toml_comments(_shipped_text(text))
+    rows = []
+    for field, value in p.to_dict().items():
+        shown = (", ".join(f"{v:g}" for v in value) if isinstance(value, list)
+                 else f"{value:g}")
+        if not user_file:
+            src = own.get(field) or "(no source given)"
+        elif field not in given:
+            src = f"not in {path.name}: the reference set's value. {ref_src.get(field, '')}"
+        elif value == ref.get(field):
+            src = f"set in {path.name}, equal to the reference set's value. {ref_src.get(field, '')}"
+        else:
+            note = own.get(field, "")
+            src = f"SET IN {path.name} (the reference set has " + (
+                ", ".join(f"{v:g}" for v in ref[field]) if isinstance(ref[field], list)
+                else f"{ref[field]:g}") + ")" + (
+                f": {note}" if note and note != ref_src.get(field) else "")
+        rows.append({"field": field, "meaning": MEANINGS.get(field, ""),
+                     "value (stations 1-5)": shown, "unit": UNITS.get(field, ""),
+                     "source": src.strip()})
+    return pd.DataFrame(rows).set_index("field")
 
 
 _REFERENCE: VehicleParams | None = None
