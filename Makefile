@@ -46,8 +46,11 @@ test: book
 test-unit: $(STAMP)
 	$(PY) -m pytest -q
 
+# --force-regen makes pytest-regressions rewrite every reference that differs (those tests then
+# fail by design); the second pass must pass. New data files get a reference, dropped ones lose it.
 regen: sweep
-	$(PY) scripts/figdata.py regen
+	-@$(PY) -m pytest -q tests/test_figure_regression.py -k test_figure_data --force-regen >/dev/null
+	$(PY) -m pytest -q tests/test_figure_regression.py -k test_figure_data
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_solver.py

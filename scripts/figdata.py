@@ -109,8 +109,8 @@ def frame_of(path: Path) -> pd.DataFrame:
         return df.set_index("key")
     df = pd.read_csv(path, comment="#")
     for c in df.columns:                      # text columns: no NaN (pytest-regressions wants str)
-        if df[c].dtype == object:
-            df[c] = df[c].fillna("")
+        if df[c].dtype == object or pd.api.types.is_string_dtype(df[c]):
+            df[c] = df[c].fillna("").astype(str)
     return df.set_index(df.columns[0])
 
 

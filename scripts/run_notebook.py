@@ -196,8 +196,10 @@ def main(argv: list[str] | None = None) -> int:
 
     out = out.resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
+    from trackmodel._tools import current_umask
+
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
-    os.chmod(tmp, 0o777 & ~_umask())       # mkdtemp makes 0700; a run folder follows the umask
+    os.chmod(tmp, 0o777 & ~current_umask())   # mkdtemp makes 0700; a run follows the umask
     if params_file:
         (tmp / INPUT_DIR).mkdir()
         shutil.copyfile(params_file, tmp / params_arg)
@@ -267,12 +269,6 @@ def main(argv: list[str] | None = None) -> int:
           f"{out.relative_to(ROOT) if out.is_relative_to(ROOT) else out}: {', '.join(files)}",
           flush=True)
     return 0
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def _ipc_kernel_manager():

@@ -137,3 +137,40 @@ def test_bad_terrain_files(tmp_path, content, fragment):
 def test_main_returns_status_in_process(capsys):
     assert main(["run", "hill", "--speed", "0"]) == 2
     assert "speed" in capsys.readouterr().err
+
+
+# -- the rough edges a new user hits (issue 9) ----------------------------------------------------
+def test_version():
+    rc, out, _ = run("--version")
+    assert rc == 0 and out.startswith("trackmodel ") and tm.__version__ in out
+
+
+def test_params_option_has_help():
+    for cmd in ("params", "run", "critical-speed"):
+        rc, out, _ = run(cmd, "--help")
+        assert rc == 0 and "shipped name" in out, cmd
+
+
+def test_closed_pipe_is_quiet():
+    """`trackmodel params --json | head -1` ends quietly (no BrokenPipeError traceback)."""
+    p = subprocess.run(f"{sys.executable} -m trackmodel.cli params --json | head -1",
+                       shell=True, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0 and p.stdout.strip() == "{"
+    assert "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr
+
+
+def test_outputs_follow_the_umask(tmp_path):
+    import os
+    import stat
+
+    out = tmp_path / "o"
+    p = subprocess.run(f"umask 022 && {sys.executable} -m trackmodel.cli run step --out {out}",
+                       shell=True, capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    for f in ("timeseries.csv", "metrics.json"):
+        assert stat.S_IMODE(os.stat(out / f).st_mode) == 0o644, f
+
+
+def test_no_doubled_prefix_in_errors():
+    rc, _, err = run("params", "--params", "no_such_set")
+    assert rc == 2 and err.count("params:") <= 1 and len(err.strip().splitlines()) == 1

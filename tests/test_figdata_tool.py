@@ -1,5 +1,7 @@
-"""The figure-data comparator itself: it passes on equal data and fails on real changes."""
+"""The figure-data comparison (pytest-regressions with figdata's tolerances) passes on equal data
+and on round-off, and fails on real changes: synthetic trees with known differences."""
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -7,75 +9,109 @@ import numpy as np
 import pandas as pd
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
-import figdata  # noqa: E402
+from test_figure_regression import check_data_file, figdata
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
-def _tree(root: Path, scale: float = 1.0, extra: dict | None = None):
+def _tree(root: Path, scale: float = 1.0, zero_noise: float = 0.0, extra: dict | None = None):
+    """A run tree: one CSV (a column that is zero in exact arithmetic at t = 0) and one JSON."""
     t = np.linspace(0, 1, 201)
-    df = pd.DataFrame({"t": t, "a": scale * np.sin(7 * t), "b": np.cos(3 * t) * 1e3})
+    a = scale * np.sin(7 * t)
+    a[0] = zero_noise                         # exactly 0 in exact arithmetic
+    df = pd.DataFrame({"t": t, "a": a, "b": np.cos(3 * t) * 1e3, "label": "x"})
     (root / "hill" / "v10").mkdir(parents=True)
     (root / "hill" / "v10" / "fig.csv").write_text(df.to_csv(index=False, float_format="%.9g"))
-    m = {"peak": 12.5 * scale, "name": "hill", "list": [1.0, 2.0]}
+    m = {"peak": 12.5 * scale, "name": "hill", "list": [1.0, 2.0], "flag": True, "none": None}
     m.update(extra or {})
     (root / "hill" / "v10" / "metrics.json").write_text(json.dumps(m, sort_keys=True))
     (root / "hill" / "v10" / "_build_info.json").write_text(json.dumps({"when": str(scale)}))
 
 
-def test_identical_trees_pass(tmp_path):
-    _tree(tmp_path / "ref")
+def _write_references(dataframe_regression, gen: Path, ref: Path):
+    """Create the references as `make regen` would (the first check creates and fails)."""
+    for rel in figdata.data_files(gen):
+        with pytest.raises(pytest.fail.Exception, match="created"):
+            check_data_file(dataframe_regression, rel, gen, ref)
+
+
+def _diffs(dataframe_regression, new: Path, ref: Path) -> list[str]:
+    out = []
+    for rel in figdata.data_files(new):
+        try:
+            check_data_file(dataframe_regression, rel, new, ref)
+        except AssertionError as exc:
+            out.append(str(exc))
+    return out
+
+
+@pytest.fixture
+def ref_tree(tmp_path, dataframe_regression):
+    _tree(tmp_path / "gen0")
+    _write_references(dataframe_regression, tmp_path / "gen0", tmp_path / "ref")
+    return tmp_path / "ref"
+
+
+def test_private_files_are_not_data(tmp_path):
+    _tree(tmp_path)
+    assert [str(p) for p in figdata.data_files(tmp_path)] == ["hill/v10/fig.csv",
+                                                            "hill/v10/metrics.json"]
+
+
+def test_json_reference_is_a_flat_table(ref_tree):
+    ref = figdata.read_reference(ref_tree / "hill" / "v10" / "metrics.json.csv")
+    assert list(ref.columns) == ["key", "value", "text"]
+    assert set(ref["key"]) == {"peak", "name", "list/0", "list/1", "flag", "none"}
+
+
+def test_identical_trees_pass(tmp_path, ref_tree, dataframe_regression):
     _tree(tmp_path / "new")
-    assert figdata.compare_trees(tmp_path / "ref", tmp_path / "new") == []
+    assert _diffs(dataframe_regression, tmp_path / "new", ref_tree) == []
 
 
-def test_change_below_tolerance_passes(tmp_path):
-    _tree(tmp_path / "ref")
-    _tree(tmp_path / "new", scale=1 + 1e-8)
-    assert figdata.compare_trees(tmp_path / "ref", tmp_path / "new") == []
+def test_round_off_passes(tmp_path, ref_tree, dataframe_regression):
+    # 1e-9 relative everywhere, and a value that is zero in exact arithmetic becoming 1e-15
+    _tree(tmp_path / "new", scale=1 + 1e-9, zero_noise=1e-15)
+    assert _diffs(dataframe_regression, tmp_path / "new", ref_tree) == []
 
 
-def test_one_percent_change_fails_and_names_column(tmp_path):
-    _tree(tmp_path / "ref")
+def test_one_percent_change_fails_and_names_file_and_column(tmp_path, ref_tree,
+                                                            dataframe_regression):
     _tree(tmp_path / "new", scale=1.01)
-    diffs = figdata.compare_trees(tmp_path / "ref", tmp_path / "new")
-    text = "\n".join(map(str, diffs))
-    assert "hill/v10/fig.csv: column a:" in text and "points differ" in text
-    assert "largest |diff|" in text
-    assert "column b" not in text and "column t" not in text
-    assert "metrics.json" in text and "/peak" in text
+    d = _diffs(dataframe_regression, tmp_path / "new", ref_tree)
+    assert len(d) == 2                        # the CSV and the JSON
+    text = "\n".join(d)
+    assert "hill/v10/fig.csv" in text and "obtained_a" in text
+    assert "platform difference" in text
+    assert text.index("platform difference") < text.index("make regen")
 
 
-def test_missing_and_new_files_fail(tmp_path):
-    _tree(tmp_path / "ref")
+def test_text_change_fails(tmp_path, ref_tree, dataframe_regression):
+    _tree(tmp_path / "new", extra={"name": "terrain"})
+    d = _diffs(dataframe_regression, tmp_path / "new", ref_tree)
+    assert len(d) == 1 and "metrics.json" in d[0]
+
+
+def test_added_column_fails(tmp_path, ref_tree, dataframe_regression):
     _tree(tmp_path / "new")
-    (tmp_path / "new" / "hill" / "v10" / "fig.csv").unlink()
-    (tmp_path / "new" / "hill" / "v10" / "other.csv").write_text("x\n1\n")
-    text = "\n".join(map(str, figdata.compare_trees(tmp_path / "ref", tmp_path / "new")))
-    assert "fig.csv: missing" in text and "other.csv: new file" in text
+    f = tmp_path / "new" / "hill" / "v10" / "fig.csv"
+    df = pd.read_csv(f)
+    df["c"] = 1.0
+    f.write_text(df.to_csv(index=False))
+    d = _diffs(dataframe_regression, tmp_path / "new", ref_tree)
+    assert len(d) == 1 and "columns changed" in d[0]
 
 
-def test_underscore_files_are_ignored(tmp_path):
-    _tree(tmp_path / "ref", scale=1.0)
-    _tree(tmp_path / "new", scale=1.0)
-    (tmp_path / "new" / "hill" / "v10" / "_build_info.json").write_text('{"when": "later"}')
-    assert figdata.compare_trees(tmp_path / "ref", tmp_path / "new") == []
+def test_floor_follows_the_column_scale():
+    ref = pd.DataFrame({"t": [0.0, 1.0], "force_N": [0.0, 2.0e4], "n": [1, 2]})
+    tol = figdata.tolerances(ref, "x.csv", is_json=False)
+    assert tol["force_N"]["atol"] == pytest.approx(figdata.FLOOR * 2.0e4)
+    assert tol["force_N"]["rtol"] == figdata.RTOL
+    assert "n" in tol and tol["n"]["atol"] == pytest.approx(figdata.FLOOR * 2)
 
 
-def test_regen_replaces_reference(tmp_path):
-    _tree(tmp_path / "gen", scale=2.0)
-    _tree(tmp_path / "ref", scale=1.0)
-    n = figdata.regen(tmp_path / "ref", tmp_path / "gen")
-    assert n == 2
-    assert figdata.compare_trees(tmp_path / "ref", tmp_path / "gen") == []
-    assert not (tmp_path / "ref" / "hill" / "v10" / "_build_info.json").exists()
-
-
-def test_infinite_and_nan_values(tmp_path):
-    # equal infinities and NaNs are equal; an infinity against a number is a difference
-    for name, col in (("ref", [np.inf, np.nan, 1.0]), ("new", [np.inf, np.nan, 1.0]),
-                      ("chg", [np.inf, np.nan, np.inf])):
-        (tmp_path / name).mkdir()
-        pd.DataFrame({"x": col}).to_csv(tmp_path / name / "a.csv", index=False)
-    assert figdata.compare_trees(tmp_path / "ref", tmp_path / "new") == []
-    text = "\n".join(map(str, figdata.compare_trees(tmp_path / "ref", tmp_path / "chg")))
-    assert "column x: 1 of 3 points differ" in text
+def test_make_regen_command_is_documented():
+    text = (ROOT / "Makefile").read_text()
+    assert "--force-regen" in text
+    p = subprocess.run([sys.executable, "-c", "import pytest_regressions"], capture_output=True)
+    assert p.returncode == 0

@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from typing import Sequence
 
@@ -24,6 +25,8 @@ from .params import G, ParameterError, load_params
 from .solver import SolverError
 
 EXIT_USAGE = 2
+PARAMS_HELP = ("parameter set: a shipped name (reference, identified) or a .toml/.json file with "
+               "any subset of the fields (trackmodel params --json shows them); default reference")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -62,17 +65,20 @@ def _hill_kw(a) -> dict:
 
 
 def _build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
     p = _Parser(prog="trackmodel", description="7-DOF tracked-vehicle ride model (trackride).")
+    p.add_argument("--version", action="version", version=f"trackmodel {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     pp = sub.add_parser("params", help="print the parameter set")
-    pp.add_argument("--params", default=None, help="parameter file (.json/.toml) or shipped set name")
+    pp.add_argument("--params", default=None, help=PARAMS_HELP)
     pp.add_argument("--json", action="store_true", help="print the full set as JSON")
 
     pr = sub.add_parser("run", help="simulate one case")
     pr.add_argument("kind", choices=["step", "initial", "hill", "terrain"])
     pr.add_argument("--speed", type=_speed, default=None, help="vehicle speed [km/h]")
-    pr.add_argument("--params", default=None)
+    pr.add_argument("--params", default=None, help=PARAMS_HELP)
     pr.add_argument("--model", choices=["tosan", "amcp"], default="tosan",
                     help="tosan: the linear model (default); amcp: the AMCP-style reference model")
     pr.add_argument("--terrain", default=None, help="terrain CSV with columns x_m,z_m")
@@ -83,10 +89,10 @@ def _build_parser() -> argparse.ArgumentParser:
     pc = sub.add_parser("critical-speed", help="lowest speed at which |hull accel| reaches a limit")
     pc.add_argument("kind", choices=["hill", "terrain"])
     pc.add_argument("--limit-g", type=float, default=3.2, help="limit [g] (default 3.2)")
-    pc.add_argument("--params", default=None)
-    pc.add_argument("--terrain", default=None)
+    pc.add_argument("--params", default=None, help=PARAMS_HELP)
+    pc.add_argument("--terrain", default=None, help="terrain CSV with columns x_m,z_m")
     _hill_options(pc)
-    pc.add_argument("--json", action="store_true")
+    pc.add_argument("--json", action="store_true", help="print the result as JSON")
     return p
 
 
@@ -146,21 +152,33 @@ def _cmd_critical(a) -> int:
     return 0
 
 
+def _dispatch(args) -> int:
+    if args.command == "params":
+        return _cmd_params(args)
+    if args.command == "run":
+        if args.speed is not None:
+            from .pipeline import check_speed_kmh
+            check_speed_kmh(args.speed)
+        return _cmd_run(args)
+    return _cmd_critical(args)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``trackmodel`` console script; returns the exit status."""
     args = _build_parser().parse_args(argv)
     try:
-        if args.command == "params":
-            return _cmd_params(args)
-        if args.command == "run":
-            if args.speed is not None:
-                from .pipeline import check_speed_kmh
-                check_speed_kmh(args.speed)
-            return _cmd_run(args)
-        return _cmd_critical(args)
+        status = _dispatch(args)
+        sys.stdout.flush()
+        return status
     except (ParameterError, InputError, SolverError) as exc:
         sys.stderr.write(f"trackmodel: error: {str(exc).splitlines()[0]}\n")
         return EXIT_USAGE
+    except BrokenPipeError:
+        # the reader closed the pipe (``trackmodel ... --json | head -1``): stop quietly; point
+        # stdout at /dev/null so the interpreter's final flush cannot raise again
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -12,14 +12,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ._tools import atomic_write_text
 from .inputs import (InputError, RoadProfile, hill, initial_state, reference_terrain,
                      step_input, terrain_from_csv)
 from .metrics import SETTLING_BAND, settling_time
@@ -162,15 +161,7 @@ def run_case(kind: str, speed_kmh: float | None = None,
 
 
 def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write_text(path, text)
 
 
 def format_frame(df, float_format: str = "%.9g") -> str:
