@@ -18,9 +18,11 @@ a ``--src`` other than ``book`` (``make book PARAMS=...``) it first lays out tha
 to the committed pages of ``book/`` plus its own ``generated/`` folder.
 
 ``html`` writes the table of contents (``generated/_toc.yml``) and the build record
-(``generated/build_info.inc``: git commit, versions, parameter set), runs Sphinx with warnings as
-errors into ``<src>/_build/.work/html`` (incremental), and only when that succeeds replaces
-``<src>/_build/html`` by the new build, so a failed build leaves the last good book in place.
+(``generated/build_info.inc``: git commit, versions, parameter set), then builds by the public
+route: ``jupyter-book config sphinx`` writes ``<src>/conf.py`` from ``_config.yml`` (plus the few
+lines of ``CONF_EXTRA``), and ``sphinx-build -W --keep-going`` builds into
+``<src>/_build/.work/html`` (incremental); only when that succeeds is ``<src>/_build/html``
+replaced by the new build, so a failed build leaves the last good book in place.
 
 Bad input (config or parameters): one line naming the file and the field, exit status 2.
 """
@@ -287,25 +289,33 @@ def write_build_info(src: Path, params: str) -> None:
     _write_if_changed(src / "generated" / "build_info.inc", text)
 
 
-class _Tee:
-    def __init__(self, *streams):
-        self.streams = streams
+CONF_EXTRA = """
+# ---- added by scripts/build_book.py (not by jupyter-book) -----------------------------------
+import os as _os
+import sys as _sys
 
-    def write(self, s):
-        for st in self.streams:
-            st.write(s)
-        return len(s)
+_sys.path.insert(0, _os.path.abspath("_ext"))   # the book's local Sphinx extension
+# sphinx-thebe (live code cells, off in this book) would declare its CDN address twice on every
+# page, a console error; the book does not use it
+extensions = [e for e in extensions if e != "sphinx_thebe"]
+"""
 
-    def flush(self):
-        for st in self.streams:
-            st.flush()
+
+def write_sphinx_conf(src: Path, toc: Path) -> Path:
+    """``<src>/conf.py`` by the public route, ``jupyter-book config sphinx``, plus CONF_EXTRA."""
+    conf = src / "conf.py"
+    conf.unlink(missing_ok=True)
+    jb = Path(sys.executable).with_name("jupyter-book")
+    cmd = [str(jb) if jb.exists() else "jupyter-book", "config", "sphinx",
+           str(src.resolve()), "--toc", str(toc.resolve())]
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    if p.returncode != 0 or not conf.is_file():
+        raise BadInput(f"jupyter-book config sphinx failed: {(p.stderr or p.stdout).strip()[-300:]}")
+    conf.write_text(conf.read_text(encoding="utf-8") + CONF_EXTRA, encoding="utf-8")
+    return conf
 
 
 def html(src: Path, params: str) -> int:
-    from jupyter_book.config import get_final_config
-    from sphinx.application import Sphinx
-    from sphinx.util.docutils import docutils_namespace, patch_docutils
-
     gen = src / "generated"
     runs_file = gen / ".make" / "runs.json"
     if not runs_file.is_file():
@@ -316,36 +326,26 @@ def html(src: Path, params: str) -> int:
         raise BadInput(f"{_rel(src)}: run output missing: {missing[0]} (make book runs it)")
     toc = write_toc(src, runs)
     write_build_info(src, params)
+    write_sphinx_conf(src, toc)
 
     build = src / "_build"
     work = build / ".work"
     out_html = build / "html"
-    overrides = {"external_toc_path": toc.resolve().as_posix(), "latex_individualpages": False}
-    sphinx_config, _ = get_final_config(user_yaml=(src / "_config.yml").resolve(),
-                                        cli_config=overrides, sourcedir=src.resolve())
-    # sphinx-thebe (live code cells, off in this book) would declare its CDN address twice on
-    # every page, a console error; the book does not use it
-    sphinx_config["extensions"] = [e for e in sphinx_config["extensions"] if e != "sphinx_thebe"]
     work.mkdir(parents=True, exist_ok=True)
     log_path = build / "sphinx.log"
-    print(f"[book] sphinx: {len(runs)} runs + {2 + len(STATIC_BACK[1])} pages, warnings are "
-          f"errors (log: {_rel(log_path)}) ...", flush=True)
+    print(f"[book] sphinx-build: {len(runs)} runs + {2 + len(STATIC_BACK[1])} pages, warnings "
+          f"are errors (log: {_rel(log_path)}) ...", flush=True)
     t0 = time.monotonic()
-    with open(log_path, "w", encoding="utf-8") as log:
-        warn = _Tee(sys.stderr, log)
-        try:
-            with patch_docutils(str(src.resolve())), docutils_namespace():
-                app = Sphinx(srcdir=str(src.resolve()), confdir=None,
-                             outdir=str((work / "html").resolve()),
-                             doctreedir=str((work / ".doctrees").resolve()), buildername="html",
-                             confoverrides=sphinx_config, status=log, warning=warn,
-                             freshenv=False, warningiserror=True, keep_going=True, parallel=1)
-                app.build(False, [])
-                status = app.statuscode
-        except Exception as exc:  # Sphinx raises on the first warning without keep_going
-            sys.stderr.write(f"[book] sphinx failed: {type(exc).__name__}: {exc}\n")
-            status = 1
-    if status != 0:
+    sphinx = Path(sys.executable).with_name("sphinx-build")
+    cmd = [str(sphinx) if sphinx.exists() else "sphinx-build", "-W", "--keep-going", "-q",
+           "-b", "html", "-d", str((work / ".doctrees").resolve()), "-w", str(log_path.resolve()),
+           str(src.resolve()), str((work / "html").resolve())]
+    p = subprocess.run(cmd, cwd=src.resolve(), capture_output=True, text=True)
+    if p.stdout.strip():
+        with open(log_path, "a", encoding="utf-8") as log:
+            log.write(p.stdout)
+    if p.returncode != 0:
+        sys.stderr.write(p.stderr)
         sys.stderr.write(f"[book] FAILED: the Sphinx build had warnings or errors (see above and "
                          f"{_rel(log_path)}); the last good book is left in {_rel(out_html)}\n")
         return 1
@@ -359,7 +359,7 @@ def html(src: Path, params: str) -> int:
     os.replace(new, out_html)
     shutil.rmtree(old, ignore_errors=True)
     (out_html / "index.html").touch()   # make's record of this build (copytree kept old mtimes)
-    print(f"[book] built in {time.monotonic() - t0:.1f} s: {(out_html / 'index.html').resolve()}",
+    print(f"[book] built in {time.monotonic() - t0:.1f} s: {_rel(out_html / 'index.html')}",
           flush=True)
     return 0
 

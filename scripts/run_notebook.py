@@ -124,15 +124,24 @@ def fill_placeholders(nb, values: dict[str, str]) -> None:
             cell.source = pattern.sub(lambda m: values[m.group(1)], cell.source)
 
 
-def source_line(md_text: str, cell_source: str) -> int | None:
-    """Line number (1-based) in the .md source where a code cell's first line appears."""
-    first = next((ln for ln in cell_source.splitlines() if ln.strip()), None)
-    if first is None:
-        return None
-    for n, line in enumerate(md_text.splitlines(), 1):
-        if line.rstrip() == first.rstrip():
-            return n
-    return None
+def code_cell_lines(md_text: str) -> list[int]:
+    """Line number (1-based) in the .md source of the first code line of each code cell, in
+    order (the fence's line for an empty cell); options (``:tags:``) and blanks are skipped."""
+    out: list[int] = []
+    lines = md_text.splitlines()
+    n = 0
+    while n < len(lines):
+        if lines[n].strip().startswith("```{code-cell}"):
+            fence, n = n + 1, n + 1
+            first = None
+            while n < len(lines) and not lines[n].strip().startswith("```"):
+                st = lines[n].strip()
+                if first is None and st and not st.startswith(":"):
+                    first = n + 1
+                n += 1
+            out.append(first or fence)
+        n += 1
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -230,12 +239,22 @@ def main(argv: list[str] | None = None) -> int:
                                    # reported from the notebook's outputs, not from this log
                                    extra_arguments=["--IPKernelApp.log_level=CRITICAL"])
     except PapermillExecutionError as exc:
-        # papermill's index counts its injected cell: find the failing cell in the source instead
-        code_cells = [c for c in nb.cells if c.cell_type == "code"]
-        src_index = next((i for i, c in enumerate(code_cells) if c.source == exc.source), None)
-        line = source_line(md_text, exc.source or "")
+        # papermill's index counts its injected parameters cell (right after the notebook's own
+        # parameters cell): map it back to the source notebook's cell, by index, not by text
+        idx = exc.cell_index
+        if "params" in declared or speed is not None:
+            if p_index is not None and idx > p_index:
+                idx -= 1
+        src_cell = nb.cells[idx] if 0 <= idx < len(nb.cells) else None
+        src_index = (sum(1 for c in nb.cells[:idx] if c.cell_type == "code")
+                     if src_cell is not None and src_cell.cell_type == "code" else None)
+        lines = code_cell_lines(md_text)
+        line = lines[src_index] if src_index is not None and src_index < len(lines) else None
+        tags = src_cell.get("metadata", {}).get("tags", []) if src_cell is not None else []
         where = f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}"
         where += f":{line}" if line else ""
+        if tags:
+            where += f", tags {','.join(tags)}"
         failed = Path(tempfile.gettempdir()) / f"trackride-failed-{name}-{tag}.ipynb"
         if target.exists():
             shutil.copyfile(target, failed)

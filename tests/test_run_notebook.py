@@ -207,3 +207,38 @@ def test_spec_of_one_notebook_changes_only_when_its_entry_changes(tmp_path):
     assert (make_dir / "terrain.spec").stat().st_mtime_ns == 1
     assert (make_dir / "hill.spec").stat().st_mtime_ns >= before["hill"]
     assert "25" in (make_dir / "hill.spec").read_text()
+
+
+TWINS = """
+# Two cells that start alike
+
+```{code-cell} ipython3
+:tags: [parameters]
+
+speed_kmh = 1.0
+```
+
+```{code-cell} ipython3
+rows = []
+rows.append(1)
+```
+
+```{code-cell} ipython3
+:tags: [second-twin]
+
+rows = []
+rows.append(1 / 0)
+```
+"""
+
+
+@needs_kernel
+def test_failing_cell_is_found_by_index_not_by_its_first_line(tmp_path):
+    """Two cells start with `rows = []`; the failure in the second is reported there."""
+    nb = notebook(tmp_path, "twins", TWINS)
+    r = run(nb, "--speed", "20", "--out", tmp_path / "g" / "twins" / "v20")
+    assert r.returncode == 1
+    lines = nb.read_text().splitlines()
+    second = [i for i, ln in enumerate(lines, 1) if ln == "rows = []"][1]
+    assert f"twins.md:{second}" in r.stderr and "code cell 3" in r.stderr
+    assert "second-twin" in r.stderr and "ZeroDivisionError" in r.stderr
