@@ -43,7 +43,15 @@ latex:
 sphinx:
   local_extensions:
     offline_assets: _ext
+  extra_extensions:                 # the API reference page (api.md), from the docstrings
+    - sphinx.ext.autodoc
+    - sphinx.ext.autosummary
+    - sphinx.ext.napoleon
   config:
+    autodoc_member_order: bysource
+    autodoc_typehints: none         # the numpydoc Parameters sections give types and units
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
     html_context:
       default_mode: light           # an empty mode makes the theme log a console error
     html_favicon: _static/favicon.svg

@@ -47,8 +47,8 @@ EXIT_BAD_INPUT = 2
 ENTRY_KEYS = {"speeds_kmh", "part", "needs", "title", "depends", "slow"}
 # pages of book/ that are not runs: (file, part caption); the intro is the root page
 STATIC_FRONT = "intro"
-STATIC_BACK = ("About this book", ["rerun", "references"])
-STAGED = ("_config.yml", "_ext", "_static", "intro.md", "rerun.md", "references.md",
+STATIC_BACK = ("About this book", ["rerun", "api", "references"])
+STAGED = ("_config.yml", "_ext", "_static", "intro.md", "rerun.md", "api.md", "references.md",
           "references.bib", "LAYOUT.md")
 
 

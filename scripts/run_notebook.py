@@ -301,9 +301,33 @@ def _ipc_kernel_manager():
     return IPCKernelManager
 
 
+READER_TAGS = ("hide-input", "remove-input", "remove-cell", "hide-cell", "hide-output",
+               "remove-output")
+
+
+def _for_readers(data: dict) -> None:
+    """What the book shows of an executed notebook: results first, code a click away.
+
+    Every code cell without a display tag of its own gets ``hide-input`` (its code collapsed
+    behind a toggle, its output shown); the notebook's own ``parameters`` cell (its defaults) is
+    removed from the page, so the parameters appear once, in full view, as papermill injected
+    them for this run.
+    """
+    for cell in data.get("cells", []):
+        if cell.get("cell_type") != "code":
+            continue
+        tags = cell.setdefault("metadata", {}).setdefault("tags", [])
+        if "parameters" in tags and "injected-parameters" not in tags:
+            tags.append("remove-cell")
+        elif "injected-parameters" not in tags and not any(t in tags for t in READER_TAGS):
+            tags.append("hide-input")
+
+
 def _strip_volatile(nb_path: Path) -> None:
-    """Drop papermill's timestamps and durations so that identical runs give identical notebooks."""
+    """Drop papermill's timestamps and durations so that identical runs give identical notebooks;
+    tag the cells for readers (:func:`_for_readers`)."""
     data = json.loads(nb_path.read_text(encoding="utf-8"))
+    _for_readers(data)
     pm = data.get("metadata", {}).get("papermill", {})
     for key in ("start_time", "end_time", "duration", "input_path", "output_path"):
         pm.pop(key, None)

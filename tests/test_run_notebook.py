@@ -242,3 +242,17 @@ def test_failing_cell_is_found_by_index_not_by_its_first_line(tmp_path):
     second = [i for i, ln in enumerate(lines, 1) if ln == "rows = []"][1]
     assert f"twins.md:{second}" in r.stderr and "code cell 3" in r.stderr
     assert "second-twin" in r.stderr and "ZeroDivisionError" in r.stderr
+
+
+@needs_kernel
+def test_executed_notebook_is_tagged_for_readers(tmp_path):
+    """Code folded behind a toggle; the defaults' parameters cell removed, the injected one shown."""
+    nb = notebook(tmp_path, "demo", GOOD)
+    out = tmp_path / "out" / "demo" / "v5"
+    assert run(nb, "--speed", "5", "--out", out).returncode == 0
+    cells = [c for c in json.loads((out / "demo.ipynb").read_text())["cells"]
+             if c["cell_type"] == "code"]
+    tags = [c["metadata"].get("tags", []) for c in cells]
+    assert "remove-cell" in tags[0] and "parameters" in tags[0]
+    assert "injected-parameters" in tags[1] and "hide-input" not in tags[1]
+    assert all("hide-input" in t for t in tags[2:])

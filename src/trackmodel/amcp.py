@@ -485,8 +485,8 @@ def compare_models(p: "VehicleParams | str | None" = None, speeds_kmh: Sequence[
     pandas.DataFrame
         One row per (speed, output, gravity variant): ``tosan_min``, ``tosan_max``,
         ``amcp_min``, ``amcp_max`` [unit of the output], ``d_min_pct``, ``d_max_pct`` (AMCP
-        relative to TOSAN, %), ``max_abs_diff_over_peak`` (largest |AMCP - TOSAN| on the grid
-        over TOSAN's peak |y|).
+        relative to TOSAN, %), ``max_abs_diff_over_peak`` (largest ``|AMCP - TOSAN|`` on the
+        grid over TOSAN's peak ``|y|``).
     """
     import pandas as pd
 

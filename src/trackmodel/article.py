@@ -42,7 +42,7 @@ __all__ = [
     "LIMITS_G", "CRITICAL_SPEED_CLAIMS", "SPEED_LABELS", "NAME_SPELLINGS", "MPH",
     "ERRATA_A", "ERRATA_B", "HULL_OUTPUTS", "PrintedModel", "printed_state_space",
     "consistent_state_space", "simulate_lti", "literal_effect", "instability",
-    "table_peak_abs", "table_critical_speed", "table3_differences",
+    "table_critical_speed", "table3_differences",
     "table3_difference_assignment",
 ]
 
@@ -89,7 +89,7 @@ class PeakTable:
 
     @property
     def peak_abs(self) -> np.ndarray:
-        """max(|min|, |max|) per speed [m/s^2]."""
+        """``max(|min|, |max|)`` per speed [m/s^2]."""
         return np.maximum(np.abs(self.accel_min), np.abs(self.accel_max))
 
 
@@ -552,11 +552,6 @@ def literal_effect(p: "VehicleParams | str | None" = None, variant: str = "a",
 
 
 # -- what the article's own tables imply -----------------------------------------------------
-def table_peak_abs(table: PeakTable = TABLE1) -> np.ndarray:
-    """Peak |hull acceleration| per speed of a table, max(|min|, |max|) [m/s^2]."""
-    return table.peak_abs
-
-
 def table_critical_speed(limit_mps2: float, table: PeakTable = TABLE1,
                          column: str = "peak") -> float:
     """Speed [km/h] at which a table's acceleration reaches ``limit_mps2``, by linear

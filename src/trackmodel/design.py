@@ -31,6 +31,7 @@ Algorithm (critical speed), all grid points of a chunk together
 3. Refine: batched Illinois false position (:func:`trackmodel.validity.first_crossing`): one
    solver call per iteration for all unconverged grid points, each at its own speed, until the
    bracket is narrower than ``xtol`` (default 0.05 km/h), typically 3-5 iterations.
+
 No scalar root finder runs per grid point.  An earlier crossing between two sweep speeds (the
 peak rising over the limit and back) is missed, as in ``metrics.critical_speed``.
 

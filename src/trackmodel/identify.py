@@ -203,7 +203,7 @@ class FitResult:
 
     @property
     def max_abs(self) -> float:
-        """Largest |relative residual| [-]."""
+        """Largest ``|relative residual|`` [-]."""
         return float(np.abs(self.residual).max())
 
     def frame(self):
@@ -372,7 +372,7 @@ def compare_candidates(n_starts: int = 2, dampers: Sequence[str] = tuple(DAMPER_
 
 
 def table3_error(fit: FitResult) -> tuple[float, float]:
-    """Held-out check of a fit: rms and largest |error| [%] of its prediction of Table 3's
+    """Held-out check of a fit: rms and largest ``|error|`` [%] of its prediction of Table 3's
     TOSAN row at 5 and 15 mph (four extrema, not fitted), in the fit's sign convention."""
     h = held_out_table3(fit.params, candidate_road(fit.geometry), fit.sign)
     e = h["error_pct"].to_numpy()[:4]
@@ -524,7 +524,7 @@ def article_critical_speeds(limits_g: Sequence[float] = (3.2, 4.0)):
     Returns
     -------
     pandas.DataFrame
-        For each limit [g] and magnitude (``peak`` = max(|min|, max), ``|min|``, ``max``), the
+        For each limit [g] and magnitude (``peak`` = ``max(|min|, max)``, ``|min|``, ``max``), the
         interpolated speed [km/h] at which Table 1 reaches it.
     """
     import pandas as pd

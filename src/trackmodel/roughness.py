@@ -45,7 +45,7 @@ N_BAND = (0.011, 2.83)
 
 
 def gd_n0(road_class: "str | float") -> float:
-    """``Gd(n0)`` [m^3] of an ISO 8608 class letter (``'A'``..``'H'``) or a value passed through.
+    """``Gd(n0)`` [m^3] of an ISO 8608 class letter (``'A'`` to ``'H'``) or a value passed through.
 
     Raises ``ValueError`` naming ``road_class`` for an unknown letter or a non-positive value.
     """
