@@ -25,7 +25,7 @@ from trackmodel.params import G
 from trackmodel.pipeline import format_frame
 
 __all__ = ["G", "LIMITS_G", "setup", "save_csv", "save_json", "show", "every", "g_axis",
-           "limit_lines", "load_runs", "build_params", "md_table", "md_escape"]
+           "limit_lines", "load_runs", "build_params", "ARTICLE_FMT", "md_table", "md_escape"]
 
 LIMITS_G = (3.2, 4.0)
 """The article's acceleration limits [g]: 4 g allowed (section 3.4), 3.2 g = 20 % below it (sec. 9)."""
@@ -146,6 +146,10 @@ def load_runs(generated: str | Path, notebook: str, name: str = "metrics") -> li
     return sorted(out, key=lambda d: (d.get("speed_kmh") is None, d.get("speed_kmh") or 0))
 
 
+ARTICLE_FMT = ".2f"
+"""Table number format of the article (two decimals, as its Tables 1-3 print)."""
+
+
 def md_escape(text) -> str:
     """Text made safe for a markdown table cell (no emphasis, math or column breaks)."""
     s = str(text)
@@ -166,7 +170,8 @@ def md_table(df: pd.DataFrame, index: bool = True, floatfmt: str = "g", escape: 
         d.columns = [md_escape(c) for c in d.columns]
         if index:
             d.index = [md_escape(i) for i in d.index]
-    return Markdown(d.to_markdown(index=index, floatfmt=floatfmt))
+    d = d.astype(object).where(d.notna(), None)   # a missing value prints as a dash, not nan
+    return Markdown(d.to_markdown(index=index, floatfmt=floatfmt, missingval="–"))
 
 
 def contact_check(resp, case: int = 0) -> tuple[pd.DataFrame, dict]:

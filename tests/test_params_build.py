@@ -40,6 +40,7 @@ VEHICLE_INDEPENDENT = {
     ("errata", "table3_columns.csv"): "the article's printed Table 3",
     ("amcp", "table3_columns.csv"): "the article's printed Table 3",
     ("identification", "critical_speeds_table1.csv"): "interpolated from the article's Table 1",
+    ("results", "table_identified.csv"): "the identified set, in its own labelled section",
 }
 # pages that compare the article with the shipped sets on purpose, and say so in their text
 OTHER_SETS = {"errata", "identification", "amcp"}
@@ -134,7 +135,7 @@ def test_parameters_page_marks_the_users_values(heavy_build):
 
     t = pd.read_csv(heavy_build / "parameters" / "once" / "parameters.csv").set_index("field")
     assert t.loc["k", "source"].startswith("SET IN heavy_vehicle.toml")
-    assert "110 kN/m" not in t.loc["k", "source"]
+    assert "Source: the article" not in t.loc["k", "source"]     # not the shipped value's source
     assert t.loc["M_o", "source"].startswith("SET IN heavy_vehicle.toml")
     assert t.loc["J_o", "source"].startswith("not in heavy_vehicle.toml")
 
