@@ -1,0 +1,667 @@
+r"""How sure are the numbers: uncertainty of the headline results over the unpublished parameters.
+
+The article publishes only the suspension stiffness and damping (section 4).  Every other
+parameter of the model is a sourced guess (``data/params/reference.toml``).  This module puts a
+documented distribution on each (:func:`load_priors`, data in ``data/priors/*.toml``), draws
+parameter sets from it and propagates them to the book's headline numbers:
+
+* the Table 1 peaks: minimum and maximum hull vertical acceleration on the hill at each article
+  speed (10, 25, 30, 40 km/h), exact between grid points
+  (:meth:`trackmodel.solver.Response.extrema`);
+* the critical speeds at 3.2 g and 4 g: lowest speed at which the exact peak ``|hull
+  acceleration|`` on the hill reaches the limit (as :func:`trackmodel.metrics.critical_speed`);
+* the lift-off speed: lowest speed at which any station's total track force ``P_tot_i`` turns
+  negative on the hill (as :func:`trackmodel.validity.validity_limit_speed`, criterion
+  ``'lift_off'``; grid extrema of the force, which has a direct feed-through);
+* the ride-limited speed: lowest speed at which the absorbed power at the hull centroid on an
+  ISO 8608 class D road reaches the NRMM 6 W (spectral route,
+  :func:`trackmodel.frequency.ride_limited_speed`, as on the design-map page).
+
+Propagation is plain Monte Carlo (:func:`monte_carlo`, seeded :class:`numpy.random.Generator`,
+reproducible) and the global sensitivity is the Sobol first- and total-order indices of SALib
+(Saltelli's scheme, :func:`sobol_indices`), over the same factors.
+
+Efficiency
+----------
+The unit of work is a :class:`SampleChunk` (picklable): a block of factor vectors and the
+settings.  :func:`evaluate_chunk` is a pure function ``chunk -> dict of arrays``; :func:`evaluate`
+splits the samples into chunks and hands them to ``map_fn`` (default the built-in ``map``; any
+``map``-like engine, e.g. ``concurrent.futures.ProcessPoolExecutor().map`` or a dask
+``client.map`` + ``gather``, parallelises it without touching the model).  Inside a chunk:
+
+1. Table 1 peaks: one :func:`~trackmodel.solver.simulate` call per article speed for all sets of
+   the chunk.
+2. Critical speeds: one progressive speed grid (every 5 km/h from 5 to 100 km/h, so that it holds
+   the article speeds, whose peaks are reused from step 1) for all sets at once, each set leaving
+   the grid once it has crossed the higher limit; both limits share the grid; then a batched
+   Illinois refinement of each set's crossing (:func:`trackmodel.validity.first_crossing`), one
+   solver call per iteration for all unconverged sets.
+3. Lift-off speed: the same scheme on the track-force margin.
+4. Ride-limited speed: the spectral evaluator, batched over the chunk's sets.
+
+Contact model
+-------------
+The quantities are computed through a *model* object named by the ``model`` setting
+(:data:`MODELS`; ``'linear'``: the article's linear model).  A contact model (wheels that may leave
+the ground) plugs in by registering an object with the same three methods as
+:class:`LinearModel`: ``hull_peaks``, ``force_margin`` and ``ride_limited_speed``.
+"""
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+
+from .inputs import RoadProfile, hill
+from .params import FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params
+
+__all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "UQSettings", "SampleChunk",
+           "LinearModel", "MODELS", "evaluate_chunk", "evaluate", "monte_carlo",
+           "sobol_indices", "quantile_table", "convergence", "reference_values",
+           "param_columns", "params_from_row", "quantity_names", "QUANTITY_LABELS",
+           "sample_frame"]
+
+_DATA = "trackmodel.data.priors"
+DISTRIBUTIONS = ("uniform", "triangular", "loguniform")
+APPLY = ("scalar", "radius_of_gyration", "all_stations", "span", "centroid_offset")
+
+
+class PriorError(ValueError):
+    """A priors file is invalid (one line naming the factor and the field)."""
+
+
+@dataclass(frozen=True)
+class Factor:
+    """One uncertain quantity: its distribution, how it sets the parameters, and its source.
+
+    ``lo``, ``hi`` bound the support (unit ``unit``); ``mode`` is the triangular mode (for the
+    other shapes it is the reference value, for display only).
+    """
+
+    name: str
+    param: str
+    apply: str
+    dist: str
+    lo: float
+    hi: float
+    mode: float
+    unit: str
+    source: str
+
+    def ppf(self, u: np.ndarray) -> np.ndarray:
+        """Inverse CDF: values [unit] of uniform numbers ``u`` in [0, 1]."""
+        u = np.asarray(u, float)
+        a, b = self.lo, self.hi
+        if self.dist == "uniform":
+            return a + (b - a) * u
+        if self.dist == "loguniform":
+            return np.exp(math.log(a) + (math.log(b) - math.log(a)) * u)
+        c = (self.mode - a) / (b - a)                        # triangular
+        return np.where(u < c, a + np.sqrt(u * (b - a) * (self.mode - a)),
+                        b - np.sqrt((1 - u) * (b - a) * (b - self.mode)))
+
+    def moments(self) -> tuple[float, float]:
+        """Mean and standard deviation of the distribution [unit] (closed forms)."""
+        a, b, c = self.lo, self.hi, self.mode
+        if self.dist == "uniform":
+            return (a + b) / 2, (b - a) / math.sqrt(12)
+        if self.dist == "triangular":
+            m = (a + b + c) / 3
+            var = (a * a + b * b + c * c - a * b - a * c - b * c) / 18
+            return m, math.sqrt(var)
+        la, lb = math.log(a), math.log(b)
+        m = (b - a) / (lb - la)
+        m2 = (b * b - a * a) / (2 * (lb - la))
+        return m, math.sqrt(max(m2 - m * m, 0.0))
+
+
+@dataclass(frozen=True)
+class Priors:
+    """The joint prior: independent :class:`Factor` s applied to a base parameter set."""
+
+    name: str
+    factors: tuple[Factor, ...]
+    base: VehicleParams
+    fixed: tuple[str, ...]
+    fixed_source: str
+
+    @property
+    def names(self) -> list[str]:
+        return [f.name for f in self.factors]
+
+    @property
+    def dim(self) -> int:
+        return len(self.factors)
+
+    def ppf(self, u: np.ndarray) -> np.ndarray:
+        """Factor values (n, d) of uniform numbers (n, d) in [0, 1]."""
+        u = np.atleast_2d(np.asarray(u, float))
+        if u.shape[1] != self.dim:
+            raise ValueError(f"u: expected {self.dim} columns (one per factor), got {u.shape[1]}")
+        return np.column_stack([f.ppf(u[:, j]) for j, f in enumerate(self.factors)])
+
+    def sample(self, n: int, rng: "np.random.Generator | int | None" = None) -> np.ndarray:
+        """``n`` independent draws (n, d) [factor units] from a seeded Generator."""
+        rng = np.random.default_rng(rng)
+        return self.ppf(rng.random((int(n), self.dim)))
+
+    def reference_values(self) -> np.ndarray:
+        """The factor values (d,) of the base set itself (the single sourced value)."""
+        b = self.base
+        span0 = b.L[0] - b.L[-1]
+        out = []
+        for f in self.factors:
+            if f.apply == "scalar":
+                out.append(getattr(b, f.param))
+            elif f.apply == "radius_of_gyration":
+                out.append(math.sqrt(b.J_o / b.M_o))
+            elif f.apply == "all_stations":
+                out.append(getattr(b, f.param)[0])
+            elif f.apply == "span":
+                out.append(span0)
+            else:
+                out.append(-(b.L[0] + b.L[-1]) / 2)
+        return np.array(out, float)
+
+    def to_params(self, values: np.ndarray, name: str = "sample") -> list[VehicleParams]:
+        """Validated parameter sets, one per row of factor values (``base.replace(...)``)."""
+        values = np.atleast_2d(np.asarray(values, float))
+        b = self.base
+        Lsym = np.asarray(b.L) + (b.L[0] + b.L[-1]) / 2       # centred on the centroid
+        span0 = Lsym[0] - Lsym[-1]
+        out = []
+        for i, row in enumerate(values):
+            ch: dict = {}
+            r_g, span, off = None, span0, -(b.L[0] + b.L[-1]) / 2
+            for f, v in zip(self.factors, row):
+                v = float(v)
+                if f.apply == "scalar":
+                    ch[f.param] = v
+                elif f.apply == "radius_of_gyration":
+                    r_g = v
+                elif f.apply == "all_stations":
+                    ch[f.param] = [v] * N_STATIONS
+                elif f.apply == "span":
+                    span = v
+                else:
+                    off = v
+            if r_g is not None:
+                ch["J_o"] = ch.get("M_o", b.M_o) * r_g * r_g
+            ch["L"] = [float(x) for x in Lsym * (span / span0) - off]
+            out.append(b.replace(name=f"{name}{i}", **ch))
+        return out
+
+    def frame(self):
+        """The priors as a table: factor, parameter, shape, range, mode, mean, sd, source."""
+        import pandas as pd
+
+        ref = self.reference_values()
+        rows = []
+        for f, r in zip(self.factors, ref):
+            m, s = f.moments()
+            rows.append({"factor": f.name, "sets": f.param, "how": f.apply, "unit": f.unit,
+                         "shape": f.dist, "low": f.lo, "mode": f.mode if f.dist == "triangular"
+                         else math.nan, "high": f.hi, "mean": m, "sd": s, "reference": r,
+                         "source": f.source})
+        return pd.DataFrame(rows)
+
+
+def available_priors() -> list[str]:
+    """Names of the shipped priors (``'reference'``)."""
+    return sorted(p.name[:-5] for p in resources.files(_DATA).iterdir()
+                  if p.name.endswith(".toml"))
+
+
+def _factor(name: str, d: Mapping) -> Factor:
+    def num(key):
+        v = d.get(key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise PriorError(f"factors.{name}.{key}: got {v!r}; allowed: a finite number")
+        return float(v)
+
+    for key in ("param", "apply", "dist", "unit", "source"):
+        if not isinstance(d.get(key), str) or not d.get(key):
+            raise PriorError(f"factors.{name}.{key}: missing; allowed: a non-empty string")
+    if d["param"] not in FIELDS:
+        raise PriorError(f"factors.{name}.param: got {d['param']!r}; allowed: {', '.join(FIELDS)}")
+    if d["apply"] not in APPLY:
+        raise PriorError(f"factors.{name}.apply: got {d['apply']!r}; allowed: {', '.join(APPLY)}")
+    if d["dist"] not in DISTRIBUTIONS:
+        raise PriorError(f"factors.{name}.dist: got {d['dist']!r}; allowed: "
+                         f"{', '.join(DISTRIBUTIONS)}")
+    lo, hi, mode = num("lo"), num("hi"), num("mode")
+    if not lo < hi or not lo <= mode <= hi:
+        raise PriorError(f"factors.{name}: got lo={lo:g}, mode={mode:g}, hi={hi:g}; allowed: "
+                         "lo <= mode <= hi and lo < hi")
+    if d["dist"] == "loguniform" and lo <= 0:
+        raise PriorError(f"factors.{name}.lo: got {lo:g}; allowed: > 0 for 'loguniform'")
+    if d["apply"] != "centroid_offset" and lo <= 0:
+        raise PriorError(f"factors.{name}.lo: got {lo:g}; allowed: > 0 ({d['unit']})")
+    return Factor(name, d["param"], d["apply"], d["dist"], lo, hi, mode, d["unit"], d["source"])
+
+
+def load_priors(name: str = "reference", base: "VehicleParams | str | None" = None) -> Priors:
+    """The shipped priors ``data/priors/<name>.toml`` (see its comments for every source).
+
+    ``base`` overrides the file's base parameter set (it provides the fixed ``k`` and ``D``).
+    """
+    res = resources.files(_DATA).joinpath(f"{name}.toml")
+    if not res.is_file():
+        raise PriorError(f"priors: no shipped priors named {name!r}; available: "
+                         + ", ".join(available_priors()))
+    data = tomllib.loads(res.read_text(encoding="utf-8"))
+    facs = tuple(_factor(k, v) for k, v in data.get("factors", {}).items())
+    if not facs:
+        raise PriorError(f"priors {name!r}: no [factors.*] tables")
+    b = load_params(data.get("base", "reference") if base is None else base)
+    return Priors(name, facs, b, tuple(data.get("fixed", ())), str(data.get("fixed_source", "")))
+
+
+# -- the quantities -------------------------------------------------------------------------
+QUANTITY_LABELS = {
+    "critical_speed_3p2g_kmh": "critical speed 3.2 g [km/h]",
+    "critical_speed_4g_kmh": "critical speed 4 g [km/h]",
+    "lift_off_kmh": "lift-off speed [km/h]",
+    "ride_limited_kmh": "ride-limited speed, class D, 6 W [km/h]",
+}
+
+
+def _vtag(v: float) -> str:
+    return f"{float(v):g}".replace(".", "p")
+
+
+def _gtag(g: float) -> str:
+    return f"{float(g):g}".replace(".", "p")
+
+
+def quantity_names(speeds_kmh: Sequence[float] = (10, 25, 30, 40),
+                   limits_g: Sequence[float] = (3.2, 4.0)) -> list[str]:
+    """Column names of the outputs: ``hull_accel_min_v10`` [m/s^2] ..., then the speeds [km/h]."""
+    out = []
+    for v in speeds_kmh:
+        out += [f"hull_accel_min_v{_vtag(v)}", f"hull_accel_max_v{_vtag(v)}"]
+    out += [f"critical_speed_{_gtag(g)}g_kmh" for g in limits_g]
+    return out + ["lift_off_kmh", "ride_limited_kmh"]
+
+
+@dataclass(frozen=True)
+class UQSettings:
+    """What is computed and how (SI; speeds in m/s unless named ``_kmh``).
+
+    ``road``: the hill (default the article's printed geometry, ``hill()``); ``speeds_kmh``: the
+    article's speeds; ``limits_g``: the critical-speed limits; ``dt`` [s] the output step (peaks
+    are exact between grid points whatever ``dt``; it only sets where the search starts);
+    ``settle`` [s] simulated after station 5 leaves the hill (the peaks occur while a wheel is on
+    it); ``crit_v`` the critical-speed grid [km/h] (must hold ``speeds_kmh`` to reuse their
+    peaks); ``lift_v`` the lift-off grid [km/h] and ``dt_force`` its step (the force's grid
+    minimum is used); ``xtol_kmh`` the final bracket width of every refinement; ``ride_class``,
+    ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`.
+    """
+
+    road: RoadProfile = field(default_factory=hill)
+    speeds_kmh: tuple = (10.0, 25.0, 30.0, 40.0)
+    limits_g: tuple = (3.2, 4.0)
+    dt: float = 4e-3
+    settle: float = 0.5
+    crit_v: tuple = tuple(float(v) for v in range(5, 101, 5))
+    lift_v: tuple = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0)
+    dt_force: float = 2e-3
+    xtol_kmh: float = 0.05
+    ride_class: str = "D"
+    ride_limit_w: float = 6.0
+    ride_v: tuple = (1.0, 150.0)
+    ride_n_sweep: int = 16
+    ride_n_per_decade: int = 100
+    model: str = "linear"
+    n_candidates: int = 2
+
+    @property
+    def names(self) -> list[str]:
+        return quantity_names(self.speeds_kmh, self.limits_g)
+
+
+class LinearModel:
+    """The article's linear model (:func:`trackmodel.solver.simulate`): the quantities' kernels.
+
+    Every method is batched over pairs ``(plist[j], speeds[j])`` [m/s].
+    """
+
+    name = "linear"
+
+    def hull_peaks(self, plist, road, speeds, s: UQSettings) -> np.ndarray:
+        """(n, 2): exact min and max hull vertical acceleration [m/s^2]."""
+        from .validity import simulate_reduce
+
+        def red(resp):
+            e = resp.extrema("y_o_ddot", n_candidates=s.n_candidates)
+            return np.stack([e["min"], e["max"]], axis=1)
+
+        return simulate_reduce(plist, road, speeds, red, ["y_o_ddot"], settle=s.settle,
+                               dt=s.dt)
+
+    def force_margin(self, plist, road, speeds, s: UQSettings) -> np.ndarray:
+        """(n,): min over stations and time of ``P_tot_i`` / static load share (< 0: lift-off)."""
+        from .model import static_equilibrium
+        from .validity import FORCE_OUTPUTS, simulate_reduce
+
+        def red(resp):
+            P = np.stack([resp[nm] for nm in FORCE_OUTPUTS], axis=1)
+            st = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
+            return (P / st[:, :, None]).min(axis=(1, 2))
+
+        return simulate_reduce(plist, road, speeds, red, list(FORCE_OUTPUTS), settle=s.settle,
+                               dt=s.dt_force)
+
+    def ride_limited_speed(self, plist, s: UQSettings) -> np.ndarray:
+        """(n,): NRMM ride-limited speed [m/s] on the ISO 8608 road ``s.ride_class``."""
+        from .frequency import ride_limited_speed
+
+        r = ride_limited_speed(plist, s.ride_class, s.ride_limit_w, None, s.ride_v[0] / 3.6,
+                               s.ride_v[1] / 3.6, n_sweep=s.ride_n_sweep,
+                               xtol=s.xtol_kmh / 3.6, n_per_decade=s.ride_n_per_decade)
+        return np.asarray(r["speed_mps"], float)
+
+
+MODELS: dict[str, object] = {"linear": LinearModel()}
+"""Models by name; a contact model registers here with :class:`LinearModel`'s methods."""
+
+
+@dataclass(frozen=True)
+class SampleChunk:
+    """One block of samples: factor values (m, d), the priors and the settings (picklable)."""
+
+    values: np.ndarray
+    priors: Priors
+    settings: UQSettings
+
+
+def _crossings(g, n, grid_kmh, xtol_kmh):
+    """Batched first crossing on a fixed grid [km/h] via validity.first_crossing (m/s)."""
+    from .validity import first_crossing
+
+    V = np.asarray(grid_kmh, float) / 3.6
+    return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
+                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True)
+
+
+def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
+    """Every quantity of :func:`quantity_names` for each sample of a chunk (pure function).
+
+    Returns
+    -------
+    dict of arrays (m,)
+        Hull acceleration extrema [m/s^2]; critical, lift-off and ride-limited speeds [km/h]
+        (NaN where the limit is not reached on the grid; the grid's lowest speed where it is
+        already reached there).
+    """
+    s = chunk.settings
+    model = MODELS[s.model]
+    plist = chunk.priors.to_params(chunk.values)
+    m = len(plist)
+    road = s.road
+    out: dict[str, np.ndarray] = {}
+    # 1. Table 1 peaks: all sets at each article speed
+    V = np.asarray(s.speeds_kmh, float) / 3.6
+    pk = model.hull_peaks([p for _ in V for p in plist], road, np.repeat(V, m), s)
+    pk = pk.reshape(V.size, m, 2)
+    cache: dict[tuple[int, float], float] = {}
+    for j, v in enumerate(s.speeds_kmh):
+        out[f"hull_accel_min_v{_vtag(v)}"] = pk[j, :, 0]
+        out[f"hull_accel_max_v{_vtag(v)}"] = pk[j, :, 1]
+        for i in range(m):
+            cache[(i, round(float(v) / 3.6, 12))] = float(np.abs(pk[j, i]).max())
+
+    def peak(idx, v):
+        keys = [(int(i), round(float(x), 12)) for i, x in zip(idx, v)]
+        todo = [k for k in dict.fromkeys(keys) if k not in cache]
+        if todo:
+            r = model.hull_peaks([plist[i] for i, _ in todo], road,
+                                 np.array([x for _, x in todo]), s)
+            for k, row in zip(todo, r):
+                cache[k] = float(np.abs(row).max())
+        return np.array([cache[k] for k in keys])
+
+    # 2. critical speeds, highest limit first on the progressive grid (it visits every speed
+    #    the lower limit needs), then the lower limits reuse the cached grid peaks
+    for lg in sorted(s.limits_g, reverse=True):
+        lim = lg * G
+        r = _crossings(lambda idx, v: np.log(peak(idx, v) / lim), m, s.crit_v, s.xtol_kmh)
+        out[f"critical_speed_{_gtag(lg)}g_kmh"] = r["speed_mps"] * 3.6
+    # 3. lift-off speed
+    r = _crossings(lambda idx, v: -model.force_margin([plist[i] for i in idx], road, v, s), m,
+                   s.lift_v, s.xtol_kmh)
+    out["lift_off_kmh"] = r["speed_mps"] * 3.6
+    # 4. ride-limited speed
+    out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6
+    return {k: out[k] for k in s.names}
+
+
+def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = None,
+             chunk_size: int = 50, map_fn: Callable = map, progress: bool = False
+             ) -> dict[str, np.ndarray]:
+    """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order)."""
+    s = UQSettings() if settings is None else settings
+    values = np.atleast_2d(np.asarray(values, float))
+    if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
+            or chunk_size < 1:
+        raise ValueError(f"chunk_size: got {chunk_size!r}; allowed: an integer >= 1")
+    chunks = [SampleChunk(values[a:a + chunk_size], priors, s)
+              for a in range(0, values.shape[0], chunk_size)]
+    results = map_fn(evaluate_chunk, chunks)
+    if progress:
+        import sys
+
+        from tqdm import tqdm
+
+        results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stdout,
+                       desc=f"{values.shape[0]} samples", mininterval=1.0)
+    parts = list(results)
+    return {k: np.concatenate([p[k] for p in parts]) for k in s.names}
+
+
+# -- parameter columns of a sample ---------------------------------------------------------
+def param_columns() -> list[str]:
+    """``M_o``, ``J_o``, ``M_w_1`` .. ``M_w_5``, ..., ``L_5``: the keys of ``trackmodel params
+    --json``, one column per key and station."""
+    cols = list(SCALARS)
+    for f in PER_STATION:
+        cols += [f"{f}_{i}" for i in range(1, N_STATIONS + 1)]
+    return cols
+
+
+def _param_row(p: VehicleParams) -> dict:
+    d = p.to_dict()
+    row = {k: d[k] for k in SCALARS}
+    for f in PER_STATION:
+        for i, v in enumerate(d[f], 1):
+            row[f"{f}_{i}"] = v
+    return row
+
+
+def params_from_row(row: Mapping, name: str = "row") -> VehicleParams:
+    """The parameter set of one row of a samples table (columns :func:`param_columns`)."""
+    data = {k: float(row[k]) for k in SCALARS}
+    for f in PER_STATION:
+        data[f] = [float(row[f"{f}_{i}"]) for i in range(1, N_STATIONS + 1)]
+    return VehicleParams(**data, name=name)
+
+
+def sample_frame(values: np.ndarray, priors: Priors, results: Mapping[str, np.ndarray]):
+    """One row per sample: ``sample``, the factor values, every parameter, every quantity."""
+    import pandas as pd
+
+    plist = priors.to_params(values)
+    rows = []
+    for i, p in enumerate(plist):
+        r = {"sample": i}
+        r.update({f"factor_{n}": float(values[i, j]) for j, n in enumerate(priors.names)})
+        r.update(_param_row(p))
+        r.update({k: float(v[i]) for k, v in results.items()})
+        rows.append(r)
+    return pd.DataFrame(rows)
+
+
+# -- Monte Carlo and Sobol -----------------------------------------------------------------
+@dataclass
+class MCResult:
+    """A Monte Carlo run: ``values`` (n, d) factor draws, ``results`` quantity -> (n,)."""
+
+    priors: Priors
+    settings: UQSettings
+    seed: int
+    values: np.ndarray
+    results: dict
+    elapsed_s: float = math.nan
+
+    @property
+    def n(self) -> int:
+        return self.values.shape[0]
+
+    def frame(self):
+        return sample_frame(self.values, self.priors, self.results)
+
+
+def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
+                settings: UQSettings | None = None, **kw) -> MCResult:
+    """``n`` seeded draws from the priors propagated to every quantity (reproducible: the same
+    ``n`` and ``seed`` give the same draws, and the first ``m`` draws of a run of ``n > m`` are
+    the run of ``m``)."""
+    import time
+
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"samples: got {n!r}; allowed: an integer >= 1")
+    pr = load_priors() if priors is None else priors
+    s = UQSettings() if settings is None else settings
+    t0 = time.perf_counter()
+    vals = pr.sample(n, np.random.default_rng(seed))
+    res = evaluate(vals, pr, s, **kw)
+    return MCResult(pr, s, int(seed), vals, res, time.perf_counter() - t0)
+
+
+def _quantiles(v: np.ndarray, q) -> list[float]:
+    """Quantiles with NaN read as "not reached on the grid", i.e. above every finite value:
+    a quantile that falls among them is +inf (shown as "above the grid")."""
+    v = np.asarray(v, float)
+    if v.size == 0:
+        return [math.nan for _ in q]
+    fin = v[np.isfinite(v)]
+    big = (np.max(np.abs(fin)) + 1.0) * 1e6 if fin.size else 1e6
+    w = np.where(np.isfinite(v), v, big)
+    out = np.quantile(w, q)
+    return [float(x) if x < big / 2 else math.inf for x in out]
+
+
+def quantile_table(results: Mapping[str, np.ndarray], q=(0.05, 0.5, 0.95),
+                   reference: Mapping[str, float] | None = None):
+    """Quantiles of each quantity; a sample where a limit is not reached on the grid (NaN)
+    counts as above every reached value, so a quantile among those is +inf.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index the quantity; columns ``q5``, ``q50``, ``q95`` (for the default ``q``), ``n``,
+        ``n_not_reached`` and, if given, ``reference``.
+    """
+    import pandas as pd
+
+    rows = {}
+    for k, v in results.items():
+        v = np.asarray(v, float)
+        r = dict(zip([f"q{100 * x:g}" for x in q], _quantiles(v, q)))
+        r["n"] = int(v.size)
+        r["n_not_reached"] = int(np.count_nonzero(~np.isfinite(v)))
+        if reference is not None:
+            r["reference"] = float(reference[k])
+        rows[k] = r
+    return pd.DataFrame(rows).T.rename_axis("quantity")
+
+
+def convergence(results: Mapping[str, np.ndarray], sizes: Sequence[int], q=(0.05, 0.5, 0.95)):
+    """The quantiles of each quantity over the first ``m`` samples, for each ``m`` in ``sizes``.
+
+    Returns a long DataFrame: ``quantity``, ``n_samples``, one column per quantile.
+    """
+    import pandas as pd
+
+    rows = []
+    for k, v in results.items():
+        v = np.asarray(v, float)
+        for m in sizes:
+            rows.append({"quantity": k, "n_samples": int(m),
+                         **dict(zip([f"q{100 * x:g}" for x in q], _quantiles(v[:m], q)))})
+    return pd.DataFrame(rows)
+
+
+def reference_values(priors: Priors | None = None, settings: UQSettings | None = None
+                     ) -> dict[str, float]:
+    """Every quantity for the single sourced set (the base of the priors), same settings."""
+    pr = load_priors() if priors is None else priors
+    s = UQSettings() if settings is None else settings
+    r = evaluate_chunk(SampleChunk(pr.reference_values()[None, :], pr, s))
+    return {k: float(v[0]) for k, v in r.items()}
+
+
+def salib_problem(priors: Priors) -> dict:
+    """The SALib problem of the priors, on the unit hypercube (the inverse CDFs are applied to
+    SALib's samples by :meth:`Priors.ppf`, so each factor keeps its documented shape)."""
+    return {"num_vars": priors.dim, "names": priors.names, "bounds": [[0.0, 1.0]] * priors.dim}
+
+
+@dataclass
+class SobolResult:
+    """Sobol indices: ``indices`` long DataFrame (quantity, factor, S1, S1_conf, ST, ST_conf),
+    ``n_base`` the Saltelli base sample, ``n_evaluations`` = n_base (2 d + 2)."""
+
+    indices: object
+    n_base: int
+    n_evaluations: int
+    values: np.ndarray
+    results: dict
+    elapsed_s: float = math.nan
+
+
+def sobol_indices(n_base: int = 64, seed: int = 0, priors: Priors | None = None,
+                  settings: UQSettings | None = None, **kw) -> SobolResult:
+    """First-order and total Sobol indices of every quantity (SALib, Saltelli's scheme).
+
+    SALib's scrambled Sobol sequence (``SALib.sample.sobol.sample``, ``calc_second_order=False``,
+    ``n_base (d + 2)`` evaluations) is mapped through the priors' inverse CDFs and evaluated;
+    ``SALib.analyze.sobol.analyze`` gives S1, ST and their bootstrap 95 % confidence half-widths.
+    A sample where a quantity is NaN (limit not reached) is replaced by the grid's top speed for
+    that quantity's analysis (stated in the page).
+    """
+    import time
+
+    import pandas as pd
+    from SALib.analyze import sobol as sobol_analyze
+    from SALib.sample import sobol as sobol_sample
+
+    pr = load_priors() if priors is None else priors
+    s = UQSettings() if settings is None else settings
+    t0 = time.perf_counter()
+    prob = salib_problem(pr)
+    u = sobol_sample.sample(prob, int(n_base), calc_second_order=False, seed=int(seed))
+    u = np.clip(u, 1e-12, 1 - 1e-12)
+    vals = pr.ppf(u)
+    res = evaluate(vals, pr, s, **kw)
+    tops = {"lift_off_kmh": s.lift_v[-1], "ride_limited_kmh": s.ride_v[1]}
+    rows = []
+    for k, y in res.items():
+        y = np.asarray(y, float)
+        y = np.where(np.isfinite(y), y, tops.get(k, s.crit_v[-1]))
+        if np.ptp(y) == 0:
+            for n in pr.names:
+                rows.append({"quantity": k, "factor": n, "S1": 0.0, "S1_conf": 0.0, "ST": 0.0,
+                             "ST_conf": 0.0})
+            continue
+        a = sobol_analyze.analyze(prob, y, calc_second_order=False, seed=int(seed))
+        for j, n in enumerate(pr.names):
+            rows.append({"quantity": k, "factor": n, "S1": float(a["S1"][j]),
+                         "S1_conf": float(a["S1_conf"][j]), "ST": float(a["ST"][j]),
+                         "ST_conf": float(a["ST_conf"][j])})
+    return SobolResult(pd.DataFrame(rows), int(n_base), int(vals.shape[0]), vals, res,
+                       time.perf_counter() - t0)
