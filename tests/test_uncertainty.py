@@ -70,3 +70,83 @@ def test_samples_seeded_valid_and_distributed(priors):
 def test_bad_priors_name():
     with pytest.raises(uq.PriorError, match="no shipped priors"):
         uq.load_priors("nonexistent")
+
+
+# -- propagation against the library's scalar routines ---------------------------------------
+def test_reference_values_match_scalar_routines(priors):
+    """The batched chunk evaluation of the reference set agrees with the scalar routines
+    (metrics.critical_speed: sweep + Brent at 1 ms; validity.validity_limit_speed)."""
+    from trackmodel.metrics import critical_speed
+    from trackmodel.validity import validity_limit_speed
+
+    ref = uq.reference_values(priors)
+    p = reference_params()
+    for lg in (3.2, 4.0):
+        cs = critical_speed(p, hill(), lg * 9.80665, xtol=1e-6)
+        assert ref[f"critical_speed_{lg:g}g_kmh".replace(".", "p")] == pytest.approx(
+            cs.speed_kmh, abs=0.02)
+    lo = validity_limit_speed(p, hill(), "lift_off", v_min=1 / 3.6).speed_kmh[0]
+    assert ref["lift_off_kmh"] == pytest.approx(lo, abs=0.02)
+    r = simulate(p, hill(), [v / 3.6 for v in (10, 25, 30, 40)], outputs=["y_o_ddot"])
+    e = r.extrema("y_o_ddot")
+    for j, v in enumerate((10, 25, 30, 40)):
+        assert ref[f"hull_accel_min_v{v}"] == pytest.approx(e["min"][j], rel=1e-6)
+        assert ref[f"hull_accel_max_v{v}"] == pytest.approx(e["max"][j], rel=1e-6)
+
+
+def test_quantiles_count_not_reached_as_above():
+    t = uq.quantile_table({"x": np.array([1.0, 2.0, np.nan, np.nan, np.nan])})
+    assert t.loc["x", "n_not_reached"] == 3
+    assert t.loc["x", "q5"] == pytest.approx(1.2)
+    assert math.isinf(t.loc["x", "q95"])
+
+
+def test_cli_quantiles_and_recomputable_rows(tmp_path, capsys):
+    """Every row of --samples-out rebuilds its parameter set, whose fresh simulation gives the
+    row's peaks; the JSON quantiles are those of the CSV's columns."""
+    import json
+
+    import pandas as pd
+
+    from trackmodel.cli import main
+
+    out = tmp_path / "s.csv"
+    assert main(["uncertainty", "hill", "--samples", "3", "--seed", "11", "--json",
+                 "--samples-out", str(out)]) == 0
+    d = json.loads(capsys.readouterr().out)
+    df = pd.read_csv(out)
+    assert len(df) == 3
+    for k, q in d["quantiles"].items():
+        if q["n_not_reached"] == 0:
+            assert q["q50"] == pytest.approx(float(np.median(df[k])), rel=1e-12)
+    speeds = (10, 25, 30, 40)
+    for _, row in df.iterrows():
+        p = uq.params_from_row(row)
+        r = simulate(p, hill(), [v / 3.6 for v in speeds], outputs=["y_o_ddot"])
+        e = r.extrema("y_o_ddot")
+        for j, v in enumerate(speeds):
+            assert row[f"hull_accel_min_v{v}"] == pytest.approx(e["min"][j], rel=1e-6)
+            assert row[f"hull_accel_max_v{v}"] == pytest.approx(e["max"][j], rel=1e-6)
+    # same seed, same samples
+    out2 = tmp_path / "s2.csv"
+    assert main(["uncertainty", "hill", "--samples", "3", "--seed", "11",
+                 "--samples-out", str(out2)]) == 0
+    assert out.read_text() == out2.read_text()
+
+
+@pytest.mark.parametrize("argv, field", [
+    (["--samples", "0"], "--samples"), (["--seed", "-1"], "--seed"),
+    (["--samples-out", "x.txt"], "--samples-out"), (["--priors", "nope"], "priors"),
+    (["--samples", "abc"], "--samples")])
+def test_cli_bad_input_one_line_exit_2(tmp_path, capsys, argv, field, monkeypatch):
+    from trackmodel.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    try:
+        rc = main(["uncertainty", "hill", *argv])
+    except SystemExit as exc:
+        rc = exc.code
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and field in err
+    assert list(tmp_path.iterdir()) == []

@@ -7,6 +7,8 @@
                    [--model tosan|amcp] [--terrain CSV] [--height H] [--x3 M | --beta-deg DEG]
                    [--out DIR] [--json]
     trackmodel critical-speed {hill,terrain} [--limit-g 3.2] [--params FILE|NAME] [--json]
+    trackmodel uncertainty hill [--samples N] [--seed S] [--workers W] [--json]
+                   [--samples-out FILE.csv]
 
 Bad input prints one line on stderr naming what is wrong and exits with status 2; nothing is
 written.
@@ -87,6 +89,18 @@ def _build_parser() -> argparse.ArgumentParser:
     pc.add_argument("--terrain", default=None)
     _hill_options(pc)
     pc.add_argument("--json", action="store_true")
+
+    pu = sub.add_parser("uncertainty", help="Monte Carlo over the priors of the unpublished "
+                                            "parameters: quantiles of every headline number")
+    pu.add_argument("kind", choices=["hill"])
+    pu.add_argument("--samples", type=int, default=200, help="number of samples (default 200)")
+    pu.add_argument("--seed", type=int, default=0, help="seed of the Generator (default 0)")
+    pu.add_argument("--priors", default="reference", help="shipped priors name (default reference)")
+    pu.add_argument("--workers", type=int, default=1,
+                    help="worker processes (default 1: serial)")
+    pu.add_argument("--samples-out", default=None,
+                    help="write every sample's parameters and results to this CSV")
+    pu.add_argument("--json", action="store_true", help="print the quantiles as JSON")
     return p
 
 
@@ -146,6 +160,72 @@ def _cmd_critical(a) -> int:
     return 0
 
 
+def _cmd_uncertainty(a) -> int:
+    import os
+    import tempfile
+    from pathlib import Path
+
+    from . import uncertainty as uq
+
+    if not (1 <= a.samples <= 1_000_000):
+        raise InputError(f"--samples: got {a.samples}; allowed: an integer in [1, 1000000]")
+    if a.seed < 0:
+        raise InputError(f"--seed: got {a.seed}; allowed: an integer >= 0")
+    if not (1 <= a.workers <= 64):
+        raise InputError(f"--workers: got {a.workers}; allowed: an integer in [1, 64]")
+    out = None
+    if a.samples_out is not None:
+        out = Path(a.samples_out)
+        if out.suffix.lower() != ".csv":
+            raise InputError(f"--samples-out: got {a.samples_out!r}; allowed: a path ending "
+                             "in .csv")
+        if not out.parent.is_dir():
+            raise InputError(f"--samples-out: folder {str(out.parent)!r} does not exist")
+    try:
+        priors = uq.load_priors(a.priors)
+    except uq.PriorError as exc:
+        raise InputError(str(exc)) from None
+    if a.workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=a.workers) as ex:
+            mc = uq.monte_carlo(a.samples, a.seed, priors, map_fn=ex.map,
+                                chunk_size=max(1, min(50, -(-a.samples // (2 * a.workers)))))
+    else:
+        mc = uq.monte_carlo(a.samples, a.seed, priors)
+    tab = uq.quantile_table(mc.results)
+    if out is not None:
+        text = mc.frame().to_csv(index=False, float_format="%.17g", lineterminator="\n")
+        fd, tmp = tempfile.mkstemp(prefix=out.name + ".", suffix=".tmp", dir=out.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+                fh.write(text)
+            os.replace(tmp, out)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+    def num(x):
+        x = float(x)
+        return None if math.isnan(x) else ("inf" if math.isinf(x) else x)
+
+    d = {"kind": a.kind, "samples": a.samples, "seed": a.seed, "priors": priors.name,
+         "model": mc.settings.model, "elapsed_s": round(mc.elapsed_s, 3),
+         "units": "hull_accel_*: m/s^2; *_kmh: km/h; 'inf': limit not reached on the grid",
+         "quantiles": {k: {"q5": num(r["q5"]), "q50": num(r["q50"]), "q95": num(r["q95"]),
+                           "n_not_reached": int(r["n_not_reached"])}
+                       for k, r in tab.iterrows()}}
+    if a.json:
+        print(json.dumps(d, indent=2, sort_keys=True))
+    else:
+        print(f"{a.samples} samples (seed {a.seed}, priors '{priors.name}') in "
+              f"{mc.elapsed_s:.1f} s; quantiles 5 / 50 / 95 %:")
+        for k, r in tab.iterrows():
+            print(f"  {k:26s} {r['q5']:10.4g} {r['q50']:10.4g} {r['q95']:10.4g}")
+    if out is not None and not a.json:
+        print(f"wrote {out}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``trackmodel`` console script; returns the exit status."""
     args = _build_parser().parse_args(argv)
@@ -157,6 +237,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 from .pipeline import check_speed_kmh
                 check_speed_kmh(args.speed)
             return _cmd_run(args)
+        if args.command == "uncertainty":
+            return _cmd_uncertainty(args)
         return _cmd_critical(args)
     except (ParameterError, InputError, SolverError) as exc:
         sys.stderr.write(f"trackmodel: error: {str(exc).splitlines()[0]}\n")
