@@ -298,7 +298,9 @@ class UQSettings:
     ``settle`` [s] simulated after station 5 leaves the hill (the peaks occur while a wheel is on
     it); ``crit_v`` the critical-speed grid [km/h] (must hold ``speeds_kmh`` to reuse their
     peaks); ``lift_v`` the lift-off grid [km/h] and ``dt_force`` its step (the force's grid
-    minimum is used); ``xtol_kmh`` the final bracket width of every refinement; ``ride_class``,
+    minimum is used); ``xtol_kmh`` the final bracket width of every refinement, which also
+    stops where ``|g| <= gtol`` (``g = ln(peak/limit)`` for the critical speeds, the force
+    margin for lift-off: 5e-4 is a 0.05 % peak, about 0.01 km/h); ``ride_class``,
     ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`.
     """
 
@@ -311,6 +313,7 @@ class UQSettings:
     lift_v: tuple = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0)
     dt_force: float = 2e-3
     xtol_kmh: float = 0.05
+    gtol: float = 5e-4
     ride_class: str = "D"
     ride_limit_w: float = 6.0
     ride_v: tuple = (1.0, 150.0)
@@ -379,13 +382,13 @@ class SampleChunk:
     settings: UQSettings
 
 
-def _crossings(g, n, grid_kmh, xtol_kmh):
+def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
     """Batched first crossing on a fixed grid [km/h] via validity.first_crossing (m/s)."""
     from .validity import first_crossing
 
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
-                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True)
+                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, gtol=gtol)
 
 
 def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
@@ -429,11 +432,12 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     #    the lower limit needs), then the lower limits reuse the cached grid peaks
     for lg in sorted(s.limits_g, reverse=True):
         lim = lg * G
-        r = _crossings(lambda idx, v: np.log(peak(idx, v) / lim), m, s.crit_v, s.xtol_kmh)
+        r = _crossings(lambda idx, v: np.log(peak(idx, v) / lim), m, s.crit_v, s.xtol_kmh,
+                       s.gtol)
         out[f"critical_speed_{_gtag(lg)}g_kmh"] = r["speed_mps"] * 3.6
     # 3. lift-off speed
     r = _crossings(lambda idx, v: -model.force_margin([plist[i] for i in idx], road, v, s), m,
-                   s.lift_v, s.xtol_kmh)
+                   s.lift_v, s.xtol_kmh, s.gtol)
     out["lift_off_kmh"] = r["speed_mps"] * 3.6
     # 4. ride-limited speed
     out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6

@@ -166,7 +166,7 @@ def check_response(resp, travel_m: float = BUMP_STOP_TRAVEL_M,
 def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems: int,
                    v_min: float, v_max: float, n_sweep: int = 40, xtol: float = 1e-3,
                    max_iter: int = 40, spacing: str = "linear", progressive: bool = False,
-                   max_step: float | None = None) -> dict:
+                   max_step: float | None = None, gtol: float | None = None) -> dict:
     """Lowest ``v`` in ``[v_min, v_max]`` with ``g(v) >= 0``, for many problems at once.
 
     Parameters
@@ -193,6 +193,9 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         Evaluate the sweep one speed at a time (one ``g`` call per sweep point), dropping the
         problems that have already crossed; cheaper when ``g`` is expensive and most crossings
         are early.  Otherwise the whole sweep is one ``g`` call.
+    gtol : float, optional
+        Also stop refining a problem as soon as a refinement point has ``|g| <= gtol`` (unit
+        of ``g``), and return that point (default None: the bracket width ``xtol`` alone).
 
     Returns
     -------
@@ -264,6 +267,11 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         up = gx >= 0
         li = np.nonzero(live)[0]
         s = side[li]
+        if gtol is not None:
+            hit = np.abs(gx) <= gtol
+            lo[li[hit]], hi[li[hit]] = x[hit], x[hit]
+            glo[li[hit]], ghi[li[hit]] = gx[hit] - 1.0, gx[hit]   # x comes back out below
+            up, s, li, x, gx = up[~hit], s[~hit], li[~hit], x[~hit], gx[~hit]
         # replace hi where up, lo otherwise; Illinois: halve the retained end's value when the
         # same end is replaced twice in a row
         hi[li[up]], ghi[li[up]] = x[up], gx[up]

@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""How fast is the uncertainty study, batched and chunked, against a per-sample scalar loop?
+
+    .venv/bin/python benchmarks/bench_uncertainty.py [--samples 2000] [--workers 2]
+                                                     [--scalar 6] [--chunk 50]
+
+Times the Monte Carlo of ``trackmodel.uncertainty`` (``--samples`` draws of the shipped priors,
+seed 0): the Table 1 peaks at 10, 25, 30, 40 km/h, the 3.2 g and 4 g critical speeds, the
+lift-off speed and the ride-limited speed of every sample, with the chunks handed to
+``--workers`` processes (``concurrent.futures``, through ``map_fn``).  Beside it, the same
+quantities for the first ``--scalar`` samples by the scalar routines, one sample at a time
+(``simulate`` per sample, ``metrics.critical_speed`` per limit, ``validity.validity_limit_speed``
+and ``frequency.ride_limited_speed`` per sample), serially, and their largest difference.  Prints
+the time, the samples per second and the ratio.  The issue's target: >= 2000 samples in < 60 s
+on the 2-core machine.  Not a test; nothing is asserted.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+
+from trackmodel import uncertainty as uq
+
+
+def scalar_loop(priors, values, s: uq.UQSettings) -> dict:
+    from trackmodel.frequency import ride_limited_speed
+    from trackmodel.metrics import critical_speed
+    from trackmodel.solver import simulate
+    from trackmodel.validity import validity_limit_speed
+
+    out = {k: [] for k in s.names}
+    for p in priors.to_params(values):
+        e = simulate(p, s.road, np.asarray(s.speeds_kmh) / 3.6, outputs=["y_o_ddot"]
+                     ).extrema("y_o_ddot")
+        for j, v in enumerate(s.speeds_kmh):
+            out[f"hull_accel_min_v{v:g}"].append(e["min"][j])
+            out[f"hull_accel_max_v{v:g}"].append(e["max"][j])
+        for lg in s.limits_g:
+            c = critical_speed(p, s.road, lg * 9.80665, v_min=5 / 3.6, v_max=100 / 3.6,
+                               n_sweep=20, xtol=1e-4)
+            out[f"critical_speed_{lg:g}g_kmh".replace(".", "p")].append(
+                c.speed_kmh if c.found else np.nan)
+        lo = validity_limit_speed(p, s.road, "lift_off", v_min=s.lift_v[0] / 3.6,
+                                  v_max=s.lift_v[-1] / 3.6, n_sweep=len(s.lift_v))
+        out["lift_off_kmh"].append(lo.speed_kmh[0])
+        r = ride_limited_speed(p, s.ride_class, s.ride_limit_w, None, s.ride_v[0] / 3.6,
+                               s.ride_v[1] / 3.6)
+        out["ride_limited_kmh"].append(r["speed_mps"][0] * 3.6)
+    return {k: np.array(v, float) for k, v in out.items()}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
+    ap.add_argument("--samples", type=int, default=2000)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--scalar", type=int, default=6, help="samples for the scalar loop (0: skip)")
+    ap.add_argument("--chunk", type=int, default=50, help="samples per chunk")
+    a = ap.parse_args(argv)
+    if a.samples < 1 or a.workers < 1 or a.scalar < 0 or a.chunk < 1:
+        print("bench_uncertainty: samples, workers, chunk >= 1 and scalar >= 0", file=sys.stderr)
+        return 2
+    pr = uq.load_priors()
+    s = uq.UQSettings()
+    print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}; "
+          f"{a.samples} samples, {a.workers} worker(s), chunks of {a.chunk}")
+    t0 = time.perf_counter()
+    if a.workers > 1:
+        with ProcessPoolExecutor(a.workers) as ex:
+            mc = uq.monte_carlo(a.samples, 0, pr, s, map_fn=ex.map, chunk_size=a.chunk,
+                                progress=True)
+    else:
+        mc = uq.monte_carlo(a.samples, 0, pr, s, chunk_size=a.chunk, progress=True)
+    t_b = time.perf_counter() - t0
+    rate_b = a.samples / t_b
+    print(f"batched: {t_b:8.2f} s  {rate_b:8.2f} samples/s  "
+          f"(target: 2000 samples in < 60 s = 33.3 samples/s)")
+    if a.scalar:
+        vals = mc.values[:a.scalar]
+        t0 = time.perf_counter()
+        sc = scalar_loop(pr, vals, s)
+        t_s = time.perf_counter() - t0
+        rate_s = a.scalar / t_s
+        diff = {k: np.nanmax(np.abs(sc[k] - mc.results[k][:a.scalar])) for k in s.names}
+        print(f"scalar loop ({a.scalar} samples, 1 process): {t_s:8.2f} s  {rate_s:8.3f} "
+              f"samples/s")
+        print(f"ratio batched/scalar: {rate_b / rate_s:6.1f}x ({a.workers} worker(s) against 1)")
+        worst = max(diff, key=lambda k: diff[k] if np.isfinite(diff[k]) else -1)
+        print(f"largest difference batched vs scalar: {diff[worst]:.2e} ({worst}; m/s^2 or km/h)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
