@@ -300,7 +300,7 @@ class UQSettings:
     peaks); ``lift_v`` the lift-off grid [km/h] and ``dt_force`` its step (the force's grid
     minimum is used); ``xtol_kmh`` the final bracket width of every refinement, which also
     stops where ``|g| <= gtol`` (``g = ln(peak/limit)`` for the critical speeds, the force
-    margin for lift-off: 5e-4 is a 0.05 % peak, about 0.01 km/h); ``ride_class``,
+    margin for lift-off: 2e-4 is a 0.02 % peak, within about 0.05 km/h of the scalar routines where the peak rises slowly with speed); ``ride_class``,
     ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`.
     """
 
@@ -313,7 +313,7 @@ class UQSettings:
     lift_v: tuple = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0)
     dt_force: float = 2e-3
     xtol_kmh: float = 0.05
-    gtol: float = 5e-4
+    gtol: float = 2e-4
     ride_class: str = "D"
     ride_limit_w: float = 6.0
     ride_v: tuple = (1.0, 150.0)
