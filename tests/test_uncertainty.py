@@ -150,3 +150,27 @@ def test_cli_bad_input_one_line_exit_2(tmp_path, capsys, argv, field, monkeypatc
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and field in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_first_crossing_gtol_stops_early_at_a_root():
+    """g(v) = (v - 3.3)^3 + 0.1 (v - 3.3): closed-form root 3.3, slow near it."""
+    from trackmodel.validity import first_crossing
+
+    def g(idx, v):
+        return (v - 3.3) ** 3 + 0.1 * (v - 3.3)
+
+    a = first_crossing(g, 3, 1.0, 10.0, n_sweep=10, xtol=1e-9)
+    b = first_crossing(g, 3, 1.0, 10.0, n_sweep=10, xtol=1e-9, gtol=1e-6)
+    np.testing.assert_allclose(a["speed_mps"], 3.3, atol=1e-8)
+    np.testing.assert_allclose(b["speed_mps"], 3.3, atol=2e-5)      # |g| <= 1e-6 -> 1e-5
+    assert b["iterations"].max() <= a["iterations"].max()
+
+
+def test_param_columns_are_the_params_json_keys_per_station():
+    d = reference_params().to_dict()
+    want = []
+    for k, v in d.items():
+        want += [k] if not isinstance(v, list) else [f"{k}_{i}" for i in range(1, len(v) + 1)]
+    assert uq.param_columns() == want
+    row = uq._param_row(reference_params())
+    assert uq.params_from_row(row) == reference_params()
