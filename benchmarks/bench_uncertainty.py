@@ -41,8 +41,8 @@ def scalar_loop(priors, values, s: uq.UQSettings) -> dict:
             out[f"hull_accel_min_v{v:g}"].append(e["min"][j])
             out[f"hull_accel_max_v{v:g}"].append(e["max"][j])
         for lg in s.limits_g:
-            c = critical_speed(p, s.road, lg * 9.80665, v_min=5 / 3.6, v_max=100 / 3.6,
-                               n_sweep=20, xtol=1e-4)
+            c = critical_speed(p, s.road, lg * 9.80665, v_min=s.crit_v[0] / 3.6,
+                               v_max=s.crit_v[-1] / 3.6, n_sweep=len(s.crit_v), xtol=1e-4)
             out[f"critical_speed_{lg:g}g_kmh".replace(".", "p")].append(
                 c.speed_kmh if c.found else np.nan)
         lo = validity_limit_speed(p, s.road, "lift_off", v_min=s.lift_v[0] / 3.6,

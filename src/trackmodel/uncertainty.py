@@ -31,7 +31,7 @@ splits the samples into chunks and hands them to ``map_fn`` (default the built-i
 
 1. Table 1 peaks: one :func:`~trackmodel.solver.simulate` call per article speed for all sets of
    the chunk.
-2. Critical speeds: one progressive speed grid (every 5 km/h from 5 to 100 km/h, so that it holds
+2. Critical speeds: one progressive speed grid (every 5 km/h from 5 to 60 km/h, so that it holds
    the article speeds, whose peaks are reused from step 1) for all sets at once, each set leaving
    the grid once it has crossed the higher limit; both limits share the grid; then a batched
    Illinois refinement of each set's crossing (:func:`trackmodel.validity.first_crossing`), one
@@ -309,7 +309,7 @@ class UQSettings:
     limits_g: tuple = (3.2, 4.0)
     dt: float = 4e-3
     settle: float = 0.5
-    crit_v: tuple = tuple(float(v) for v in range(5, 101, 5))
+    crit_v: tuple = tuple(float(v) for v in range(5, 61, 5))
     lift_v: tuple = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0)
     dt_force: float = 2e-3
     xtol_kmh: float = 0.05
