@@ -2,7 +2,7 @@
 """How fast is the uncertainty study, batched and chunked, against a per-sample scalar loop?
 
     .venv/bin/python benchmarks/bench_uncertainty.py [--samples 2000] [--workers 2]
-                                                     [--scalar 6] [--chunk 50]
+                                                     [--scalar 6] [--chunk 100]
 
 Times the Monte Carlo of ``trackmodel.uncertainty`` (``--samples`` draws of the shipped priors,
 seed 0): the Table 1 peaks at 10, 25, 30, 40 km/h, the 3.2 g and 4 g critical speeds, the
@@ -59,7 +59,7 @@ def main(argv=None) -> int:
     ap.add_argument("--samples", type=int, default=2000)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--scalar", type=int, default=6, help="samples for the scalar loop (0: skip)")
-    ap.add_argument("--chunk", type=int, default=50, help="samples per chunk")
+    ap.add_argument("--chunk", type=int, default=100, help="samples per chunk")
     a = ap.parse_args(argv)
     if a.samples < 1 or a.workers < 1 or a.scalar < 0 or a.chunk < 1:
         print("bench_uncertainty: samples, workers, chunk >= 1 and scalar >= 0", file=sys.stderr)

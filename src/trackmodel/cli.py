@@ -190,7 +190,7 @@ def _cmd_uncertainty(a) -> int:
 
         with ProcessPoolExecutor(max_workers=a.workers) as ex:
             mc = uq.monte_carlo(a.samples, a.seed, priors, map_fn=ex.map,
-                                chunk_size=max(1, min(50, -(-a.samples // (2 * a.workers)))))
+                                chunk_size=max(1, min(100, -(-a.samples // (2 * a.workers)))))
     else:
         mc = uq.monte_carlo(a.samples, a.seed, priors)
     tab = uq.quantile_table(mc.results)

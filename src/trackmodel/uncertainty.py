@@ -31,8 +31,9 @@ splits the samples into chunks and hands them to ``map_fn`` (default the built-i
 
 1. Table 1 peaks: one :func:`~trackmodel.solver.simulate` call per article speed for all sets of
    the chunk.
-2. Critical speeds: one progressive speed grid (every 5 km/h from 5 to 60 km/h, so that it holds
-   the article speeds, whose peaks are reused from step 1) for all sets at once, each set leaving
+2. Critical speeds: one progressive speed grid (every 5 km/h from 10 to 60 km/h, so that it holds
+   the article speeds, whose peaks are reused from step 1; a draw already over a limit at 10 km/h
+   is reported at 10 km/h) for all sets at once, each set leaving
    the grid once it has crossed the higher limit; both limits share the grid; then a batched
    Illinois refinement of each set's crossing (:func:`trackmodel.validity.first_crossing`), one
    solver call per iteration for all unconverged sets.
@@ -63,7 +64,7 @@ __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", 
            "LinearModel", "MODELS", "evaluate_chunk", "evaluate", "monte_carlo",
            "sobol_indices", "quantile_table", "convergence", "reference_values",
            "param_columns", "params_from_row", "quantity_names", "QUANTITY_LABELS",
-           "sample_frame"]
+           "sample_frame", "MCResult", "SobolResult", "salib_problem"]
 
 _DATA = "trackmodel.data.priors"
 DISTRIBUTIONS = ("uniform", "triangular", "loguniform")
@@ -309,7 +310,7 @@ class UQSettings:
     limits_g: tuple = (3.2, 4.0)
     dt: float = 4e-3
     settle: float = 0.5
-    crit_v: tuple = tuple(float(v) for v in range(5, 61, 5))
+    crit_v: tuple = tuple(float(v) for v in range(10, 61, 5))
     lift_v: tuple = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0)
     dt_force: float = 2e-3
     xtol_kmh: float = 0.05
@@ -445,9 +446,13 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
 
 
 def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = None,
-             chunk_size: int = 50, map_fn: Callable = map, progress: bool = False
+             chunk_size: int = 100, map_fn: Callable = map, progress: bool = False
              ) -> dict[str, np.ndarray]:
-    """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order)."""
+    """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order).
+
+    ``chunk_size``: samples per chunk, the unit of work of ``map_fn`` (default 100: the solver's
+    per-call costs are amortised from about 100 samples on; 25 costs 40 % more per sample).
+    """
     s = UQSettings() if settings is None else settings
     values = np.atleast_2d(np.asarray(values, float))
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
