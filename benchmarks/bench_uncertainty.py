@@ -68,6 +68,10 @@ def main(argv=None) -> int:
     s = uq.UQSettings()
     print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}; "
           f"{a.samples} samples, {a.workers} worker(s), chunks of {a.chunk}")
+    import resource
+
+    ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    c0 = time.process_time()
     t0 = time.perf_counter()
     if a.workers > 1:
         with ProcessPoolExecutor(a.workers) as ex:
@@ -76,9 +80,15 @@ def main(argv=None) -> int:
     else:
         mc = uq.monte_carlo(a.samples, 0, pr, s, chunk_size=a.chunk, progress=True)
     t_b = time.perf_counter() - t0
+    ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (time.process_time() - c0) + (ru1.ru_utime + ru1.ru_stime) - (ru0.ru_utime
+                                                                        + ru0.ru_stime)
     rate_b = a.samples / t_b
     print(f"batched: {t_b:8.2f} s  {rate_b:8.2f} samples/s  "
           f"(target: 2000 samples in < 60 s = 33.3 samples/s)")
+    print(f"CPU time (parent + workers): {cpu:8.2f} s = {1e3 * cpu / a.samples:.1f} ms/sample;"
+          f" on {a.workers} otherwise idle core(s) about {cpu / a.workers:.1f} s, "
+          f"{a.samples * a.workers / cpu:.1f} samples/s (other sessions share this machine)")
     if a.scalar:
         vals = mc.values[:a.scalar]
         t0 = time.perf_counter()

@@ -429,13 +429,16 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
                 cache[k] = float(np.abs(row).max())
         return np.array([cache[k] for k in keys])
 
-    # 2. critical speeds, highest limit first on the progressive grid (it visits every speed
-    #    the lower limit needs), then the lower limits reuse the cached grid peaks
-    for lg in sorted(s.limits_g, reverse=True):
-        lim = lg * G
-        r = _crossings(lambda idx, v: np.log(peak(idx, v) / lim), m, s.crit_v, s.xtol_kmh,
-                       s.gtol)
-        out[f"critical_speed_{_gtag(lg)}g_kmh"] = r["speed_mps"] * 3.6
+    # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
+    #    so each grid step and each refinement iteration is one solver batch for all limits;
+    #    the grid peaks are cached, so a speed is simulated once per sample whatever the limits
+    lims = np.array([lg * G for lg in s.limits_g])
+    n_l = lims.size
+    r = _crossings(lambda idx, v: np.log(peak(np.asarray(idx) % m, v)
+                                         / lims[np.asarray(idx) // m]),
+                   m * n_l, s.crit_v, s.xtol_kmh, s.gtol)
+    for j, lg in enumerate(s.limits_g):
+        out[f"critical_speed_{_gtag(lg)}g_kmh"] = r["speed_mps"][j * m:(j + 1) * m] * 3.6
     # 3. lift-off speed
     r = _crossings(lambda idx, v: -model.force_margin([plist[i] for i in idx], road, v, s), m,
                    s.lift_v, s.xtol_kmh, s.gtol)
