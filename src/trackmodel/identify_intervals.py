@@ -170,7 +170,8 @@ def profile_interval(fit: "idf.FitResult", name: str, n_grid: int = 7,
 
 def near_bound(fit: "idf.FitResult", rel: float = 0.01, bounds: dict | None = None
                ) -> list[str]:
-    """Fitted quantities within ``rel`` (relative) of a bound, e.g. ``'M_o (0.6 % below upper)'``."""
+    """Fitted quantities within ``rel`` (relative) of a bound, e.g. ``'M_o (0.6 % from upper)'``.
+    """
     b = prior_bounds() if bounds is None else bounds
     out = []
     for n in fit.free:

@@ -60,7 +60,8 @@ import numpy as np
 from .inputs import RoadProfile, hill
 from .params import FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params
 
-__all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "UQSettings", "SampleChunk",
+__all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "UQSettings",
+           "SampleChunk",
            "LinearModel", "MODELS", "evaluate_chunk", "evaluate", "monte_carlo",
            "sobol_indices", "quantile_table", "convergence", "reference_values",
            "param_columns", "params_from_row", "quantity_names", "QUANTITY_LABELS",
@@ -301,7 +302,8 @@ class UQSettings:
     peaks); ``lift_v`` the lift-off grid [km/h] and ``dt_force`` its step (the force's grid
     minimum is used); ``xtol_kmh`` the final bracket width of every refinement, which also
     stops where ``|g| <= gtol`` (``g = ln(peak/limit)`` for the critical speeds, the force
-    margin for lift-off: 2e-4 is a 0.02 % peak, within about 0.05 km/h of the scalar routines where the peak rises slowly with speed); ``ride_class``,
+    margin for lift-off: 2e-4 is a 0.02 % peak, within about 0.05 km/h of the scalar routines
+    where the peak rises slowly with speed); ``ride_class``,
     ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`.
     """
 
