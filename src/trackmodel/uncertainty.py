@@ -557,16 +557,22 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
 
 
 def _quantiles(v: np.ndarray, q) -> list[float]:
-    """Quantiles with NaN read as "not reached on the grid", i.e. above every finite value:
-    a quantile that falls among them is +inf (shown as "above the grid")."""
+    """Quantiles (linear interpolation between order statistics) with NaN read as "not reached
+    on the grid", i.e. above every finite value: a quantile that needs one of them is +inf
+    (shown as "above the grid")."""
     v = np.asarray(v, float)
     if v.size == 0:
         return [math.nan for _ in q]
-    fin = v[np.isfinite(v)]
-    big = (np.max(np.abs(fin)) + 1.0) * 1e6 if fin.size else 1e6
-    w = np.where(np.isfinite(v), v, big)
-    out = np.quantile(w, q)
-    return [float(x) if x < big / 2 else math.inf for x in out]
+    w = np.sort(np.where(np.isfinite(v), v, np.inf))
+    out = []
+    for x in q:
+        pos = float(x) * (w.size - 1)
+        lo, hi = int(math.floor(pos)), int(math.ceil(pos))
+        if not np.isfinite(w[hi]):
+            out.append(math.inf)
+        else:
+            out.append(float(w[lo] + (pos - lo) * (w[hi] - w[lo])))
+    return out
 
 
 def quantile_table(results: Mapping[str, np.ndarray], q=(0.05, 0.5, 0.95),
