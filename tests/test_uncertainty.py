@@ -1,0 +1,176 @@
+"""Priors, sampling and uncertainty propagation (trackmodel.uncertainty).
+
+Expected values come from closed forms (distribution moments, scipy.stats' independent inverse
+CDFs) or from the library's scalar reference routines run separately (metrics.critical_speed,
+validity.validity_limit_speed), never from the code under test.
+"""
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from trackmodel import hill, reference_params, simulate
+from trackmodel import uncertainty as uq
+from trackmodel.params import VehicleParams
+
+
+@pytest.fixture(scope="module")
+def priors():
+    return uq.load_priors()
+
+
+def test_priors_are_documented_and_contain_the_reference(priors):
+    assert set(priors.names) == {"M_o", "J_o", "M_w", "K_w", "D_w", "span", "x_c"}
+    ref = priors.reference_values()
+    for f, r in zip(priors.factors, ref):
+        assert len(f.source) > 40, f.name          # a stated source or reasoning
+        assert f.lo <= r <= f.hi, f.name
+    assert priors.fixed == ("k", "D")
+    # the reference values rebuild the reference set exactly
+    assert priors.to_params(ref[None])[0] == reference_params()
+
+
+def test_inverse_cdfs_match_scipy(priors):
+    u = np.linspace(0.001, 0.999, 101)
+    for f in priors.factors:
+        if f.dist == "triangular":
+            d = stats.triang((f.mode - f.lo) / (f.hi - f.lo), loc=f.lo, scale=f.hi - f.lo)
+        elif f.dist == "uniform":
+            d = stats.uniform(f.lo, f.hi - f.lo)
+        else:
+            d = stats.loguniform(f.lo, f.hi)
+        np.testing.assert_allclose(f.ppf(u), d.ppf(u), rtol=1e-12, atol=1e-12 * f.hi)
+        m, s = f.moments()
+        assert m == pytest.approx(d.mean(), rel=1e-12)
+        assert s == pytest.approx(d.std(), rel=1e-10)
+
+
+def test_samples_seeded_valid_and_distributed(priors):
+    a = priors.sample(4000, np.random.default_rng(7))
+    b = priors.sample(4000, np.random.default_rng(7))
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, priors.sample(4000, np.random.default_rng(8)))
+    for j, f in enumerate(priors.factors):
+        m, s = f.moments()
+        assert abs(a[:, j].mean() - m) < 4 * s / math.sqrt(a.shape[0]), f.name
+        assert a[:, j].min() >= f.lo and a[:, j].max() <= f.hi
+    ps = priors.to_params(a[:50])
+    ref = reference_params()
+    for p, row in zip(ps, a[:50]):
+        assert isinstance(p, VehicleParams)
+        assert p.k == ref.k and p.D == ref.D                    # published, fixed
+        v = dict(zip(priors.names, row))
+        assert p.J_o == pytest.approx(v["M_o"] * v["J_o"] ** 2)
+        assert p.L[0] - p.L[-1] == pytest.approx(v["span"])
+        assert -(p.L[0] + p.L[-1]) / 2 == pytest.approx(v["x_c"])
+        assert np.allclose(np.diff(p.L), -v["span"] / 4)         # equally spaced
+
+
+def test_bad_priors_name():
+    with pytest.raises(uq.PriorError, match="no shipped priors"):
+        uq.load_priors("nonexistent")
+
+
+# -- propagation against the library's scalar routines ---------------------------------------
+def test_reference_values_match_scalar_routines(priors):
+    """The batched chunk evaluation of the reference set agrees with the scalar routines
+    (metrics.critical_speed: sweep + Brent at 1 ms; validity.validity_limit_speed)."""
+    from trackmodel.metrics import critical_speed
+    from trackmodel.validity import validity_limit_speed
+
+    ref = uq.reference_values(priors)
+    p = reference_params()
+    for lg in (3.2, 4.0):
+        cs = critical_speed(p, hill(), lg * 9.80665, xtol=1e-6)
+        assert ref[f"critical_speed_{lg:g}g_kmh".replace(".", "p")] == pytest.approx(
+            cs.speed_kmh, abs=0.02)
+    lo = validity_limit_speed(p, hill(), "lift_off", v_min=1 / 3.6).speed_kmh[0]
+    assert ref["lift_off_kmh"] == pytest.approx(lo, abs=0.02)
+    r = simulate(p, hill(), [v / 3.6 for v in (10, 25, 30, 40)], outputs=["y_o_ddot"])
+    e = r.extrema("y_o_ddot")
+    for j, v in enumerate((10, 25, 30, 40)):
+        assert ref[f"hull_accel_min_v{v}"] == pytest.approx(e["min"][j], rel=1e-6)
+        assert ref[f"hull_accel_max_v{v}"] == pytest.approx(e["max"][j], rel=1e-6)
+
+
+def test_quantiles_count_not_reached_as_above():
+    t = uq.quantile_table({"x": np.array([1.0, 2.0, np.nan, np.nan, np.nan])})
+    assert t.loc["x", "n_not_reached"] == 3
+    assert t.loc["x", "q5"] == pytest.approx(1.2)
+    assert math.isinf(t.loc["x", "q95"])
+
+
+def test_cli_quantiles_and_recomputable_rows(tmp_path, capsys):
+    """Every row of --samples-out rebuilds its parameter set, whose fresh simulation gives the
+    row's peaks; the JSON quantiles are those of the CSV's columns."""
+    import json
+
+    import pandas as pd
+
+    from trackmodel.cli import main
+
+    out = tmp_path / "s.csv"
+    assert main(["uncertainty", "hill", "--samples", "3", "--seed", "11", "--json",
+                 "--samples-out", str(out)]) == 0
+    d = json.loads(capsys.readouterr().out)
+    df = pd.read_csv(out)
+    assert len(df) == 3
+    for k, q in d["quantiles"].items():
+        if q["n_not_reached"] == 0:
+            assert q["q50"] == pytest.approx(float(np.median(df[k])), rel=1e-12)
+    speeds = (10, 25, 30, 40)
+    for _, row in df.iterrows():
+        p = uq.params_from_row(row)
+        r = simulate(p, hill(), [v / 3.6 for v in speeds], outputs=["y_o_ddot"])
+        e = r.extrema("y_o_ddot")
+        for j, v in enumerate(speeds):
+            assert row[f"hull_accel_min_v{v}"] == pytest.approx(e["min"][j], rel=1e-6)
+            assert row[f"hull_accel_max_v{v}"] == pytest.approx(e["max"][j], rel=1e-6)
+    # same seed, same samples
+    out2 = tmp_path / "s2.csv"
+    assert main(["uncertainty", "hill", "--samples", "3", "--seed", "11",
+                 "--samples-out", str(out2)]) == 0
+    assert out.read_text() == out2.read_text()
+
+
+@pytest.mark.parametrize("argv, field", [
+    (["--samples", "0"], "--samples"), (["--seed", "-1"], "--seed"),
+    (["--samples-out", "x.txt"], "--samples-out"), (["--priors", "nope"], "priors"),
+    (["--samples", "abc"], "--samples")])
+def test_cli_bad_input_one_line_exit_2(tmp_path, capsys, argv, field, monkeypatch):
+    from trackmodel.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    try:
+        rc = main(["uncertainty", "hill", *argv])
+    except SystemExit as exc:
+        rc = exc.code
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and field in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_first_crossing_gtol_stops_early_at_a_root():
+    """g(v) = (v - 3.3)^3 + 0.1 (v - 3.3): closed-form root 3.3, slow near it."""
+    from trackmodel.validity import first_crossing
+
+    def g(idx, v):
+        return (v - 3.3) ** 3 + 0.1 * (v - 3.3)
+
+    a = first_crossing(g, 3, 1.0, 10.0, n_sweep=10, xtol=1e-9)
+    b = first_crossing(g, 3, 1.0, 10.0, n_sweep=10, xtol=1e-9, gtol=1e-6)
+    np.testing.assert_allclose(a["speed_mps"], 3.3, atol=1e-8)
+    np.testing.assert_allclose(b["speed_mps"], 3.3, atol=2e-5)      # |g| <= 1e-6 -> 1e-5
+    assert b["iterations"].max() <= a["iterations"].max()
+
+
+def test_param_columns_are_the_params_json_keys_per_station():
+    d = reference_params().to_dict()
+    want = []
+    for k, v in d.items():
+        want += [k] if not isinstance(v, list) else [f"{k}_{i}" for i in range(1, len(v) + 1)]
+    assert uq.param_columns() == want
+    row = uq._param_row(reference_params())
+    assert uq.params_from_row(row) == reference_params()
