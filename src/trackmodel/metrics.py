@@ -42,13 +42,14 @@ def settling_time(t: np.ndarray, y: np.ndarray, band: float = SETTLING_BAND,
     t : array (n_t,)
         Time [s].
     y : array (..., n_t)
-        Signal(s), any unit.
+        Signal(s), any unit; time along the last axis.
     band : float
-        Relative half-width of the band (default 0.05, i.e. 5 % of the peak).
+        Relative half-width of the band [-], a fraction of ``max|y - final|`` (default 0.05,
+        i.e. 5 % of the peak); ignored when ``absolute`` is given.
     t_ref : float
-        Time origin [s] (default 0, station 1's first contact).
+        Time origin [s] (default 0, station 1's first contact); results are clipped at 0.
     final : float
-        Final value (0 for outputs measured from static equilibrium).
+        Final value, in the unit of ``y`` (0 for outputs measured from static equilibrium).
     absolute : float, optional
         Absolute half-width instead of the relative one, in the unit of ``y``.
 
@@ -76,13 +77,49 @@ def settling_time(t: np.ndarray, y: np.ndarray, band: float = SETTLING_BAND,
 
 
 def accel_extrema(resp: Response, name: str = "y_o_ddot") -> dict[str, np.ndarray]:
-    """Exact min/max of an output per case (see :meth:`trackmodel.solver.Response.extrema`)."""
+    """Exact min/max of an output per case (see :meth:`trackmodel.solver.Response.extrema`).
+
+    Parameters
+    ----------
+    resp : Response
+        A simulated response (:func:`trackmodel.solver.simulate`) that holds output ``name``.
+    name : str
+        Output name, one of :data:`trackmodel.model.OUTPUT_NAMES` (default ``'y_o_ddot'``,
+        hull vertical acceleration [m/s^2]).
+
+    Returns
+    -------
+    dict
+        ``max``, ``t_max``, ``min``, ``t_min``: arrays (n_cases,) in the output's unit and [s].
+    """
     return resp.extrema(name)
 
 
 def peak_abs_accel(params: "VehicleParams | Sequence[VehicleParams] | str | None",
                    road: RoadProfile, speeds_mps, output: str = "y_o_ddot", **kw) -> np.ndarray:
-    """Exact peak ``|output|`` [its unit] over the response, for each speed (batched)."""
+    """Exact peak ``|output|`` [its unit] over the response, for each speed (batched).
+
+    Parameters
+    ----------
+    params : VehicleParams, name, sequence of them, or None
+        Parameter set(s) (see :func:`trackmodel.params.load_params`); ``None`` for the
+        reference set; broadcast against ``speeds_mps``.
+    road : RoadProfile
+        Road height over distance [m].
+    speeds_mps : float or sequence of float
+        Vehicle speed(s) [m/s], finite and > 0.
+    output : str
+        Output name, one of :data:`trackmodel.model.OUTPUT_NAMES` (default ``'y_o_ddot'``,
+        hull vertical acceleration [m/s^2]).
+    **kw
+        Further keyword arguments of :func:`trackmodel.solver.simulate` (``t_end`` [s],
+        ``dt`` [s], ``method``, ...).
+
+    Returns
+    -------
+    ndarray (n_cases,)
+        ``max(|max|, |min|)`` of the output, in its unit (m/s^2 for accelerations).
+    """
     resp = simulate(params, road, speeds_mps, outputs=[output], **kw)
     e = resp.extrema(output)
     return np.maximum(np.abs(e["max"]), np.abs(e["min"]))
@@ -131,14 +168,31 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
 
     Parameters
     ----------
+    params : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`); ``None`` for the reference
+        set.
+    road : RoadProfile
+        Road height over distance [m].
     limit_mps2 : float
-        Limit [m/s^2] (3.2 g = 31.38 m/s^2; 4 g = 39.23 m/s^2).
+        Limit [m/s^2], finite and > 0 (3.2 g = 31.38 m/s^2; 4 g = 39.23 m/s^2); in the unit of
+        ``output`` if another output is chosen.
     v_min, v_max : float
-        Speed range [m/s].
+        Speed range [m/s], ``0 < v_min < v_max`` (default 1 to 100 km/h).
+    n_sweep : int
+        Number of sweep speeds, an integer >= 2 (default 100).
+    output : str
+        Output name, one of :data:`trackmodel.model.OUTPUT_NAMES` (default ``'y_o_ddot'``,
+        hull vertical acceleration [m/s^2]).
+    xtol : float
+        Absolute tolerance of Brent's method on the speed [m/s] (default 1e-6).
+    **sim_kw
+        Further keyword arguments of :func:`trackmodel.solver.simulate` (``t_end`` [s],
+        ``dt`` [s], ``method``, ...).
 
     Returns
     -------
     CriticalSpeed
+        The crossing speed [m/s], its sweep bracket and the sweep itself.
     """
     p = load_params(params)
     if not (math.isfinite(limit_mps2) and limit_mps2 > 0):

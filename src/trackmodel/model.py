@@ -153,6 +153,20 @@ def mass_damping_stiffness(p: VehicleParams) -> tuple[np.ndarray, np.ndarray, np
     Returns ``(M, C, K)`` with ``M q'' + C q' + K q = f(road)``; ``C`` and ``K`` are symmetric,
     built from the suspension geometry: the deflection of station *i* is ``e_i . q`` with
     ``e_i = [-1, -L_i, 0, .., 1 (wheel i), .., 0]``.  Units: kg, kg m^2; N s/m; N/m.
+    These are the equations of motion of the module docstring (Newton's laws, the consistent
+    form of the article's eqs. 1-3).
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units: masses [kg], inertia [kg m^2], stiffnesses [N/m], damping
+        [N s/m], lever arms ``L`` [m], forward positive).
+
+    Returns
+    -------
+    M, C, K : ndarray (7, 7)
+        Mass [kg, kg m^2], damping [N s/m] and stiffness [N/m] matrices (rotational entries in
+        the matching rad-based units).
     """
     n = 2 + N_STATIONS
     M = np.diag([p.M_o, p.J_o, *p.M_w])
@@ -187,9 +201,14 @@ def _second_order_to_states(M, C, K, F_a, F_v):
 def state_space(p: VehicleParams) -> StateSpace:
     """State-space matrices of the consistent model for parameter set ``p``.
 
+    The states follow the article's eq. (4), the inputs eq. (5); the outputs include the four
+    of eqs. (13)-(14) (see the module docstring for the differences from the printed eqs. 6-14).
+
     Parameters
     ----------
     p : VehicleParams
+        Parameter set (SI units: masses [kg], inertia [kg m^2], stiffnesses [N/m], damping
+        [N s/m], lever arms ``L`` [m], forward positive).
 
     Returns
     -------
@@ -254,6 +273,14 @@ def static_equilibrium(p: VehicleParams, g: float = G) -> dict[str, np.ndarray]:
     Solves ``K q = -g m`` for the 7 coordinates (statically indeterminate: the share depends on
     the stiffnesses and the station positions).
 
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units: masses [kg], inertia [kg m^2], stiffnesses [N/m], damping
+        [N s/m], lever arms ``L`` [m], forward positive).
+    g : float
+        Gravitational acceleration [m/s^2] (default :data:`trackmodel.params.G`).
+
     Returns
     -------
     dict
@@ -292,13 +319,15 @@ def canonical_shape(shape: np.ndarray, tie_rtol: float = MODE_TIE_RTOL) -> np.nd
     Parameters
     ----------
     shape : ndarray (n_dof,) or (n_dof, n_modes), complex
-        Eigenvector(s), any scaling.
+        Eigenvector(s), any scaling, in the unit of the coordinates (m, rad).
     tie_rtol : float
-        Relative tolerance for equal moduli [-].
+        Relative tolerance for equal moduli [-], >= 0 (default :data:`MODE_TIE_RTOL`).
 
     Returns
     -------
-    ndarray, same shape, complex: the normalised shape(s) (largest modulus 1 up to ``tie_rtol``).
+    ndarray
+        Complex, same shape as ``shape``: the normalised shape(s), relative to the reference
+        component [-] (largest modulus 1 up to ``tie_rtol``).
     """
     s = np.asarray(shape, complex)
     one = s.ndim == 1
@@ -315,6 +344,19 @@ def mode_clusters(f_n_Hz: np.ndarray, rtol: float = MODE_CLUSTER_RTOL) -> np.nda
 
     Consecutive modes (sorted by frequency) whose natural frequencies differ by less than
     ``rtol`` times the higher one share a cluster; a well-separated mode is a cluster alone.
+
+    Parameters
+    ----------
+    f_n_Hz : ndarray (n_modes,)
+        Natural frequencies [Hz], sorted ascending.
+    rtol : float
+        Relative frequency difference [-] below which two consecutive modes share a cluster
+        (default :data:`MODE_CLUSTER_RTOL`).
+
+    Returns
+    -------
+    ndarray of int (n_modes,)
+        1-based cluster number of each mode [-].
     """
     f = np.asarray(f_n_Hz, float)
     if f.size == 0:
@@ -331,6 +373,12 @@ def modal_analysis(p: VehicleParams) -> dict[str, np.ndarray]:
     phase fixed by a documented rule), near-equal frequencies are grouped by
     :func:`mode_clusters`, and eigenvalues whose imaginary part is below ``1e-9`` of their
     modulus are real (overdamped).
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units: masses [kg], inertia [kg m^2], stiffnesses [N/m], damping
+        [N s/m], lever arms ``L`` [m], forward positive).
 
     Returns
     -------

@@ -30,7 +30,21 @@ the uncertainty and identification pages)."""
 
 
 def pct_diff(ours, theirs) -> float:
-    """``100 (ours - theirs) / theirs`` [%]; NaN when ``theirs`` is missing or zero."""
+    """``100 (ours - theirs) / theirs`` [%]; NaN when ``theirs`` is missing or zero.
+
+    Parameters
+    ----------
+    ours : float or None
+        Our value, in any unit (the same as ``theirs``); ``None`` gives NaN.
+    theirs : float or None
+        The reference (printed) value, same unit as ``ours``; ``None``, zero or non-finite
+        gives NaN.
+
+    Returns
+    -------
+    float
+        Relative difference [%].
+    """
     if theirs is None or ours is None:
         return math.nan
     theirs = float(theirs)
@@ -45,13 +59,38 @@ def _finite(values: Iterable[float]) -> np.ndarray:
 
 
 def worst_pct(values_pct: Iterable[float]) -> float:
-    """Largest magnitude among the finite differences [%] (NaN when there are none)."""
+    """Largest magnitude among the finite differences [%] (NaN when there are none).
+
+    Parameters
+    ----------
+    values_pct : iterable of float
+        Relative differences [%]; NaN and infinite entries are ignored.
+
+    Returns
+    -------
+    float
+        Largest ``|value|`` [%], or NaN if no entry is finite.
+    """
     a = _finite(values_pct)
     return float(np.abs(a).max()) if a.size else math.nan
 
 
 def pct_range(values_pct: Iterable[float], digits: int = 1) -> str:
-    """``'-5.2 to +3.1 %'``: the smallest and largest finite difference, signed."""
+    """``'-5.2 to +3.1 %'``: the smallest and largest finite difference, signed.
+
+    Parameters
+    ----------
+    values_pct : iterable of float
+        Relative differences [%]; NaN and infinite entries are ignored.
+    digits : int
+        Decimals printed (an integer >= 0; default 1).
+
+    Returns
+    -------
+    str
+        ``'lo to hi %'``, a single ``'x %'`` when both round to the same value, or
+        ``'no comparable values'`` when no entry is finite.
+    """
     a = _finite(values_pct)
     if not a.size:
         return "no comparable values"
@@ -62,7 +101,19 @@ def pct_range(values_pct: Iterable[float], digits: int = 1) -> str:
 
 
 def within_text(values_pct: Iterable[float]) -> str:
-    """``'within 6 %'``: the worst magnitude rounded up to a whole percent (never stronger)."""
+    """``'within 6 %'``: the worst magnitude rounded up to a whole percent (never stronger).
+
+    Parameters
+    ----------
+    values_pct : iterable of float
+        Relative differences [%]; NaN and infinite entries are ignored.
+
+    Returns
+    -------
+    str
+        ``'within N %'`` with ``N >= 1`` the worst magnitude rounded up, or
+        ``'not comparable'`` when no entry is finite.
+    """
     w = worst_pct(values_pct)
     if not math.isfinite(w):
         return "not comparable"
@@ -70,7 +121,20 @@ def within_text(values_pct: Iterable[float]) -> str:
 
 
 def reproduced(values_pct: Iterable[float], tol_pct: float = REPRODUCED_PCT) -> bool:
-    """True when every finite difference has magnitude at most ``tol_pct`` [%]."""
+    """True when every finite difference has magnitude at most ``tol_pct`` [%].
+
+    Parameters
+    ----------
+    values_pct : iterable of float
+        Relative differences [%]; NaN and infinite entries are ignored.
+    tol_pct : float
+        Largest allowed magnitude [%] (default :data:`REPRODUCED_PCT`).
+
+    Returns
+    -------
+    bool
+        False also when no entry is finite.
+    """
     w = worst_pct(values_pct)
     return bool(math.isfinite(w) and w <= tol_pct)
 
@@ -81,6 +145,19 @@ def size_word(values_pct: Iterable[float], tol_pct: float = REPRODUCED_PCT) -> s
     ``'of the printed size (within 6 %)'`` when :func:`reproduced`;
     ``'smaller in magnitude (-29.1 to -23.0 %)'`` or ``'larger in magnitude (...)'`` when every
     difference is beyond ``tol_pct`` on one side; otherwise ``'mixed (...)'``.
+
+    Parameters
+    ----------
+    values_pct : iterable of float
+        Relative differences [%]; NaN and infinite entries are ignored.
+    tol_pct : float
+        Largest magnitude [%] still called "of the printed size" (default
+        :data:`REPRODUCED_PCT`).
+
+    Returns
+    -------
+    str
+        The phrase, or ``'not comparable'`` when no entry is finite.
     """
     a = _finite(values_pct)
     if not a.size:
@@ -99,9 +176,19 @@ def limit_word(values, limit: float, unit: str = "g") -> str:
 
     Parameters
     ----------
-    values : mapping speed [km/h] -> peak (same unit as ``limit``)
+    values : mapping of float to float or None
+        Peak value (same unit as ``limit``) by speed [km/h]; ``None`` peaks are never over.
     limit : float
-        The limit (e.g. 4.0 for 4 g).
+        The limit, in the unit named by ``unit`` (e.g. 4.0 for 4 g); a peak at or above it is
+        over the limit.
+    unit : str
+        Unit printed after the limit (default ``'g'``); text only, no conversion is done.
+
+    Returns
+    -------
+    str
+        ``'below L unit at every speed run'``, ``'at or above L unit at v1, v2 km/h'``, or
+        ``'no runs'`` for an empty mapping.
     """
     over = [v for v, x in values.items() if x is not None and x >= limit]
     if not values:
@@ -113,7 +200,18 @@ def limit_word(values, limit: float, unit: str = "g") -> str:
 
 
 def speed_text(v_kmh: float) -> str:
-    """A speed [km/h] as the book prints it (no trailing zeros)."""
+    """A speed [km/h] as the book prints it (no trailing zeros).
+
+    Parameters
+    ----------
+    v_kmh : float
+        Speed [km/h].
+
+    Returns
+    -------
+    str
+        The speed formatted with ``'g'`` (e.g. ``'40'``, ``'12.5'``).
+    """
     return f"{float(v_kmh):g}"
 
 
@@ -131,13 +229,16 @@ def compare_printed(runs: Sequence[Mapping], printed: Mapping[float, Mapping[str
     runs : sequence of dict
         Saved run metrics (``speed_kmh`` [km/h], ``hull_accel_min``/``max`` [m/s^2],
         ``settling_time`` [s] and ``contact.lift_off``), sorted by speed.
-    printed : mapping speed [km/h] -> {key: value}
-        The article's values at the speeds it prints.
+    printed : mapping of float to mapping of str to float
+        The article's values by speed [km/h]: ``{key: value}`` with the keys of ``runs``
+        (``hull_accel_min``/``max`` [m/s^2], ``settling_time`` [s]); speeds it does not print
+        get no article value.
 
     Returns
     -------
-    pandas.DataFrame indexed by ``speed [km/h]`` and ``quantity``, columns ``article``,
-    ``ours``, ``difference [%]`` (:func:`pct_diff`) and ``a wheel lifts off (ours)``.
+    pandas.DataFrame
+        Indexed by ``speed [km/h]`` and ``quantity``, columns ``article``, ``ours``,
+        ``difference [%]`` (:func:`pct_diff`) and ``a wheel lifts off (ours)``.
     """
     rows = []
     for r in runs:

@@ -47,7 +47,22 @@ N_BAND = (0.011, 2.83)
 def gd_n0(road_class: "str | float") -> float:
     """``Gd(n0)`` [m^3] of an ISO 8608 class letter (``'A'`` to ``'H'``) or a value passed through.
 
-    Raises ``ValueError`` naming ``road_class`` for an unknown letter or a non-positive value.
+    Class values from ISO 8608 (the geometric mean of each class range, :data:`ISO8608_CLASSES`).
+
+    Parameters
+    ----------
+    road_class : 'A'..'H' or float
+        ISO 8608 class letter (case-insensitive), or ``Gd(n0)`` [m^3], finite and > 0.
+
+    Returns
+    -------
+    float
+        ``Gd(n0)`` [m^3] at ``n0 = 0.1`` cycles/m.
+
+    Raises
+    ------
+    ValueError
+        Naming ``road_class``, for an unknown letter or a non-positive value.
     """
     if isinstance(road_class, str):
         key = road_class.strip().upper()
@@ -66,7 +81,24 @@ def gd_n0(road_class: "str | float") -> float:
 
 
 def road_psd(n, road_class: "str | float", w: float = WAVINESS) -> np.ndarray:
-    """One-sided displacement PSD ``Gd(n) = Gd(n0) (n/n0)^-w`` [m^3] at ``n`` [cycles/m] > 0."""
+    """One-sided displacement PSD ``Gd(n) = Gd(n0) (n/n0)^-w`` [m^3] at ``n`` [cycles/m] > 0.
+
+    The ISO 8608 fit of the module docstring.
+
+    Parameters
+    ----------
+    n : array_like
+        Spatial frequency [cycles/m], every value > 0.
+    road_class : 'A'..'H' or float
+        ISO 8608 class letter (case-insensitive), or ``Gd(n0)`` [m^3], finite and > 0.
+    w : float
+        Waviness exponent [-] (ISO 8608: 2, :data:`WAVINESS`).
+
+    Returns
+    -------
+    ndarray
+        ``Gd(n)`` [m^3] (m^2 per cycle/m), same shape as ``n``.
+    """
     n = np.asarray(n, float)
     if np.any(~(n > 0)):
         raise ValueError("n: spatial frequencies must be > 0 cycles/m")
@@ -93,6 +125,21 @@ def profile_variance(road_class: "str | float", n_min: float = N_BAND[0],
     """Variance [m^2] of the height in a band: ``int_{n_min}^{n_max} Gd(n) dn`` (closed form).
 
     For ``w = 2``: ``Gd(n0) n0^2 (1/n_min - 1/n_max)``.
+
+    Parameters
+    ----------
+    road_class : 'A'..'H' or float
+        ISO 8608 class letter (case-insensitive), or ``Gd(n0)`` [m^3], finite and > 0.
+    n_min, n_max : float
+        Band of spatial frequencies [cycles/m], finite, ``0 < n_min < n_max`` (default the
+        ISO 8608 band 0.011..2.83).
+    w : float
+        Waviness exponent [-] (ISO 8608: 2, :data:`WAVINESS`).
+
+    Returns
+    -------
+    float
+        Variance of the height [m^2].
     """
     _check_band(n_min, n_max)
     return float(_psd_integral(gd_n0(road_class), n_min, n_max, w))
@@ -107,7 +154,7 @@ def iso8608_profile(road_class: "str | float", length: float = 200.0, dx: float 
     Parameters
     ----------
     road_class : 'A'..'H' or float
-        ISO 8608 class, or ``Gd(n0)`` in m^3.
+        ISO 8608 class letter (case-insensitive), or ``Gd(n0)`` [m^3], finite and > 0.
     length : float
         Profile length [m]; also its period and the inverse of the harmonic spacing.
     dx : float
@@ -116,21 +163,23 @@ def iso8608_profile(road_class: "str | float", length: float = 200.0, dx: float 
         ``n`` by about ``sinc^2(n dx)`` (1.1 % in amplitude at n = 2.83 cycles/m for dx = 2 cm).
         Must resolve the band: ``dx <= 1 / (2 n_max)``.
     seed : int
-        Seed of the random phases (``numpy.random.default_rng``); fixed seed, same profile.
+        Seed of the random phases (``numpy.random.default_rng``), an integer >= 0; fixed
+        seed, same profile.
     n_min, n_max : float
         Band of spatial frequencies [cycles/m] (default: the ISO 8608 band 0.011..2.83).
     w : float
-        Waviness exponent (ISO 8608: 2).
+        Waviness exponent [-] (ISO 8608: 2, :data:`WAVINESS`).
     taper : float
         Length [m] of a raised-cosine ramp from 0 at both ends (0: none; the ISO PSD is exact
         only without it), so that a vehicle can start on level ground.
     repeat : int
-        Number of periods laid end to end (the road is ``repeat * length`` long; the taper, if
+        Number of periods laid end to end, an integer >= 1 (the road is ``repeat * length`` long; the taper, if
         any, applies to the ends of the whole road).  A response measured over exactly one
         period in steady state then has the mean square of the spectral sum, with no
         cross terms between harmonics.
     name : str, optional
-        Default ``'iso8608-<class>-seed<seed>'``.
+        Name of the profile, free text used in messages and outputs (default
+        ``'iso8608-<class>-seed<seed>'``).
 
     Returns
     -------
@@ -201,7 +250,8 @@ def psd_estimate(profile: "RoadProfile | np.ndarray", dx: float | None = None,
         Welch segment length [m] (Hann window, 50 % overlap, mean removed); the resolution is
         ``1/segment_length`` cycles/m.
     **welch_kw
-        Passed to :func:`scipy.signal.welch` (e.g. ``window``, ``noverlap``).
+        Passed to :func:`scipy.signal.welch` (e.g. ``window``, ``noverlap`` in samples);
+        ``fs`` and ``nperseg`` are set here and may not be given.
 
     Returns
     -------
@@ -240,6 +290,23 @@ def fit_gd_n0(n, G, n_min: float = N_BAND[0], n_max: float = N_BAND[1],
 
     Fits ``log G = log Gd(n0) - w log(n/n0)`` over ``n_min <= n <= n_max``, i.e. returns the
     geometric mean of ``G (n/n0)^w`` there.
+
+    Parameters
+    ----------
+    n : array_like
+        Spatial frequency [cycles/m].
+    G : array_like
+        One-sided displacement PSD [m^3] at ``n``; values <= 0 are ignored.
+    n_min, n_max : float
+        Fitting band [cycles/m] (default the ISO 8608 band 0.011..2.83); it must hold at least
+        two positive PSD values.
+    w : float
+        Waviness exponent [-] (ISO 8608: 2, :data:`WAVINESS`).
+
+    Returns
+    -------
+    float
+        Fitted ``Gd(n0)`` [m^3].
     """
     n = np.asarray(n, float)
     G = np.asarray(G, float)
@@ -252,7 +319,18 @@ def fit_gd_n0(n, G, n_min: float = N_BAND[0], n_max: float = N_BAND[1],
 
 def classify(gd: float) -> str:
     """ISO 8608 class letter of a fitted ``Gd(n0)`` [m^3] (class limits: a factor 2 either side
-    of the class values; below A is 'A', above H is 'H')."""
+    of the class values; below A is 'A', above H is 'H').
+
+    Parameters
+    ----------
+    gd : float
+        ``Gd(n0)`` [m^3], finite and > 0.
+
+    Returns
+    -------
+    str
+        Class letter ``'A'`` to ``'H'``.
+    """
     if not (math.isfinite(gd) and gd > 0):
         raise ValueError(f"gd: got {gd!r} m^3; allowed: finite and > 0")
     letters = list(ISO8608_CLASSES)
@@ -261,7 +339,23 @@ def classify(gd: float) -> str:
 
 
 def classes(letters: Iterable[str] = "ABCDEFGH") -> list[str]:
-    """Validated list of class letters (helper for loops over classes)."""
+    """Validated list of class letters (helper for loops over classes).
+
+    Parameters
+    ----------
+    letters : iterable of str
+        ISO 8608 class letters, each ``'A'`` to ``'H'`` (case-insensitive; default all eight).
+
+    Returns
+    -------
+    list of str
+        The letters in upper case, in the given order.
+
+    Raises
+    ------
+    ValueError
+        Naming ``road_class``, for an unknown letter.
+    """
     out = []
     for c in letters:
         gd_n0(c)

@@ -89,7 +89,26 @@ def settling_table(p: VehicleParams, road: RoadProfile,
                    dt: float = 1e-3):
     """Settling times of one parameter set under every definition, beside the article's.
 
-    All speeds in one batched simulation.
+    All speeds in one batched simulation; the settling times are those of
+    :func:`trackmodel.metrics.settling_time` (final value 0), the targets those of the article's
+    Table 1.
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
+    road : RoadProfile
+        Road height over distance [m] (the article's hill, for a comparison with Table 1).
+    speeds_kmh : sequence of float
+        Speeds [km/h], > 0 (default Table 1's 10, 25, 30, 40 km/h).
+    definitions : sequence of SettlingDefinition
+        Definitions to evaluate (default :data:`DEFINITIONS`).
+    target : sequence of float
+        Settling times to compare with [s], one per speed (default Table 1's).
+    t_end : float
+        Simulated time [s], > 0 (default 10 s).
+    dt : float
+        Output step [s], > 0 (default 1 ms).
 
     Returns
     -------
@@ -126,7 +145,23 @@ def settling_table(p: VehicleParams, road: RoadProfile,
 
 def study(sets: dict[str, tuple[VehicleParams, RoadProfile]], **kw):
     """:func:`settling_table` for several (label -> (params, road)) cases, stacked, with the
-    article's row first."""
+    article's row first.
+
+    Parameters
+    ----------
+    sets : dict of str to (VehicleParams, RoadProfile)
+        Case label -> parameter set (SI units) and road height over distance [m].
+    **kw
+        Keyword arguments of :func:`settling_table` (``speeds_kmh`` [km/h], ``definitions``,
+        ``target`` [s], ``t_end`` [s], ``dt`` [s]).
+
+    Returns
+    -------
+    pandas.DataFrame
+        A first row ``set = 'article (Table 1)'``, ``definition = 'undefined'`` with the printed
+        settling times [s], then the rows of :func:`settling_table` for each case, with a
+        ``set`` column holding its label.
+    """
     import pandas as pd
 
     art = {"set": "article (Table 1)", "definition": "undefined"}
@@ -142,6 +177,15 @@ def study(sets: dict[str, tuple[VehicleParams, RoadProfile]], **kw):
 def verdict(table, tolerance_pct: float = 10.0) -> dict:
     """The definition that comes closest, and whether any reproduces all four numbers within
     ``tolerance_pct`` without a fitted constant.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        A table of :func:`settling_table` or :func:`study` (the ``'undefined'`` article row is
+        skipped).
+    tolerance_pct : float
+        Largest relative error [%] at every speed for a definition to count as reproducing the
+        article (default 10 %).
 
     Returns
     -------
