@@ -118,6 +118,12 @@ def _w(f: float) -> float:
 def sections(weighting: str) -> list[Section]:
     """The analog sections of a weighting: ``'Wk'``, ``'Wd'`` or ``'absorbed'`` (Pradko-Lee).
 
+    Parameters
+    ----------
+    weighting : {'Wk', 'Wd', 'absorbed'}
+        ISO 2631-1 Annex A weighting (``'Wk'`` vertical, ``'Wd'`` horizontal; s in rad/s), or
+        the Pradko-Lee absorbed-power filter (input in ft/s^2).
+
     Returns
     -------
     list of Section
@@ -162,8 +168,18 @@ def _check_name(weighting: str) -> None:
 def frequency_response(weighting: str, f) -> np.ndarray:
     """Complex analog response ``H(j 2 pi f)`` of a weighting at frequencies ``f`` [Hz].
 
-    ``weighting``: ``'Wk'``, ``'Wd'`` (ISO 2631-1 Annex A, dimensionless) or ``'absorbed'``
-    (Pradko-Lee, W per (ft/s^2)^2 when squared).
+    Parameters
+    ----------
+    weighting : {'Wk', 'Wd', 'absorbed'}
+        ``'Wk'``, ``'Wd'`` (ISO 2631-1 Annex A, dimensionless) or ``'absorbed'``
+        (Pradko-Lee, W per (ft/s^2)^2 when squared).
+    f : array_like
+        Frequency [Hz].
+
+    Returns
+    -------
+    ndarray
+        Complex response, same shape as ``f`` ([-] for ``'Wk'``/``'Wd'``).
     """
     _check_name(weighting)
     w = 2.0 * np.pi * np.asarray(f, float)
@@ -174,14 +190,39 @@ def frequency_response(weighting: str, f) -> np.ndarray:
 
 
 def weighting_gain(weighting: str, f) -> np.ndarray:
-    """``|W(j 2 pi f)|`` of an ISO 2631-1 weighting (``'Wk'`` or ``'Wd'``) at ``f`` [Hz]."""
+    """``|W(j 2 pi f)|`` of an ISO 2631-1 weighting (``'Wk'`` or ``'Wd'``) at ``f`` [Hz].
+
+    Parameters
+    ----------
+    weighting : {'Wk', 'Wd', 'absorbed'}
+        ISO 2631-1 Annex A weighting (``'absorbed'`` is accepted too and gives the modulus of
+        the Pradko-Lee filter, see :func:`frequency_response`).
+    f : array_like
+        Frequency [Hz].
+
+    Returns
+    -------
+    ndarray
+        Gain [-], same shape as ``f``.
+    """
     return np.abs(frequency_response(weighting, f))
 
 
 def absorbed_power_gain(f) -> np.ndarray:
     """Absorbed power per unit mean-square acceleration at ``f`` [Hz]: ``|H_ap(j 2 pi f)|^2
     FT_PER_M^2`` [W per (m/s^2)^2].  A sine of amplitude ``A`` m/s^2 absorbs ``gain A^2 / 2`` W;
-    a random acceleration of one-sided PSD ``S_a(f)`` absorbs ``int gain S_a df``."""
+    a random acceleration of one-sided PSD ``S_a(f)`` absorbs ``int gain S_a df``.
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency [Hz].
+
+    Returns
+    -------
+    ndarray
+        Gain [W per (m/s^2)^2], same shape as ``f``.
+    """
     return np.abs(frequency_response("absorbed", f)) ** 2 * FT_PER_M ** 2
 
 
@@ -217,10 +258,12 @@ def apply_filter(a, fs: float, weighting: str, method: str = "fft",
     Parameters
     ----------
     a : array_like (..., n_t)
-        Signal(s), time on the last axis, sampled at ``fs``.
+        Signal(s), time on the last axis, sampled at ``fs``: acceleration [m/s^2] for
+        ``'Wk'``/``'Wd'``, [ft/s^2] for ``'absorbed'`` (at least 2 samples, all finite).
     fs : float
-        Sampling rate [Hz].
+        Sampling rate [Hz], finite and > 0.
     weighting : {'Wk', 'Wd', 'absorbed'}
+        ISO 2631-1 Annex A weighting, or the Pradko-Lee absorbed-power filter.
     method : {'fft', 'bilinear'}
         Discretisation (module docstring): frequency-domain filtering with the exact analog
         response (default), or a pre-warped bilinear IIR cascade.
@@ -266,7 +309,27 @@ def apply_filter(a, fs: float, weighting: str, method: str = "fft",
 def weighted(a, fs: float, weighting: str = "Wk", method: str = "fft",
              periodic: bool = False) -> np.ndarray:
     """Frequency-weighted acceleration ``a_w(t)`` [m/s^2] (ISO 2631-1 Annex A); see
-    :func:`apply_filter` for the arguments."""
+    :func:`apply_filter` for the arguments.
+
+    Parameters
+    ----------
+    a : array_like (..., n_t)
+        Acceleration [m/s^2], time on the last axis (at least 2 samples, all finite).
+    fs : float
+        Sampling rate [Hz], finite and > 0.
+    weighting : {'Wk', 'Wd'}
+        ISO 2631-1 Annex A weighting: ``'Wk'`` vertical (default), ``'Wd'`` horizontal.
+    method : {'fft', 'bilinear'}
+        Discretisation of the analog filter (module docstring; default ``'fft'``).
+    periodic : bool
+        ``fft`` only: treat the record as one period (no zero padding, no start-up transient;
+        default False).
+
+    Returns
+    -------
+    ndarray (..., n_t)
+        Weighted acceleration [m/s^2].
+    """
     _weighting_constants(weighting)
     return apply_filter(a, fs, weighting, method, periodic)
 
@@ -284,11 +347,16 @@ def weighted_rms(a, fs: float, weighting: str = "Wk", method: str = "fft",
     Parameters
     ----------
     a : array_like (..., n_t)
-        Acceleration [m/s^2], time on the last axis.
+        Acceleration [m/s^2], time on the last axis (at least 2 samples, all finite).
     fs : float
-        Sampling rate [Hz].
+        Sampling rate [Hz], finite and > 0.
     weighting : {'Wk', 'Wd'}
-    method, periodic : see :func:`apply_filter`.
+        ISO 2631-1 Annex A weighting: ``'Wk'`` vertical (default), ``'Wd'`` horizontal.
+    method : {'fft', 'bilinear'}
+        Discretisation of the analog filter (module docstring; default ``'fft'``).
+    periodic : bool
+        ``fft`` only: treat the record as one period (no zero padding, no start-up transient;
+        default False).
 
     Returns
     -------
@@ -311,7 +379,13 @@ def running_rms(a_w, fs: float, tau: float = 1.0) -> np.ndarray:
     fs : float
         Sampling rate [Hz].
     tau : float
-        Integration time [s]; ISO 2631-1 recommends 1 s.
+        Integration time [s]; ISO 2631-1 recommends 1 s.  Between one sample and the record
+        length.
+
+    Returns
+    -------
+    ndarray (..., n_t - round(tau fs) + 1)
+        Running RMS [m/s^2].
     """
     a_w, fs = _check_signal(a_w, fs, "a_w")
     if not (math.isfinite(tau) and tau > 0):
@@ -329,7 +403,29 @@ def running_rms(a_w, fs: float, tau: float = 1.0) -> np.ndarray:
 def mtvv(a, fs: float, weighting: str = "Wk", tau: float = 1.0, method: str = "fft",
          periodic: bool = False) -> np.ndarray:
     """Maximum transient vibration value, ISO 2631-1 eq. (3): the largest running RMS
-    (``tau`` = 1 s) of the weighted acceleration [m/s^2]."""
+    (``tau`` = 1 s) of the weighted acceleration [m/s^2].
+
+    Parameters
+    ----------
+    a : array_like (..., n_t)
+        Acceleration [m/s^2], time on the last axis (at least 2 samples, all finite).
+    fs : float
+        Sampling rate [Hz], finite and > 0.
+    weighting : {'Wk', 'Wd'}
+        ISO 2631-1 Annex A weighting: ``'Wk'`` vertical (default), ``'Wd'`` horizontal.
+    tau : float
+        Integration time of the running RMS [s] (default 1 s, as ISO 2631-1 recommends).
+    method : {'fft', 'bilinear'}
+        Discretisation of the analog filter (module docstring; default ``'fft'``).
+    periodic : bool
+        ``fft`` only: treat the record as one period (no zero padding, no start-up transient;
+        default False).
+
+    Returns
+    -------
+    ndarray (...)
+        MTVV [m/s^2] per signal.
+    """
     aw = weighted(a, fs, weighting, method, periodic)
     return running_rms(aw, fs, tau).max(axis=-1)
 
@@ -339,6 +435,25 @@ def crest_factor(a, fs: float, weighting: str = "Wk", method: str = "fft",
     """Crest factor (ISO 2631-1 clause 6.2.1): max ``|a_w|`` over the weighted RMS [-].
 
     ISO 2631-1 says the basic (RMS) method is normally sufficient for crest factors up to 9.
+
+    Parameters
+    ----------
+    a : array_like (..., n_t)
+        Acceleration [m/s^2], time on the last axis (at least 2 samples, all finite).
+    fs : float
+        Sampling rate [Hz], finite and > 0.
+    weighting : {'Wk', 'Wd'}
+        ISO 2631-1 Annex A weighting: ``'Wk'`` vertical (default), ``'Wd'`` horizontal.
+    method : {'fft', 'bilinear'}
+        Discretisation of the analog filter (module docstring; default ``'fft'``).
+    periodic : bool
+        ``fft`` only: treat the record as one period (no zero padding, no start-up transient;
+        default False).
+
+    Returns
+    -------
+    ndarray (...)
+        Crest factor [-] per signal (inf or NaN for a zero signal).
     """
     aw = weighted(a, fs, weighting, method, periodic)
     r = _rms(aw)
@@ -351,6 +466,25 @@ def vdv(a, fs: float, weighting: str = "Wk", method: str = "fft",
     """Fourth-power vibration dose value, ISO 2631-1 eq. (5) [m/s^1.75].
 
     ``VDV = [ int_0^T a_w(t)^4 dt ]^(1/4)`` (rectangle rule over the samples).
+
+    Parameters
+    ----------
+    a : array_like (..., n_t)
+        Acceleration [m/s^2], time on the last axis (at least 2 samples, all finite).
+    fs : float
+        Sampling rate [Hz], finite and > 0.
+    weighting : {'Wk', 'Wd'}
+        ISO 2631-1 Annex A weighting: ``'Wk'`` vertical (default), ``'Wd'`` horizontal.
+    method : {'fft', 'bilinear'}
+        Discretisation of the analog filter (module docstring; default ``'fft'``).
+    periodic : bool
+        ``fft`` only: treat the record as one period (no zero padding, no start-up transient;
+        default False).
+
+    Returns
+    -------
+    ndarray (...)
+        VDV [m/s^1.75] per signal.
     """
     aw = weighted(a, fs, weighting, method, periodic)
     _, fs = _check_signal(aw, fs)
@@ -369,8 +503,12 @@ def absorbed_power(a, fs: float, method: str = "fft", periodic: bool = False) ->
     a : array_like (..., n_t)
         Vertical acceleration [m/s^2] (at the driver: see :func:`driver_accel`).
     fs : float
-        Sampling rate [Hz].
-    method, periodic : see :func:`apply_filter`.
+        Sampling rate [Hz], finite and > 0.
+    method : {'fft', 'bilinear'}
+        Discretisation of the analog filter (module docstring; default ``'fft'``).
+    periodic : bool
+        ``fft`` only: treat the record as one period (no zero padding, no start-up transient;
+        default False).
 
     Returns
     -------
@@ -395,7 +533,12 @@ def driver_accel(y_o_ddot, theta_ddot, x_d: float = DRIVER_X_M) -> np.ndarray:
     theta_ddot : array_like
         Hull pitch acceleration [rad/s^2], broadcastable with ``y_o_ddot``.
     x_d : float
-        Distance ahead of the centroid [m] (default :data:`DRIVER_X_M`, an assumption).
+        Distance ahead of the centroid [m], finite (default :data:`DRIVER_X_M`, an assumption).
+
+    Returns
+    -------
+    ndarray
+        Vertical acceleration at ``x_d`` [m/s^2], the broadcast shape of the inputs.
     """
     try:
         x = float(x_d)
