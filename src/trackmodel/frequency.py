@@ -72,6 +72,12 @@ def modes(params: "VehicleParams | str | None" = None) -> dict:
     ``M |shape|^2``) and ``energy`` (n_dof=7, n_modes) those shares
     (rows: hull bounce, hull pitch, wheels 1..5).
 
+    Parameters
+    ----------
+    params : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+
     Returns
     -------
     dict
@@ -112,6 +118,17 @@ def mode_table(params: "VehicleParams | str | None" = None) -> pd.DataFrame:
     kinetic energy, listed in coordinate order, not by share: equal shares, as those of two
     symmetric stations, then give the same text on every machine) and ``in_cluster`` (how many
     modes its cluster holds).
+
+    Parameters
+    ----------
+    params : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per oscillatory mode, with the columns above.
     """
     m = modes(params)
     e = m["energy"]
@@ -132,6 +149,18 @@ def mode_shape_on_vehicle(params: "VehicleParams | str | None" = None, mode: int
     component, the first of the largest moduli, becomes exactly 1) and its real part is drawn, scaled so that the largest vertical displacement on the drawing (hull
     ends or wheels) is ``scale`` [m].  The hull is rigid: its height at ``x`` is
     ``y_o + x theta``.
+
+    Parameters
+    ----------
+    params : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+    mode : int
+        Index of the oscillatory mode, 0-based in ascending frequency (``0..n_modes - 1``).
+    scale : float
+        Largest vertical displacement on the drawing [m], finite and > 0 (default 0.3 m).
+    half_length : float
+        Half the hull length drawn [m] (default :data:`HULL_HALF_LENGTH_M`).
 
     Returns
     -------
@@ -183,6 +212,8 @@ def station_responses(params, f, outputs: Sequence[str] = ("y_o_ddot",)) -> np.n
     Parameters
     ----------
     params : VehicleParams, name, or sequence of them
+        Parameter set(s) (see :func:`trackmodel.params.load_params`; SI units); ``None`` for
+        the reference set.
     f : array_like (n_f,)
         Frequencies [Hz], >= 0.
     outputs : sequence of str
@@ -270,19 +301,24 @@ def transmissibility(params, f, speed_mps, output: str = "y_o_ddot",
     Parameters
     ----------
     params : VehicleParams, name, or sequence of them
+        Parameter set(s) (see :func:`trackmodel.params.load_params`; SI units); ``None`` for
+        the reference set.
     f : array_like (n_f,)
-        Frequencies [Hz].
+        Frequencies [Hz], >= 0.
     speed_mps : float or array (n_V,)
-        Speeds [m/s].
+        Speeds [m/s], finite and > 0.
     output : str
-        Output name (default hull vertical acceleration, (m/s^2) per m of road height).
+        Output name of :data:`trackmodel.model.OUTPUT_NAMES` (default ``'y_o_ddot'``, hull
+        vertical acceleration, (m/s^2) per m of road height); must be ``'y_o_ddot'`` when
+        ``x_d`` is given.
     x_d : float, optional
-        If given, the acceleration at ``x_d`` m ahead of the centroid
+        If given, the acceleration at ``x_d`` [m] ahead of the centroid
         (``y_o'' + x_d theta''``, :func:`trackmodel.comfort.driver_accel`).
 
     Returns
     -------
-    ndarray (n_params, n_V, n_f), complex
+    ndarray (n_params, n_V, n_f)
+        Complex response, in output unit per metre of road height (e.g. (m/s^2)/m).
     """
     plist = _plist(params)
     f = _check_freq(f)
@@ -326,7 +362,9 @@ class SpectralRide:
     Parameters
     ----------
     params : sequence of VehicleParams
-    road_class : 'A'..'H' or Gd(n0) [m^3]
+        Parameter sets (SI units; a single set, name or ``None`` is accepted too).
+    road_class : 'A'..'H' or float
+        ISO 8608 class letter, or ``Gd(n0)`` [m^3] > 0 (default ``'D'``).
     v_range : (v_lo, v_hi)
         Speeds [m/s] the grid must serve.
     x_d : float or None
@@ -334,7 +372,9 @@ class SpectralRide:
     n_band : (n_min, n_max)
         Spatial-frequency band [cycles/m] (default the ISO 8608 band).
     n_per_decade : int
-        Frequency-grid density.
+        Frequency-grid density [points per decade] (default 400).
+    output : str
+        Output name (default ``'y_o_ddot'``; must be ``'y_o_ddot'`` when ``x_d`` is given).
     """
 
     params: list
@@ -426,6 +466,29 @@ def spectral_ride(params, speed_mps, road_class: "str | float" = "D",
                   n_band: tuple = N_BAND, n_per_decade: int = 400) -> np.ndarray:
     """Ride metric on an ISO 8608 road by the spectral route (module docstring).
 
+    Parameters
+    ----------
+    params : VehicleParams, name, or sequence of them
+        Parameter set(s) (see :func:`trackmodel.params.load_params`; SI units); ``None`` for
+        the reference set.
+    speed_mps : float or array (n_V,)
+        Speeds [m/s], finite and > 0.
+    road_class : 'A'..'H' or float
+        ISO 8608 class letter, or ``Gd(n0)`` [m^3] > 0 (default ``'D'``).
+    weighting : {'absorbed', None, 'Wk', 'Wd'}
+        ``'absorbed'`` (default): Pradko-Lee absorbed power; ``None``: unweighted RMS; ``'Wk'``
+        or ``'Wd'``: ISO 2631-1 weighted RMS.
+    x_d : float, optional
+        Driver position ahead of the hull centroid [m]; the acceleration there is
+        ``y_o'' + x_d theta''`` (:func:`trackmodel.comfort.driver_accel`).  ``None`` (default):
+        the centroid, ``y_o_ddot``.
+    n_band : (float, float)
+        Spatial-frequency band ``(n_min, n_max)`` [cycles/m], ``0 < n_min < n_max`` (default the
+        ISO 8608 band 0.011..2.83).
+    n_per_decade : int
+        Frequency-grid density [points per decade], an integer >= 1 (default 400, module
+        docstring).
+
     Returns
     -------
     ndarray (n_params, n_V)
@@ -449,6 +512,33 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
     ``[v_min, v_max]`` brackets the first crossing for every parameter set at once; a batched
     Illinois (safeguarded false position) iteration then refines each to ``xtol`` m/s
     (:func:`trackmodel.validity.first_crossing`).
+
+    Parameters
+    ----------
+    params : VehicleParams, name, or sequence of them
+        Parameter set(s) (see :func:`trackmodel.params.load_params`; SI units); ``None`` for
+        the reference set.
+    road_class : 'A'..'H' or float
+        ISO 8608 class letter, or ``Gd(n0)`` [m^3] > 0 (default ``'D'``).
+    limit_w : float
+        Absorbed-power limit [W], finite and > 0 (default :data:`trackmodel.comfort.RIDE_LIMIT_W`,
+        6 W).
+    x_d : float, optional
+        Driver position ahead of the hull centroid [m]; the acceleration there is
+        ``y_o'' + x_d theta''`` (:func:`trackmodel.comfort.driver_accel`).  ``None`` (default):
+        the centroid, ``y_o_ddot``.
+    v_min, v_max : float
+        Speed range [m/s], ``0 < v_min < v_max`` (default 1 to 150 km/h).
+    n_sweep : int
+        Number of sweep speeds (geometric spacing), an integer >= 2 (default 40).
+    xtol : float
+        Tolerance of the refined speed [m/s] (default 1e-4).
+    n_band : (float, float)
+        Spatial-frequency band ``(n_min, n_max)`` [cycles/m], ``0 < n_min < n_max`` (default the
+        ISO 8608 band 0.011..2.83).
+    n_per_decade : int
+        Frequency-grid density [points per decade], an integer >= 1 (default 400, module
+        docstring).
 
     Returns
     -------
@@ -481,6 +571,29 @@ def simulated_ride(params, road, speed_mps, t_settle: float = 5.0, t_measure: fl
     The response is simulated for ``t_settle + t_measure`` s from rest, filtered over the whole
     record (:func:`trackmodel.comfort.apply_filter`), and averaged over the last ``t_measure``
     s only, so that the start-up transient is left out.
+
+    Parameters
+    ----------
+    params : VehicleParams, name, or sequence of them
+        Parameter set(s) (see :func:`trackmodel.params.load_params`; SI units); ``None`` for
+        the reference set.
+    road : RoadProfile
+        Road height over distance [m] (e.g. :func:`trackmodel.roughness.iso8608_profile`).
+    speed_mps : float or array (n_V,)
+        Speeds [m/s], finite and > 0; broadcast against ``params``.
+    t_settle : float
+        Time left out at the start [s], finite and >= 0 (default 5 s).
+    t_measure : float
+        Averaging window after ``t_settle`` [s], finite and > 0 (default 20 s).
+    dt : float
+        Output step of the simulation [s] (default 2 ms, i.e. 500 Hz sampling).
+    x_d : float, optional
+        Driver position ahead of the hull centroid [m]; the acceleration there is
+        ``y_o'' + x_d theta''`` (:func:`trackmodel.comfort.driver_accel`).  ``None`` (default):
+        the centroid, ``y_o_ddot``.
+    method : {'fft', 'bilinear'}
+        Discretisation of the weighting filters (:func:`trackmodel.comfort.apply_filter`;
+        default ``'fft'``).
 
     Returns
     -------
