@@ -362,20 +362,25 @@ def simulate_amcp(p: "VehicleParams | str | None" = None,
 
     Parameters
     ----------
-    p : parameters.
-    road : RoadProfile (with ``speed_mps``), StationInputs, or None (free response).
+    p : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+    road : RoadProfile, StationInputs or None
+        A road height over distance [m] (needs ``speed_mps``), road heights [m] and rates
+        [m/s] under the stations over time, or ``None`` for the free response from ``x0_rel``.
     speed_mps : float
-        Speed [m/s] for a road profile.
+        Speed [m/s], finite and > 0, for a road profile (ignored otherwise).
     t_end, dt : float
-        Simulated time and output step [s].
+        Simulated time and output step [s] (defaults 6 s and 1 ms).
     gravity : {'correct', 'double'}
-        See :data:`GRAVITY_VARIANTS`.
+        Effective gravity ``g`` or ``2 g`` (module docstring; see :data:`GRAVITY_VARIANTS`).
     x0_rel : array (14,), optional
-        Initial offset from the static equilibrium (eq. 4 order), e.g. the hull lifted 0.1 m.
+        Initial offset from the static equilibrium in the order of the article's eq. (4)
+        ([m, m/s, rad, rad/s, m, m/s...]), e.g. the hull lifted 0.1 m.
     t0 : float
         Time at which station 1 reaches ``x = 0`` of the road [s].
     rtol, atol : float
-        Tolerances of ``solve_ivp`` (DOP853).
+        Relative [-] and absolute (in the state's units) tolerances of ``solve_ivp`` (DOP853).
     outputs : sequence of str, optional
         Subset of :data:`trackmodel.model.OUTPUT_NAMES` (default all).
 
@@ -444,6 +449,34 @@ def run_case(kind: str, speed_kmh: float | None = None,
     ``settling_time`` [s], ...), plus ``model = 'amcp'`` and ``gravity``.  ``method`` is
     ``'amcp-dop853'``.
 
+    Parameters
+    ----------
+    kind : {'step', 'initial', 'hill', 'terrain'}
+        Unit step under all stations, free response from the hull lifted 0.1 m, the
+        Belgian-block hill, or irregular terrain.
+    speed_kmh : float, optional
+        Vehicle speed [km/h], required for ``hill`` and ``terrain`` (0 < speed <= 150).
+    params : VehicleParams, shipped set name, file path or None
+        Parameter set (SI units); ``None`` for the reference set.
+    terrain : str, path, RoadProfile or None
+        For ``kind='terrain'``: the shipped profile (``None``), a CSV path of heights [m] over
+        distance [m], or a road profile (see :func:`trackmodel.pipeline.make_road`).
+    hill_kw : dict, optional
+        For ``kind='hill'``: keyword arguments of :func:`trackmodel.inputs.hill` (heights and
+        lengths [m], angles [deg]).
+    t_end : float, optional
+        Simulated time [s] (default: long enough for the road to pass every station and settle,
+        :func:`trackmodel.solver.default_t_end`; 6 s for ``step`` and ``initial``).
+    dt : float
+        Output step [s] (default 1 ms).
+    gravity : {'correct', 'double'}
+        See :data:`GRAVITY_VARIANTS`.
+    settling_band : float, optional
+        Relative band [-] of :func:`trackmodel.metrics.settling_time` (default
+        :data:`trackmodel.metrics.SETTLING_BAND`, 5 %).
+    step_height : float
+        Height of the step for ``kind='step'`` [m] (default 1 m, the unit step).
+
     Returns
     -------
     trackmodel.pipeline.CaseResult
@@ -480,13 +513,32 @@ def compare_models(p: "VehicleParams | str | None" = None, speeds_kmh: Sequence[
     With ``return_responses=True`` also returns the TOSAN :class:`~trackmodel.solver.Response`
     (one case per speed) and a dict ``{(speed_kmh, gravity): AmcpResponse}``.
 
+    Parameters
+    ----------
+    p : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+    speeds_kmh : sequence of float
+        Speeds [km/h], > 0 (default 10 and 25 km/h).
+    road : RoadProfile, optional
+        Road height over distance [m] (default the article's hill, :func:`trackmodel.inputs.hill`).
+    t_end, dt : float
+        Simulated time and output step [s] (defaults 6 s and 1 ms).
+    gravity_variants : sequence of {'correct', 'double'}
+        AMCP gravity variants to run (default both, :data:`GRAVITY_VARIANTS`).
+    outputs : sequence of str
+        Output names of :data:`trackmodel.model.OUTPUT_NAMES` (default :data:`SIX_OUTPUTS`).
+    return_responses : bool
+        Also return the responses (default False).
+
     Returns
     -------
     pandas.DataFrame
-        One row per (speed, output, gravity variant): ``tosan_min``, ``tosan_max``,
-        ``amcp_min``, ``amcp_max`` [unit of the output], ``d_min_pct``, ``d_max_pct`` (AMCP
-        relative to TOSAN, %), ``max_abs_diff_over_peak`` (largest ``|AMCP - TOSAN|`` on the
-        grid over TOSAN's peak ``|y|``).
+        One row per (speed, output, gravity variant): ``speed_kmh`` [km/h], ``tosan_min``,
+        ``tosan_max``, ``amcp_min``, ``amcp_max`` [unit of the output], ``d_min_pct``,
+        ``d_max_pct`` (AMCP relative to TOSAN, %), ``max_abs_diff_over_peak`` (largest
+        ``|AMCP - TOSAN|`` on the grid over TOSAN's peak ``|y|``) [-].  With
+        ``return_responses=True`` a tuple ``(table, Response, dict)``.
     """
     import pandas as pd
 
@@ -529,10 +581,25 @@ def table3_rebuild(p: "VehicleParams | str | None" = None,
     :func:`trackmodel.article.table3_differences` (computed from its own printed extrema, which
     is how its scrambled difference columns are resolved).
 
+    Parameters
+    ----------
+    p : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+    speeds_kmh : sequence of float, optional
+        Speeds [km/h], > 0 (default the article's 5 and 15 mph).  Article values are attached
+        to the first two speeds only.
+    road : RoadProfile, optional
+        Road height over distance [m] (default the article's hill).
+    t_end, dt : float
+        Simulated time and output step [s] (defaults 6 s and 1 ms).
+
     Returns
     -------
     pandas.DataFrame
-        One row per (speed, Min|Max).
+        One row per (speed, Min|Max): ``speed_kmh`` [km/h], ``extremum``, ``tosan_mps2``,
+        ``amcp_mps2`` [m/s^2], ``diff_pct`` [%], and for the article's two speeds
+        ``article_tosan_mps2``, ``article_amcp_mps2`` [m/s^2] and ``article_diff_pct`` [%].
     """
     import pandas as pd
 
