@@ -315,8 +315,9 @@ def printed_state_space(p: "VehicleParams | str | None" = None, variant: str = "
 
     Parameters
     ----------
-    p : VehicleParams or set name
-        Parameters (the printed equations use unsigned lengths :math:`l_i = |L_i|`).
+    p : VehicleParams, set name, or None
+        Parameter set (SI units; ``None`` for the reference set).  The printed equations use
+        the unsigned lengths :math:`l_i = |L_i|` [m].
     variant : {'a', 'b'}
         ``'a'``: the state-space form, eqs. (6)-(14).  ``'b'``: the equations of motion,
         eqs. (1)-(3), with the hull-point displacements :math:`y_i` that eq. (2)'s signs imply
@@ -398,7 +399,20 @@ def printed_state_space(p: "VehicleParams | str | None" = None, variant: str = "
 
 def consistent_state_space(p: "VehicleParams | str | None" = None) -> PrintedModel:
     """The consistent model's hull outputs in :class:`PrintedModel` form (from
-    :func:`trackmodel.model.state_space`, for running on :func:`simulate_lti`)."""
+    :func:`trackmodel.model.state_space`, for running on :func:`simulate_lti`).
+
+    Parameters
+    ----------
+    p : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+
+    Returns
+    -------
+    PrintedModel
+        ``A`` (14x14), ``B`` (14x10), and ``C``, ``D`` for :data:`HULL_OUTPUTS`; variant
+        ``'consistent'``, no errata.
+    """
     from .model import OUTPUT_NAMES, state_space
 
     ss = state_space(load_params(p))
@@ -408,6 +422,11 @@ def consistent_state_space(p: "VehicleParams | str | None" = None) -> PrintedMod
 
 def instability(model: PrintedModel) -> dict:
     """Growth of an unstable model: the eigenvalue of largest real part.
+
+    Parameters
+    ----------
+    model : PrintedModel
+        A model of :func:`printed_state_space` or :func:`consistent_state_space` (``A`` in 1/s).
 
     Returns
     -------
@@ -449,12 +468,14 @@ def simulate_lti(model: PrintedModel, inputs: StationInputs, t: np.ndarray,
     Parameters
     ----------
     model : PrintedModel
+        The LTI model (``A``, ``B``, ``C``, ``D``; states and inputs in the order of the
+        article's eqs. (4)-(5), SI units).
     inputs : StationInputs
-        Continuous (no jumps) piecewise-linear heights under the stations [m].
+        Continuous (no jumps) piecewise-linear heights under the stations [m] over time [s].
     t : array (n_t,)
         Output times [s], increasing, uniform or not.
     x0 : array (14,), optional
-        Initial state (default rest).
+        Initial state in the order of eq. (4) [m, m/s, rad, rad/s, m, m/s...] (default rest).
 
     Returns
     -------
@@ -506,11 +527,23 @@ def literal_effect(p: "VehicleParams | str | None" = None, variant: str = "a",
 
     Parameters
     ----------
-    p : parameters; variant, errata : see :func:`printed_state_space`.
-    speeds_kmh : speeds [km/h].
-    road : RoadProfile, default the article's hill with ``x3 = 0.375 m``.
-    t_end, dt : simulated time and output step [s].
-    output : one of :data:`HULL_OUTPUTS`.
+    p : VehicleParams, name, or None
+        Parameter set (see :func:`trackmodel.params.load_params`; SI units); ``None`` for the
+        reference set.
+    variant : {'a', 'b'}
+        The printed form (see :func:`printed_state_space`): ``'a'`` eqs. (6)-(14), ``'b'``
+        eqs. (1)-(3).
+    errata : iterable of str, optional
+        Printed differences to include, keys of :data:`ERRATA_A` or :data:`ERRATA_B` (default
+        all: the model as printed; see :func:`printed_state_space`).
+    speeds_kmh : sequence of float
+        Speeds [km/h], > 0 (default 10 and 25 km/h).
+    road : RoadProfile, optional
+        Road height over distance [m] (default the article's hill with ``x3 = 0.375 m``).
+    t_end, dt : float
+        Simulated time and output step [s] (defaults 6 s and 0.5 ms).
+    output : str
+        One of :data:`HULL_OUTPUTS` (default ``'y_o_ddot'``, hull acceleration [m/s^2]).
 
     Returns
     -------
@@ -562,8 +595,10 @@ def table_critical_speed(limit_mps2: float, table: PeakTable = TABLE1,
     limit_mps2 : float
         Limit [m/s^2] (3.2 g = 31.38, 4 g = 39.23).
     table : PeakTable
+        A printed table of hull acceleration extrema [m/s^2] by speed [km/h] (default
+        :data:`TABLE1`).
     column : {'peak', 'min', 'max'}
-        Which magnitude: ``max(|min|, |max|)``, ``|min|`` or ``max``.
+        Which magnitude: ``max(|min|, |max|)``, ``|min|`` or ``|max|``.
 
     Returns
     -------
@@ -588,6 +623,17 @@ def table3_differences(relative_to: str = "tosan") -> dict[tuple[str, str], floa
 
     ``100 |AMCP - TOSAN| / |reference|`` with the reference TOSAN (default) or AMCP, keyed by
     ``('Min'|'Max', '5 Mph'|'15 Mph')``.
+
+    Parameters
+    ----------
+    relative_to : {'tosan', 'amcp'}
+        The reference of the relative difference (default ``'tosan'``; any other value means
+        AMCP).
+
+    Returns
+    -------
+    dict
+        ``{(extremum, speed label): difference [%]}`` for the four cells.
     """
     out = {}
     for j, mph in enumerate(("5 Mph", "15 Mph")):
@@ -604,6 +650,12 @@ def table3_difference_assignment(relative_to: str = "tosan") -> list[dict]:
     Tries every assignment of the four printed values (~2, ~1.2, ~1, ~0.3 %) to the four cells
     (Min/Max x 5/15 mph) and keeps the one whose values, computed from the table's own TOSAN and
     AMCP numbers, are closest in the log (relative) sense.
+
+    Parameters
+    ----------
+    relative_to : {'tosan', 'amcp'}
+        The reference of the computed differences (:func:`table3_differences`; default
+        ``'tosan'``).
 
     Returns
     -------
