@@ -97,7 +97,18 @@ _UNITS = {"M_o": "kg", "M_w": "kg", "K_w": "N/m", "D_w": "N s/m", "span": "m", "
 
 
 def span(p: VehicleParams) -> float:
-    """Distance from the first to the last station, ``L_1 - L_5`` [m]."""
+    """Distance from the first to the last station, ``L_1 - L_5`` [m].
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
+
+    Returns
+    -------
+    float
+        ``L_1 - L_5`` [m].
+    """
     return float(p.L[0] - p.L[-1])
 
 
@@ -108,6 +119,26 @@ def params_from_values(values: Mapping[str, float], base: VehicleParams | None =
     ``M_w``, ``K_w``, ``D_w`` are set equal at every station; ``span`` scales ``base.L``
     (positions keep their proportions about the centroid).  The rest comes from ``base``
     (default: the reference set).
+
+    Parameters
+    ----------
+    values : mapping of str to float
+        Quantity name (``M_o`` [kg], ``J_o`` [kg m^2], ``M_w`` [kg], ``K_w`` [N/m], ``D_w``
+        [N s/m], ``span`` [m]) -> value in SI units.
+    base : VehicleParams, optional
+        The set providing every other value (default the reference set).
+    name : str
+        Name of the new set (free text; default ``'custom'``).
+
+    Returns
+    -------
+    VehicleParams
+        The new set (validated).
+
+    Raises
+    ------
+    KeyError
+        For a quantity outside :data:`FIT_NAMES` and ``J_o``.
     """
     base = reference_params() if base is None else base
     ch: dict = {}
@@ -127,7 +158,20 @@ def params_from_values(values: Mapping[str, float], base: VehicleParams | None =
 
 
 def values_of(p: VehicleParams, names: Sequence[str] = FIT_NAMES) -> dict[str, float]:
-    """The fitted quantities of a set (station 1's value for per-station ones)."""
+    """The fitted quantities of a set (station 1's value for per-station ones).
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
+    names : sequence of str
+        Quantities to read: :data:`FIT_NAMES` (default) and/or ``J_o``.
+
+    Returns
+    -------
+    dict of str to float
+        Name -> value in SI units (kg, kg m^2, N/m, N s/m, m).
+    """
     out = {}
     for n in names:
         out[n] = span(p) if n == "span" else (getattr(p, n) if n in ("M_o", "J_o")
@@ -136,7 +180,19 @@ def values_of(p: VehicleParams, names: Sequence[str] = FIT_NAMES) -> dict[str, f
 
 
 def candidate_road(geometry: str) -> RoadProfile:
-    """The hill of a geometry candidate (``'x3'`` or ``'beta45'``)."""
+    """The hill of a geometry candidate (``'x3'`` or ``'beta45'``).
+
+    Parameters
+    ----------
+    geometry : {'x3', 'beta45'}
+        Key of :data:`GEOMETRIES`: the printed fall length ``x3 = 0.375 m``, or the symmetric
+        fall at ``beta = 45 deg``.
+
+    Returns
+    -------
+    RoadProfile
+        The article's hill (:func:`trackmodel.inputs.hill`), heights and distances [m].
+    """
     return hill(**GEOMETRIES[geometry])
 
 
@@ -147,6 +203,21 @@ def model_peaks(param_sets: Sequence[VehicleParams], road: RoadProfile,
 
     One :func:`trackmodel.solver.simulate` call runs ``len(param_sets) * len(speeds_kmh)``
     cases.  Extrema are exact (refined between grid points).
+
+    Parameters
+    ----------
+    param_sets : sequence of VehicleParams
+        Parameter sets (SI units).
+    road : RoadProfile
+        Road height over distance [m].
+    speeds_kmh : sequence of float
+        Speeds [km/h], > 0.
+    sign : {'up', 'down'}
+        ``'up'``: the article's acceleration is up-positive like ours; ``'down'``: it is
+        positive-down.
+    t_end, dt : float
+        Simulated time and output step [s] (defaults 3 s and 2 ms; extrema are exact
+        regardless of ``dt``).
 
     Returns
     -------
@@ -243,17 +314,40 @@ def fit_peaks(target: np.ndarray, speeds_kmh: Sequence[float], road: RoadProfile
     ----------
     target : array (2, n_speeds)
         Minima (row 0) and maxima (row 1) to fit [m/s^2], in the convention given by ``sign``.
-    speeds_kmh : speeds [km/h].
-    road : the hill (geometry candidate).
-    sign : {'up', 'down'}, see :func:`model_peaks`.
-    free : quantities to fit (subset of :data:`FIT_NAMES`, or ``J_o``); the rest from ``base``.
-    base : the set providing the fixed values and the first start (default reference).
-    bounds : per-quantity ``(lo, hi, ...)``; default :data:`BOUNDS` (physical).  ``J_o`` needs an
-        explicit bound.
-    starts : extra starting points (mappings of free quantities); the fit is run from ``base``
-        (unless ``include_base`` is False) and from each, and the lowest cost kept.
-    t_end, dt : simulation length and output step [s] (extrema are exact regardless of ``dt``).
-    tol : ``ftol = xtol = gtol`` of :func:`scipy.optimize.least_squares` (``'trf'``).
+    speeds_kmh : sequence of float
+        Speeds [km/h], > 0, one per column of ``target``.
+    road : RoadProfile
+        The hill (geometry candidate), heights over distance [m].
+    sign : {'up', 'down'}
+        Sign convention of ``target``, see :func:`model_peaks`.
+    free : sequence of str
+        Quantities to fit (subset of :data:`FIT_NAMES`, or ``J_o``); the rest from ``base``.
+    base : VehicleParams, optional
+        The set providing the fixed values and the first start (default reference).
+    bounds : mapping of str to tuple, optional
+        Per-quantity ``(lo, hi, ...)`` in SI units (kg, kg m^2, N/m, N s/m, m), ``0 < lo < hi``;
+        default :data:`BOUNDS` (physical).  ``J_o`` needs an explicit bound.
+    starts : sequence of mapping, optional
+        Extra starting points (mappings of free quantities to SI values); the fit is run from
+        ``base`` (unless ``include_base`` is False) and from each, and the lowest cost kept.
+    label : str
+        Name of the fit and of its parameter set (free text; default ``'fit'``).
+    geometry : str
+        Label of the hill geometry, recorded in the result (free text, normally a key of
+        :data:`GEOMETRIES`; default ``'?'``).
+    t_end, dt : float
+        Simulated time and output step [s] (defaults 3 s and 2 ms; extrema are exact
+        regardless of ``dt``).
+    tol : float
+        ``ftol = xtol = gtol`` of :func:`scipy.optimize.least_squares` (``'trf'``) [-].
+    include_base : bool
+        Also start from ``base`` (default True); with False, ``starts`` must not be empty.
+
+    Returns
+    -------
+    FitResult
+        The fitted quantities [SI], the full set, the model's extrema [m/s^2] and the relative
+        residuals [-] at the lowest cost over the starts.
 
     Notes
     -----
@@ -333,6 +427,32 @@ def fit_table1(geometry: str = "beta45", sign: str = "up", free: Sequence[str] =
     replaced by the layout ``dampers`` (:data:`DAMPER_LAYOUTS`).  ``n_starts``: 2 starts from
     ``base`` and from the geometric centre of the bounds; 1 starts from ``start`` only
     (``'base'`` or ``'centre'``).
+
+    Parameters
+    ----------
+    geometry : {'beta45', 'x3'}
+        Hill geometry candidate, a key of :data:`GEOMETRIES` (default ``'beta45'``).
+    sign : {'up', 'down'}
+        Sign convention of the article's acceleration (:func:`model_peaks`; default ``'up'``).
+    free : sequence of str
+        Quantities to fit (subset of :data:`FIT_NAMES`, or ``J_o`` with explicit bounds).
+    base : VehicleParams, optional
+        The set providing the fixed values (default the reference set).
+    n_starts : int
+        2 (default, or any value > 1): start from ``base`` and from the centre of the bounds;
+        1: from ``start`` only.
+    start : {'base', 'centre'}
+        The single start when ``n_starts`` is 1 (default ``'base'``).
+    dampers : {'1+5', 'all'}
+        Suspension damper layout, a key of :data:`DAMPER_LAYOUTS` (default ``'1+5'``).
+    **kw
+        Further keyword arguments of :func:`fit_peaks` (``bounds``, ``t_end`` [s], ``dt`` [s],
+        ``tol``).
+
+    Returns
+    -------
+    FitResult
+        The fit, labelled ``'<geometry>/<sign>/D:<dampers>'``.
     """
     base = (reference_params() if base is None else base).replace(D=list(DAMPER_LAYOUTS[dampers]))
     if n_starts > 1:
@@ -352,6 +472,20 @@ def compare_candidates(n_starts: int = 2, dampers: Sequence[str] = tuple(DAMPER_
                        geometries: Sequence[str] = tuple(GEOMETRIES),
                        signs: Sequence[str] = SIGNS, **kw) -> tuple[list[FitResult], "object"]:
     """Fit every candidate (geometries x signs x damper layouts; default all eight).
+
+    Parameters
+    ----------
+    n_starts : int
+        Starts per fit (see :func:`fit_table1`; default 2).
+    dampers : sequence of str
+        Damper layouts, keys of :data:`DAMPER_LAYOUTS` (default both).
+    geometries : sequence of str
+        Hill geometries, keys of :data:`GEOMETRIES` (default both).
+    signs : sequence of str
+        Sign conventions, items of :data:`SIGNS` (default both).
+    **kw
+        Further keyword arguments of :func:`fit_table1` (``free``, ``base``, ``start``) and
+        :func:`fit_peaks` (``bounds``, ``t_end`` [s], ``dt`` [s], ``tol``).
 
     Returns
     -------
@@ -373,7 +507,18 @@ def compare_candidates(n_starts: int = 2, dampers: Sequence[str] = tuple(DAMPER_
 
 def table3_error(fit: FitResult) -> tuple[float, float]:
     """Held-out check of a fit: rms and largest ``|error|`` [%] of its prediction of Table 3's
-    TOSAN row at 5 and 15 mph (four extrema, not fitted), in the fit's sign convention."""
+    TOSAN row at 5 and 15 mph (four extrema, not fitted), in the fit's sign convention.
+
+    Parameters
+    ----------
+    fit : FitResult
+        A fit of :func:`fit_table1` (its ``geometry`` a key of :data:`GEOMETRIES`).
+
+    Returns
+    -------
+    (float, float)
+        The rms and the largest ``|error|`` [%].
+    """
     h = held_out_table3(fit.params, candidate_road(fit.geometry), fit.sign)
     e = h["error_pct"].to_numpy()[:4]
     return float(np.sqrt(np.mean(e ** 2))), float(np.abs(e).max())
@@ -384,6 +529,24 @@ def profile(name: str, values: Sequence[float], geometry: str = "beta45", sign: 
             dampers: str = "1+5"):
     """Profile of the fit along one quantity: fix ``name`` at each of ``values`` and refit
     ``free``.  A flat rms means Table 1 does not determine ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The quantity to fix, one of :data:`FIT_NAMES` or ``J_o``.
+    values : sequence of float
+        Its values, in SI units (kg, kg m^2, N/m, N s/m or m).
+    geometry : {'beta45', 'x3'}
+        Hill geometry candidate, a key of :data:`GEOMETRIES` (default ``'beta45'``).
+    sign : {'up', 'down'}
+        Sign convention of the article's acceleration (:func:`model_peaks`; default ``'up'``).
+    free : sequence of str
+        Quantities refitted at each value (default :data:`IDENTIFIABLE`); should not hold
+        ``name``, which would then be refitted too.
+    base : VehicleParams, optional
+        The set providing the other values (default the reference set).
+    dampers : {'1+5', 'all'}
+        Suspension damper layout, a key of :data:`DAMPER_LAYOUTS` (default ``'1+5'``).
 
     Returns
     -------
@@ -417,6 +580,24 @@ def sensitivity(p: VehicleParams, road: RoadProfile,
     elasticity of -1 means the peak is inversely proportional to the quantity; 0 means it does
     not depend on it.
 
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
+    road : RoadProfile
+        Road height over distance [m].
+    speeds_kmh : sequence of float
+        Speeds [km/h], > 0 (default Table 1's).
+    sign : {'up', 'down'}
+        Sign convention of the article's acceleration (:func:`model_peaks`; default ``'up'``).
+    names : sequence of str
+        Quantities to perturb, of :data:`FIT_NAMES` and ``J_o`` (default all six).
+    rel_step : float
+        Relative step [-], ``0 < rel_step < 1`` (default 0.01).
+    t_end, dt : float
+        Simulated time and output step [s] (defaults 3 s and 2 ms; extrema are exact
+        regardless of ``dt``).
+
     Returns
     -------
     pandas.DataFrame
@@ -443,6 +624,11 @@ def sensitivity(p: VehicleParams, road: RoadProfile,
 # -- plausibility -------------------------------------------------------------------------------
 def plausibility(p: VehicleParams):
     """Derived physical quantities of a set beside the range expected for an 8 t class vehicle.
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
 
     Returns
     -------
@@ -499,6 +685,17 @@ def held_out_table3(p: VehicleParams, road: RoadProfile, sign: str = "up",
     Table 3 gives the article's own model at 5 and 15 mph (8.05, 24.14 km/h); the text calls the
     same cases 10 and 24, or 10 and 25 km/h.  Both pairs are predicted.
 
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
+    road : RoadProfile
+        The hill, heights over distance [m].
+    sign : {'up', 'down'}
+        Sign convention of the article's acceleration (:func:`model_peaks`; default ``'up'``).
+    t_end, dt : float
+        Simulated time and output step [s] (defaults 4 s and 1 ms).
+
     Returns
     -------
     pandas.DataFrame
@@ -521,11 +718,17 @@ def held_out_table3(p: VehicleParams, road: RoadProfile, sign: str = "up",
 def article_critical_speeds(limits_g: Sequence[float] = (3.2, 4.0)):
     """What the article's own Table 1 (and the identical Table 2) imply, by interpolation.
 
+    Parameters
+    ----------
+    limits_g : sequence of float
+        Acceleration limits [g] (default the article's 3.2 g and 4 g).
+
     Returns
     -------
     pandas.DataFrame
-        For each limit [g] and magnitude (``peak`` = ``max(|min|, max)``, ``|min|``, ``max``), the
-        interpolated speed [km/h] at which Table 1 reaches it.
+        For each limit [g] and magnitude (``peak`` = ``max(|min|, |max|)``, ``|min|``,
+        ``|max|``; :func:`trackmodel.article.table_critical_speed`), the interpolated speed
+        [km/h] at which Table 1 reaches it.
     """
     import pandas as pd
 
@@ -549,10 +752,16 @@ def critical_speed_check(sets: Mapping[str, tuple[VehicleParams, RoadProfile]],
 
     Parameters
     ----------
-    sets : mapping label -> (params, road)
-    limits_g : limits [g].
-    v_min_kmh, v_max_kmh, n_sweep : the sweep [km/h] (default 1 km/h spacing from 5 to 80).
-    chunk : cases per batch (memory bound for long terrain runs).
+    sets : mapping of str to (VehicleParams, RoadProfile)
+        Case label -> parameter set (SI units) and road height over distance [m].
+    limits_g : sequence of float
+        Acceleration limits [g] (default 3.2 g and 4 g).
+    v_min_kmh, v_max_kmh : float
+        Sweep range [km/h], ``0 < v_min_kmh < v_max_kmh`` (default 5 to 80 km/h).
+    n_sweep : int
+        Number of sweep speeds, an integer >= 2 (default 76: 1 km/h spacing).
+    chunk : int
+        Cases simulated per batch, an integer >= 1 (memory bound for long terrain runs).
 
     Returns
     -------
@@ -583,6 +792,27 @@ def identified_toml(fit: FitResult, candidates=None, held_out=None, settling_not
 
     Every value is written with the statement that it is FITTED to Table 1, what was fitted, the
     bounds, the candidate comparison and every residual.
+
+    Parameters
+    ----------
+    fit : FitResult
+        The chosen fit (:func:`fit_table1`).
+    candidates : sequence of FitResult, optional
+        All fits compared (:func:`compare_candidates`), listed with their Table 1 and held-out
+        Table 3 errors [%].
+    held_out : pandas.DataFrame, optional
+        The table of :func:`held_out_table3` for the chosen fit.
+    settling_note : str
+        Free text written as comment lines (e.g. the settling-time verdict); empty: none.
+    extra_note : str
+        Further free text written as comment lines; empty: none.
+    generator : str
+        Name of the script that writes the file, quoted in its header.
+
+    Returns
+    -------
+    str
+        The TOML text (values in SI units, provenance in comments).
     """
     p = fit.params
     ref = reference_params()
