@@ -173,10 +173,10 @@ def iso8608_profile(road_class: "str | float", length: float = 200.0, dx: float 
         Length [m] of a raised-cosine ramp from 0 at both ends (0: none; the ISO PSD is exact
         only without it), so that a vehicle can start on level ground.
     repeat : int
-        Number of periods laid end to end, an integer >= 1 (the road is ``repeat * length`` long; the taper, if
-        any, applies to the ends of the whole road).  A response measured over exactly one
-        period in steady state then has the mean square of the spectral sum, with no
-        cross terms between harmonics.
+        Number of periods laid end to end, an integer >= 1 (the road is ``repeat * length``
+        long; the taper, if any, applies to the ends of the whole road).  A response measured
+        over exactly one period in steady state then has the mean square of the spectral sum,
+        with no cross terms between harmonics.
     name : str, optional
         Name of the profile, free text used in messages and outputs (default
         ``'iso8608-<class>-seed<seed>'``).
