@@ -444,7 +444,8 @@ def run_case(kind: str, speed_kmh: float | None = None,
              settling_band: float | None = None, step_height: float = 1.0):
     """Run one study case with the AMCP-style model (``trackmodel run ... --model amcp``).
 
-    Same arguments and the same ``metrics`` keys as :func:`trackmodel.pipeline.run_case`
+    The arguments of :func:`trackmodel.pipeline.run_case` less ``method`` and ``x0``, plus
+    ``gravity``, and the same ``metrics`` keys
     (``hull_accel_min``/``max`` [m/s^2, up positive], their times [s], ``hull_accel_peak_g``,
     ``settling_time`` [s], ...), plus ``model = 'amcp'`` and ``gravity``.  ``method`` is
     ``'amcp-dop853'``.
