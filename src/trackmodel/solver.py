@@ -38,12 +38,12 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from .inputs import InputError, RoadProfile, StationInputs, _pwl_eval
+from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 
 __all__ = ["simulate", "Response", "OutputTable", "SolverError", "default_t_end",
-           "broadcast_cases", "MAX_SPEED_MPS"]
+           "broadcast_cases", "MAX_SPEED_MPS", "Reduction", "ReducedResponse"]
 
 MAX_SPEED_MPS = 150.0 / 3.6  # the command line's upper speed limit (150 km/h)
 
@@ -210,6 +210,7 @@ def broadcast_cases(plist: list, speeds) -> tuple[list, np.ndarray]:
 
 
 @dataclass
+@dataclass
 class Response(OutputTable):
     """Result of :func:`simulate`.
 
@@ -239,19 +240,23 @@ class Response(OutputTable):
     method: str
     inputs: list
     _modal: _Modal = field(repr=False)
-    _q: np.ndarray = field(repr=False)        # (n, n_t, nx) modal states (homogeneous part
-                                              # for 'exact', full state for 'zoh')
-    _h: np.ndarray = field(repr=False)        # (n, n_t, 5) road heights at the grid points
-    _s: np.ndarray = field(repr=False)        # (n, n_t, 5) their right slopes [m/s]
+    # per chunk of cases (step-major, contiguous): modal states (n_t, n_c, nx) (homogeneous
+    # part for 'exact', full state for 'zoh'), road heights and right slopes (n_t, n_c, 5)
+    _q: list = field(repr=False)
+    _h: list = field(repr=False)
+    _s: list = field(repr=False)
+    _chunk: int = field(repr=False)
     _corners: _Corners = field(repr=False)
     _include_rate: np.ndarray = field(repr=False)
     _extrema_cache: dict = field(default_factory=dict, repr=False)
 
     @property
     def u(self) -> np.ndarray:
-        u = np.empty(self._h.shape[:2] + (2 * N_STATIONS,))
-        u[:, :, 0::2] = self._h
-        u[:, :, 1::2] = self._s * self._include_rate[:, None, None]
+        u = np.empty((self.n_cases, self.t.size, 2 * N_STATIONS))
+        for c, (h, s) in enumerate(zip(self._h, self._s)):
+            sl = slice(c * self._chunk, c * self._chunk + h.shape[1])
+            u[sl, :, 0::2] = np.swapaxes(h, 0, 1)
+            u[sl, :, 1::2] = np.swapaxes(s, 0, 1) * self._include_rate[sl, None, None]
         return u
 
     @property
@@ -294,93 +299,124 @@ class Response(OutputTable):
             best_t = self.t[j].copy()
             if exact and self.t.size > 2:
                 cand = _top_local_maxima(v, n_candidates)          # (n, nc)
-                # a local maximum far below the best grid value cannot win: refine only those
-                # within `margin` of it (the exact peak exceeds the 1 ms grid peak by ~1 %)
                 cval = np.take_along_axis(v, cand, 1)
-                close = cval >= (best_v - margin * np.abs(best_v))[:, None]
-                # one virtual case per (case, candidate, side): steps j-1 and j around it
-                cs = np.repeat(rows, 2 * cand.shape[1])
-                st = np.stack([cand - 1, cand], axis=2).reshape(-1)
-                valid = (st >= 0) & (st < self.t.size - 1) & np.repeat(close.reshape(-1), 2)
-                cs, st = cs[valid], st[valid]
+                cs, st, _, _ = _refine_steps(cand, cval, best_v, margin,
+                                             np.full(self.n_cases, self.t.size))
                 if cs.size:
-                    tv, vv = self._zoom(k, cs, st, sign)
-                    order = np.lexsort((-vv, cs))                   # best first per case
-                    first = np.unique(cs[order], return_index=True)[1]
-                    win_c, win_v, win_t = cs[order][first], vv[order][first], tv[order][first]
-                    better = win_v > best_v[win_c]
-                    best_v[win_c[better]] = win_v[better]
-                    best_t[win_c[better]] = win_t[better]
+                    qh, h, s = self._stored_state(cs, st)
+                    tv, vv = _zoom(self._modal, self._corners, self._include_rate, self.t,
+                                   self.method, k, cs, st, sign, qh, h, s)
+                    _keep_best(cs, tv, vv, best_v, best_t)
             out[label] = sign * best_v
             out["t_" + label] = best_t
         self._extrema_cache[key] = out
         return out
 
-    def _zoom(self, k: int, cs: np.ndarray, step: np.ndarray, sign: float, n_pts: int = 25,
-              n_iter: int = 5):
-        """Maximise sign*output inside steps (virtual cases ``cs``, ``step``) by zooming."""
-        dt = self.t[step + 1] - self.t[step]
-        m = cs.size
-        lo = np.zeros(m)
-        hi = dt.copy()
-        frac = np.linspace(0.0, 1.0, n_pts)[None, :]
-        r = np.arange(m)
-        for _ in range(n_iter):
-            tau = lo[:, None] + (hi - lo)[:, None] * frac
-            vals = sign * self._eval_in_step(k, cs, step, tau)
-            i = np.argmax(vals, axis=1)
-            w = (hi - lo) / (n_pts - 1)
-            centre = tau[r, i]
-            lo, hi = np.maximum(centre - w, 0.0), np.minimum(centre + w, dt)
-        tau = np.stack([lo, (lo + hi) / 2, hi], axis=1)
-        vals = sign * self._eval_in_step(k, cs, step, tau)
+    def _stored_state(self, cs: np.ndarray, step: np.ndarray):
+        """Stored modal state, heights and slopes at (cases ``cs``, grid indices ``step``)."""
+        nx = self._modal.lam.shape[1]
+        q = np.empty((cs.size, nx), complex)
+        h = np.empty((cs.size, N_STATIONS))
+        s = np.empty((cs.size, N_STATIONS))
+        blk, loc = np.divmod(cs, self._chunk)
+        for b in np.unique(blk):
+            m = blk == b
+            q[m] = self._q[b][step[m], loc[m]]
+            h[m] = self._h[b][step[m], loc[m]]
+            s[m] = self._s[b][step[m], loc[m]]
+        return q, h, s
+
+
+def _refine_steps(cand, cval, best_v, margin, n_t_case):
+    """Virtual cases (case, step) to refine: steps ``cand-1`` and ``cand`` around each candidate
+    within ``margin`` of the best grid value (the exact peak exceeds the 1 ms grid peak by about
+    1 %), inside the case's own grid ``[0, n_t_case - 1)``.  Also returns, for each, the
+    candidate's column and the side (0: the step before the candidate, 1: the one after)."""
+    n, nc = cand.shape
+    close = cval >= (best_v - margin * np.abs(best_v))[:, None]
+    cs = np.repeat(np.arange(n), 2 * nc)
+    st = np.stack([cand - 1, cand], axis=2).reshape(-1)
+    col = np.tile(np.repeat(np.arange(nc), 2), n)
+    side = np.tile([0, 1], n * nc)
+    valid = (st >= 0) & (st < n_t_case[cs] - 1) & np.repeat(close.reshape(-1), 2)
+    return cs[valid], st[valid], col[valid], side[valid]
+
+
+def _keep_best(cs, tv, vv, best_v, best_t):
+    """Replace the grid best of each case by its best refined value where that is larger."""
+    order = np.lexsort((-vv, cs))                   # best first per case
+    first = np.unique(cs[order], return_index=True)[1]
+    win_c, win_v, win_t = cs[order][first], vv[order][first], tv[order][first]
+    better = win_v > best_v[win_c]
+    best_v[win_c[better]] = win_v[better]
+    best_t[win_c[better]] = win_t[better]
+
+
+def _zoom(md, cr, include_rate, t, method, k, cs, step, sign, qh, h, s, n_pts: int = 25,
+          n_iter: int = 5):
+    """Maximise sign*output k inside steps (virtual cases ``cs``, ``step``) by zooming.
+
+    ``qh``, ``h``, ``s`` are the stored modal state, heights and slopes at the steps' starts.
+    """
+    dt = t[step + 1] - t[step]
+    m = cs.size
+    lo = np.zeros(m)
+    hi = dt.copy()
+    frac = np.linspace(0.0, 1.0, n_pts)[None, :]
+    r = np.arange(m)
+    q0, fa, fr = _state_at(md, include_rate, method, cs, qh, h, s)
+    for _ in range(n_iter):
+        tau = lo[:, None] + (hi - lo)[:, None] * frac
+        vals = sign * _eval_in_step(md, cr, include_rate, t, k, cs, step, tau, q0, fa, fr)
         i = np.argmax(vals, axis=1)
-        return self.t[step] + tau[r, i], vals[r, i]
+        w = (hi - lo) / (n_pts - 1)
+        centre = tau[r, i]
+        lo, hi = np.maximum(centre - w, 0.0), np.minimum(centre + w, dt)
+    tau = np.stack([lo, (lo + hi) / 2, hi], axis=1)
+    vals = sign * _eval_in_step(md, cr, include_rate, t, k, cs, step, tau, q0, fa, fr)
+    i = np.argmax(vals, axis=1)
+    return t[step] + tau[r, i], vals[r, i]
 
-    def _state_at(self, cs: np.ndarray, step: np.ndarray):
-        """Full modal state and modal inputs at grid points (cases ``cs``, indices ``step``)."""
-        md = self._modal
-        h, sl = self._h[cs, step], self._s[cs, step]                # (m, 5)
-        rate = sl * self._include_rate[cs, None]
-        fa = (np.einsum("cms,cs->cm", md.Ba[cs], h)
-              + np.einsum("cms,cs->cm", md.Bv[cs], rate))
-        fr = np.einsum("cms,cs->cm", md.Ba[cs], sl)
-        q = self._q[cs, step]
-        if self.method == "exact":
-            q = q + _particular(md.lam[cs], fa, fr)
-        return q, fa, fr
 
-    def _eval_in_step(self, k: int, cs: np.ndarray, step: np.ndarray, tau: np.ndarray
-                      ) -> np.ndarray:
-        """Output k at t_step + tau, shape (m, n_pts), exact, for state-only outputs."""
-        md = self._modal
-        q0, fa, fr = self._state_at(cs, step)
-        lam = md.lam[cs][:, None, :]                                # (m, 1, nx)
-        z = lam * tau[:, :, None]
-        tt = tau[:, :, None]
-        e, p1, p2 = _phis(z)
-        q = e * q0[:, None, :] + tt * p1 * fa[:, None, :] + tt * tt * p2 * fr[:, None, :]
-        cr = self._corners
-        if cr.case.size:
-            n_t = self.t.size
-            key_c = cr.case * n_t + cr.step
-            order = np.argsort(key_c, kind="stable")
-            key_sorted = key_c[order]
-            key_v = cs * n_t + step
-            lo = np.searchsorted(key_sorted, key_v, side="left")
-            hi = np.searchsorted(key_sorted, key_v, side="right")
-            cnt = hi - lo
-            if cnt.sum():
-                vi = np.repeat(np.arange(cs.size), cnt)             # virtual case of each hit
-                ci = order[np.concatenate([np.arange(a, b) for a, b in zip(lo[cnt > 0],
-                                                                         hi[cnt > 0])])]
-                c_real, ss = cr.case[ci], cr.station[ci]
-                rel = self.t[step[vi]][:, None] + tau[vi] - cr.t[ci][:, None]
-                add = _corner_response(md.lam[c_real], md.Ba[c_real, :, ss],
-                                       md.Bv[c_real, :, ss], rel, cr.ds[ci], cr.jump[ci],
-                                       self._include_rate[c_real])
-                np.add.at(q, vi, add)
-        return np.einsum("cpm,cm->cp", q, md.CV[cs, k, :]).real
+def _state_at(md, include_rate, method, cs, qh, h, sl):
+    """Full modal state and modal inputs at grid points from the stored state (cases ``cs``)."""
+    rate = sl * include_rate[cs, None]
+    fa = (np.einsum("cms,cs->cm", md.Ba[cs], h)
+          + np.einsum("cms,cs->cm", md.Bv[cs], rate))
+    fr = np.einsum("cms,cs->cm", md.Ba[cs], sl)
+    q = qh
+    if method == "exact":
+        q = q + _particular(md.lam[cs], fa, fr)
+    return q, fa, fr
+
+
+def _eval_in_step(md, cr, include_rate, t, k, cs, step, tau, q0, fa, fr) -> np.ndarray:
+    """Output k at t_step + tau, shape (m, n_pts), exact, for state-only outputs."""
+    lam = md.lam[cs][:, None, :]                                # (m, 1, nx)
+    z = lam * tau[:, :, None]
+    tt = tau[:, :, None]
+    e, p1, p2 = _phis(z)
+    q = e * q0[:, None, :] + tt * p1 * fa[:, None, :] + tt * tt * p2 * fr[:, None, :]
+    if cr.case.size:
+        n_t = t.size
+        key_c = cr.case * n_t + cr.step
+        order = np.argsort(key_c, kind="stable")
+        key_sorted = key_c[order]
+        key_v = cs * n_t + step
+        lo = np.searchsorted(key_sorted, key_v, side="left")
+        hi = np.searchsorted(key_sorted, key_v, side="right")
+        cnt = hi - lo
+        if cnt.sum():
+            vi = np.repeat(np.arange(cs.size), cnt)             # virtual case of each hit
+            ci = order[np.concatenate([np.arange(a, b) for a, b in zip(lo[cnt > 0],
+                                                                     hi[cnt > 0])])]
+            c_real, ss = cr.case[ci], cr.station[ci]
+            rel = t[step[vi]][:, None] + tau[vi] - cr.t[ci][:, None]
+            add = _corner_response(md.lam[c_real], md.Ba[c_real, :, ss],
+                                   md.Bv[c_real, :, ss], rel, cr.ds[ci], cr.jump[ci],
+                                   include_rate[c_real])
+            np.add.at(q, vi, add)
+    return np.einsum("cpm,cm->cp", q, md.CV[cs, k, :]).real
 
 
 def _top_local_maxima(v: np.ndarray, n: int) -> np.ndarray:
@@ -426,150 +462,121 @@ def default_t_end(road: RoadProfile | None, speeds: np.ndarray, L: Sequence[floa
     return max(minimum, t0 + span / V + settle)
 
 
-def _as_list(x) -> list:
-    if x is None:
-        return [None]
-    if isinstance(x, (VehicleParams, str, RoadProfile, StationInputs)) or np.ndim(x) == 0:
-        return [x]
-    return list(x)
 
+# -- road inputs at the grid points -------------------------------------------------------------
+class _Knots:
+    """Knots of the station inputs of a chunk of cases and where they fall on the output grid.
 
-def _particular(lam: np.ndarray, fa: np.ndarray, fr: np.ndarray) -> np.ndarray:
-    """Modal particular solution for an input linear in time.
-
-    For ``q' = lam q + fa + fr (t - t_j)`` (``fa`` the modal input at ``t_j``, ``fr`` its
-    slope) the polynomial solution at ``t_j`` is ``-fa/lam - fr/lam^2``.
+    ``TK`` (m, 5, K) knot times [s] with m = n (a road met at each case's speed) or m = 1 (time
+    histories shared by all cases), ``ZK`` (5, K) heights [m]; ``jk`` the first grid index with
+    ``t_j >= TK`` (a knot acts from that index on, as the corner kicks assume).  Values at grid
+    points are computed only inside each station's window of knots, with the arithmetic of
+    :func:`trackmodel.inputs._pwl_eval` (so they do not depend on how the grid is blocked).
     """
-    return -fa / lam - fr / (lam * lam)
+
+    def __init__(self, t: np.ndarray, n: int, TK: np.ndarray | None, ZK: np.ndarray | None):
+        self.t, self.n = t, n
+        self.TK, self.ZK = TK, ZK
+        if TK is None:
+            self.m = 1
+            return
+        self.m, _, self.K = TK.shape
+        self.jk = np.searchsorted(t, TK.reshape(-1)).reshape(TK.shape)   # side='left'
+        self.j0 = self.jk[:, :, 0]
+        self.j1 = np.searchsorted(t, TK[:, :, -1].reshape(-1), side="right").reshape(
+            TK.shape[:2])
+        self.z0 = np.broadcast_to(ZK[None, :, 0], self.j0.shape)
+        self.ze = np.broadcast_to(ZK[None, :, -1], self.j0.shape)
+        self.const = bool(np.any(ZK[:, 0]) or np.any(ZK[:, -1]))
+        P = self.m * N_STATIONS
+        self._keys = (self.jk.reshape(P, self.K)
+                      + (np.arange(P) * (t.size + 1))[:, None]).reshape(-1)
+        self._TKf = TK.reshape(P, self.K)
+
+    def _eval(self, p: np.ndarray, j: np.ndarray):
+        """Value and right slope of pairs ``p`` (flat (case, station)) at grid indices ``j``
+        inside their window of knots."""
+        K = self.K
+        if K == 1:
+            zk = self.ZK[p % N_STATIONS, 0]
+            return zk, np.zeros(p.size)
+        g = np.searchsorted(self._keys, p * (self.t.size + 1) + j, side="right") - 1
+        k = g - p * K                                   # last knot <= t_j
+        inside = k < K - 1
+        kk = np.minimum(k, K - 2)
+        i = p % N_STATIONS
+        tk0, tk1 = self._TKf[p, kk], self._TKf[p, kk + 1]
+        z0, z1 = self.ZK[i, kk], self.ZK[i, kk + 1]
+        dt = tk1 - tk0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slope = np.where(dt > 0, (z1 - z0) / np.where(dt > 0, dt, 1.0), 0.0)
+        slope = np.where(inside, slope, 0.0)
+        val = np.where(inside, z0 + slope * (self.t[j] - tk0), self.ZK[i, K - 1])
+        return val, slope
+
+    def fill(self, b0: int, b1: int):
+        """Heights and right slopes (b1-b0, n, 5) at grid indices b0..b1-1 (step-major), and
+        whether any of them can be nonzero."""
+        B, n, m = b1 - b0, self.n, self.m
+        H = np.zeros((B, m, N_STATIONS))
+        S = np.zeros((B, m, N_STATIONS))
+        if self.TK is None:
+            return np.broadcast_to(H, (B, n, N_STATIONS)), S, False
+        nonzero = False
+        if self.const:
+            j = np.arange(b0, b1)[:, None, None]
+            H = np.where(j < self.j0[None], self.z0[None],
+                         np.where(j >= self.j1[None], self.ze[None], 0.0))
+            nonzero = True
+        lo = np.maximum(self.j0, b0).reshape(-1)
+        hi = np.minimum(self.j1, b1).reshape(-1)
+        cnt = np.maximum(hi - lo, 0)
+        tot = int(cnt.sum())
+        if tot:
+            p = np.repeat(np.arange(cnt.size), cnt)
+            jj = np.repeat(lo - (np.cumsum(cnt) - cnt), cnt) + np.arange(tot)
+            v, s = self._eval(p, jj)
+            c, i = np.divmod(p, N_STATIONS)
+            H[jj - b0, c, i] = v
+            S[jj - b0, c, i] = s
+            nonzero = True
+        if m == 1 and n > 1:
+            H = np.ascontiguousarray(np.broadcast_to(H, (B, n, N_STATIONS)))
+            S = np.ascontiguousarray(np.broadcast_to(S, (B, n, N_STATIONS)))
+        return H, S, nonzero
+
+    def at(self, cs: np.ndarray, js: np.ndarray):
+        """Heights and right slopes (m, 5) at (cases ``cs``, grid indices ``js``)."""
+        h = np.zeros((cs.size, N_STATIONS))
+        s = np.zeros((cs.size, N_STATIONS))
+        if self.TK is None or cs.size == 0:
+            return h, s
+        c = cs if self.m > 1 else np.zeros_like(cs)
+        p = (c[:, None] * N_STATIONS + np.arange(N_STATIONS)).reshape(-1)
+        j = np.repeat(js, N_STATIONS)
+        j0, j1 = self.j0.reshape(-1)[p], self.j1.reshape(-1)[p]
+        hf, sf = h.reshape(-1), s.reshape(-1)
+        before, after = j < j0, j >= j1
+        hf[before] = self.z0.reshape(-1)[p[before]]
+        hf[after] = self.ze.reshape(-1)[p[after]]
+        ins = ~before & ~after
+        hf[ins], sf[ins] = self._eval(p[ins], j[ins])
+        return h, s
 
 
-def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = None,
-             road: "RoadProfile | StationInputs | None" = None,
-             speed_mps: "float | Iterable[float] | None" = None, *,
-             t_end: float | None = None, dt: float = 1e-3, t0: float = 0.0,
-             x0: np.ndarray | None = None, method: str = "exact",
-             outputs: Sequence[str] | None = None, chunk: int = 256) -> Response:
-    """Simulate the model for one or many cases.
-
-    Parameters
-    ----------
-    params : VehicleParams, name, or sequence of them
-        Parameter set(s); default the reference set.
-    road : RoadProfile, StationInputs or None
-        A road over distance (needs ``speed_mps``), time histories under the stations (speed
-        ignored), or ``None`` for the free response from ``x0``.
-    speed_mps : float or sequence of float
-        Vehicle speed(s) [m/s]; broadcast against ``params`` (equal lengths or length 1).
-    t_end : float, optional
-        Simulated time [s] (default :func:`default_t_end`).
-    dt : float
-        Output step [s] (default 1 ms).  Results at the grid points are exact for any ``dt``.
-    t0 : float
-        Time at which station 1 reaches ``x = 0`` of the road [s].
-    x0 : array (14,) or (n_cases, 14), optional
-        Initial state in the order of :data:`trackmodel.model.STATE_NAMES` (default rest).
-        The road is taken as it is at ``t = 0``: features before ``t = 0`` are ignored, and a
-        jump of the road exactly at ``t = 0`` acts on ``x0`` (the unit step).
-    method : {'exact', 'zoh'}
-        ``'zoh'`` holds the inputs constant over each step (the article's rectangular pulses).
-    outputs : sequence of str, optional
-        Subset of :data:`trackmodel.model.OUTPUT_NAMES` to compute (default all).
-    chunk : int
-        Cases simulated together (memory bound, about ``chunk * n_t * 14 * 16`` bytes).
-
-    Returns
-    -------
-    Response
-    """
-    if method not in ("exact", "zoh"):
-        raise SolverError(f"method: got {method!r}; allowed: 'exact' or 'zoh'")
-    plist = [load_params(p) for p in _as_list(params)]
-    if isinstance(road, RoadProfile):
-        if speed_mps is None:
-            raise InputError("speed: required for a road profile")
-        speeds = np.atleast_1d(np.asarray(speed_mps, dtype=float))
-        for v in speeds:
-            if not (math.isfinite(v) and v > 0):
-                raise InputError(f"speed: got {v!r} m/s; allowed: finite and > 0")
-    elif road is None or isinstance(road, StationInputs):
-        speeds = np.array([np.nan]) if speed_mps is None else np.atleast_1d(
-            np.asarray(speed_mps, dtype=float))
-    else:
-        raise InputError(f"road: expected a RoadProfile, StationInputs or None, got {type(road)}")
-    plist, speeds = broadcast_cases(plist, speeds)
+def _chunk_knots(road, plist, speeds, t, t0) -> tuple[_Knots, _Corners]:
+    """Knots of the inputs of a chunk and their corners."""
     n = len(plist)
-    if not (math.isfinite(dt) and dt > 0):
-        raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
-    if t_end is None:
-        Ls = (max(p.L[0] for p in plist), min(p.L[-1] for p in plist))
-        t_end = default_t_end(road if isinstance(road, RoadProfile) else None,
-                              speeds if isinstance(road, RoadProfile) else None, Ls, t0)
-    if not (math.isfinite(t_end) and t_end > 0):
-        raise SolverError(f"t_end: got {t_end!r} s; allowed: finite and > 0")
-    n_t = int(round(t_end / dt)) + 1
-    if n_t < 2:
-        raise SolverError(f"t_end: {t_end!r} s is shorter than one step dt={dt!r} s")
-    t = dt * np.arange(n_t)
-
-    names = OUTPUT_NAMES if outputs is None else tuple(outputs)
-    for nm in names:
-        if nm not in OUTPUT_NAMES:
-            raise SolverError(f"outputs: unknown output {nm!r}; allowed: {', '.join(OUTPUT_NAMES)}")
-    rows = np.array([OUTPUT_NAMES.index(nm) for nm in names], dtype=int)
-
-    if x0 is not None:
-        x0 = np.asarray(x0, float)
-        if x0.shape[-1] != 14 or x0.ndim > 2 or (x0.ndim == 2 and x0.shape[0] not in (1, n)):
-            raise SolverError(f"x0: expected shape (14,) or ({n}, 14), got {x0.shape}")
-        x0 = np.broadcast_to(x0, (n, 14))
-
-    if isinstance(road, StationInputs):
-        inputs = [road] * n
-        include_rate = np.full(n, float(road.include_rate))
-    else:
-        inputs = [road] * n if road is not None else [None] * n
-        include_rate = np.ones(n)
-
-    md_all = _modal(plist, rows)
-    nx, ny = md_all.lam.shape[1], rows.size
-    Y = np.empty((n, n_t, ny))
-    Q = np.empty((n, n_t, nx), complex)
-    H = np.zeros((n, n_t, N_STATIONS))
-    S = np.zeros((n, n_t, N_STATIONS))
-    crs = []
-    for s in range(0, n, chunk):
-        sl = slice(s, min(s + chunk, n))
-        corners = _chunk_inputs(road, plist[sl], speeds[sl], t, t0, H[sl], S[sl])
-        corners.case += s
-        _simulate_chunk(md_all.take(sl), H[sl], S[sl], corners, include_rate[sl], t, dt,
-                        None if x0 is None else x0[sl], method, s, Y[sl], Q[sl])
-        crs.append(corners)
-    md = md_all
-    corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
-                         for f in ("case", "station", "t", "ds", "jump", "step")))
-    return Response(t=t, y=Y, output_names=names, speed_mps=speeds, params=plist,
-                    method=method, inputs=inputs, _modal=md, _q=Q, _h=H, _s=S, _corners=corners,
-                    _include_rate=include_rate)
-
-
-def _chunk_inputs(road, plist, speeds, t, t0, H, S):
-    """Fill heights H and time slopes S at the grid points (n, n_t, 5); return the corners.
-
-    Corner times and grid slopes come from the same knot times, computed once, so a corner is
-    assigned to the step ``(t_j, t_{j+1}]`` consistently with the slopes sampled at ``t_j``.
-    """
-    n, n_t = len(plist), t.size
     if road is None:
-        return _Corners.empty()
+        return _Knots(t, n, None, None), _Corners.empty()
     if isinstance(road, RoadProfile):
         L = np.array([p.L for p in plist])                       # (n, 5)
         d = L[:, :1] - L                                         # distance behind station 1
-        V = speeds
-        xk, zk = road.x, road.z
-        K = xk.size
-        TK = t0 + (xk[None, None, :] + d[:, :, None]) / V[:, None, None]   # (n, 5, K)
+        K = road.x.size
+        TK = t0 + (road.x[None, None, :] + d[:, :, None]) / speeds[:, None, None]   # (n, 5, K)
+        ZK = np.broadcast_to(road.z, (N_STATIONS, K))
     else:
-        # shared time histories: evaluate once per station
+        # shared time histories: evaluated once per station
         TKs = [road.t[i] for i in range(N_STATIONS)]
         ZKs = [road.z[i] for i in range(N_STATIONS)]
         K = max(tk.size for tk in TKs)
@@ -578,34 +585,15 @@ def _chunk_inputs(road, plist, speeds, t, t0, H, S):
         for i in range(N_STATIONS):   # pad by repeating the last knot (no corner, no jump)
             TK[0, i] = np.concatenate([TKs[i], np.full(K - TKs[i].size, TKs[i][-1])])
             ZK[i] = np.concatenate([ZKs[i], np.full(K - ZKs[i].size, ZKs[i][-1])])
-        return _eval_knots(TK, ZK[None], t, n, H, S)
-    return _eval_knots(TK, np.broadcast_to(zk, (1, N_STATIONS, K)), t, n, H, S)
+    return _Knots(t, n, TK, ZK), _knot_corners(TK, ZK[None], t, n)
 
 
-def _eval_knots(TK: np.ndarray, ZK: np.ndarray, t: np.ndarray, n: int, H, S):
-    """Evaluate piecewise-linear histories with knots TK, ZK ((m, 5, K), m = n or 1) into
-    H (heights) and S (right slopes), shape (n, n_t, 5); return the corners."""
+def _knot_corners(TK: np.ndarray, ZK: np.ndarray, t: np.ndarray, n: int) -> _Corners:
+    """Corners of piecewise-linear histories with knots TK (m, 5, K), ZK (1, 5, K)."""
     m, _, K = TK.shape
-    ZKb = np.broadcast_to(ZK, TK.shape)
     if K == 1:
-        H[:] = ZKb[:, None, :, 0]
         return _Corners.empty()
-    # values and right slopes, evaluated only inside each station's window of knots
-    for c in range(m):
-        for i in range(N_STATIONS):
-            tk, zk = TK[c, i], ZKb[c, i]
-            j0 = np.searchsorted(t, tk[0], side="left")
-            j1 = np.searchsorted(t, tk[-1], side="right")
-            sl = slice(c, c + 1) if m == n else slice(None)
-            if zk[0] != 0:
-                H[sl, :j0, i] = zk[0]
-            if zk[-1] != 0:
-                H[sl, j1:, i] = zk[-1]
-            if j1 > j0:
-                v, r = _pwl_eval(tk, zk, t[j0:j1])
-                H[sl, j0:j1, i] = v
-                S[sl, j0:j1, i] = r
-
+    ZKb = np.broadcast_to(ZK, TK.shape)
     # corners: slope change and jump at every knot, per (case, station)
     with np.errstate(divide="ignore", invalid="ignore"):
         hk = np.diff(TK, axis=2)
@@ -636,35 +624,52 @@ def _eval_knots(TK: np.ndarray, ZK: np.ndarray, t: np.ndarray, n: int, H, S):
     return _Corners(cc, ss, tc, dsk, jk, step)
 
 
-def _simulate_chunk(md, H, S, corners, include_rate, t, dt, x0, method, offset, Y, Q):
-    """Fill Y (outputs) and Q (modal states) of one chunk of cases in place."""
-    n, n_t = H.shape[:2]
-    nx = md.lam.shape[1]
-    cc = corners.case - offset
-    ss, tc, dc, jc, step = corners.station, corners.t, corners.ds, corners.jump, corners.step
-    lam = md.lam
-    ir = include_rate
-    BvE = md.Bv * ir[:, None, None]                      # rate input switched off if asked
+# -- the recurrence ------------------------------------------------------------------------------
+def _shared_modal(plist: Sequence[VehicleParams]) -> bool:
+    p0 = plist[0]
+    return all(p is p0 or p == p0 for p in plist[1:])
 
-    q = np.zeros((n, nx), complex)
-    if x0 is not None:
-        q += np.einsum("cmk,ck->cm", md.Vinv, x0)
-    at0 = step < 0
-    if np.any(at0):   # a jump at t = 0: its rate impulse acts on x0
-        np.add.at(q, cc[at0], BvE[cc[at0], :, ss[at0]] * jc[at0][:, None])
 
-    phi = np.exp(lam * dt)
-    Qt = np.moveaxis(Q, 1, 0)
-    if method == "exact":
-        # x = x_p + x_h: x_p follows the local linear input (polynomial), x_h decays freely
-        # between corners and is kicked at each corner so that x stays continuous.
-        fa0 = (np.einsum("cms,cs->cm", md.Ba, H[:, 0])
-               + np.einsum("cms,cs->cm", BvE, S[:, 0]))
-        fr0 = np.einsum("cms,cs->cm", md.Ba, S[:, 0])
-        Qt[0] = q - _particular(lam, fa0, fr0)
-        inside = ~at0
-        kick_steps = np.zeros(0, int)
-        if np.any(inside):
+_BLOCK_CASE_STEPS = 8192
+"""Case-steps per block of the time loop (a block of modal states, 8192 x 9 x 16 bytes, stays
+in the core's cache while its outputs are formed)."""
+
+
+class _Engine:
+    """Modal recurrence of one chunk of cases, block by block in time, step-major.
+
+    The state of all cases at one grid point is one contiguous row ``Q[j]`` (n, nx); a row is
+    the previous row times ``e^{lambda dt}`` plus the kicks of the corners in the step, which
+    are scattered into the rows beforehand (no Python branch per step).  The outputs of a
+    block are one real matrix product of the state block with the modal output matrix.
+    """
+
+    def __init__(self, md: _Modal, knots: _Knots, corners: _Corners, include_rate, t, x0,
+                 method: str, shared: bool):
+        n, nx = md.lam.shape
+        self.md, self.knots, self.corners = md, knots, corners
+        self.t, self.method, self.n, self.nx = t, method, n, nx
+        self.ir = include_rate
+        dt = float(t[1] - t[0])
+        lam = md.lam
+        self.BvE = BvE = md.Bv * include_rate[:, None, None]   # rate input switched off if asked
+        self.phi = np.exp(lam * dt)
+        cc = corners.case
+        ss, tc, dc, jc, step = corners.station, corners.t, corners.ds, corners.jump, corners.step
+        q = np.zeros((n, nx), complex)
+        if x0 is not None:
+            q += np.einsum("cmk,ck->cm", md.Vinv, x0)
+        at0 = step < 0
+        if np.any(at0):   # a jump at t = 0: its rate impulse acts on x0
+            np.add.at(q, cc[at0], BvE[cc[at0], :, ss[at0]] * jc[at0][:, None])
+        h0, s0 = knots.at(np.arange(n), np.zeros(n, int))
+        if method == "exact":
+            # x = x_p + x_h: x_p follows the local linear input (polynomial), x_h decays freely
+            # between corners and is kicked at each corner so that x stays continuous.
+            fa0 = (np.einsum("cms,cs->cm", md.Ba, h0) + np.einsum("cms,cs->cm", BvE, s0))
+            fr0 = np.einsum("cms,cs->cm", md.Ba, s0)
+            q = q - _particular(lam, fa0, fr0)
+            inside = ~at0
             ci, si = cc[inside], ss[inside]
             lam_c = lam[ci]
             Ba_c, Bv_c = md.Ba[ci, :, si], BvE[ci, :, si]
@@ -672,46 +677,447 @@ def _simulate_chunk(md, H, S, corners, include_rate, t, dt, x0, method, offset, 
                     + jc[inside][:, None] * (Bv_c + Ba_c / lam_c))
             rel = (t[step[inside] + 1] - tc[inside])[:, None]
             kick = kick * np.exp(lam_c * rel)
-            order = np.argsort(step[inside], kind="stable")
-            st_sorted = step[inside][order]
-            kick_steps, starts = np.unique(st_sorted, return_index=True)
-            ends = np.append(starts[1:], st_sorted.size)
-            ci_sorted, kick_sorted = ci[order], kick[order]
-        kmap = {int(k): (a, b) for k, a, b in zip(kick_steps, starts, ends)} if kick_steps.size else {}
-        for j in range(n_t - 1):
-            np.multiply(Qt[j], phi, out=Qt[j + 1])
-            if j in kmap:
-                a, b = kmap[j]
-                np.add.at(Qt[j + 1], ci_sorted[a:b], kick_sorted[a:b])
-        # outputs: homogeneous part through the modal output matrix, particular part through
-        # real gains (static gain -C A^-1 B for the heights and its rate counterpart)
-        Pa = (md.CV @ (-md.Ba / lam[:, :, None])).real                        # (n, ny, 5)
-        Pr = (md.CV @ (-BvE / lam[:, :, None] - md.Ba / (lam * lam)[:, :, None])).real
-        Y[:] = _re_modal_output(Q, md.CV)
-        Y += np.matmul(H, np.swapaxes(Pa, 1, 2))
-        Y += np.matmul(S, np.swapaxes(Pr, 1, 2))
-    else:  # zero-order hold of the sampled heights and rates (rectangular pulse series)
-        e1 = dt * _phi1(lam * dt)
-        f = e1[:, None, :] * (np.matmul(H[:, :-1].astype(complex), np.swapaxes(md.Ba, 1, 2))
-                              + np.matmul((S[:, :-1] * ir[:, None, None]).astype(complex),
-                                          np.swapaxes(md.Bv, 1, 2)))
-        Qt[0] = q
-        ft = np.moveaxis(f, 1, 0)
-        for j in range(n_t - 1):
-            np.multiply(Qt[j], phi, out=Qt[j + 1])
-            Qt[j + 1] += ft[j]
-        Y[:] = _re_modal_output(Q, md.CV)
-    if np.any(md.D):   # direct feed-through (track forces)
-        Y += np.matmul(H, np.swapaxes(md.D[:, :, 0::2], 1, 2))
-        Y += np.matmul(S * ir[:, None, None], np.swapaxes(md.D[:, :, 1::2], 1, 2))
-    Y += md.offset[:, None, :]
+            dest = step[inside] + 1                        # grid index that receives the kick
+            order = np.argsort(dest, kind="stable")
+            self.k_dest, self.k_case, self.k_val = dest[order], ci[order], kick[order]
+            # outputs: homogeneous part through the modal output matrix, particular part
+            # through real gains (static gain -C A^-1 B for the heights, its rate counterpart)
+            GA = (md.CV @ (-md.Ba / lam[:, :, None])).real                        # (n, ny, 5)
+            GR = (md.CV @ (-BvE / lam[:, :, None] - md.Ba / (lam * lam)[:, :, None])).real
+        else:
+            self.e1 = dt * _phi1(lam * dt)
+            self.k_dest = np.zeros(0, int)
+            GA = np.zeros(md.D[:, :, 0::2].shape)
+            GR = np.zeros_like(GA)
+        GA = GA + md.D[:, :, 0::2]                       # direct feed-through (track forces)
+        GR = GR + md.D[:, :, 1::2] * include_rate[:, None, None]
+        self.q_start = q
+        W = np.empty((n, 2 * nx, md.CV.shape[1]))
+        W[:, 0::2, :] = np.swapaxes(md.CV.real, 1, 2)
+        W[:, 1::2, :] = -np.swapaxes(md.CV.imag, 1, 2)
+        self.shared = shared
+        if shared:
+            self.W, self.GA, self.GR = W[0], GA[0].T.copy(), GR[0].T.copy()
+            self.offset = md.offset[0]
+        else:
+            self.W, self.GA, self.GR = W, np.swapaxes(GA, 1, 2), np.swapaxes(GR, 1, 2)
+            self.offset = md.offset
+        self._tmp = np.empty((n, nx), complex)
+
+    def states(self, Q: np.ndarray, b0: int, q_prev: np.ndarray | None, H=None, S=None,
+               h_prev=None, s_prev=None) -> None:
+        """Fill ``Q`` (B, n, nx) with the states at grid indices b0..b0+B-1 in place.
+
+        ``q_prev``: the state at ``b0 - 1`` (None when b0 = 0).  For ``zoh`` the heights and
+        slopes of the block (and of the grid point before it) are needed."""
+        B = Q.shape[0]
+        phi, tmp = self.phi, self._tmp
+        Q[...] = 0.0
+        if self.method == "exact":
+            a, b = np.searchsorted(self.k_dest, [b0, b0 + B])
+            if b > a:
+                Qf = Q.reshape(B * self.n, self.nx)
+                np.add.at(Qf, (self.k_dest[a:b] - b0) * self.n + self.k_case[a:b],
+                          self.k_val[a:b])
+        else:   # zero-order hold: the input sampled at t_j acts over (t_j, t_j+1]
+            md = self.md
+            Hc = np.concatenate([h_prev[None], H[:-1]]) if b0 > 0 else H
+            Sc = np.concatenate([s_prev[None], S[:-1]]) if b0 > 0 else S
+            f = self.e1[None] * (np.einsum("jcs,cms->jcm", Hc.astype(complex), md.Ba)
+                                 + np.einsum("jcs,cms->jcm",
+                                             (Sc * self.ir[None, :, None]).astype(complex),
+                                             md.Bv))
+            if b0 > 0:
+                Q += f
+            else:
+                Q[1:] += f[:-1]
+        if b0 == 0:
+            Q[0] += self.q_start
+        else:
+            np.multiply(q_prev, phi, out=tmp)
+            Q[0] += tmp
+        for r in range(1, B):
+            np.multiply(Q[r - 1], phi, out=tmp)
+            np.add(Q[r], tmp, out=Q[r])
+
+    def outputs(self, Q: np.ndarray, H: np.ndarray, S: np.ndarray, has_input: bool):
+        """Outputs (B, n, ny) of a block of states (step-major; may be a transposed view)."""
+        B, n, nx = Q.shape
+        Qv = Q.view(np.float64)                               # (B, n, 2 nx): re, im, ...
+        if self.shared:
+            Y = (Qv.reshape(B * n, 2 * nx) @ self.W).reshape(B, n, -1)
+            if has_input:
+                Y += (H.reshape(B * n, N_STATIONS) @ self.GA
+                      + S.reshape(B * n, N_STATIONS) @ self.GR).reshape(B, n, -1)
+            Y += self.offset
+        else:
+            Yc = np.matmul(np.swapaxes(Qv, 0, 1), self.W)     # (n, B, ny)
+            if has_input:
+                Yc += np.matmul(np.swapaxes(H, 0, 1), self.GA)
+                Yc += np.matmul(np.swapaxes(S, 0, 1), self.GR)
+            Yc += self.offset[:, None, :]
+            Y = np.swapaxes(Yc, 0, 1)
+        return Y
 
 
-def _re_modal_output(Q: np.ndarray, CV: np.ndarray) -> np.ndarray:
-    """Re(Q @ CV^T) for complex Q (n, T, nx) and CV (n, ny, nx), as one real matmul."""
-    n, T, nx = Q.shape
-    Qv = Q.view(np.float64)                                   # (n, T, 2 nx): re, im, re, im..
-    W = np.empty((n, 2 * nx, CV.shape[1]))
-    W[:, 0::2, :] = np.swapaxes(CV.real, 1, 2)
-    W[:, 1::2, :] = -np.swapaxes(CV.imag, 1, 2)
-    return np.matmul(Qv, W)
+def _as_list(x) -> list:
+    if x is None:
+        return [None]
+    if isinstance(x, (VehicleParams, str, RoadProfile, StationInputs)) or np.ndim(x) == 0:
+        return [x]
+    return list(x)
+
+
+def _particular(lam: np.ndarray, fa: np.ndarray, fr: np.ndarray) -> np.ndarray:
+    """Modal particular solution for an input linear in time.
+
+    For ``q' = lam q + fa + fr (t - t_j)`` (``fa`` the modal input at ``t_j``, ``fr`` its
+    slope) the polynomial solution at ``t_j`` is ``-fa/lam - fr/lam^2``.
+    """
+    return -fa / lam - fr / (lam * lam)
+
+
+@dataclass(frozen=True)
+class Reduction:
+    """What :func:`simulate` keeps of each case when called with ``reduce=``.
+
+    Parameters
+    ----------
+    extrema : sequence of str
+        Outputs whose minimum and maximum over each case's time, and their times, are kept:
+        exact (between grid points, as :meth:`Response.extrema`) for state-only outputs, the
+        grid extremes for outputs with a direct feed-through (track forces).
+    rms : sequence of str
+        Outputs whose root mean square over each case's grid points is kept.
+    n_candidates, margin : as in :meth:`Response.extrema`.
+    block : int, optional
+        Grid points per block of the time loop (default about 64 k case-steps per block).
+    """
+
+    extrema: tuple = ("y_o_ddot",)
+    rms: tuple = ()
+    n_candidates: int = 3
+    margin: float = 0.05
+    block: int | None = None
+
+    def outputs(self) -> tuple[str, ...]:
+        out = []
+        for nm in tuple(self.extrema) + tuple(self.rms):
+            if nm not in out:
+                out.append(nm)
+        return tuple(out)
+
+
+@dataclass
+class ReducedResponse:
+    """Result of ``simulate(..., reduce=Reduction(...))``: only the reductions, per case.
+
+    Attributes
+    ----------
+    speed_mps : (n_cases,) [m/s];  params : list of VehicleParams;  t_end : (n_cases,) [s] the
+    time simulated for each case (its own :func:`default_t_end` unless given);  dt [s];
+    extrema : dict name -> dict ``max``, ``t_max``, ``min``, ``t_min`` (n_cases,) [unit, s];
+    rms : dict name -> (n_cases,) [unit].
+    """
+
+    speed_mps: np.ndarray
+    params: list
+    t_end: np.ndarray
+    dt: float
+    extrema: dict
+    rms: dict
+
+    @property
+    def n_cases(self) -> int:
+        return self.speed_mps.size
+
+
+def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = None,
+             road: "RoadProfile | StationInputs | None" = None,
+             speed_mps: "float | Iterable[float] | None" = None, *,
+             t_end: "float | Sequence[float] | None" = None, dt: float = 1e-3, t0: float = 0.0,
+             x0: np.ndarray | None = None, method: str = "exact",
+             outputs: Sequence[str] | None = None, chunk: int = 256,
+             reduce: "Reduction | None" = None) -> "Response | ReducedResponse":
+    """Simulate the model for one or many cases.
+
+    Parameters
+    ----------
+    params : VehicleParams, name, or sequence of them
+        Parameter set(s); default the reference set.
+    road : RoadProfile, StationInputs or None
+        A road over distance (needs ``speed_mps``), time histories under the stations (speed
+        ignored), or ``None`` for the free response from ``x0``.
+    speed_mps : float or sequence of float
+        Vehicle speed(s) [m/s]; broadcast against ``params`` (equal lengths or length 1).
+    t_end : float, optional
+        Simulated time [s] (default :func:`default_t_end` at the lowest speed).  With
+        ``reduce``, one value per case is allowed, and the default is each case's own
+        :func:`default_t_end` (what a single-case run of it simulates).
+    dt : float
+        Output step [s] (default 1 ms).  Results at the grid points are exact for any ``dt``.
+    t0 : float
+        Time at which station 1 reaches ``x = 0`` of the road [s].
+    x0 : array (14,) or (n_cases, 14), optional
+        Initial state in the order of :data:`trackmodel.model.STATE_NAMES` (default rest).
+        The road is taken as it is at ``t = 0``: features before ``t = 0`` are ignored, and a
+        jump of the road exactly at ``t = 0`` acts on ``x0`` (the unit step).
+    method : {'exact', 'zoh'}
+        ``'zoh'`` holds the inputs constant over each step (the article's rectangular pulses).
+    outputs : sequence of str, optional
+        Subset of :data:`trackmodel.model.OUTPUT_NAMES` to compute (default all; with
+        ``reduce``, the outputs it names).
+    chunk : int
+        Cases simulated together (memory: about ``chunk * n_t * (14 * 8 + 8 n_outputs + 80)``
+        bytes for a full response; with ``reduce``, a block of the time loop only).
+    reduce : Reduction, optional
+        Stream the time loop block by block and keep only the reductions (exact extrema with
+        their times, RMS) of each case, never the histories: memory bounded by ``chunk``, not
+        by the number of cases.  Cases of a chunk share one grid up to the longest ``t_end``
+        of the chunk; each case's reductions cover its own ``t_end`` only, so a case's result
+        does not depend on the other cases of its chunk (give cases sorted by speed so that a
+        chunk wastes little time).  ``method='exact'`` only.
+
+    Returns
+    -------
+    Response, or ReducedResponse with ``reduce``
+    """
+    if method not in ("exact", "zoh"):
+        raise SolverError(f"method: got {method!r}; allowed: 'exact' or 'zoh'")
+    if reduce is not None and method != "exact":
+        raise SolverError("method: reduce= needs method 'exact'")
+    if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
+        raise SolverError(f"chunk: got {chunk!r}; allowed: an integer >= 1")
+    plist = [load_params(p) for p in _as_list(params)]
+    if isinstance(road, RoadProfile):
+        if speed_mps is None:
+            raise InputError("speed: required for a road profile")
+        speeds = np.atleast_1d(np.asarray(speed_mps, dtype=float))
+        for v in speeds:
+            if not (math.isfinite(v) and v > 0):
+                raise InputError(f"speed: got {v!r} m/s; allowed: finite and > 0")
+    elif road is None or isinstance(road, StationInputs):
+        speeds = np.array([np.nan]) if speed_mps is None else np.atleast_1d(
+            np.asarray(speed_mps, dtype=float))
+    else:
+        raise InputError(f"road: expected a RoadProfile, StationInputs or None, got {type(road)}")
+    plist, speeds = broadcast_cases(plist, speeds)
+    n = len(plist)
+    if not (math.isfinite(dt) and dt > 0):
+        raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
+    is_road = isinstance(road, RoadProfile)
+    if t_end is None:
+        if reduce is not None:
+            t_case = np.array([default_t_end(road if is_road else None,
+                                             np.array([v]) if is_road else None,
+                                             (p.L[0], p.L[-1]), t0)
+                               for p, v in zip(plist, speeds)])
+        else:
+            Ls = (max(p.L[0] for p in plist), min(p.L[-1] for p in plist))
+            t_end = default_t_end(road if is_road else None, speeds if is_road else None,
+                                  Ls, t0)
+    if t_end is not None:
+        t_case = np.atleast_1d(np.asarray(t_end, dtype=float))
+        if t_case.size != 1 and (reduce is None or t_case.size != n):
+            raise SolverError(f"t_end: got {t_case.size} values; allowed: one"
+                              + (f" or one per case ({n})" if reduce is not None else ""))
+        t_case = np.broadcast_to(t_case, (n,))
+    for te in np.unique(t_case):
+        if not (math.isfinite(te) and te > 0):
+            raise SolverError(f"t_end: got {te!r} s; allowed: finite and > 0")
+    nt_case = np.rint(t_case / dt).astype(np.int64) + 1
+    if np.any(nt_case < 2):
+        raise SolverError(f"t_end: {t_case.min()!r} s is shorter than one step dt={dt!r} s")
+
+    if reduce is not None:
+        names = reduce.outputs()
+        if not names:
+            raise SolverError("reduce: names no output (extrema=..., rms=...)")
+    else:
+        names = OUTPUT_NAMES if outputs is None else tuple(outputs)
+    for nm in names:
+        if nm not in OUTPUT_NAMES:
+            raise SolverError(f"outputs: unknown output {nm!r}; allowed: {', '.join(OUTPUT_NAMES)}")
+    rows = np.array([OUTPUT_NAMES.index(nm) for nm in names], dtype=int)
+
+    if x0 is not None:
+        x0 = np.asarray(x0, float)
+        if x0.shape[-1] != 14 or x0.ndim > 2 or (x0.ndim == 2 and x0.shape[0] not in (1, n)):
+            raise SolverError(f"x0: expected shape (14,) or ({n}, 14), got {x0.shape}")
+        x0 = np.broadcast_to(x0, (n, 14))
+
+    if isinstance(road, StationInputs):
+        inputs = [road] * n
+        include_rate = np.full(n, float(road.include_rate))
+    else:
+        inputs = [road] * n if road is not None else [None] * n
+        include_rate = np.ones(n)
+
+    md_all = _modal(plist, rows)
+    if reduce is not None:
+        return _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0,
+                                 include_rate, names, chunk, reduce)
+
+    n_t = int(nt_case[0])
+    t = dt * np.arange(n_t)
+    ny = rows.size
+    Y = np.empty((n, n_t, ny))
+    Qs, Hs, Ss, crs = [], [], [], []
+    for s in range(0, n, chunk):
+        sl = slice(s, min(s + chunk, n))
+        pl = plist[sl]
+        knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
+        eng = _Engine(md_all.take(sl), knots, corners, include_rate[sl], t,
+                      None if x0 is None else x0[sl], method, _shared_modal(pl))
+        H, S, has = knots.fill(0, n_t)
+        Q = np.empty((n_t, len(pl), md_all.lam.shape[1]), complex)
+        # blocks of the time loop small enough to stay in cache while their outputs are formed
+        B = max(8, _BLOCK_CASE_STEPS // len(pl))
+        for b0 in range(0, n_t, B):
+            b1 = min(b0 + B, n_t)
+            eng.states(Q[b0:b1], b0, Q[b0 - 1] if b0 else None, H[b0:b1], S[b0:b1],
+                       H[b0 - 1] if b0 else None, S[b0 - 1] if b0 else None)
+            Y[sl, b0:b1] = np.swapaxes(eng.outputs(Q[b0:b1], H[b0:b1], S[b0:b1], has), 0, 1)
+        corners.case = corners.case + s
+        Qs.append(Q)
+        Hs.append(np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))))
+        Ss.append(S)
+        crs.append(corners)
+    corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
+                         for f in ("case", "station", "t", "ds", "jump", "step")))
+    return Response(t=t, y=Y, output_names=names, speed_mps=speeds, params=plist,
+                    method=method, inputs=inputs, _modal=md_all, _q=Qs, _h=Hs, _s=Ss,
+                    _chunk=chunk, _corners=corners, _include_rate=include_rate)
+
+
+class _Extremum:
+    """Running maximum of ``sign * output`` per case over the blocks of a chunk: the best grid
+    value and the ``nc`` largest grid local maxima with the states around them (what
+    :meth:`Response.extrema` refines), kept as the blocks go by."""
+
+    def __init__(self, n: int, nx: int, nc: int):
+        self.best_v = np.full(n, -np.inf)
+        self.best_j = np.zeros(n, np.int64)
+        self.cv = np.full((nc, n), -np.inf)
+        self.cj = np.zeros((nc, n), np.int64)
+        self.cq0 = np.zeros((nc, n, nx), complex)      # state at the candidate's step - 1
+        self.cq1 = np.zeros((nc, n, nx), complex)      # state at the candidate
+        self.nc = nc
+
+    def update(self, v: np.ndarray, g0: int, Qbuf: np.ndarray, final: bool) -> None:
+        """``v`` (B+2, n): sign*output at grid indices g0-2 .. g0+B-1 (-inf outside a case's
+        grid); ``Qbuf`` (B+2, n, nx) the states there."""
+        n = v.shape[1]
+        cols = np.arange(n)
+        blk = v[2:]
+        jb = np.argmax(blk, axis=0)
+        vb = blk[jb, cols]
+        better = vb > self.best_v
+        self.best_v[better] = vb[better]
+        self.best_j[better] = g0 + jb[better]
+        # local maxima decided in this block: rows 1..B (and B+1 at the end of the grid)
+        ninf = np.full((1, n), -np.inf)
+        ext = np.concatenate([v, ninf]) if final else v
+        r1 = ext.shape[0] - 1
+        mid = ext[1:r1]
+        is_max = (mid >= ext[:r1 - 1]) & (mid >= ext[2:])
+        score = np.where(is_max, mid, -np.inf)                   # rows 1..r1-1 of ext
+        nc = self.nc
+        if score.shape[0] > nc:
+            idx = np.argpartition(-score, nc - 1, axis=0)[:nc]
+        else:
+            idx = np.broadcast_to(np.arange(score.shape[0])[:, None], score.shape)
+        sv = np.take_along_axis(score, idx, 0)
+        r = idx + 1                                              # row in v / Qbuf
+        allv = np.concatenate([self.cv, sv])
+        allj = np.concatenate([self.cj, g0 - 2 + r])
+        allq0 = np.concatenate([self.cq0, Qbuf[r - 1, cols]])
+        allq1 = np.concatenate([self.cq1, Qbuf[r, cols]])
+        sel = np.argpartition(-allv, nc - 1, axis=0)[:nc]
+        self.cv = np.take_along_axis(allv, sel, 0)
+        self.cj = np.take_along_axis(allj, sel, 0)
+        self.cq0 = allq0[sel, cols]
+        self.cq1 = allq1[sel, cols]
+
+
+def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, include_rate,
+                      names, chunk, red: Reduction) -> ReducedResponse:
+    n = len(plist)
+    nx = md_all.lam.shape[1]
+    ext_out = {nm: {key: np.empty(n) for key in ("max", "t_max", "min", "t_min")}
+               for nm in red.extrema}
+    rms_out = {nm: np.empty(n) for nm in red.rms}
+    nc = int(red.n_candidates)
+    for s in range(0, n, chunk):
+        sl = slice(s, min(s + chunk, n))
+        pl, nc_cases = plist[sl], len(plist[sl])
+        ntc = nt_case[sl]
+        n_t = int(ntc.max())
+        t = dt * np.arange(n_t)
+        md = md_all.take(sl)
+        knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
+        ir = include_rate[sl]
+        eng = _Engine(md, knots, corners, ir, t, None if x0 is None else x0[sl], "exact",
+                      _shared_modal(pl))
+        B = int(red.block) if red.block else max(16, _BLOCK_CASE_STEPS // nc_cases)
+        trk = {}
+        for nm in red.extrema:
+            k = names.index(nm)
+            exact = not np.any(md.D[:, k, :]) and n_t > 2
+            trk[nm] = (k, exact, _Extremum(nc_cases, nx, nc), _Extremum(nc_cases, nx, nc))
+        sumsq = {nm: np.zeros(nc_cases) for nm in red.rms}
+        Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
+        Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
+        valid_prev = np.zeros((2, nc_cases), bool)
+        for b0 in range(0, n_t, B):
+            b1 = min(b0 + B, n_t)
+            nb = b1 - b0
+            if b0 > 0:   # carry the last two grid points of the previous block
+                Qbuf[:2] = Qbuf[nb_prev:nb_prev + 2]
+                Ybuf[:2] = Ybuf[nb_prev:nb_prev + 2]
+            Qb = Qbuf[2:2 + nb]
+            H, S, has = knots.fill(b0, b1)
+            eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
+            Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
+            valid = np.arange(b0, b1)[:, None] < ntc[None, :]           # (nb, n)
+            vfull = np.concatenate([valid_prev, valid])
+            final = b1 == n_t
+            for nm, (k, exact, emax, emin) in trk.items():
+                y = Ybuf[:2 + nb, :, k]
+                for sign, e in ((1.0, emax), (-1.0, emin)):
+                    v = np.where(vfull, sign * y, -np.inf)
+                    e.update(v, b0, Qbuf[:2 + nb], final)
+            for nm in red.rms:
+                y = Ybuf[2:2 + nb, :, names.index(nm)]
+                sumsq[nm] += np.where(valid, y * y, 0.0).sum(axis=0)
+            valid_prev = vfull[-2:]
+            nb_prev = nb
+        # refine the candidates exactly, as Response.extrema does
+        for nm, (k, exact, emax, emin) in trk.items():
+            for sign, label, e in ((1.0, "max", emax), (-1.0, "min", emin)):
+                best_v = e.best_v.copy()
+                best_t = t[e.best_j]
+                if exact:
+                    cand, cval = e.cj.T.copy(), e.cv.T.copy()
+                    # as _top_local_maxima: fewer than nc local maxima -> repeat the best one
+                    bi = np.argmax(cval, axis=1)
+                    rows = np.arange(nc_cases)
+                    fin = np.isfinite(cval)
+                    cand = np.where(fin, cand, cand[rows, bi][:, None])
+                    q0 = np.where(fin[:, :, None], np.swapaxes(e.cq0, 0, 1),
+                                  np.swapaxes(e.cq0, 0, 1)[rows, bi][:, None])
+                    q1 = np.where(fin[:, :, None], np.swapaxes(e.cq1, 0, 1),
+                                  np.swapaxes(e.cq1, 0, 1)[rows, bi][:, None])
+                    cval = np.where(fin, cval, cval[rows, bi][:, None])
+                    cs, st, col, side = _refine_steps(cand, cval, best_v, red.margin, ntc)
+                    if cs.size:
+                        qh = np.where(side[:, None] == 0, q0[cs, col], q1[cs, col])
+                        h, sl_ = knots.at(cs, st)
+                        tv, vv = _zoom(md, corners, ir, t, "exact", k, cs, st, sign, qh, h, sl_)
+                        _keep_best(cs, tv, vv, best_v, best_t)
+                ext_out[nm][label][sl] = sign * best_v
+                ext_out[nm]["t_" + label][sl] = best_t
+        for nm in red.rms:
+            rms_out[nm][sl] = np.sqrt(sumsq[nm] / ntc)
+    return ReducedResponse(speed_mps=speeds, params=plist, t_end=np.asarray(t_case, float),
+                           dt=float(dt), extrema=ext_out, rms=rms_out)
