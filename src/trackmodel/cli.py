@@ -7,6 +7,8 @@
                    [--model tosan|amcp] [--terrain CSV] [--height H] [--x3 M | --beta-deg DEG]
                    [--out DIR] [--json]
     trackmodel critical-speed {hill,terrain} [--limit-g 3.2] [--params FILE|NAME] [--json]
+    trackmodel sweep {hill,terrain} --speed-min KMH --speed-max KMH --n N --out CSV
+                     [--params FILE|NAME] [--terrain CSV] [--workers N] [--scheduler ADDR]
 
 Bad input prints one line on stderr naming what is wrong and exits with status 2; nothing is
 written.
@@ -87,6 +89,26 @@ def _build_parser() -> argparse.ArgumentParser:
     pc.add_argument("--terrain", default=None)
     _hill_options(pc)
     pc.add_argument("--json", action="store_true")
+
+    ps = sub.add_parser("sweep", help="exact hull-acceleration extrema and contact margins over "
+                                      "many speeds, one CSV row per speed")
+    ps.add_argument("kind", choices=["hill", "terrain"])
+    ps.add_argument("--speed-min", type=_speed, default=2.0, help="lowest speed [km/h] (2)")
+    ps.add_argument("--speed-max", type=_speed, default=80.0, help="highest speed [km/h] (80)")
+    ps.add_argument("--n", type=int, default=100, help="number of speeds, evenly spaced (100)")
+    ps.add_argument("--out", required=True, help="CSV file to write (atomically)")
+    ps.add_argument("--params", default=None)
+    ps.add_argument("--terrain", default=None, help="terrain CSV with columns x_m,z_m")
+    _hill_options(ps)
+    ps.add_argument("--workers", type=int, default=1,
+                    help="local worker processes (a dask LocalCluster when > 1; default 1)")
+    ps.add_argument("--scheduler", default=None,
+                    help="address of an existing dask scheduler, tcp://HOST:PORT (default "
+                         "$DASK_SCHEDULER_ADDRESS; overrides --workers)")
+    ps.add_argument("--chunk", type=int, default=None,
+                    help="speeds per chunk, the unit of work (default 256; results do not "
+                         "depend on the engine)")
+    ps.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
 
 
@@ -146,6 +168,45 @@ def _cmd_critical(a) -> int:
     return 0
 
 
+def _cmd_sweep(a) -> int:
+    import numpy as np
+
+    from .pipeline import _atomic_write, check_speed_kmh, format_frame, make_road
+    from .sweep import DEFAULT_CHUNK, sweep
+
+    speeds = {}
+    for opt, v in (("--speed-min", a.speed_min), ("--speed-max", a.speed_max)):
+        try:
+            speeds[opt] = check_speed_kmh(v)
+        except InputError as exc:
+            raise InputError(f"{opt}: {exc}") from None
+    lo, hi = speeds["--speed-min"], speeds["--speed-max"]
+    if a.n < 1 or a.n > 10_000_000:
+        raise InputError(f"--n: got {a.n}; allowed: an integer from 1 to 10000000")
+    if a.n == 1 and lo != hi:
+        raise InputError("--n: got 1 with --speed-min != --speed-max; allowed: --n >= 2, or "
+                         "equal speeds")
+    if lo > hi:
+        raise InputError(f"--speed-min: got {lo:g} km/h > --speed-max {hi:g} km/h; allowed: "
+                         "speed-min <= speed-max")
+    if a.workers < 1:
+        raise InputError(f"--workers: got {a.workers}; allowed: an integer >= 1")
+    chunk = DEFAULT_CHUNK if a.chunk is None else a.chunk
+    if chunk < 1:
+        raise InputError(f"--chunk: got {chunk}; allowed: an integer >= 1")
+    p = load_params(a.params)
+    road = make_road(a.kind, terrain=a.terrain, **(_hill_kw(a) if a.kind == "hill" else {}))
+    kmh = np.linspace(lo, hi, a.n)
+    df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
+               progress=not a.quiet)
+    df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
+    from pathlib import Path
+
+    _atomic_write(Path(a.out), format_frame(df, "%.17g"))
+    sys.stderr.write(f"trackmodel sweep: wrote {a.n} speeds to {a.out}\n")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``trackmodel`` console script; returns the exit status."""
     args = _build_parser().parse_args(argv)
@@ -157,6 +218,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 from .pipeline import check_speed_kmh
                 check_speed_kmh(args.speed)
             return _cmd_run(args)
+        if args.command == "sweep":
+            return _cmd_sweep(args)
         return _cmd_critical(args)
     except (ParameterError, InputError, SolverError) as exc:
         sys.stderr.write(f"trackmodel: error: {str(exc).splitlines()[0]}\n")

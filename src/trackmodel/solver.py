@@ -995,7 +995,8 @@ class _Extremum:
     value and the ``nc`` largest grid local maxima with the states around them (what
     :meth:`Response.extrema` refines), kept as the blocks go by."""
 
-    def __init__(self, n: int, nx: int, nc: int):
+    def __init__(self, n: int, nx: int, nc: int, track: bool = True):
+        self.track = track
         self.best_v = np.full(n, -np.inf)
         self.best_j = np.zeros(n, np.int64)
         self.cv = np.full((nc, n), -np.inf)
@@ -1015,6 +1016,8 @@ class _Extremum:
         better = vb > self.best_v
         self.best_v[better] = vb[better]
         self.best_j[better] = g0 + jb[better]
+        if not self.track:
+            return
         # local maxima decided in this block: rows 1..B (and B+1 at the end of the grid)
         ninf = np.full((1, n), -np.inf)
         ext = np.concatenate([v, ninf]) if final else v
@@ -1064,7 +1067,8 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         for nm in red.extrema:
             k = names.index(nm)
             exact = not np.any(md.D[:, k, :]) and n_t > 2
-            trk[nm] = (k, exact, _Extremum(nc_cases, nx, nc), _Extremum(nc_cases, nx, nc))
+            trk[nm] = (k, exact, _Extremum(nc_cases, nx, nc, exact),
+                        _Extremum(nc_cases, nx, nc, exact))
         sumsq = {nm: np.zeros(nc_cases) for nm in red.rms}
         Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
         Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)

@@ -1,0 +1,98 @@
+"""Run independent chunks of work in order: in this process, on a local dask cluster, or on an
+existing dask cluster (:mod:`dask.distributed`).
+
+One rule makes results independent of the engine: the caller splits the work into chunks that
+depend on the problem only (never on the number of workers), and each chunk's result depends on
+that chunk only.  The engine then changes how long it takes, not one bit of the result.
+
+Engines
+-------
+* ``workers=1`` and no scheduler (default): the chunks run one after the other in this process.
+* ``workers=N > 1``: a :class:`distributed.LocalCluster` of ``N`` single-threaded worker
+  processes on 127.0.0.1 is started for the call and closed after it (no set-up).
+* ``scheduler="tcp://HOST:PORT"`` (or the environment variable ``DASK_SCHEDULER_ADDRESS``):
+  the chunks go to an existing cluster (``dask scheduler`` and ``dask worker`` on any number of
+  machines, each with ``trackmodel`` installed); ``workers`` is then ignored.
+"""
+from __future__ import annotations
+
+import os
+import sys
+from typing import Callable, Sequence
+
+__all__ = ["run_chunks", "scheduler_address"]
+
+
+def scheduler_address(scheduler: str | None = None) -> str | None:
+    """The scheduler to use: ``scheduler`` if given, else ``$DASK_SCHEDULER_ADDRESS`` or None."""
+    if scheduler:
+        return scheduler
+    return os.environ.get("DASK_SCHEDULER_ADDRESS") or None
+
+
+def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
+               scheduler: str | None = None, progress: bool = False, desc: str | None = None,
+               unit: str = "chunk") -> list:
+    """``[func(c) for c in chunks]``, on the engine chosen by ``workers`` and ``scheduler``.
+
+    Parameters
+    ----------
+    func : callable
+        A module-level (picklable) pure function of one chunk.
+    chunks : sequence
+        Picklable chunks.
+    workers : int
+        Local worker processes (1: this process; > 1: a LocalCluster for the call).
+    scheduler : str, optional
+        Address of an existing dask scheduler (default ``$DASK_SCHEDULER_ADDRESS``).
+    progress : bool
+        Show a tqdm bar on stderr (chunks done).
+
+    Returns
+    -------
+    list
+        The results in the order of ``chunks``.
+    """
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers: got {workers!r}; allowed: an integer >= 1")
+    chunks = list(chunks)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(chunks), desc=desc, unit=unit, file=sys.stderr, mininterval=0.5)
+    try:
+        address = scheduler_address(scheduler)
+        if address is None and (workers == 1 or len(chunks) <= 1):
+            out = []
+            for c in chunks:
+                out.append(func(c))
+                if bar is not None:
+                    bar.update(1)
+            return out
+        import logging
+
+        from distributed import Client, LocalCluster, as_completed
+
+        if address is not None:
+            with Client(address, set_as_default=False) as client:
+                return _gather(client, func, chunks, bar, as_completed)
+        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                          host="127.0.0.1", dashboard_address=None,
+                          silence_logs=logging.ERROR) as cluster, \
+                Client(cluster, set_as_default=False) as client:
+            return _gather(client, func, chunks, bar, as_completed)
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+def _gather(client, func, chunks, bar, as_completed) -> list:
+    futures = client.map(func, chunks, pure=False)
+    index = {f.key: i for i, f in enumerate(futures)}
+    out = [None] * len(chunks)
+    for fut, res in as_completed(futures, with_results=True):
+        out[index[fut.key]] = res
+        if bar is not None:
+            bar.update(1)
+    return out
