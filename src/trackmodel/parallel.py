@@ -91,8 +91,8 @@ def _gather(client, func, chunks, bar, as_completed) -> list:
     futures = client.map(func, chunks, pure=False)
     index = {f.key: i for i, f in enumerate(futures)}
     out = [None] * len(chunks)
-    for fut, res in as_completed(futures, with_results=True):
-        out[index[fut.key]] = res
+    for fut in as_completed(futures, loop=client.loop):
+        out[index[fut.key]] = fut.result()
         if bar is not None:
             bar.update(1)
     return out

@@ -787,6 +787,8 @@ class Reduction:
         Outputs whose minimum and maximum over each case's time, and their times, are kept:
         exact (between grid points, as :meth:`Response.extrema`) for state-only outputs, the
         grid extremes for outputs with a direct feed-through (track forces).
+    minima : sequence of str
+        Outputs of which only the minimum and its time are kept (as for ``extrema``).
     rms : sequence of str
         Outputs whose root mean square over each case's grid points is kept.
     n_candidates, margin : as in :meth:`Response.extrema`.
@@ -795,6 +797,7 @@ class Reduction:
     """
 
     extrema: tuple = ("y_o_ddot",)
+    minima: tuple = ()
     rms: tuple = ()
     n_candidates: int = 3
     margin: float = 0.05
@@ -802,7 +805,7 @@ class Reduction:
 
     def outputs(self) -> tuple[str, ...]:
         out = []
-        for nm in tuple(self.extrema) + tuple(self.rms):
+        for nm in tuple(self.extrema) + tuple(self.minima) + tuple(self.rms):
             if nm not in out:
                 out.append(nm)
         return tuple(out)
@@ -816,7 +819,8 @@ class ReducedResponse:
     ----------
     speed_mps : (n_cases,) [m/s];  params : list of VehicleParams;  t_end : (n_cases,) [s] the
     time simulated for each case (its own :func:`default_t_end` unless given);  dt [s];
-    extrema : dict name -> dict ``max``, ``t_max``, ``min``, ``t_min`` (n_cases,) [unit, s];
+    extrema : dict name -> dict ``max``, ``t_max``, ``min``, ``t_min`` (n_cases,) [unit, s]
+    (``min``, ``t_min`` only for the outputs of ``Reduction.minima``);
     rms : dict name -> (n_cases,) [unit].
     """
 
@@ -1047,8 +1051,11 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                       names, chunk, red: Reduction) -> ReducedResponse:
     n = len(plist)
     nx = md_all.lam.shape[1]
-    ext_out = {nm: {key: np.empty(n) for key in ("max", "t_max", "min", "t_min")}
-               for nm in red.extrema}
+    signs = {nm: ((1.0, "max"), (-1.0, "min")) for nm in red.extrema}
+    for nm in red.minima:
+        signs.setdefault(nm, ((-1.0, "min"),))
+    ext_out = {nm: {key: np.empty(n) for lab in (l for _, l in sg)
+                    for key in (lab, "t_" + lab)} for nm, sg in signs.items()}
     rms_out = {nm: np.empty(n) for nm in red.rms}
     nc = int(red.n_candidates)
     for s in range(0, n, chunk):
@@ -1062,13 +1069,13 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         ir = include_rate[sl]
         eng = _Engine(md, knots, corners, ir, t, None if x0 is None else x0[sl], "exact",
                       _shared_modal(pl))
-        B = int(red.block) if red.block else max(16, _BLOCK_CASE_STEPS // nc_cases)
+        B = int(red.block) if red.block else max(16, 4 * _BLOCK_CASE_STEPS // nc_cases)
         trk = {}
-        for nm in red.extrema:
+        for nm, sg in signs.items():
             k = names.index(nm)
             exact = not np.any(md.D[:, k, :]) and n_t > 2
-            trk[nm] = (k, exact, _Extremum(nc_cases, nx, nc, exact),
-                        _Extremum(nc_cases, nx, nc, exact))
+            trk[nm] = (k, exact, [(sign, label, _Extremum(nc_cases, nx, nc, exact))
+                                  for sign, label in sg])
         sumsq = {nm: np.zeros(nc_cases) for nm in red.rms}
         Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
         Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
@@ -1086,10 +1093,10 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
             valid = np.arange(b0, b1)[:, None] < ntc[None, :]           # (nb, n)
             vfull = np.concatenate([valid_prev, valid])
             final = b1 == n_t
-            for nm, (k, exact, emax, emin) in trk.items():
+            for nm, (k, exact, trackers) in trk.items():
                 y = Ybuf[:2 + nb, :, k]
-                for sign, e in ((1.0, emax), (-1.0, emin)):
-                    v = np.where(vfull, sign * y, -np.inf)
+                for sign, _, e in trackers:
+                    v = np.where(vfull, y if sign > 0 else -y, -np.inf)
                     e.update(v, b0, Qbuf[:2 + nb], final)
             for nm in red.rms:
                 y = Ybuf[2:2 + nb, :, names.index(nm)]
@@ -1097,8 +1104,8 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
             valid_prev = vfull[-2:]
             nb_prev = nb
         # refine the candidates exactly, as Response.extrema does
-        for nm, (k, exact, emax, emin) in trk.items():
-            for sign, label, e in ((1.0, "max", emax), (-1.0, "min", emin)):
+        for nm, (k, exact, trackers) in trk.items():
+            for sign, label, e in trackers:
                 best_v = e.best_v.copy()
                 best_t = t[e.best_j]
                 if exact:

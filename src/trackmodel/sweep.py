@@ -62,7 +62,7 @@ class SweepChunk:
 def sweep_chunk(ch: SweepChunk) -> dict:
     """Evaluate one chunk: a dict of the :data:`COLUMNS` arrays (pure function of ``ch``)."""
     V = np.asarray(ch.speeds_mps, float)
-    red = Reduction(extrema=("y_o_ddot",) + FORCE_OUTPUTS, rms=("y_o_ddot",))
+    red = Reduction(extrema=("y_o_ddot",), minima=FORCE_OUTPUTS, rms=("y_o_ddot",))
     r = simulate(ch.params, ch.road, V, dt=ch.dt, reduce=red, chunk=max(V.size, 1))
     a = r.extrema["y_o_ddot"]
     Pmin = np.stack([r.extrema[nm]["min"] for nm in FORCE_OUTPUTS], axis=1)     # (n, 5)

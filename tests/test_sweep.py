@@ -1,0 +1,123 @@
+"""The streaming sweep: the same extrema as the existing exact path (``trackmodel run``,
+``Response.extrema``, ``validity.check_response``), and the same bytes on any engine.
+
+Expected values come from the full-history solver path that the rest of the suite checks
+against ``solve_ivp`` (tests/test_solver.py); the streaming reduction must reproduce it.
+"""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import trackmodel as tm
+from trackmodel import validity
+from trackmodel.pipeline import run_case
+from trackmodel.solver import Reduction
+from trackmodel.sweep import sweep
+
+KMH = np.array([1.0, 3.0, 17.5, 40.0, 97.0])
+
+
+def cli(*args, env=None):
+    e = dict(os.environ, **(env or {}))
+    e.pop("DASK_SCHEDULER_ADDRESS", None) if not (env and "DASK_SCHEDULER_ADDRESS" in env) else None
+    p = subprocess.run([sys.executable, "-m", "trackmodel.cli", *args], capture_output=True,
+                       text=True, timeout=300, env=e)
+    return p.returncode, p.stdout, p.stderr
+
+
+def test_sweep_extrema_equal_trackmodel_run():
+    df = sweep("hill", KMH / 3.6, chunk=2)    # chunks mix speeds of different run lengths
+    for v, row in zip(KMH, df.itertuples()):
+        m = run_case("hill", speed_kmh=v).metrics
+        for key in ("hull_accel_min", "hull_accel_max", "t_hull_accel_min", "t_hull_accel_max"):
+            assert getattr(row, key) == pytest.approx(m[key], rel=1e-12, abs=1e-12), (v, key)
+
+
+def test_sweep_contact_margins_equal_check_response(ref):
+    df = sweep("hill", KMH / 3.6)
+    static = tm.static_equilibrium(ref)["track_load_N"]
+    for v, row in zip(KMH, df.itertuples()):
+        r = tm.simulate(ref, tm.hill(), v / 3.6,
+                        outputs=validity.VALIDITY_OUTPUTS + ("y_o_ddot",))
+        rep = validity.check_response(r)
+        assert row.t_end_s == pytest.approx(r.t[-1])
+        assert row.min_track_force_N == pytest.approx(rep.min_force_N.min(), rel=1e-12)
+        assert row.min_force_station == np.argmin(rep.min_force_N[0]) + 1
+        assert row.force_margin == pytest.approx((rep.min_force_N[0] / static).min(), rel=1e-12)
+        y = r["y_o_ddot"][0]
+        assert row.hull_accel_rms == pytest.approx(np.sqrt(np.mean(y * y)), rel=1e-12)
+
+
+@pytest.mark.parametrize("road", ["terrain", "mixed", "step"])
+def test_streaming_reduce_equals_full_response(ref, road):
+    soft = ref.replace(k=[80e3] * 5, D=[12e3, 0, 0, 0, 12e3])
+    if road == "terrain":
+        kw = dict(params=ref, road=tm.reference_terrain(spacing=0.05),
+                  speed_mps=np.array([12.0, 30.0, 55.0]) / 3.6, t_end=3.0, dt=2e-3)
+    elif road == "mixed":     # different parameter sets per case (not shared modal data)
+        kw = dict(params=[ref, soft, soft, ref], road=tm.hill(),
+                  speed_mps=np.array([5.0, 12.0, 33.0, 70.0]) / 3.6, t_end=3.0)
+    else:
+        kw = dict(params=[ref, soft], road=tm.step_input(0.05), t_end=2.0)
+    outs = ("y_o_ddot", "theta_ddot", "defl_1")
+    full = tm.simulate(**kw, outputs=list(outs) + ["P_tot_3"])
+    red = tm.simulate(**kw, reduce=Reduction(extrema=outs, minima=("P_tot_3",),
+                                             rms=("theta_ddot",), block=37), chunk=3)
+    for nm in outs:
+        e = full.extrema(nm)
+        for key in ("max", "min", "t_max", "t_min"):
+            np.testing.assert_allclose(red.extrema[nm][key], e[key], rtol=1e-12, atol=1e-13)
+    np.testing.assert_allclose(red.extrema["P_tot_3"]["min"], full["P_tot_3"].min(axis=1),
+                               rtol=1e-12)
+    y = full["theta_ddot"]
+    np.testing.assert_allclose(red.rms["theta_ddot"], np.sqrt((y * y).mean(axis=1)),
+                               rtol=1e-12)
+
+
+def test_chunk_size_changes_nothing_but_round_off():
+    a = sweep("hill", np.linspace(4, 60, 9) / 3.6, chunk=4)
+    b = sweep("hill", np.linspace(4, 60, 9) / 3.6, chunk=9)
+    for c in a.columns:
+        np.testing.assert_allclose(a[c], b[c], rtol=1e-12, atol=1e-12)
+
+
+def test_sweep_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path):
+    out = tmp_path / "s.csv"
+    for args, word in ((["--speed-min", "0"], "--speed-min"), (["--speed-max", "151"], "--speed-max"),
+                       (["--n", "0"], "--n"), (["--speed-min", "50", "--speed-max", "20"],
+                                               "--speed-min"),
+                       (["--workers", "0"], "--workers"), (["--params", "nope.toml"], "nope")):
+        rc, so, se = cli("sweep", "hill", *args, "--out", str(out), "--quiet")
+        assert rc == 2 and word in se and len(se.strip().splitlines()) == 1, (args, se)
+        assert not out.exists()
+
+
+def test_sweep_on_a_dask_cluster_is_bit_for_bit_the_single_process_run(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    args = ["sweep", "hill", "--speed-min", "2", "--speed-max", "80", "--n", "24",
+            "--chunk", "5", "--quiet"]
+    rc, _, err = cli(*args, "--out", str(tmp_path / "single.csv"))
+    assert rc == 0, err
+    single = (tmp_path / "single.csv").read_bytes()
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  host="127.0.0.1", dashboard_address=None) as cluster:
+        addr = cluster.scheduler_address
+        assert addr.startswith("tcp://127.0.0.1:")
+        rc, _, err = cli(*args, "--scheduler", addr, "--out", str(tmp_path / "dask.csv"))
+        assert rc == 0, err
+        rc, _, err = cli(*args, "--out", str(tmp_path / "env.csv"),
+                         env={"DASK_SCHEDULER_ADDRESS": addr})
+        assert rc == 0, err
+        with distributed.Client(addr) as client:   # the work really reached both workers
+            assert len(client.scheduler_info()["workers"]) == 2
+    rc, _, err = cli(*args, "--workers", "2", "--out", str(tmp_path / "local.csv"))
+    assert rc == 0, err
+    assert (tmp_path / "dask.csv").read_bytes() == single
+    assert (tmp_path / "env.csv").read_bytes() == single
+    assert (tmp_path / "local.csv").read_bytes() == single
+    lines = single.decode().splitlines()
+    assert lines[0].startswith("speed_kmh,hull_accel_min,t_hull_accel_min,hull_accel_max")
+    assert len(lines) == 25
