@@ -1,16 +1,37 @@
-"""Benchmark: a 200-speed Belgian-block hill sweep (2-80 km/h, 6 s of response each).
+"""Benchmark: the batched exact solver against a loop of ``scipy.signal.lsim``, the streaming
+sweep's time and peak memory, the arithmetic floor, and the book's design maps.
 
-Times, in one run and on the same machine, (1) trackmodel's batched exact solver, (2) a loop of
-``scipy.signal.lsim`` (first-order hold, one call per speed), and (3) a loop of
-``scipy.integrate.solve_ivp`` (RK45, broken at the input corners); checks that all three agree on
-the hull acceleration, and prints the time ratios.  Target: batched >= 30x faster than the lsim
-loop.  Not a test: timings depend on the machine; the ratios are what to read.
+Measured in one run, on the same machine, each method as the best of ``--repeat`` runs (both
+sides alike):
 
-Usage: python benchmarks/bench_solver.py [--n-speeds 200] [--ivp-speeds 20]
+1. The 200-speed Belgian-block hill sweep (2-80 km/h, 6 s of response each, 1 ms, four outputs):
+   trackmodel's batched exact solver **with the exact extrema** of the hull acceleration,
+   against a loop of ``scipy.signal.lsim`` (first-order hold, one call per speed, which gives
+   grid values only); a ``solve_ivp`` loop (RK45, broken at the corners) on a subset, scaled.
+   Checks that they agree; prints the ratios (target: lsim loop / batched >= 100).
+2. The arithmetic floor of (1): the same number of complex multiply-adds (the modal recurrence)
+   and real flops (the outputs) done as a few large vectorised calls, no Python loop; the
+   batched solver's distance from it.
+3. A 10,000-speed streaming hill sweep (``trackmodel sweep``, exact extrema and contact margins)
+   in a subprocess: wall time on one process and on ``--workers`` dask worker processes, and
+   the peak resident memory (``resource.getrusage``: the process itself for the single-process
+   run, the largest descendant for the dask run).  Targets: < 20 s on 2 cores, < 1.5 GiB.
+4. The book's three 40 x 40 design maps (notebooks/design_maps.md settings, one process).
+   Target: < 30 s.
+
+The load average of the machine (``os.getloadavg``) is printed before and after: on a shared
+machine the times are upper bounds of what the code does alone.  Not a test: nothing is asserted.
+
+Usage: python benchmarks/bench_solver.py [--n-speeds 200] [--repeat 3] [--sweep-n 10000]
+                                         [--workers 2] [--skip-sweep] [--skip-maps]
 """
 from __future__ import annotations
 
 import argparse
+import os
+import subprocess
+import sys
+import tempfile
 import time
 
 import numpy as np
@@ -20,14 +41,62 @@ import trackmodel as tm
 
 OUTS = ["y_o", "y_o_ddot", "theta", "theta_ddot"]
 
+_CHILD = r"""
+import resource, sys, time
+from trackmodel.cli import main
+t0 = time.perf_counter()
+rc = main(sys.argv[1:])
+wall = time.perf_counter() - t0
+own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+kids = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+print(f"RESULT {rc} {wall:.3f} {own} {kids}")
+"""
+
+
+def best_of(fn, repeat: int):
+    """(best wall time [s], last result) of ``repeat`` calls."""
+    best, out = np.inf, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def load() -> str:
+    return "load average %.2f %.2f %.2f" % os.getloadavg() + f" on {os.cpu_count()} cores"
+
+
+def run_sweep(n: int, workers: int) -> tuple[float, float, float]:
+    """Wall time [s], own peak RSS [MiB] and largest descendant's peak RSS [MiB] of
+    ``trackmodel sweep hill --n n`` in a fresh subprocess."""
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "sweep.csv")
+        cmd = [sys.executable, "-c", _CHILD, "sweep", "hill", "--speed-min", "2",
+               "--speed-max", "80", "--n", str(n), "--out", out, "--quiet",
+               "--workers", str(workers)]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        line = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT")]
+        if p.returncode or not line:
+            raise RuntimeError(f"sweep failed: {p.stderr[-2000:]}")
+        _, rc, wall, own, kids = line[0].split()
+        rows = sum(1 for _ in open(out)) - 1
+        assert rows == n, rows
+    return float(wall), int(own) / 1024, int(kids) / 1024
+
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n-speeds", type=int, default=200)
-    ap.add_argument("--ivp-speeds", type=int, default=20,
+    ap.add_argument("--ivp-speeds", type=int, default=10,
                     help="solve_ivp is slow: time this many speeds and scale to --n-speeds")
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=3, help="best of this many runs, each method")
+    ap.add_argument("--sweep-n", type=int, default=10000)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--skip-sweep", action="store_true")
+    ap.add_argument("--skip-maps", action="store_true")
     a = ap.parse_args()
+    print(f"[before] {load()}")
 
     p = tm.reference_params()
     road = tm.hill()
@@ -35,38 +104,43 @@ def main() -> None:
     t_end, dt = 6.0, 1e-3
     ss = tm.state_space(p)
     rows = [tm.OUTPUT_NAMES.index(o) for o in OUTS]
-    sys = signal.StateSpace(ss.A, ss.B, ss.C[rows], ss.D[rows])
+    sys_ = signal.StateSpace(ss.A, ss.B, ss.C[rows], ss.D[rows])
 
-    # (1) batched exact solver (best of --repeat)
-    best = np.inf
-    for _ in range(a.repeat):
-        t0 = time.perf_counter()
-        resp = tm.simulate(p, road, V, t_end=t_end, dt=dt, outputs=OUTS)
-        best = min(best, time.perf_counter() - t0)
-    t_batch = best
-    t0 = time.perf_counter()
-    ext = resp.extrema("y_o_ddot")
-    t_ext = time.perf_counter() - t0
+    # (1) batched exact solver, outputs and exact extrema (best of --repeat)
+    def batched():
+        r = tm.simulate(p, road, V, t_end=t_end, dt=dt, outputs=OUTS)
+        return r, r.extrema("y_o_ddot")
+
+    tm.simulate(p, road, V[:2], t_end=0.1, dt=dt, outputs=OUTS)     # warm the modal cache
+    t_batch, (resp, ext) = best_of(batched, a.repeat)
     y_batch = resp["y_o_ddot"]
     t = resp.t
+    red = tm.solver.Reduction(extrema=("y_o_ddot",))
+    t_stream, rr = best_of(lambda: tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red),
+                           a.repeat)
+    d_stream = max(np.abs(rr.extrema["y_o_ddot"][k] - ext[k]).max() /
+                   np.abs(ext[k]).max() for k in ("max", "min"))
 
-    # (2) loop of lsim
-    t0 = time.perf_counter()
-    y_lsim = np.empty_like(y_batch)
-    for c, v in enumerate(V):
-        inp = road.at_speed(v, p.L)
-        a_, ad = inp.values(t)
-        u = np.empty((t.size, 10))
-        u[:, 0::2], u[:, 1::2] = a_.T, ad.T
-        _, yout, _ = signal.lsim(sys, u, t, interp=True)
-        y_lsim[c] = yout[:, 1]
-    t_lsim = time.perf_counter() - t0
+    # (2) loop of lsim (best of --repeat, like the batched solver)
+    def lsim_loop():
+        y = np.empty_like(y_batch)
+        for c, v in enumerate(V):
+            inp = road.at_speed(v, p.L)
+            a_, ad = inp.values(t)
+            u = np.empty((t.size, 10))
+            u[:, 0::2], u[:, 1::2] = a_.T, ad.T
+            _, yout, _ = signal.lsim(sys_, u, t, interp=True)
+            y[c] = yout[:, 1]
+        return y
 
-    # (3) loop of solve_ivp on a subset, broken at the corners
+    t_lsim, y_lsim = best_of(lsim_loop, a.repeat)
+
+    # (3) loop of solve_ivp on a subset, broken at the corners (once: it is only a check)
     n_ivp = min(a.ivp_speeds, V.size)
     idx = np.linspace(0, V.size - 1, n_ivp).astype(int)
     t0 = time.perf_counter()
     err_ivp = 0.0
+    k_acc = tm.OUTPUT_NAMES.index("y_o_ddot")
     for c in idx:
         inp = road.at_speed(V[c], p.L)
         brk = np.unique(np.concatenate([[0.0], inp.corner_times(), [t_end]]))
@@ -76,41 +150,87 @@ def main() -> None:
         for lo, hi in zip(brk[:-1], brk[1:]):
             mid = 0.5 * (lo + hi)
             a_m, ad_m = inp.values([mid])
-            a_lo, _ = inp.values([lo])
-            # inputs on (lo, hi): a(t) = a(lo) + slope (t - lo), rate = slope
-            slope = ad_m[:, 0]
-            base = a_lo[:, 0] if np.allclose(a_lo[:, 0] + slope * (mid - lo), a_m[:, 0]) else \
-                a_m[:, 0] - slope * (mid - lo)
 
-            def f(tt, xx, base=base, slope=slope, lo=lo):
+            def f(tt, xx, a_m=a_m[:, 0], s=ad_m[:, 0], mid=mid):
                 u = np.empty(10)
-                u[0::2] = base + slope * (tt - lo)
-                u[1::2] = slope
+                u[0::2] = a_m + s * (tt - mid)
+                u[1::2] = s
                 return ss.A @ xx + ss.B @ u
 
-            sel = (t >= lo) & (t <= hi)
+            sel = (t >= lo) & (t < hi)
             sol = integrate.solve_ivp(f, (lo, hi), x, method="RK45", rtol=1e-8, atol=1e-10,
-                                      t_eval=t[sel] if sel.any() else None)
-            if sel.any():
-                ys[sel] = (ss.C[tm.OUTPUT_NAMES.index("y_o_ddot")] @ sol.y)
-            x = sol.y[:, -1] if not sel.any() or sol.t[-1] == hi else \
-                integrate.solve_ivp(f, (sol.t[-1], hi), sol.y[:, -1], rtol=1e-8,
-                                    atol=1e-10).y[:, -1]
+                                      t_eval=np.concatenate([t[sel], [hi]]))
+            ys[sel] = ss.C[k_acc] @ sol.y[:, :-1]
+            x = sol.y[:, -1]
+        ys[t >= brk[-1]] = ss.C[k_acc] @ x
         err_ivp = max(err_ivp, np.abs(ys - y_batch[c]).max() / np.abs(y_batch[c]).max())
     t_ivp = (time.perf_counter() - t0) * V.size / n_ivp
 
+    # (4) the arithmetic floor: the same multiply-adds as a few large vectorised calls
+    nx = 9
+    n_cm = V.size * t.size * nx
+    qa = (np.random.default_rng(0).standard_normal((V.size * t.size, nx))
+          + 1j * np.random.default_rng(1).standard_normal((V.size * t.size, nx)))
+    phi = qa[:1].copy()
+    W = np.random.default_rng(2).standard_normal((2 * nx, len(OUTS)))
+
+    def floor():
+        qb = qa * phi                     # one complex multiply per mode and step
+        qb += qa                          # ... and the add
+        return qb.view(np.float64) @ W    # the outputs: one real matmul
+
+    t_floor, _ = best_of(floor, a.repeat)
+    del qa
+
     err_lsim = np.abs(y_lsim - y_batch).max() / np.abs(y_batch).max()
-    print(f"hill sweep: {V.size} speeds, {t_end:g} s each, dt = {dt * 1e3:g} ms")
-    print(f"  batched exact (trackmodel)   {t_batch:8.3f} s   (+ exact extrema {t_ext:.3f} s)")
-    print(f"  lsim loop (FOH)              {t_lsim:8.3f} s   max rel. diff {err_lsim:.1e}")
-    print(f"  solve_ivp loop (RK45)        {t_ivp:8.3f} s   max rel. diff {err_ivp:.1e}"
-          f"   (timed on {n_ivp} speeds, scaled)")
-    print(f"  ratio lsim / batched         {t_lsim / t_batch:8.1f} x   (target >= 30)")
-    print(f"  ratio solve_ivp / batched    {t_ivp / t_batch:8.1f} x")
-    print(f"  ratio lsim / (batched + extrema) {t_lsim / (t_batch + t_ext):5.1f} x")
-    gap = np.abs(np.maximum(np.abs(ext['max']), np.abs(ext['min']))
+    print(f"\nhill sweep: {V.size} speeds, {t_end:g} s each, dt = {dt * 1e3:g} ms, "
+          f"{len(OUTS)} outputs; best of {a.repeat}")
+    print(f"  batched exact + exact extrema   {t_batch:8.3f} s")
+    print(f"  streaming exact extrema only    {t_stream:8.3f} s   (reduce=; same extrema to "
+          f"{d_stream:.0e})")
+    print(f"  lsim loop (FOH, grid values)    {t_lsim:8.3f} s   max rel. diff {err_lsim:.1e}")
+    print(f"  solve_ivp loop (RK45)           {t_ivp:8.3f} s   max rel. diff {err_ivp:.1e}"
+          f"   (timed once on {n_ivp} speeds, scaled)")
+    print(f"  ratio lsim / batched+extrema    {t_lsim / t_batch:8.1f} x   (target >= 100)")
+    print(f"  ratio lsim / streaming          {t_lsim / t_stream:8.1f} x")
+    print(f"  ratio solve_ivp / batched       {t_ivp / t_batch:8.1f} x")
+    print(f"  arithmetic floor                {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "
+          f"multiply-adds + {V.size * t.size * 2 * nx * len(OUTS) * 2 / 1e6:.0f} M flops as "
+          f"vectorised calls); batched / floor {t_batch / t_floor:.1f} x")
+    gap = np.abs(np.maximum(np.abs(ext["max"]), np.abs(ext["min"]))
                  - np.abs(y_batch).max(axis=1)) / np.abs(y_batch).max(axis=1)
     print(f"  exact peak vs 1 ms grid peak: up to {gap.max() * 100:.2f} % higher")
+    print(f"[after (1)] {load()}")
+
+    if not a.skip_sweep:
+        print(f"\nstreaming sweep: trackmodel sweep hill --n {a.sweep_n} (2-80 km/h, exact "
+              "extrema and contact margins), fresh subprocess")
+        w1, own1, _ = run_sweep(a.sweep_n, 1)
+        print(f"  1 process                  {w1:8.2f} s   peak RSS {own1:7.0f} MiB")
+        wn, ownn, kidsn = run_sweep(a.sweep_n, a.workers)
+        print(f"  {a.workers} dask worker processes   {wn:8.2f} s   peak RSS client "
+              f"{ownn:5.0f} MiB, largest worker/nanny {kidsn:5.0f} MiB   (target < 20 s, "
+              "< 1536 MiB)")
+        print(f"[after (3)] {load()}")
+
+    if not a.skip_maps:
+        from trackmodel import design
+
+        k, D = design.default_grid(40, 40)
+        print("\ndesign maps 40 x 40 (notebooks/design_maps.md settings, one process)")
+        total = 0.0
+        for name, kw in (("hill", dict(road="hill")),
+                         ("terrain", dict(road=tm.reference_terrain(spacing=0.05), peak="grid",
+                                          dt=2e-3, v_min=20 / 3.6, n_sweep=5, max_step=None)),
+                         ("ride", dict(quantity="ride_limited_speed", road_class="D"))):
+            q = kw.pop("quantity", "critical_speed")
+            t0 = time.perf_counter()
+            design.design_map(k, D, q, progress=False, **kw)
+            el = time.perf_counter() - t0
+            total += el
+            print(f"  {name:8s} {el:7.1f} s")
+        print(f"  total    {total:7.1f} s   (target < 30 s)")
+        print(f"[after (4)] {load()}")
 
 
 if __name__ == "__main__":

@@ -37,23 +37,12 @@ peak rising over the limit and back) is missed, as in ``metrics.critical_speed``
 Parallel engines
 ----------------
 :func:`design_map` splits the grid into chunks (:class:`MapChunk`, picklable), evaluates each
-with the pure function :func:`evaluate_chunk`, and collects the results through ``map_fn``
-(default: the built-in ``map``, serial).  Any engine with a ``map``-like call parallelises the
-map without touching the model::
-
-    from joblib import Parallel, delayed
-    jl = lambda f, xs: Parallel(n_jobs=-1, return_as="generator")(delayed(f)(x) for x in xs)
-    m = design_map(k, D, "critical_speed", map_fn=jl)
-
-    from dask.distributed import Client
-    client = Client()
-    m = design_map(k, D, "critical_speed", map_fn=lambda f, xs: client.gather(client.map(f, list(xs))))
-
-    from concurrent.futures import ProcessPoolExecutor
-    with ProcessPoolExecutor() as ex:
-        m = design_map(k, D, "critical_speed", map_fn=ex.map)
-
-``map_fn(func, chunks)`` must return the results in the order of ``chunks``.
+with the pure function :func:`evaluate_chunk`, and runs them with
+:func:`trackmodel.parallel.run_chunks`: in this process by default (``workers=1``), on a dask
+``LocalCluster`` of ``workers`` processes, or on an existing dask cluster (``scheduler=
+"tcp://HOST:PORT"`` or ``$DASK_SCHEDULER_ADDRESS``).  The chunks depend on the grid and
+``chunk_size`` only, so the map is identical whatever the engine.  ``map_fn(func, chunks)``
+(results in the order of ``chunks``) still overrides the engine, e.g. a thread pool's ``map``.
 """
 from __future__ import annotations
 
@@ -66,6 +55,8 @@ import numpy as np
 from .comfort import RIDE_LIMIT_W
 from .inputs import RoadProfile, hill, reference_terrain
 from .params import G, N_STATIONS, VehicleParams, load_params
+from .parallel import run_chunks
+from .solver import Reduction
 from .validity import first_crossing, simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "grid_params", "MapChunk",
@@ -126,13 +117,17 @@ def peak_accel(params: Sequence[VehicleParams], road: RoadProfile, speeds, *, dt
     if peak not in ("exact", "grid"):
         raise ValueError(f"peak: got {peak!r}; allowed: 'exact' or 'grid'")
 
-    def reducer(resp):
-        if peak == "grid":
-            return _parabolic_peak(resp[output])
-        e = resp.extrema(output, n_candidates=n_candidates)
+    if peak == "grid":
+        return simulate_reduce(list(params), road, speeds,
+                               lambda resp: _parabolic_peak(resp[output]), [output],
+                               settle=settle, dt=dt)
+
+    def reducer(red):    # streaming: exact extrema, no histories held
+        e = red.extrema[output]
         return np.maximum(np.abs(e["max"]), np.abs(e["min"]))
 
-    return simulate_reduce(list(params), road, speeds, reducer, [output], settle=settle, dt=dt)
+    return simulate_reduce(list(params), road, speeds, reducer, [output], settle=settle, dt=dt,
+                           reduction=Reduction(extrema=(output,), n_candidates=n_candidates))
 
 
 @dataclass(frozen=True)
@@ -259,7 +254,8 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
                n_sweep: int | None = None, max_step: float | None = 5.0 / 3.6,
                xtol: float = 0.05 / 3.6, dt: float = 4e-3, settle: float = 1.0,
                peak: str = "exact", x_d: float | None = None, n_per_decade: int = 200,
-               chunk_size: int = 100, map_fn: Callable = map, progress: bool = True,
+               chunk_size: int = 100, workers: int = 1, scheduler: str | None = None,
+               map_fn: Callable | None = None, progress: bool = True,
                design_point: tuple | None = DESIGN_POINT) -> DesignMap:
     """Critical speed or ride-limited speed over a grid of k and D.
 
@@ -308,12 +304,13 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
         Frequency-grid density of the spectral ride evaluation (default 200: ride-limited
         speeds within 0.05 % of those at 400 on the default grid).
     chunk_size : int
-        Grid points per chunk (the unit of work handed to ``map_fn``).
-    map_fn : callable
-        ``map_fn(func, chunks)`` -> iterable of results in order (default built-in ``map``).
+        Grid points per chunk (the unit of work).
+    workers, scheduler : int, str
+        Engine of :func:`trackmodel.parallel.run_chunks` (default: this process).
+    map_fn : callable, optional
+        ``map_fn(func, chunks)`` -> iterable of results in order; overrides the engine.
     progress : bool
-        Show a tqdm progress bar over chunks (on stdout, so that an executed notebook keeps its
-        final state: chunks done and time taken).
+        Show a tqdm progress bar over chunks on stderr (pass False in a notebook page).
     design_point : (k, D) or None
         Also evaluate this point (default the article's) into ``DesignMap.design``.
 
@@ -359,15 +356,20 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
         raise ValueError(f"peak: got {peak!r}; allowed: 'exact' or 'grid'")
     t0 = time.perf_counter()
     chunks = make_chunks(k_values, D_values, quantity, chunk_size, **settings)
-    results = map_fn(evaluate_chunk, chunks)
-    if progress:
-        import sys
+    desc = f"{quantity} {D_values.size}x{k_values.size}"
+    if map_fn is not None:
+        results = map_fn(evaluate_chunk, chunks)
+        if progress:
+            import sys
 
-        from tqdm import tqdm
+            from tqdm import tqdm
 
-        results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stdout,
-                       desc=f"{quantity} {D_values.size}x{k_values.size}", mininterval=1.0)
-    parts = list(results)
+            results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stderr,
+                           desc=desc, mininterval=1.0)
+        parts = list(results)
+    else:
+        parts = run_chunks(evaluate_chunk, chunks, workers=workers, scheduler=scheduler,
+                           progress=progress, desc=desc)
     shape = (D_values.size, k_values.size)
     cat = {key: np.concatenate([np.asarray(p[key]) for p in parts]).reshape(shape)
            for key in ("speed_mps", "found", "below_at_v_min")}

@@ -356,7 +356,8 @@ def _zoom(md, cr, include_rate, t, method, k, cs, step, sign, qh, h, s, n_pts: i
           n_iter: int = 5):
     """Maximise sign*output k inside steps (virtual cases ``cs``, ``step``) by zooming.
 
-    ``qh``, ``h``, ``s`` are the stored modal state, heights and slopes at the steps' starts.
+    ``qh``, ``h``, ``s`` are the stored homogeneous modal state, heights and slopes at the
+    steps' starts.
     """
     dt = t[step + 1] - t[step]
     m = cs.size
@@ -364,59 +365,88 @@ def _zoom(md, cr, include_rate, t, method, k, cs, step, sign, qh, h, s, n_pts: i
     hi = dt.copy()
     frac = np.linspace(0.0, 1.0, n_pts)[None, :]
     r = np.arange(m)
-    q0, fa, fr = _state_at(md, include_rate, method, cs, qh, h, s)
+    ev = _StepEvaluator(md, cr, include_rate, t, k, cs, step, qh, h, s)
     for _ in range(n_iter):
         tau = lo[:, None] + (hi - lo)[:, None] * frac
-        vals = sign * _eval_in_step(md, cr, include_rate, t, k, cs, step, tau, q0, fa, fr)
+        vals = sign * ev(lo, hi, n_pts, tau)
         i = np.argmax(vals, axis=1)
         w = (hi - lo) / (n_pts - 1)
         centre = tau[r, i]
         lo, hi = np.maximum(centre - w, 0.0), np.minimum(centre + w, dt)
     tau = np.stack([lo, (lo + hi) / 2, hi], axis=1)
-    vals = sign * _eval_in_step(md, cr, include_rate, t, k, cs, step, tau, q0, fa, fr)
+    vals = sign * ev(lo, hi, 3, tau)
     i = np.argmax(vals, axis=1)
     return t[step] + tau[r, i], vals[r, i]
 
 
-def _state_at(md, include_rate, method, cs, qh, h, sl):
-    """Full modal state and modal inputs at grid points from the stored state (cases ``cs``)."""
-    rate = sl * include_rate[cs, None]
-    fa = (np.einsum("cms,cs->cm", md.Ba[cs], h)
-          + np.einsum("cms,cs->cm", md.Bv[cs], rate))
-    fr = np.einsum("cms,cs->cm", md.Ba[cs], sl)
-    q = qh
-    if method == "exact":
-        q = q + _particular(md.lam[cs], fa, fr)
-    return q, fa, fr
+class _StepEvaluator:
+    """Exact value of a state-only output k at ``t_step + tau`` inside steps, for virtual cases.
 
+    Inside a step the state is the homogeneous part, decaying freely from the stored ``q_h``
+    and kicked by the corners passed, plus the particular part, linear in time between
+    corners (the same split as on the grid, so values at tau = 0 are the grid values)::
 
-def _eval_in_step(md, cr, include_rate, t, k, cs, step, tau, q0, fa, fr) -> np.ndarray:
-    """Output k at t_step + tau, shape (m, n_pts), exact, for state-only outputs."""
-    lam = md.lam[cs][:, None, :]                                # (m, 1, nx)
-    z = lam * tau[:, :, None]
-    tt = tau[:, :, None]
-    e, p1, p2 = _phis(z)
-    q = e * q0[:, None, :] + tt * p1 * fa[:, None, :] + tt * tt * p2 * fr[:, None, :]
-    if cr.case.size:
-        n_t = t.size
-        key_c = cr.case * n_t + cr.step
-        order = np.argsort(key_c, kind="stable")
-        key_sorted = key_c[order]
-        key_v = cs * n_t + step
-        lo = np.searchsorted(key_sorted, key_v, side="left")
-        hi = np.searchsorted(key_sorted, key_v, side="right")
-        cnt = hi - lo
-        if cnt.sum():
-            vi = np.repeat(np.arange(cs.size), cnt)             # virtual case of each hit
-            ci = order[np.concatenate([np.arange(a, b) for a, b in zip(lo[cnt > 0],
-                                                                     hi[cnt > 0])])]
-            c_real, ss = cr.case[ci], cr.station[ci]
-            rel = t[step[vi]][:, None] + tau[vi] - cr.t[ci][:, None]
-            add = _corner_response(md.lam[c_real], md.Ba[c_real, :, ss],
-                                   md.Bv[c_real, :, ss], rel, cr.ds[ci], cr.jump[ci],
-                                   include_rate[c_real])
-            np.add.at(q, vi, add)
-    return np.einsum("cpm,cm->cp", q, md.CV[cs, k, :]).real
+        y(tau) = Re sum_m e^{lambda_m tau} (CV_km q_h,m + sum_c CV_km kick_c,m e^{lambda_m (t_j - t_c)})
+                 + G_a (h + s tau + sum_c (ds_c (tau - tau_c) + jump_c)) + G_r (s + sum_c ds_c)
+
+    over the corners c of the step with ``tau > tau_c = t_c - t_j``; ``G_a``, ``G_r`` are the
+    particular (static and rate) gains of output k.  One complex exponential per mode and
+    point.
+    """
+
+    def __init__(self, md, cr, include_rate, t, k, cs, step, qh, h, s):
+        lam = md.lam[cs]                                            # (m, nx)
+        cv = md.CV[cs, k, :]                                        # (m, nx)
+        Ba = md.Ba[cs]                                              # (m, nx, 5)
+        BvE = md.Bv[cs] * include_rate[cs, None, None]
+        self.lam = lam
+        self.w = cv * qh                                            # (m, nx)
+        ga = (np.einsum("cm,cms->cs", cv, -Ba / lam[:, :, None])).real           # (m, 5)
+        gr = (np.einsum("cm,cms->cs", cv, -BvE / lam[:, :, None]
+                        - Ba / (lam * lam)[:, :, None])).real
+        self.ya = np.einsum("cs,cs->c", ga, h) + np.einsum("cs,cs->c", gr, s)   # at tau = 0
+        self.yr = np.einsum("cs,cs->c", ga, s)                                  # d/dtau
+        self.hits = None
+        if cr.case.size:
+            n_t = t.size
+            key_c = cr.case * n_t + cr.step
+            order = np.argsort(key_c, kind="stable")
+            key_sorted = key_c[order]
+            key_v = cs * n_t + step
+            lo = np.searchsorted(key_sorted, key_v, side="left")
+            hi = np.searchsorted(key_sorted, key_v, side="right")
+            cnt = hi - lo
+            if cnt.sum():
+                vi = np.repeat(np.arange(cs.size), cnt)             # virtual case of each hit
+                ci = order[np.repeat(lo - (np.cumsum(cnt) - cnt), cnt) + np.arange(cnt.sum())]
+                c_real, st = cr.case[ci], cr.station[ci]
+                lam_c = md.lam[c_real]
+                Ba_c = md.Ba[c_real, :, st]
+                Bv_c = md.Bv[c_real, :, st] * include_rate[c_real, None]
+                ds, jump = cr.ds[ci], cr.jump[ci]
+                kick = (ds[:, None] * (Bv_c / lam_c + Ba_c / (lam_c * lam_c))
+                        + jump[:, None] * (Bv_c + Ba_c / lam_c))
+                tau_c = cr.t[ci] - t[step[vi]]                      # corner inside the step
+                self.u = cv[vi] * kick * np.exp(-lam_c * tau_c[:, None])
+                self.hits = (vi, tau_c, ga[vi, st], gr[vi, st], ds, jump)
+
+    def __call__(self, lo: np.ndarray, hi: np.ndarray, n_pts: int, tau: np.ndarray
+                 ) -> np.ndarray:
+        """Values at the ``n_pts`` uniform points ``tau`` (m, n_pts) from ``lo`` to ``hi``."""
+        # e^{lambda tau_p} = e^{lambda lo} (e^{lambda h})^p: two exponentials per mode
+        hstep = (hi - lo) / (n_pts - 1)
+        E = np.empty((lo.size, n_pts, self.lam.shape[1]), complex)
+        E[:, 0] = np.exp(self.lam * lo[:, None])
+        E[:, 1:] = np.exp(self.lam * hstep[:, None])[:, None, :]
+        np.cumprod(E, axis=1, out=E)                                # (m, P, nx)
+        val = np.einsum("cpm,cm->cp", E, self.w).real + self.ya[:, None] + self.yr[:, None] * tau
+        if self.hits is not None:
+            vi, tau_c, ga, gr, ds, jump = self.hits
+            rel = tau[vi] - tau_c[:, None]                          # (h, P)
+            add = (np.einsum("hpm,hm->hp", E[vi], self.u).real
+                   + ga[:, None] * (ds[:, None] * rel + jump[:, None]) + (gr * ds)[:, None])
+            np.add.at(val, vi, np.where(rel > 0, add, 0.0))
+        return val
 
 
 def _top_local_maxima(v: np.ndarray, n: int) -> np.ndarray:
@@ -429,24 +459,6 @@ def _top_local_maxima(v: np.ndarray, n: int) -> np.ndarray:
     # where fewer than n maxima exist, repeat the best one
     best = np.argmax(score, axis=1)[:, None]
     return np.where(np.isfinite(np.take_along_axis(score, idx, 1)), idx, best)
-
-
-def _corner_response(lam, Ba_s, Bv_s, rel, ds, jump, include_rate):
-    """Modal response at times ``rel`` after corners (zero for rel <= 0).
-
-    lam (m, nx); Ba_s, Bv_s (m, nx); rel (m, P); ds, jump, include_rate (m,).
-    Returns (m, P, nx).
-    """
-    active = rel > 0
-    tau = np.where(active, rel, 0.0)[:, :, None]
-    z = lam[:, None, :] * tau
-    ez, p1, p2 = _phis(z)
-    e1 = tau * p1                 # response of a unit step input held from 0
-    e2 = tau * tau * p2           # response of a unit ramp
-    ir = include_rate[:, None, None]
-    out = (ds[:, None, None] * (Ba_s[:, None, :] * e2 + ir * Bv_s[:, None, :] * e1)
-           + jump[:, None, None] * (Ba_s[:, None, :] * e1 + ir * Bv_s[:, None, :] * ez))
-    return np.where(active[:, :, None], out, 0.0)
 
 
 def default_t_end(road: RoadProfile | None, speeds: np.ndarray, L: Sequence[float],
@@ -677,9 +689,15 @@ class _Engine:
                     + jc[inside][:, None] * (Bv_c + Ba_c / lam_c))
             rel = (t[step[inside] + 1] - tc[inside])[:, None]
             kick = kick * np.exp(lam_c * rel)
-            dest = step[inside] + 1                        # grid index that receives the kick
-            order = np.argsort(dest, kind="stable")
-            self.k_dest, self.k_case, self.k_val = dest[order], ci[order], kick[order]
+            # one summed kick per (grid index that receives it, case), sorted by index
+            key = (step[inside] + 1).astype(np.int64) * n + ci
+            order = np.argsort(key, kind="stable")
+            key, kick = key[order], kick[order]
+            if key.size:
+                first = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+                kick = np.add.reduceat(kick, first, axis=0)
+                key = key[first]
+            self.k_dest, self.k_case, self.k_val = key // n, key % n, kick
             # outputs: homogeneous part through the modal output matrix, particular part
             # through real gains (static gain -C A^-1 B for the heights, its rate counterpart)
             GA = (md.CV @ (-md.Ba / lam[:, :, None])).real                        # (n, ny, 5)
@@ -715,10 +733,9 @@ class _Engine:
         Q[...] = 0.0
         if self.method == "exact":
             a, b = np.searchsorted(self.k_dest, [b0, b0 + B])
-            if b > a:
+            if b > a:   # (index, case) pairs are unique: a plain scatter
                 Qf = Q.reshape(B * self.n, self.nx)
-                np.add.at(Qf, (self.k_dest[a:b] - b0) * self.n + self.k_case[a:b],
-                          self.k_val[a:b])
+                Qf[(self.k_dest[a:b] - b0) * self.n + self.k_case[a:b]] = self.k_val[a:b]
         else:   # zero-order hold: the input sampled at t_j acts over (t_j, t_j+1]
             md = self.md
             Hc = np.concatenate([h_prev[None], H[:-1]]) if b0 > 0 else H

@@ -282,7 +282,7 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
 # -- batched simulation of many (params, speed) pairs ----------------------------------------
 def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, reducer,
                     outputs: Sequence[str], settle: float = 1.5, dt: float = 1e-3,
-                    max_ratio: float = 1.5, chunk: int = 256) -> np.ndarray:
+                    max_ratio: float = 1.5, chunk: int = 256, reduction=None) -> np.ndarray:
     """Simulate pairs ``(params[j], speeds[j])`` and reduce each response to one number.
 
     Cases are sorted by speed and grouped so that, within a group, the simulated length
@@ -301,6 +301,9 @@ def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, 
         Outputs to simulate.
     settle : float
         Time simulated after station 5 leaves the road's last knot [s].
+    reduction : trackmodel.solver.Reduction, optional
+        Simulate with ``simulate(..., reduce=reduction)`` (streaming, no histories held) and
+        hand ``reducer`` the :class:`~trackmodel.solver.ReducedResponse`.
 
     Returns
     -------
@@ -332,8 +335,12 @@ def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, 
                and t_end(v0) <= max_ratio * t_end(V[order[e]])):
             e += 1
         sel = order[s:e]
-        resp = simulate([plist[j] for j in sel], road, V[sel], t_end=t_end(v0), dt=dt,
-                        outputs=list(outputs))
+        if reduction is not None:
+            resp = simulate([plist[j] for j in sel], road, V[sel], t_end=t_end(v0), dt=dt,
+                            reduce=reduction, chunk=chunk)
+        else:
+            resp = simulate([plist[j] for j in sel], road, V[sel], t_end=t_end(v0), dt=dt,
+                            outputs=list(outputs))
         r = np.asarray(reducer(resp), float)
         if out is None:
             out = np.empty((V.size,) + r.shape[1:])
