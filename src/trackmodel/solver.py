@@ -19,12 +19,24 @@ the rate input ``r_j``, and each mode obeys ``q' = lambda q + f_a + f_r (t - t_j
 
 So the response at the grid points is exact to round-off wherever the corners fall, and costs one
 complex multiply per mode and step plus one kick per corner.  Peaks between grid points are found
-by evaluating the exact solution inside a step, with ``phi_1(z) = (e^z - 1)/z`` and
-``phi_2(z) = (e^z - 1 - z)/z^2`` and the ramp responses of the corners inside it
-(:meth:`Response.extrema`).
+by evaluating the same split inside a step: the homogeneous part decays from its stored value
+(and from the kicks of the corners passed), the particular part is linear between corners
+(:meth:`Response.extrema`, :class:`_StepEvaluator`).
 
-Batching: every array carries a leading *case* axis; one call simulates many speeds and/or many
-parameter sets at once (vectorised), in chunks of ``chunk`` cases to bound memory.
+Batching and layout: one call simulates many speeds and/or parameter sets at once, in chunks of
+``chunk`` cases.  Inside a chunk the modal states are step-major, ``Q[j]`` (cases, modes) one
+contiguous row per grid point, computed in blocks of grid points small enough to stay in cache:
+the corner kicks of a block are summed per (grid point, case) and scattered into its rows first,
+then each row is the previous one times ``e^{lambda dt}`` plus what it holds (two vectorised calls
+per step, no branch), and the block's outputs are one real matrix product of the states (as
+interleaved real and imaginary parts) with the modal output matrix, plus the particular part
+through real gains where the road is under a station.  Road heights are evaluated only inside
+each station's window of knots.
+
+Streaming: with ``reduce=Reduction(...)`` the blocks are reduced as they go (running exact
+extrema with the states around the best grid local maxima, minima, sums of squares) and
+discarded, so a sweep of any number of cases needs the memory of one block; the candidates are
+refined exactly at the end, as :meth:`Response.extrema` does (the same values).
 
 The article's "rectangular pulse series" (section 7: the input held constant over each step, a
 zero-order hold) is ``method="zoh"``; it is not exact and is offered for comparison.
