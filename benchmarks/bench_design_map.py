@@ -10,9 +10,10 @@ and prints, side by side, the time, the time per grid point, and the growth of t
 the growth of the number of points relative to the smallest grid.  A linear algorithm keeps the
 ratio ``time ratio / points ratio`` near 1; below 1 means the fixed costs are being amortised.
 
-``--workers N`` (N > 1) hands the chunks to a ``concurrent.futures.ProcessPoolExecutor`` through
-``map_fn`` (the same hook joblib or dask use), to show the parallel speed-up without any change
-to the model code.  Not a test; nothing is asserted.
+``--workers N`` (N > 1) runs the chunks on a dask ``LocalCluster`` of N worker processes
+(``design_map(..., workers=N)``, :func:`trackmodel.parallel.run_chunks`; the cluster's start-up
+is included in the time), ``--scheduler tcp://HOST:PORT`` on an existing cluster, to show the
+parallel speed-up without any change to the model code.  Not a test; nothing is asserted.
 """
 from __future__ import annotations
 
@@ -20,17 +21,17 @@ import argparse
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
 from trackmodel import design
 
 
-def time_map(quantity: str, n: int, map_fn) -> tuple[float, object]:
+def time_map(quantity: str, n: int, workers: int, scheduler) -> tuple[float, object]:
     k, D = design.default_grid(n, n)
     t0 = time.perf_counter()
-    m = design.design_map(k, D, quantity, map_fn=map_fn, progress=False, design_point=None)
+    m = design.design_map(k, D, quantity, workers=workers, scheduler=scheduler, progress=False,
+                          design_point=None)
     return time.perf_counter() - t0, m
 
 
@@ -38,7 +39,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     ap.add_argument("--sizes", type=int, nargs="+", default=[5, 10, 20],
                     help="grid sizes n (n x n points), default 5 10 20; add 40 for the book's map")
-    ap.add_argument("--workers", type=int, default=1, help="processes (default 1: serial map)")
+    ap.add_argument("--workers", type=int, default=1,
+                    help="dask worker processes (default 1: this process)")
+    ap.add_argument("--scheduler", default=None, help="address of an existing dask scheduler")
     ap.add_argument("--quantity", nargs="+", default=list(design.QUANTITIES),
                     choices=design.QUANTITIES)
     a = ap.parse_args(argv)
@@ -46,27 +49,21 @@ def main(argv=None) -> int:
         print("bench_design_map: sizes must be >= 2 and workers >= 1", file=sys.stderr)
         return 2
     sizes = sorted(set(a.sizes))
-    pool = ProcessPoolExecutor(a.workers) if a.workers > 1 else None
-    map_fn = pool.map if pool else map
     print(f"design maps: cpu_count={os.cpu_count()}, workers={a.workers}, "
-          f"default chunk of 100 grid points")
-    try:
-        for q in a.quantity:
-            print(f"\n{q}")
-            print(f"{'grid':>7} {'points':>7} {'time [s]':>9} {'ms/point':>9} "
-                  f"{'points x':>9} {'time x':>8} {'time x / points x':>18} {'found':>6}")
-            base = None
-            for n in sizes:
-                t, m = time_map(q, n, map_fn)
-                pts = n * n
-                if base is None:
-                    base = (pts, t)
-                px, tx = pts / base[0], t / base[1]
-                print(f"{n:>3} x{n:<3} {pts:>7} {t:>9.2f} {1e3 * t / pts:>9.2f} {px:>9.1f} "
-                      f"{tx:>8.2f} {tx / px:>18.2f} {int(m.found.sum()):>6}")
-    finally:
-        if pool:
-            pool.shutdown()
+          f"default chunk of 100 grid points, load average {os.getloadavg()[0]:.2f}")
+    for q in a.quantity:
+        print(f"\n{q}")
+        print(f"{'grid':>7} {'points':>7} {'time [s]':>9} {'ms/point':>9} "
+              f"{'points x':>9} {'time x':>8} {'time x / points x':>18} {'found':>6}")
+        base = None
+        for n in sizes:
+            t, m = time_map(q, n, a.workers, a.scheduler)
+            pts = n * n
+            if base is None:
+                base = (pts, t)
+            px, tx = pts / base[0], t / base[1]
+            print(f"{n:>3} x{n:<3} {pts:>7} {t:>9.2f} {1e3 * t / pts:>9.2f} {px:>9.1f} "
+                  f"{tx:>8.2f} {tx / px:>18.2f} {int(m.found.sum()):>6}")
     return 0
 
 

@@ -121,3 +121,18 @@ def test_sweep_on_a_dask_cluster_is_bit_for_bit_the_single_process_run(tmp_path)
     lines = single.decode().splitlines()
     assert lines[0].startswith("speed_kmh,hull_accel_min,t_hull_accel_min,hull_accel_max")
     assert len(lines) == 25
+
+
+def test_design_map_on_a_dask_cluster_equals_the_single_process_map():
+    distributed = pytest.importorskip("distributed")
+    from trackmodel import design
+
+    k, D = [70e3, 250e3], [8e3, 30e3]
+    kw = dict(quantity="critical_speed", road="hill", progress=False, design_point=None,
+              chunk_size=1, v_max=60 / 3.6, n_sweep=4)
+    serial = design.design_map(k, D, **kw)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  host="127.0.0.1", dashboard_address=None) as cluster:
+        on_dask = design.design_map(k, D, scheduler=cluster.scheduler_address, **kw)
+    np.testing.assert_array_equal(on_dask.speed_mps, serial.speed_mps)
+    np.testing.assert_array_equal(on_dask.sweep_value, serial.sweep_value)
