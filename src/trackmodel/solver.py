@@ -695,12 +695,12 @@ class _Engine:
             q = q - _particular(lam, fa0, fr0)
             inside = ~at0
             ci, si = cc[inside], ss[inside]
-            lam_c = lam[ci]
-            Ba_c, Bv_c = md.Ba[ci, :, si], BvE[ci, :, si]
-            kick = (dc[inside][:, None] * (Bv_c / lam_c + Ba_c / (lam_c * lam_c))
-                    + jc[inside][:, None] * (Bv_c + Ba_c / lam_c))
+            # kick of a unit slope change and of a unit jump, per (case, mode, station)
+            KS = BvE / lam[:, :, None] + md.Ba / (lam * lam)[:, :, None]
+            KJ = BvE + md.Ba / lam[:, :, None]
+            kick = (dc[inside][:, None] * KS[ci, :, si] + jc[inside][:, None] * KJ[ci, :, si])
             rel = (t[step[inside] + 1] - tc[inside])[:, None]
-            kick = kick * np.exp(lam_c * rel)
+            kick = kick * np.exp(lam[ci] * rel)
             # one summed kick per (grid index that receives it, case), sorted by index
             key = (step[inside] + 1).astype(np.int64) * n + ci
             order = np.argsort(key, kind="stable")
