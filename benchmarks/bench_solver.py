@@ -2,7 +2,7 @@
 sweep's time and peak memory, the arithmetic floor, and the book's design maps.
 
 Measured in one run, on the same machine, each method as the best of ``--repeat`` runs (both
-sides alike):
+sides alike); the sweep (3) runs first, while this process is still small (see ``run_sweep``):
 
 1. The 200-speed Belgian-block hill sweep (2-80 km/h, 6 s of response each, 1 ms, four outputs):
    trackmodel's batched exact solver **with the exact extrema** of the hull acceleration,
@@ -49,7 +49,14 @@ rc = main(sys.argv[1:])
 wall = time.perf_counter() - t0
 own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 kids = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-print(f"RESULT {rc} {wall:.3f} {own} {kids}")
+hwm = 0
+try:   # this process's own high-water mark (Linux), without what exec inherited
+    for ln in open("/proc/self/status"):
+        if ln.startswith("VmHWM:"):
+            hwm = int(ln.split()[1])
+except OSError:
+    pass
+print(f"RESULT {rc} {wall:.3f} {own} {kids} {hwm}")
 """
 
 
@@ -67,9 +74,11 @@ def load() -> str:
     return "load average %.2f %.2f %.2f" % os.getloadavg() + f" on {os.cpu_count()} cores"
 
 
-def run_sweep(n: int, workers: int) -> tuple[float, float, float]:
-    """Wall time [s], own peak RSS [MiB] and largest descendant's peak RSS [MiB] of
-    ``trackmodel sweep hill --n n`` in a fresh subprocess."""
+def run_sweep(n: int, workers: int) -> tuple[float, float, float, float]:
+    """Wall time [s], own peak RSS [MiB] (getrusage; on Linux it includes what the process
+    inherited at exec from this one, hence run first, while this process is small), largest
+    descendant's peak RSS [MiB] and own VmHWM [MiB] of ``trackmodel sweep hill --n n`` in a
+    fresh subprocess."""
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "sweep.csv")
         cmd = [sys.executable, "-c", _CHILD, "sweep", "hill", "--speed-min", "2",
@@ -79,10 +88,10 @@ def run_sweep(n: int, workers: int) -> tuple[float, float, float]:
         line = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT")]
         if p.returncode or not line:
             raise RuntimeError(f"sweep failed: {p.stderr[-2000:]}")
-        _, rc, wall, own, kids = line[0].split()
+        _, rc, wall, own, kids, hwm = line[0].split()
         rows = sum(1 for _ in open(out)) - 1
         assert rows == n, rows
-    return float(wall), int(own) / 1024, int(kids) / 1024
+    return float(wall), int(own) / 1024, int(kids) / 1024, int(hwm) / 1024
 
 
 def main() -> None:
@@ -97,6 +106,17 @@ def main() -> None:
     ap.add_argument("--skip-maps", action="store_true")
     a = ap.parse_args()
     print(f"[before] {load()}")
+    if not a.skip_sweep:
+        print(f"\nstreaming sweep: trackmodel sweep hill --n {a.sweep_n} (2-80 km/h, exact "
+              "extrema and contact margins), fresh subprocess")
+        w1, own1, _, hwm1 = run_sweep(a.sweep_n, 1)
+        print(f"  1 process                  {w1:8.2f} s   peak RSS {own1:5.0f} MiB "
+              f"(VmHWM {hwm1:.0f} MiB)")
+        wn, ownn, kidsn, hwmn = run_sweep(a.sweep_n, a.workers)
+        print(f"  {a.workers} dask worker processes   {wn:8.2f} s   peak RSS client "
+              f"{ownn:5.0f} MiB (VmHWM {hwmn:.0f} MiB), largest worker/nanny {kidsn:5.0f} MiB"
+              f"   (target < 20 s, < 1536 MiB)")
+        print(f"[after the sweep] {load()}")
 
     p = tm.reference_params()
     road = tm.hill()
@@ -200,18 +220,7 @@ def main() -> None:
     gap = np.abs(np.maximum(np.abs(ext["max"]), np.abs(ext["min"]))
                  - np.abs(y_batch).max(axis=1)) / np.abs(y_batch).max(axis=1)
     print(f"  exact peak vs 1 ms grid peak: up to {gap.max() * 100:.2f} % higher")
-    print(f"[after (1)] {load()}")
-
-    if not a.skip_sweep:
-        print(f"\nstreaming sweep: trackmodel sweep hill --n {a.sweep_n} (2-80 km/h, exact "
-              "extrema and contact margins), fresh subprocess")
-        w1, own1, _ = run_sweep(a.sweep_n, 1)
-        print(f"  1 process                  {w1:8.2f} s   peak RSS {own1:7.0f} MiB")
-        wn, ownn, kidsn = run_sweep(a.sweep_n, a.workers)
-        print(f"  {a.workers} dask worker processes   {wn:8.2f} s   peak RSS client "
-              f"{ownn:5.0f} MiB, largest worker/nanny {kidsn:5.0f} MiB   (target < 20 s, "
-              "< 1536 MiB)")
-        print(f"[after (3)] {load()}")
+    print(f"[after the 200-speed comparison] {load()}")
 
     if not a.skip_maps:
         from trackmodel import design
@@ -230,7 +239,7 @@ def main() -> None:
             total += el
             print(f"  {name:8s} {el:7.1f} s")
         print(f"  total    {total:7.1f} s   (target < 30 s)")
-        print(f"[after (4)] {load()}")
+        print(f"[after the maps] {load()}")
 
 
 if __name__ == "__main__":
