@@ -451,11 +451,12 @@ class _StepEvaluator:
         E[:, 0] = np.exp(self.lam * lo[:, None])
         E[:, 1:] = np.exp(self.lam * hstep[:, None])[:, None, :]
         np.cumprod(E, axis=1, out=E)                                # (m, P, nx)
-        val = np.einsum("cpm,cm->cp", E, self.w).real + self.ya[:, None] + self.yr[:, None] * tau
+        val = np.matmul(E, self.w[:, :, None])[:, :, 0].real + self.ya[:, None] \
+            + self.yr[:, None] * tau
         if self.hits is not None:
             vi, tau_c, ga, gr, ds, jump = self.hits
             rel = tau[vi] - tau_c[:, None]                          # (h, P)
-            add = (np.einsum("hpm,hm->hp", E[vi], self.u).real
+            add = (np.matmul(E[vi], self.u[:, :, None])[:, :, 0].real
                    + ga[:, None] * (ds[:, None] * rel + jump[:, None]) + (gr * ds)[:, None])
             np.add.at(val, vi, np.where(rel > 0, add, 0.0))
         return val
