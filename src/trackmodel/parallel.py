@@ -77,9 +77,14 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
         if address is not None:
             with Client(address, set_as_default=False) as client:
                 return _gather(client, func, chunks, bar, as_completed)
-        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                          host="127.0.0.1", dashboard_address=None,
-                          silence_logs=logging.ERROR) as cluster, \
+        import dask
+
+        # the workers' statistical profiler samples every thread's stack 100 times a second:
+        # of no use here, and it costs CPU that the chunks need
+        with dask.config.set({"distributed.worker.profile.enabled": False}), \
+                LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                             host="127.0.0.1", dashboard_address=None,
+                             silence_logs=logging.ERROR) as cluster, \
                 Client(cluster, set_as_default=False) as client:
             return _gather(client, func, chunks, bar, as_completed)
     finally:
