@@ -79,9 +79,16 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
                 return _gather(client, func, chunks, bar, as_completed)
         import dask
 
-        # the workers' statistical profiler samples every thread's stack 100 times a second:
-        # of no use here, and it costs CPU that the chunks need
-        with dask.config.set({"distributed.worker.profile.enabled": False}), \
+        # The nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, which also freezes glibc's
+        # mmap threshold at 128 KiB: every block array of the solver is then a fresh mmap and
+        # page-faults in (measured: 40x the page faults, about 1.6x the CPU time of a chunk).
+        # Keep arrays up to 32 MiB on the heap instead.  The workers' statistical profiler
+        # (100 stack samples a second) is of no use here either.
+        env = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+        env.update(MALLOC_TRIM_THRESHOLD_=1 << 30, MALLOC_MMAP_THRESHOLD_=1 << 25,
+                   OMP_NUM_THREADS=1, MKL_NUM_THREADS=1, OPENBLAS_NUM_THREADS=1)
+        with dask.config.set({"distributed.worker.profile.enabled": False,
+                              "distributed.nanny.pre-spawn-environ": env}), \
                 LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                              host="127.0.0.1", dashboard_address=None,
                              silence_logs=logging.ERROR) as cluster, \
