@@ -21,8 +21,9 @@ KMH = np.array([1.0, 3.0, 17.5, 40.0, 97.0])
 
 
 def cli(*args, env=None):
-    e = dict(os.environ, **(env or {}))
-    e.pop("DASK_SCHEDULER_ADDRESS", None) if not (env and "DASK_SCHEDULER_ADDRESS" in env) else None
+    """Run the console entry point in a subprocess (no scheduler from the caller's shell)."""
+    e = {k: v for k, v in os.environ.items() if k != "DASK_SCHEDULER_ADDRESS"}
+    e.update(env or {})
     p = subprocess.run([sys.executable, "-m", "trackmodel.cli", *args], capture_output=True,
                        text=True, timeout=300, env=e)
     return p.returncode, p.stdout, p.stderr
@@ -86,10 +87,10 @@ def test_chunk_size_changes_nothing_but_round_off():
 
 def test_sweep_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path):
     out = tmp_path / "s.csv"
-    for args, word in ((["--speed-min", "0"], "--speed-min"), (["--speed-max", "151"], "--speed-max"),
-                       (["--n", "0"], "--n"), (["--speed-min", "50", "--speed-max", "20"],
-                                               "--speed-min"),
-                       (["--workers", "0"], "--workers"), (["--params", "nope.toml"], "nope")):
+    cases = ((["--speed-min", "0"], "--speed-min"), (["--speed-max", "151"], "--speed-max"),
+             (["--n", "0"], "--n"), (["--speed-min", "50", "--speed-max", "20"], "--speed-min"),
+             (["--workers", "0"], "--workers"), (["--params", "nope.toml"], "nope"))
+    for args, word in cases:
         rc, so, se = cli("sweep", "hill", *args, "--out", str(out), "--quiet")
         assert rc == 2 and word in se and len(se.strip().splitlines()) == 1, (args, se)
         assert not out.exists()

@@ -398,7 +398,8 @@ class _StepEvaluator:
     and kicked by the corners passed, plus the particular part, linear in time between
     corners (the same split as on the grid, so values at tau = 0 are the grid values)::
 
-        y(tau) = Re sum_m e^{lambda_m tau} (CV_km q_h,m + sum_c CV_km kick_c,m e^{lambda_m (t_j - t_c)})
+        y(tau) = Re sum_m e^{lambda_m tau} (CV_km q_h,m
+                                            + sum_c CV_km kick_c,m e^{lambda_m (t_j - t_c)})
                  + G_a (h + s tau + sum_c (ds_c (tau - tau_c) + jump_c)) + G_r (s + sum_c ds_c)
 
     over the corners c of the step with ``tau > tau_c = t_c - t_j``; ``G_a``, ``G_r`` are the

@@ -35,7 +35,7 @@ import numpy as np
 
 from .inputs import RoadProfile
 from .model import static_equilibrium
-from .params import N_STATIONS, VehicleParams, load_params
+from .params import VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction, simulate
 from .validity import FORCE_OUTPUTS
