@@ -203,7 +203,8 @@ def _cmd_sweep(a) -> int:
     from pathlib import Path
 
     _atomic_write(Path(a.out), format_frame(df, "%.17g"))
-    sys.stderr.write(f"trackmodel sweep: wrote {a.n} speeds to {a.out}\n")
+    if not a.quiet:
+        sys.stderr.write(f"trackmodel sweep: wrote {a.n} speeds to {a.out}\n")
     return 0
 
 
