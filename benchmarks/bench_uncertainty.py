@@ -7,7 +7,7 @@
 Times the Monte Carlo of ``trackmodel.uncertainty`` (``--samples`` draws of the shipped priors,
 seed 0): the Table 1 peaks at 10, 25, 30, 40 km/h, the 3.2 g and 4 g critical speeds, the
 lift-off speed and the ride-limited speed of every sample, with the chunks handed to
-``--workers`` processes (``concurrent.futures``, through ``map_fn``).  Beside it, the same
+``--workers`` processes (a dask LocalCluster, ``trackmodel.parallel``, through ``map_fn``).  Beside it, the same
 quantities for the first ``--scalar`` samples by the scalar routines, one sample at a time
 (``simulate`` per sample, ``metrics.critical_speed`` per limit, ``validity.validity_limit_speed``
 and ``frequency.ride_limited_speed`` per sample), serially, and their largest difference.  Prints
@@ -20,7 +20,6 @@ import argparse
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
@@ -74,9 +73,13 @@ def main(argv=None) -> int:
     c0 = time.process_time()
     t0 = time.perf_counter()
     if a.workers > 1:
-        with ProcessPoolExecutor(a.workers) as ex:
-            mc = uq.monte_carlo(a.samples, 0, pr, s, map_fn=ex.map, chunk_size=a.chunk,
-                                progress=True)
+        from trackmodel.parallel import run_chunks
+
+        def map_fn(func, chunks):       # a dask LocalCluster of a.workers processes
+            return run_chunks(func, list(chunks), workers=a.workers)
+
+        mc = uq.monte_carlo(a.samples, 0, pr, s, map_fn=map_fn, chunk_size=a.chunk,
+                            progress=True)
     else:
         mc = uq.monte_carlo(a.samples, 0, pr, s, chunk_size=a.chunk, progress=True)
     t_b = time.perf_counter() - t0

@@ -24,6 +24,7 @@ import os
 import sys
 from typing import Sequence
 
+from ._tools import atomic_write_text
 from .inputs import InputError
 from .params import G, ParameterError, load_params
 from .solver import SolverError
@@ -105,7 +106,10 @@ def _build_parser() -> argparse.ArgumentParser:
     pu.add_argument("--seed", type=int, default=0, help="seed of the Generator (default 0)")
     pu.add_argument("--priors", default="reference", help="shipped priors name (default reference)")
     pu.add_argument("--workers", type=int, default=1,
-                    help="worker processes (default 1: serial)")
+                    help="local worker processes (a dask LocalCluster when > 1; default 1)")
+    pu.add_argument("--scheduler", default=None,
+                    help="address of an existing dask scheduler, tcp://HOST:PORT (default "
+                         "$DASK_SCHEDULER_ADDRESS; overrides --workers)")
     pu.add_argument("--samples-out", default=None,
                     help="write every sample's parameters and results to this CSV")
     pu.add_argument("--json", action="store_true", help="print the quantiles as JSON")
@@ -189,8 +193,6 @@ def _cmd_critical(a) -> int:
 
 
 def _cmd_uncertainty(a) -> int:
-    import os
-    import tempfile
     from pathlib import Path
 
     from . import uncertainty as uq
@@ -213,25 +215,18 @@ def _cmd_uncertainty(a) -> int:
         priors = uq.load_priors(a.priors)
     except uq.PriorError as exc:
         raise InputError(str(exc)) from None
-    if a.workers > 1:
-        from concurrent.futures import ProcessPoolExecutor
+    from .parallel import run_chunks
 
-        with ProcessPoolExecutor(max_workers=a.workers) as ex:
-            mc = uq.monte_carlo(a.samples, a.seed, priors, map_fn=ex.map,
-                                chunk_size=max(1, min(100, -(-a.samples // (2 * a.workers)))))
-    else:
-        mc = uq.monte_carlo(a.samples, a.seed, priors)
+    def map_fn(func, chunks):
+        # chunks of a fixed size: the engine (in-process, LocalCluster, a scheduler) changes the
+        # time, never a bit of the result
+        return run_chunks(func, list(chunks), workers=a.workers, scheduler=a.scheduler)
+
+    mc = uq.monte_carlo(a.samples, a.seed, priors, map_fn=map_fn)
     tab = uq.quantile_table(mc.results)
     if out is not None:
-        text = mc.frame().to_csv(index=False, float_format="%.17g", lineterminator="\n")
-        fd, tmp = tempfile.mkstemp(prefix=out.name + ".", suffix=".tmp", dir=out.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-                fh.write(text)
-            os.replace(tmp, out)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        atomic_write_text(out, mc.frame().to_csv(index=False, float_format="%.17g",
+                                                 lineterminator="\n"))
     def num(x):
         x = float(x)
         return None if math.isnan(x) else ("inf" if math.isinf(x) else x)
@@ -272,7 +267,7 @@ def _dispatch(args) -> int:
 def _cmd_sweep(a) -> int:
     import numpy as np
 
-    from .pipeline import _atomic_write, check_speed_kmh, format_frame, make_road
+    from .pipeline import check_speed_kmh, format_frame, make_road
     from .sweep import DEFAULT_CHUNK, sweep
 
     speeds = {}
@@ -303,7 +298,7 @@ def _cmd_sweep(a) -> int:
     df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
     from pathlib import Path
 
-    _atomic_write(Path(a.out), format_frame(df, "%.17g"))
+    atomic_write_text(Path(a.out), format_frame(df, "%.17g"))
     if not a.quiet:
         sys.stderr.write(f"trackmodel sweep: wrote {a.n} speeds to {a.out}\n")
     return 0

@@ -26,7 +26,7 @@ Efficiency
 The unit of work is a :class:`SampleChunk` (picklable): a block of factor vectors and the
 settings.  :func:`evaluate_chunk` is a pure function ``chunk -> dict of arrays``; :func:`evaluate`
 splits the samples into chunks and hands them to ``map_fn`` (default the built-in ``map``; any
-``map``-like engine, e.g. ``concurrent.futures.ProcessPoolExecutor().map`` or a dask
+``map``-like engine, e.g. one built on :func:`trackmodel.parallel.run_chunks` (dask) or a dask
 ``client.map`` + ``gather``, parallelises it without touching the model).  Inside a chunk:
 
 1. Table 1 peaks: one :func:`~trackmodel.solver.simulate` call per article speed for all sets of
