@@ -15,16 +15,13 @@ from scipy.optimize import brentq
 
 from .inputs import InputError, RoadProfile
 from .params import G, VehicleParams, load_params
-from .solver import Response, simulate
+from .solver import simulate
 
-__all__ = ["G", "settling_time", "accel_extrema", "CriticalSpeed", "critical_speed",
-           "peak_abs_accel", "SETTLING_BAND", "SETTLING_FROM"]
+__all__ = ["G", "settling_time", "CriticalSpeed", "critical_speed",
+           "peak_abs_accel", "SETTLING_BAND"]
 
 SETTLING_BAND = 0.05
 """Default settling band: 5 % of the largest absolute value of the signal."""
-SETTLING_FROM = "contact"
-"""Default origin of the settling time: ``'contact'``, station 1's first contact with the
-road feature (``t0``), i.e. t = 0 of the simulation by default."""
 
 
 def settling_time(t: np.ndarray, y: np.ndarray, band: float = SETTLING_BAND,
@@ -74,25 +71,6 @@ def settling_time(t: np.ndarray, y: np.ndarray, band: float = SETTLING_BAND,
     frac = np.clip(frac, 0.0, 1.0)
     t_last = t[last] + frac * (t[nxt] - t[last])
     return np.where(any_out, np.maximum(t_last - t_ref, 0.0), 0.0)
-
-
-def accel_extrema(resp: Response, name: str = "y_o_ddot") -> dict[str, np.ndarray]:
-    """Exact min/max of an output per case (see :meth:`trackmodel.solver.Response.extrema`).
-
-    Parameters
-    ----------
-    resp : Response
-        A simulated response (:func:`trackmodel.solver.simulate`) that holds output ``name``.
-    name : str
-        Output name, one of :data:`trackmodel.model.OUTPUT_NAMES` (default ``'y_o_ddot'``,
-        hull vertical acceleration [m/s^2]).
-
-    Returns
-    -------
-    dict
-        ``max``, ``t_max``, ``min``, ``t_min``: arrays (n_cases,) in the output's unit and [s].
-    """
-    return resp.extrema(name)
 
 
 def peak_abs_accel(params: "VehicleParams | Sequence[VehicleParams] | str | None",

@@ -55,9 +55,8 @@ from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 
 __all__ = ["simulate", "Response", "OutputTable", "SolverError", "default_t_end",
-           "broadcast_cases", "MAX_SPEED_MPS", "Reduction", "ReducedResponse"]
+           "broadcast_cases", "Reduction", "ReducedResponse"]
 
-MAX_SPEED_MPS = 150.0 / 3.6  # the command line's upper speed limit (150 km/h)
 
 
 class SolverError(ValueError):
