@@ -16,6 +16,14 @@ name      unit     meaning
                    forward positive; station 1 is the front one (5)
 ========  =======  ===========================================================
 
+Optional keys of the contact model (:mod:`trackmodel.contact`; the linear model ignores them),
+each a scalar (all stations) or a list of 5, or absent / ``null`` for no bump stop:
+
+==================  =====  ===============================================================
+``bump_travel``     m      jounce travel from the static position to the bump stop (> 0)
+``bump_stiffness``  N/m    stiffness of the bump stop once engaged (> 0)
+==================  =====  ===============================================================
+
 Named parameter sets live as TOML files in ``trackmodel/data/params/``; each value there carries
 its source in a comment.  The article publishes only ``k`` and ``D`` (section 4); the ``reference``
 set chooses the others from public sources (see ``reference.toml``):
@@ -27,6 +35,7 @@ set chooses the others from public sources (see ``reference.toml``):
 * ``D_w = 2 kN s/m``: an assumption (wheel-hop damping ratio about 0.09 from the track alone).
 * ``k = 110 kN/m`` and ``D = 20 kN s/m`` at stations 1 and 5, 0 elsewhere: the article.
 * ``L = 1.2, 0.6, 0, -0.6, -1.2 m``: 2.4 m first-to-last station (FV101), equal spacing assumed.
+* ``bump_travel = 0.20 m``, ``bump_stiffness = 1.1e6 N/m``: assumptions (see ``reference.toml``).
 """
 from __future__ import annotations
 
@@ -45,6 +54,7 @@ __all__ = [
     "VehicleParams",
     "PER_STATION",
     "SCALARS",
+    "OPTIONAL",
     "available_sets",
     "load_params",
     "params_from_dict",
@@ -54,7 +64,9 @@ __all__ = [
 N_STATIONS = 5
 SCALARS = ("M_o", "J_o")
 PER_STATION = ("M_w", "K_w", "D_w", "k", "D", "L")
-FIELDS = SCALARS + PER_STATION
+OPTIONAL = ("bump_travel", "bump_stiffness")
+"""Optional per-station keys (scalar or list of 5, or None for no bump stop)."""
+FIELDS = SCALARS + PER_STATION + OPTIONAL
 
 # which rule applies to each field: "positive" (> 0), "nonnegative" (>= 0), or "position"
 _RULES = {
@@ -66,9 +78,11 @@ _RULES = {
     "D_w": "nonnegative",
     "D": "nonnegative",
     "L": "position",
+    "bump_travel": "positive",
+    "bump_stiffness": "positive",
 }
 _UNITS = {"M_o": "kg", "J_o": "kg m^2", "M_w": "kg", "K_w": "N/m", "D_w": "N s/m",
-          "k": "N/m", "D": "N s/m", "L": "m"}
+          "k": "N/m", "D": "N s/m", "L": "m", "bump_travel": "m", "bump_stiffness": "N/m"}
 
 
 class ParameterError(ValueError):
@@ -91,6 +105,8 @@ class VehicleParams:
     k: tuple[float, ...]
     D: tuple[float, ...]
     L: tuple[float, ...]
+    bump_travel: tuple[float, ...] | None = None
+    bump_stiffness: tuple[float, ...] | None = None
     name: str = dataclasses.field(default="custom", compare=False)
 
     def __post_init__(self) -> None:
@@ -98,6 +114,8 @@ class VehicleParams:
             value = getattr(self, f)
             if f in SCALARS:
                 object.__setattr__(self, f, _check_scalar(f, value))
+            elif f in OPTIONAL:
+                object.__setattr__(self, f, _check_optional(f, value))
             else:
                 object.__setattr__(self, f, _check_list(f, value))
         L = self.L
@@ -106,15 +124,27 @@ class VehicleParams:
                 raise ParameterError(
                     f"L: must be strictly decreasing from front (station 1) to rear (station 5), "
                     f"got L[{i + 1}]={L[i]:g} m and L[{i + 2}]={L[i + 1]:g} m")
+        if self.bump_travel is not None and self.bump_stiffness is None:
+            raise ParameterError("bump_stiffness: required where bump_travel is set; allowed: "
+                                 "finite and > 0 (N/m), a scalar or a list of 5")
 
     # -- conversions -------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
-        """The full set in the file schema: scalars as floats, per-station values as lists of 5."""
+        """The full set in the file schema: scalars as floats, per-station values as lists of 5
+        (an optional key without a value is ``None``: JSON ``null``)."""
         out: dict[str, Any] = {}
         for f in FIELDS:
             v = getattr(self, f)
-            out[f] = float(v) if f in SCALARS else [float(x) for x in v]
+            if v is None:
+                out[f] = None
+            else:
+                out[f] = float(v) if f in SCALARS else [float(x) for x in v]
         return out
+
+    @property
+    def has_bump_stop(self) -> bool:
+        """True if a bump stop is defined (``bump_travel`` set)."""
+        return self.bump_travel is not None
 
     def to_json(self) -> str:
         """JSON text of :meth:`to_dict` (stable key order), loadable again by :func:`load_params`."""
@@ -156,6 +186,15 @@ def _check_value(field: str, x: float, where: str = "") -> float:
 
 def _check_scalar(field: str, value: Any) -> float:
     return _check_value(field, _number(field, value))
+
+
+def _check_optional(field: str, value: Any) -> tuple[float, ...] | None:
+    """An optional per-station key: None, a scalar (broadcast to 5 stations) or a list of 5."""
+    if value is None:
+        return None
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return (_check_value(field, float(value)),) * N_STATIONS
+    return _check_list(field, value)
 
 
 def _check_list(field: str, value: Any) -> tuple[float, ...]:

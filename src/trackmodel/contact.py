@@ -1,0 +1,610 @@
+r"""Contact that can separate: the piecewise-linear model with unilateral track contact and
+bump stops, solved exactly (trackride issue 11).
+
+The article's model (section 2, "all tires are in contact with the ground") lets the track pull
+a wheel down.  This model keeps every equation of :mod:`trackmodel.model` and changes only the
+two forces that cannot be linear:
+
+Model (deviations from static equilibrium, as in :mod:`trackmodel.model`)
+------------------------------------------------------------------------
+* **Track contact, unilateral.**  The compression of the track/tyre under station *i* is
+  :math:`c_i = F_{s,i}/K_{w,i} + a_i - y_{wi}`, with :math:`F_{s,i}` the static track load
+  (:func:`trackmodel.model.static_equilibrium`: the hull weight at the centroid shared by the
+  rigid hull through the series springs, plus each wheel's weight, :math:`g` = 9.80665 m/s^2).
+  The total track force is
+
+  .. math::
+
+     T_i = K_{w,i}\,c_i + D_{w,i}\,\dot c_i \quad\text{if } c_i > 0 \text{ and that sum is } > 0,
+     \qquad T_i = 0 \text{ otherwise}
+
+  (the wheel is off the ground, or the track damper would pull).  In contact,
+  :math:`T_i - F_{s,i}` is the linear model's dynamic force :math:`P_i`; off the ground the wheel
+  feels :math:`-F_{s,i}` instead (its weight and the static spring preload).
+* **Bump stop.**  With the suspension compression :math:`d_i = y_{wi} - y_o - L_i\theta`, the stop
+  adds :math:`k_{b,i}(d_i - d_{b,i})` to the suspension force where :math:`d_i > d_{b,i}`
+  (``bump_travel``, ``bump_stiffness`` of :class:`~trackmodel.params.VehicleParams`; none if
+  ``bump_travel`` is None).
+
+The equations of motion are those of :mod:`trackmodel.model` with these forces:
+:math:`M_o\ddot y_o = \sum F_i`, :math:`J_o\ddot\theta = \sum L_i F_i`,
+:math:`M_{wi}\ddot y_{wi} = (T_i - F_{s,i}) - F_i`, with
+:math:`F_i = k_i d_i + D_i\dot d_i + k_{b,i}\max(d_i - d_{b,i}, 0)`.
+
+Exact solution
+--------------
+A *mode* is one combination of the 5 contact states and the 5 stop states (a 10-bit integer).
+Within a mode the model is LTI, :math:`\dot x = A_m x + G_m w`, with the road vector
+:math:`w = [a_1..a_5, \dot a_1..\dot a_5, 1]` affine in time between the corners of the road
+(:math:`\dot w = N w`).  So the state is propagated exactly:
+
+* over an output step ``dt`` by the cached blocks of :math:`\exp([[A_m, G_m],[0, N]]\,dt)`
+  (:func:`scipy.linalg.expm`), batched over the cases that share a mode and have no road corner
+  inside the step;
+* inside a step (to a corner, to a switching instant, or to evaluate a switching function) by
+  the cached eigen-decomposition of :math:`A_m`,
+  :math:`q(\tau) = e^{\Lambda\tau}q_0 + \tau\varphi_1(\Lambda\tau)g_0 + \tau^2\varphi_2(\Lambda\tau)g_1`,
+  or, for a defective :math:`A_m` (one wheel or none on the ground: a rigid-body mode), by
+  ``expm`` of the augmented matrix.
+
+The switching functions are, per station, :math:`\sigma_i = \min(c_i, c_i + (D_{w,i}/K_{w,i})\dot c_i)`
+[m] (contact iff > 0) and :math:`d_i - d_{b,i}` [m] (stop engaged iff > 0).  At the end of each
+step they are checked against the mode; where one disagrees, its root inside the step is found by
+:func:`scipy.optimize.brentq` on the exact within-step solution (``xtol`` 1e-15 s), the state is
+propagated to the earliest root, the mode switches and the step continues.  The root is that of
+:math:`\sigma = \mp\epsilon/2` with :math:`\epsilon` = :data:`SIGMA_TOL` = 1e-13 m (so that a
+switch just made is not found again), which places each instant within about
+:math:`\epsilon/|\dot\sigma|` of the exact root, i.e. to round-off.  At a road corner the rate
+input jumps, so the contact function of a station can jump; the mode is re-checked there.
+
+Like the grid check of :func:`trackmodel.metrics.critical_speed`, a switching function that
+crosses zero twice within one output step (1 ms by default) is not seen; the wheel-hop period of
+the reference set is about 30 ms.
+
+The outputs are those of :data:`trackmodel.model.OUTPUT_NAMES` (``P_tot_i`` is :math:`T_i`,
+``P_dyn_i`` is :math:`T_i - F_{s,i}`), plus :data:`EXTRA_OUTPUTS`.  Verified against
+:func:`scipy.integrate.solve_ivp` with event location (``tests/test_contact.py``) and against the
+linear solver where no switch happens.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+from typing import Iterable, Sequence
+
+import numpy as np
+from scipy.linalg import expm
+from scipy.optimize import brentq
+
+from .inputs import InputError, RoadProfile, _pwl_eval
+from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
+    static_equilibrium
+from .params import G, N_STATIONS, VehicleParams, load_params
+from .solver import OutputTable, SolverError, default_t_end
+
+__all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "ContactResponse",
+           "simulate_contact", "contact_metrics", "mode_matrices", "ALL_ON"]
+
+CONTACT_MODELS = ("linear", "unilateral")
+"""``linear``: the article's model (:func:`trackmodel.solver.simulate`); ``unilateral``: this one."""
+NS = N_STATIONS
+NX = 2 * (2 + NS)
+NW = 2 * NS + 1
+ALL_ON = (1 << NS) - 1
+"""Mode of every wheel on the ground and no stop engaged (bits 0-4: contact, 5-9: stop)."""
+SIGMA_TOL = 1e-13
+"""Threshold of the switching functions [m] (see the module docstring)."""
+_ST = range(1, NS + 1)
+EXTRA_OUTPUTS: tuple[str, ...] = (tuple(f"a_{i}" for i in _ST) + tuple(f"c_{i}" for i in _ST)
+                                  + tuple(f"F_bump_{i}" for i in _ST)
+                                  + tuple(f"in_contact_{i}" for i in _ST))
+"""Road height under station i [m], track compression c_i [m], bump-stop force [N] (on the hull,
+up positive) and contact state (1 on the ground, 0 off) of each station."""
+ALL_OUTPUTS = OUTPUT_NAMES + EXTRA_OUTPUTS
+
+
+# -- mode matrices ---------------------------------------------------------------------------
+@functools.lru_cache(maxsize=256)
+def _base(p: VehicleParams):
+    """Second-order matrices without the track (suspension only) and the static loads."""
+    n = 2 + NS
+    M, C, K = mass_damping_stiffness(p)
+    for i in range(NS):  # remove the track terms: they depend on the mode
+        K[2 + i, 2 + i] -= p.K_w[i]
+        C[2 + i, 2 + i] -= p.D_w[i]
+    E = np.zeros((NS, n))  # suspension compression d_i = E[i] . q
+    for i in range(NS):
+        E[i, 0], E[i, 1], E[i, 2 + i] = -1.0, -p.L[i], 1.0
+    Fs = static_equilibrium(p)["track_load_N"]
+    return M, C, K, E, Fs
+
+
+@functools.lru_cache(maxsize=8192)
+def mode_matrices(p: VehicleParams, mode: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(A, G)`` of one mode: ``x' = A x + G w``, ``w = [a_1..a_5, a_1'..a_5', 1]``.
+
+    Bit ``i`` (0-4) of ``mode`` set: station ``i+1`` on the ground; bit ``5+i``: its bump stop
+    engaged.  States in the order of :data:`trackmodel.model.STATE_NAMES`.
+    """
+    M, C, K, E, Fs = _base(p)
+    n = M.shape[0]
+    K = K.copy()
+    C = C.copy()
+    Fa = np.zeros((n, NS))
+    Fv = np.zeros((n, NS))
+    f = np.zeros(n)
+    for i in range(NS):
+        if mode >> i & 1:
+            K[2 + i, 2 + i] += p.K_w[i]
+            C[2 + i, 2 + i] += p.D_w[i]
+            Fa[2 + i, i] = p.K_w[i]
+            Fv[2 + i, i] = p.D_w[i]
+        else:
+            f[2 + i] -= Fs[i]
+        if mode >> (NS + i) & 1:
+            kb, tr = p.bump_stiffness[i], p.bump_travel[i]
+            K += kb * np.outer(E[i], E[i])
+            f += kb * tr * E[i]
+    A, B = _second_order_to_states(M, C, K, Fa, Fv)
+    Gm = np.zeros((NX, NW))
+    Gm[:, :NS] = B[:, 0::2]
+    Gm[:, NS:2 * NS] = B[:, 1::2]
+    Gm[1::2, -1] = f / np.diag(M)
+    A.setflags(write=False)
+    Gm.setflags(write=False)
+    return A, Gm
+
+
+def _aug(p, mode):
+    A, Gm = mode_matrices(p, mode)
+    Z = np.zeros((NX + NW, NX + NW))
+    Z[:NX, :NX] = A
+    Z[:NX, NX:] = Gm
+    Z[NX + np.arange(NS), NX + NS + np.arange(NS)] = 1.0  # a' = rate
+    return Z
+
+
+@functools.lru_cache(maxsize=8192)
+def _step_mats(p: VehicleParams, mode: int, dt: float):
+    E = expm(_aug(p, mode) * dt)
+    Phi, Gam = E[:NX, :NX].copy(), E[:NX, NX:].copy()
+    Phi.setflags(write=False)
+    Gam.setflags(write=False)
+    return Phi, Gam
+
+
+@functools.lru_cache(maxsize=8192)
+def _modal(p: VehicleParams, mode: int):
+    """Eigen-decomposition of a mode's A, or None where A is (nearly) defective."""
+    A, Gm = mode_matrices(p, mode)
+    lam, V = np.linalg.eig(A)
+    try:
+        Vinv = np.linalg.inv(V)
+    except np.linalg.LinAlgError:
+        return None
+    err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / np.abs(A).max()
+    if not (err < 1e-13 and np.linalg.cond(V) < 1e5):
+        return None
+    return lam, V, Vinv, Vinv @ Gm
+
+
+def _phis(z):
+    from .solver import _phis as ph  # the linear solver's accurate phi functions
+    return ph(z)
+
+
+def _propagate(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray, tau: float
+               ) -> np.ndarray:
+    """Exact state after ``tau`` [s] in one mode from ``x`` with the affine road ``w``."""
+    if tau == 0.0:
+        return x.copy()
+    md = _modal(p, mode)
+    if md is None:
+        E = expm(_aug(p, mode) * tau)
+        return E[:NX, :NX] @ x + E[:NX, NX:] @ w
+    lam, V, Vinv, Gm = md
+    e, p1, p2 = _phis(lam * tau)
+    g0 = Gm @ w
+    g1 = Gm[:, :NS] @ w[NS:2 * NS]
+    q = e * (Vinv @ x) + tau * p1 * g0 + tau * tau * p2 * g1
+    return (V @ q).real
+
+
+# -- switching functions ---------------------------------------------------------------------
+@functools.lru_cache(maxsize=256)
+def _sigma_data(p: VehicleParams):
+    Fs = static_equilibrium(p)["track_load_N"]
+    Kw = np.asarray(p.K_w)
+    r = np.asarray(p.D_w) / Kw
+    L = np.asarray(p.L)
+    tr = np.asarray(p.bump_travel) if p.has_bump_stop else np.full(NS, np.inf)
+    return Fs / Kw, r, L, tr
+
+
+def _sigmas(p: VehicleParams, x: np.ndarray, a: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Switching functions (..., 10) [m]: contact (0-4) and stop (5-9); > 0 means 'on'."""
+    c0, r, L, tr = _sigma_data(p)
+    yw, ywd = x[..., 4::2], x[..., 5::2]
+    c = c0 + a - yw
+    cd = s - ywd
+    sc = np.minimum(c, c + r * cd)
+    d = yw - x[..., :1] - L * x[..., 2:3]
+    return np.concatenate([sc, d - tr], axis=-1)
+
+
+def _bits(mode) -> np.ndarray:
+    mode = np.asarray(mode)
+    return (mode[..., None] >> np.arange(2 * NS)) & 1
+
+
+def _inconsistent(sig: np.ndarray, mode) -> np.ndarray:
+    on = _bits(mode).astype(bool)
+    return (on & (sig < -SIGMA_TOL)) | (~on & (sig > SIGMA_TOL))
+
+
+# -- the road of each case -------------------------------------------------------------------
+@dataclass
+class _Roads:
+    road: RoadProfile
+    V: np.ndarray        # (n,) speeds [m/s]
+    off: np.ndarray      # (5,) distance of station i behind station 1 [m]
+    knots: list          # per case: sorted knot times [s] of all stations
+
+    def w(self, t, cases=None):
+        """Heights and right slopes [m, m/s] at time ``t``: (n, 5) for a scalar ``t``,
+        (n, n_t, 5) for an array."""
+        V = self.V if cases is None else self.V[np.asarray(cases)]
+        tt = np.asarray(t, float)
+        xs = V[:, None, None] * tt.reshape(1, -1, 1) - self.off[None, None, :]
+        z, sl = _pwl_eval(self.road.x, self.road.z, xs.ravel())
+        z = z.reshape(xs.shape)
+        sl = sl.reshape(xs.shape) * V[:, None, None]
+        if tt.ndim == 0:
+            return z[:, 0], sl[:, 0]
+        return z, sl
+
+    def corner_steps(self, t: np.ndarray) -> np.ndarray:
+        """(n, n_t - 1) True where a road corner lies inside grid step (t_j, t_j+1) for some
+        station (a corner within round-off of a grid point counts as inside)."""
+        xs = self.V[:, None, None] * t[None, :, None] - self.off[None, None, :]
+        eps = 1e-12 * max(1.0, float(np.abs(self.road.x).max()))
+        ia = np.searchsorted(self.road.x, xs[:, :-1] - eps, side="right")
+        ib = np.searchsorted(self.road.x, xs[:, 1:] + eps, side="left")
+        return (ib > ia).any(axis=2)
+
+
+def _wvec(a, s):
+    return np.concatenate([a, s, np.ones(a.shape[:-1] + (1,))], axis=-1)
+
+
+# -- the single-case exact propagator with events --------------------------------------------
+def _advance(p, roads: _Roads, c: int, x, mode: int, ta: float, tb: float, log: list):
+    """Propagate case ``c`` exactly from ``ta`` to ``tb`` through corners and switches.
+
+    Appends ``(t, bit, new_state)`` to ``log`` for every switch.  Returns ``(x, mode)``.
+    """
+    kn = roads.knots[c]
+    t = ta
+    guard = 0
+    while True:
+        j = np.searchsorted(kn, t, side="right")
+        te = min(tb, kn[j]) if j < kn.size else tb
+        h = te - t
+        a = roads.w(t, [c])[0][0]
+        s = roads.w(t + 0.5 * h if h > 0 else t, [c])[1][0]   # the slope of this piece
+        # instantaneous switches at t (a corner can make the rate input, hence sigma, jump)
+        bad = _inconsistent(_sigmas(p, x, a, s), mode)
+        for b in np.nonzero(bad)[0]:
+            mode ^= 1 << int(b)
+            log.append((t, int(b), int(mode >> int(b) & 1)))
+        if h <= 0:
+            return x, mode
+        w = _wvec(a, s)
+        xe = _propagate(p, mode, x, w, h)
+        sig_e = _sigmas(p, xe, a + s * h, s)
+        bad = _inconsistent(sig_e, mode)
+        if not bad.any():
+            x, t = xe, te
+            continue
+        on = _bits(mode).astype(bool)
+        best, bbit = h, -1
+        for b in np.nonzero(bad)[0]:
+            thr = -0.5 * SIGMA_TOL if on[b] else 0.5 * SIGMA_TOL
+
+            def fb(tau, b=b, thr=thr, mode=mode, x=x, w=w, a=a, s=s):
+                xt = _propagate(p, mode, x, w, tau)
+                return _sigmas(p, xt, a + s * tau, s)[b] - thr
+
+            f0 = fb(0.0)
+            if (f0 > 0) != bool(on[b]):      # already across the threshold: switch now
+                best, bbit = 0.0, int(b)
+                break
+            r = brentq(fb, 0.0, h, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+            if r < best or bbit < 0:
+                best, bbit = r, int(b)
+        x = _propagate(p, mode, x, w, best)
+        t = t + best
+        mode ^= 1 << bbit
+        log.append((t, bbit, int(mode >> bbit & 1)))
+        guard += 1
+        if guard > 10000:
+            raise SolverError("contact: more than 10000 switches within one output step "
+                              "(chattering); allowed: a well-posed contact problem")
+
+
+# -- response --------------------------------------------------------------------------------
+@dataclass
+class ContactResponse(OutputTable):
+    """Response of the contact model, batched over cases (speeds).
+
+    Attributes
+    ----------
+    t : (n_t,) time [s];  y : (n_cases, n_t, n_outputs) outputs named in ``output_names``.
+    params : VehicleParams;  speed_mps : (n_cases,) [m/s];  road : RoadProfile.
+    switches : list of arrays (one per case), rows ``(t [s], station 1-5, kind, new_state)``,
+        kind 0 = track contact, 1 = bump stop; new_state 1 = on the ground / stop engaged.
+    mode : (n_cases, n_t) int mode at each grid point (bits: contact 0-4, stop 5-9).
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    output_names: tuple
+    params: VehicleParams
+    speed_mps: np.ndarray
+    road: RoadProfile
+    switches: list = field(repr=False)
+    mode: np.ndarray = field(repr=False)
+    x_grid: np.ndarray = field(repr=False)
+    contact: str = "unilateral"
+
+    @property
+    def n_cases(self) -> int:
+        return self.y.shape[0]
+
+    @property
+    def n_switches(self) -> np.ndarray:
+        """Number of switches (contact and stop) per case."""
+        return np.array([len(s) for s in self.switches])
+
+    def airborne_intervals(self, case: int = 0) -> list[tuple[int, float, float]]:
+        """``(station 1-5, t_off, t_on)`` of every span a wheel is off the ground [s]
+        (``t_on`` = end of record if it has not landed)."""
+        out = []
+        sw = self.switches[case]
+        for st in range(1, NS + 1):
+            rows = sw[(sw[:, 1] == st) & (sw[:, 2] == 0)] if sw.size else sw
+            t_off = None
+            for tt, _, _, new in rows:
+                if new == 0 and t_off is None:
+                    t_off = tt
+                elif new == 1 and t_off is not None:
+                    out.append((st, float(t_off), float(tt)))
+                    t_off = None
+            if t_off is not None:
+                out.append((st, float(t_off), float(self.t[-1])))
+        return sorted(out, key=lambda r: r[1])
+
+    @property
+    def airborne_s(self) -> np.ndarray:
+        """(n_cases, 5) total time each wheel is off the ground [s] (exact switch instants)."""
+        out = np.zeros((self.n_cases, NS))
+        for c in range(self.n_cases):
+            for st, t0, t1 in self.airborne_intervals(c):
+                out[c, st - 1] += t1 - t0
+        return out
+
+    @property
+    def lift_off(self) -> np.ndarray:
+        """(n_cases,) some wheel left the ground."""
+        return self.airborne_s.sum(axis=1) > 0
+
+    @property
+    def bump_stop_hits(self) -> np.ndarray:
+        """(n_cases, 5) number of times each bump stop engaged."""
+        out = np.zeros((self.n_cases, NS), int)
+        for c, sw in enumerate(self.switches):
+            if sw.size:
+                m = (sw[:, 2] == 1) & (sw[:, 3] == 1)
+                np.add.at(out[c], sw[m, 1].astype(int) - 1, 1)
+        return out
+
+    def extrema(self, name: str = "y_o_ddot", n_pts: int = 41) -> dict[str, np.ndarray]:
+        """Min and max of an output per case, refined between grid points.
+
+        The grid extremum's two neighbouring steps are re-evaluated at ``n_pts`` points each
+        with the exact propagator (corners and switches included), then the best of those is
+        refined by a bounded scalar search on the exact solution.  Only the outputs that are
+        functions of the state (hull and wheel motion, suspension forces) are refined; others
+        are the grid values.
+        """
+        k = self.index(name)
+        Y = self.y[:, :, k]
+        res = {"min": np.empty(self.n_cases), "max": np.empty(self.n_cases),
+               "t_min": np.empty(self.n_cases), "t_max": np.empty(self.n_cases)}
+        roads = _make_roads(self.road, self.params, self.speed_mps)
+        for c in range(self.n_cases):
+            for key, sign in (("max", 1.0), ("min", -1.0)):
+                j = int(np.argmax(sign * Y[c]))
+                v, tv = Y[c, j], self.t[j]
+                if name in _STATE_OUTPUTS and 0 < j < self.t.size - 1:
+                    v2, t2 = _refine(self, roads, c, j, k, sign, n_pts)
+                    if sign * v2 > sign * v:
+                        v, tv = v2, t2
+                res[key][c], res["t_" + key][c] = v, tv
+        return res
+
+
+_STATE_OUTPUTS = ("y_o", "y_o_dot", "y_o_ddot", "theta", "theta_dot", "theta_ddot")
+
+
+def _refine(resp, roads, c, j, k, sign, n_pts):
+    """Extremum of output ``k`` of case ``c`` near grid point ``j``: a scan of the two
+    neighbouring steps at ``n_pts`` points each, then a bounded Brent search, both on the exact
+    solution (propagated from the grid state at ``t[j-1]`` through corners and switches)."""
+    from scipy.optimize import minimize_scalar
+
+    p = resp.params
+    t = resp.t
+    x0 = resp.x_grid[c, j - 1].copy()
+    m0 = int(resp.mode[c, j - 1])
+    name = resp.output_names[k]
+
+    def val(tt):
+        x, mode = _advance(p, roads, c, x0, m0, t[j - 1], tt, [])
+        a, s = roads.w(tt, [c])
+        return float(_outputs(p, x[None], a, s, np.array([mode]), [name])[0, 0])
+
+    taus = np.linspace(t[j - 1], t[j + 1], 2 * n_pts - 1)
+    vals = np.array([val(tt) for tt in taus])
+    i = int(np.argmax(sign * vals))
+    lo, hi = taus[max(i - 1, 0)], taus[min(i + 1, taus.size - 1)]
+    r = minimize_scalar(lambda tt: -sign * val(tt), bounds=(lo, hi), method="bounded",
+                        options={"xatol": 1e-12})
+    if -r.fun > sign * vals[i]:
+        return sign * -r.fun, float(r.x)
+    return vals[i], taus[i]
+
+
+def _outputs(p: VehicleParams, X: np.ndarray, a: np.ndarray, s: np.ndarray, mode: np.ndarray,
+             names: Sequence[str]) -> np.ndarray:
+    """Outputs (..., n_names) from states X (..., 14), road a, s (..., 5) and modes (...)."""
+    M, C, K, E, Fs = _base(p)
+    yo, yod, th, thd = X[..., 0], X[..., 1], X[..., 2], X[..., 3]
+    yw, ywd = X[..., 4::2], X[..., 5::2]
+    L = np.asarray(p.L)
+    d = yw - yo[..., None] - L * th[..., None]
+    dd = ywd - yod[..., None] - L * thd[..., None]
+    bits = _bits(mode)
+    on = bits[..., :NS].astype(float)
+    stop = bits[..., NS:].astype(float)
+    if p.has_bump_stop:
+        Fb = stop * np.asarray(p.bump_stiffness) * (d - np.asarray(p.bump_travel))
+    else:
+        Fb = np.zeros_like(d)
+    F = np.asarray(p.k) * d + np.asarray(p.D) * dd + Fb
+    Kw, Dw = np.asarray(p.K_w), np.asarray(p.D_w)
+    c = Fs / Kw + a - yw
+    T = on * (Kw * c + Dw * (s - ywd))
+    out = {"y_o": yo, "y_o_dot": yod, "y_o_ddot": F.sum(-1) / p.M_o, "theta": th,
+           "theta_dot": thd, "theta_ddot": (F * L).sum(-1) / p.J_o}
+    for i in range(NS):
+        out[f"y_w{i + 1}"] = yw[..., i]
+        out[f"y_w{i + 1}_dot"] = ywd[..., i]
+        out[f"defl_{i + 1}"] = d[..., i]
+        out[f"P_dyn_{i + 1}"] = T[..., i] - Fs[i]
+        out[f"P_tot_{i + 1}"] = T[..., i]
+        out[f"a_{i + 1}"] = a[..., i]
+        out[f"c_{i + 1}"] = c[..., i]
+        out[f"F_bump_{i + 1}"] = Fb[..., i]
+        out[f"in_contact_{i + 1}"] = on[..., i]
+    return np.stack([np.broadcast_to(out[n], X.shape[:-1]) for n in names], axis=-1)
+
+
+def _make_roads(road: RoadProfile, p: VehicleParams, V: np.ndarray) -> _Roads:
+    z = road.z
+    dx = np.diff(road.x)
+    if np.any((dx == 0) & (np.diff(z) != 0)):
+        raise InputError(f"{road.name}: the contact model needs a continuous road (this one "
+                         "has a jump); allowed: a road without jumps, e.g. with --envelope R")
+    off = np.asarray(p.L[0]) - np.asarray(p.L)
+    knots = [np.unique(((road.x[None, :] + off[:, None]) / v).ravel()) for v in V]
+    return _Roads(road, np.asarray(V, float), off, knots)
+
+
+def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
+                     speed_mps: "float | Iterable[float]", *, t_end: float | None = None,
+                     dt: float = 1e-3, outputs: Sequence[str] | None = None,
+                     progress: bool = False) -> ContactResponse:
+    """Simulate the contact model exactly for one parameter set and one or many speeds.
+
+    Parameters
+    ----------
+    params : VehicleParams, name or path
+        Parameter set; its ``bump_travel`` / ``bump_stiffness`` define the bump stops.
+    road : RoadProfile
+        What the wheels roll on (point contact, or :meth:`~trackmodel.inputs.RoadProfile.envelope`
+        / :meth:`~trackmodel.inputs.RoadProfile.bridged`); must be continuous.
+    speed_mps : float or sequence
+        Speeds [m/s], one case each (batched).
+    t_end : float, optional
+        Simulated time [s]; default :func:`trackmodel.solver.default_t_end` for the slowest.
+    dt : float
+        Output step [s] (1 ms).  Grid values are exact to round-off.
+    outputs : sequence of str, optional
+        Subset of :data:`ALL_OUTPUTS` (default all).
+
+    Returns
+    -------
+    ContactResponse
+    """
+    p = load_params(params)
+    V = np.atleast_1d(np.asarray(speed_mps, float))
+    if not np.all(np.isfinite(V) & (V > 0)):
+        raise InputError("speed: allowed: finite speeds > 0 m/s")
+    if not (math.isfinite(dt) and dt > 0):
+        raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
+    if t_end is None:
+        t_end = default_t_end(road, V, p.L)
+    names = ALL_OUTPUTS if outputs is None else tuple(outputs)
+    unknown = [n for n in names if n not in ALL_OUTPUTS]
+    if unknown:
+        raise SolverError(f"outputs: unknown {unknown[0]!r}; allowed: {', '.join(ALL_OUTPUTS)}")
+    n_t = int(round(t_end / dt)) + 1
+    t = dt * np.arange(n_t)
+    n = V.size
+    roads = _make_roads(road, p, V)
+    X = np.zeros((n, NX))
+    mode = np.full(n, ALL_ON, dtype=np.int64)
+    Xg = np.empty((n, n_t, NX))
+    Mg = np.empty((n, n_t), dtype=np.int64)
+    Ag = np.empty((n, n_t, NS))
+    Sg = np.empty((n, n_t, NS))
+    logs: list[list] = [[] for _ in range(n)]
+    # the road under every station on the grid: heights and right-hand slopes
+    # (right-hand slopes: the slope of the step that starts at t_j; a step with a corner
+    # inside, or within round-off of its ends, is propagated by _advance)
+    Ag[:], Sg[:] = roads.w(t)
+    corner = roads.corner_steps(t)
+    a, s = Ag[:, 0], Sg[:, 0]
+    # resolve the initial mode (e.g. a road that starts above zero)
+    for c in np.nonzero(_inconsistent(_sigmas(p, X, a, s), mode).any(axis=1))[0]:
+        X[c], mode[c] = _advance(p, roads, c, X[c], int(mode[c]), 0.0, 0.0, logs[c])
+    Phis = {}
+    for j in range(n_t - 1):
+        Xg[:, j], Mg[:, j] = X, mode
+        a, s = Ag[:, j], Sg[:, j]
+        ta, tb = t[j], t[j + 1]
+        h = tb - ta
+        W = _wvec(a, s)
+        Xn = np.empty_like(X)
+        for m in np.unique(mode):
+            sel = mode == m
+            m = int(m)
+            if m not in Phis:
+                Phis[m] = _step_mats(p, m, float(dt))
+            Phi, Gam = Phis[m]
+            Xn[sel] = X[sel] @ Phi.T + W[sel] @ Gam.T
+        slow = corner[:, j] | _inconsistent(_sigmas(p, Xn, a + s * h, s), mode).any(axis=1)
+        for c in np.nonzero(slow)[0]:
+            Xn[c], mode[c] = _advance(p, roads, c, X[c], int(mode[c]), ta, tb, logs[c])
+        X = Xn
+        if progress and j % max(n_t // 10, 1) == 0:
+            print(f"[contact] {100 * j / n_t:.0f} %", flush=True)
+    Xg[:, -1], Mg[:, -1] = X, mode
+    Y = _outputs(p, Xg, Ag, Sg, Mg, names)
+    sw = []
+    for lg in logs:
+        arr = np.array([(tt, b % NS + 1, b // NS, new) for tt, b, new in lg], float)
+        sw.append(arr.reshape(-1, 4))
+    return ContactResponse(t=t, y=Y, output_names=names, params=p, speed_mps=V, road=road,
+                           switches=sw, mode=Mg, x_grid=Xg)
+
+
+def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:
+    """The contact keys of one case: ``contact``, ``lift_off``, ``airborne_s`` (per station, s),
+    ``bump_stop_hits`` (per station), ``n_switches``."""
+    return {"contact": resp.contact, "lift_off": bool(resp.lift_off[case]),
+            "airborne_s": [float(v) for v in resp.airborne_s[case]],
+            "bump_stop_hits": [int(v) for v in resp.bump_stop_hits[case]],
+            "n_switches": int(resp.n_switches[case])}

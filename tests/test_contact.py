@@ -1,0 +1,115 @@
+"""The contact model (issue 11) against independent methods.
+
+* solve_ivp (DOP853, rtol 1e-10) with event location, written force by force from the equations
+  (tests/contact_ivp.py): states on the grid and every switching instant;
+* the linear solver, where no switch happens (1 km/h over the hill: every wheel stays down);
+* physics: the static loads of a rigid hull on series springs (closed form), conservation of
+  the number of landings and lift-offs, free flight of a wheel.
+"""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import trackmodel as tm
+from trackmodel.contact import simulate_contact
+from trackmodel.params import G
+
+sys.path.insert(0, str(Path(__file__).parent))
+from contact_ivp import reference  # noqa: E402
+
+
+def closed_form_static_loads(p):
+    """Rigid hull on series springs k_s = k K_w/(k + K_w); each wheel's weight adds below.
+
+    Wheel i: P_i = F_i + M_w,i g; spring in series: F_i = -k_s,i (u_i + M_w,i g / K_w,i) with the
+    hull point's displacement u_i = y_o + L_i theta.  Hull: sum F_i = M_o g, sum L_i F_i = 0.
+    """
+    k, Kw, Mw, L = (np.asarray(v) for v in (p.k, p.K_w, p.M_w, p.L))
+    ks = k * Kw / (k + Kw)
+    off = Mw * G / Kw
+    A = np.array([[ks.sum(), (ks * L).sum()], [(ks * L).sum(), (ks * L * L).sum()]])
+    b = -np.array([p.M_o * G + (ks * off).sum(), (ks * L * off).sum()])
+    yo, th = np.linalg.solve(A, b)
+    F = -ks * (yo + L * th + off)
+    return F + Mw * G
+
+
+@pytest.mark.parametrize("change", [{}, {"M_w": [50.0, 60.0, 70.0, 80.0, 90.0],
+                                         "k": [1e5, 1.2e5, 1.1e5, 0.9e5, 1.3e5],
+                                         "K_w": [1e6, 2e6, 3e6, 2e6, 1.5e6],
+                                         "L": [1.5, 0.7, 0.1, -0.6, -1.1]}])
+def test_static_loads_are_the_rigid_hull_on_series_springs(ref, change):
+    p = ref.replace(**change)
+    got = tm.static_equilibrium(p)["track_load_N"]
+    np.testing.assert_allclose(got, closed_form_static_loads(p), rtol=1e-12)
+    assert got.sum() == pytest.approx((p.M_o + sum(p.M_w)) * G, rel=1e-13)
+
+
+def test_no_switch_equals_the_linear_solver(ref):
+    v = 1.0 / 3.6                               # slow enough that no wheel leaves the ground
+    r = simulate_contact(ref, tm.hill(), v)
+    lin = tm.simulate(ref, tm.hill(), v, t_end=r.t[-1])
+    assert r.n_switches[0] == 0 and not r.lift_off[0]
+    # at a grid point that is a road corner (within round-off) the rate input is a matter of
+    # convention (left or right slope), which the track damper's force carries: skip those
+    off = np.asarray(ref.L[0]) - np.asarray(ref.L)
+    corners = np.concatenate([(tm.hill().x + o) / v for o in off])
+    far = np.abs(r.t[:, None] - corners[None, :]).min(axis=1) > 1e-9
+    for name in ("y_o_ddot", "theta_ddot", "y_w1", "P_tot_2", "defl_5"):
+        scale = np.abs(lin[name][0]).max()
+        np.testing.assert_allclose(r[name][0][far], lin[name][0][far], rtol=0,
+                                   atol=1e-10 * scale)
+    e, el = r.extrema("y_o_ddot"), lin.extrema("y_o_ddot")
+    for key in ("min", "max"):
+        assert e[key][0] == pytest.approx(el[key][0], rel=1e-9)
+
+
+@pytest.mark.parametrize("speed_kmh, params_change", [
+    (10.0, {}),
+    (25.0, {"bump_travel": 0.06}),               # a short travel so that the stops engage
+])
+def test_agrees_with_solve_ivp_with_events(ref, speed_kmh, params_change):
+    p = ref.replace(**params_change)
+    v = speed_kmh / 3.6
+    r = simulate_contact(p, tm.hill(), v, t_end=1.0)
+    Z, sw = reference(p, tm.hill(), v, r.t)
+    sw = np.array(sw)
+    mine = r.switches[0]
+    assert len(mine) == len(sw) > 0
+    np.testing.assert_array_equal(mine[:, 1:], sw[:, 1:])        # same stations, kinds, order
+    np.testing.assert_allclose(mine[:, 0], sw[:, 0], rtol=0, atol=1e-8)
+    X = r.x_grid[0]
+    scale = np.abs(Z).max(axis=0)
+    assert np.all(np.abs(X - Z) <= 1e-6 * scale + 1e-12)
+    if "bump_travel" in params_change:
+        assert r.bump_stop_hits[0].sum() > 0
+
+
+def test_lift_offs_and_landings_pair_up_and_airborne_time_is_consistent(ref):
+    r = simulate_contact(ref, tm.hill(), [10 / 3.6, 25 / 3.6])
+    for c in range(2):
+        sw = r.switches[c]
+        contact = sw[sw[:, 2] == 0]
+        for st in range(1, 6):
+            rows = contact[contact[:, 1] == st, 3]
+            assert np.all(rows[0::2] == 0) and np.all(rows[1::2] == 1)  # off, on, off, ...
+        # the grid's contact flag integrates to the airborne time (within one step per span)
+        off_grid = (1 - np.stack([r[f"in_contact_{i}"][c] for i in range(1, 6)])).sum(1) * 1e-3
+        n_spans = np.array([sum(1 for s in r.airborne_intervals(c) if s[0] == st)
+                            for st in range(1, 6)])
+        assert np.all(np.abs(off_grid - r.airborne_s[c]) <= (n_spans + 1) * 1e-3)
+        # off the ground the track force is zero; on it, non-negative
+        P = np.stack([r[f"P_tot_{i}"][c] for i in range(1, 6)])
+        assert P.min() >= -1e-6 * np.abs(P).max()
+
+
+def test_an_airborne_wheel_has_no_track_force_and_follows_its_springs(ref):
+    r = simulate_contact(ref, tm.hill(), 25 / 3.6)
+    st, t0, t1 = max(r.airborne_intervals(0), key=lambda s: s[2] - s[1])
+    inside = (r.t > t0 + 2e-3) & (r.t < t1 - 2e-3)
+    assert inside.sum() > 10
+    assert np.all(r[f"P_tot_{st}"][0][inside] == 0.0)
+    c = r[f"c_{st}"][0][inside]
+    assert np.all(c < 1e-9) or np.all(r["in_contact_%d" % st][0][inside] == 0)
