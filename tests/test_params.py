@@ -23,6 +23,9 @@ def test_reference_file_documents_a_source_for_every_field():
         i = next(n for n, line in enumerate(lines) if line.startswith(f"{field} ="))
         comment = lines[i - 1]
         assert comment.startswith("#") and "Source" in "\n".join(lines[max(0, i - 4):i]), field
+    for field in ("bump_travel", "bump_stiffness"):     # no published value: an assumption
+        i = next(n for n, line in enumerate(lines) if line.startswith(f"{field} ="))
+        assert "ASSUMPTION" in "\n".join(lines[max(0, i - 4):i]), field
 
 
 def test_subset_overrides_defaults(tmp_path, ref):
@@ -39,7 +42,31 @@ def test_json_round_trip(tmp_path, ref):
     f.write_text(ref.to_json())
     p = load_params(f)
     assert p == ref
-    assert set(json.loads(ref.to_json())) == {"M_o", "J_o", "M_w", "K_w", "D_w", "k", "D", "L"}
+    assert set(json.loads(ref.to_json())) == {"M_o", "J_o", "M_w", "K_w", "D_w", "k", "D", "L",
+                                              "bump_travel", "bump_stiffness"}
+
+
+def test_bump_stop_keys_scalar_list_or_none(tmp_path, ref):
+    p = ref.replace(bump_travel=0.1, bump_stiffness=[1e6] * 5)
+    assert p.bump_travel == (0.1,) * 5 and p.has_bump_stop
+    f = tmp_path / "nostop.json"
+    f.write_text('{"bump_travel": null}')
+    q = load_params(f)
+    assert not q.has_bump_stop and json.loads(q.to_json())["bump_travel"] is None
+    assert load_params("identified").has_bump_stop      # inherited from the reference set
+
+
+@pytest.mark.parametrize("changes, fragment", [
+    ({"bump_travel": 0.0}, "bump_travel: got 0; allowed: finite and > 0 (m)"),
+    ({"bump_travel": -0.1}, "bump_travel: got -0.1; allowed: finite and > 0 (m)"),
+    ({"bump_stiffness": [1e6, 1e6, -1, 1e6, 1e6]}, "bump_stiffness[3]: got -1"),
+    ({"bump_travel": [0.1, 0.1]}, "bump_travel: expected a list of exactly 5"),
+    ({"bump_stiffness": None}, "bump_stiffness: required where bump_travel is set"),
+])
+def test_bump_stop_validation(ref, changes, fragment):
+    with pytest.raises(ParameterError) as e:
+        ref.replace(**changes)
+    assert fragment in str(e.value)
 
 
 def test_shipped_set_by_name():
