@@ -113,3 +113,46 @@ def test_an_airborne_wheel_has_no_track_force_and_follows_its_springs(ref):
     assert np.all(r[f"P_tot_{st}"][0][inside] == 0.0)
     c = r[f"c_{st}"][0][inside]
     assert np.all(c < 1e-9) or np.all(r["in_contact_%d" % st][0][inside] == 0)
+
+
+# -- what the wheel rolls on ------------------------------------------------------------------
+def test_envelope_of_a_wheel_over_the_hill_is_geometry():
+    R = 0.305
+    h = tm.hill()
+    e = h.envelope(R)
+    sh = e.meta["wheel_path"]["x_shift_m"]
+    assert sh == R and e.x[0] == pytest.approx(h.x[0])
+    # flat top: the wheel rests on it; far away: on the ground
+    assert e.height(0.225 + sh)[0] == pytest.approx(0.15, abs=1e-12)
+    assert e.height(-0.5 + sh)[0] == 0.0
+    # centre 0.1 m before the foot of the 45-degree rise: tangent to the slope z = u (tangent
+    # point x + R/sqrt(2) = 0.116 m lies on it), centre sqrt(2) R above the line
+    assert e.height(-0.1 + sh)[0] == pytest.approx(-0.1 + (np.sqrt(2) - 1) * R, abs=1e-5)
+    # centre over the foot: the top corner (0.15, 0.15) carries the wheel
+    assert e.height(0.0 + sh)[0] == pytest.approx(0.15 + np.sqrt(R**2 - 0.15**2) - R, abs=1e-5)
+    # the envelope never dips below the road under the wheel
+    u = np.linspace(-0.5, 1.5, 801)
+    assert np.all(e.height(u + sh) >= h.height(u) - 1e-12)
+
+
+def test_bridging_is_the_moving_average():
+    from scipy.integrate import quad
+    h = tm.hill()
+    S = 0.6
+    b = h.bridged(S)
+    for x in np.linspace(-0.4, 1.2, 9):
+        exact = quad(lambda u: float(h.height(u)[0]), x - S / 2, x + S / 2, points=list(h.x),
+                     limit=200)[0] / S
+        assert b.height(x + S / 2)[0] == pytest.approx(exact, abs=1e-12)
+
+
+@pytest.mark.parametrize("kw, fragment", [
+    ({"envelope": -0.3}, "envelope: got -0.3; allowed: finite and > 0"),
+    ({"bridging": 3.0, "max_span_m": 2.4}, "bridging: got 3 m; allowed: 0 < span <= 2.4 m"),
+    ({"bridging": 0.0}, "bridging: got 0.0; allowed: finite and > 0"),
+])
+def test_wheel_path_bad_input(kw, fragment):
+    from trackmodel.inputs import InputError, wheel_path
+    with pytest.raises(InputError) as e:
+        wheel_path(tm.hill(), **kw)
+    assert fragment in str(e.value) and "\n" not in str(e.value)

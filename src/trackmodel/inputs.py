@@ -32,7 +32,19 @@ __all__ = [
     "terrain_from_csv",
     "reference_terrain",
     "REFERENCE_TERRAIN",
+    "ROAD_WHEEL_RADIUS_M",
+    "WHEEL_PATHS",
+    "wheel_path",
 ]
+
+ROAD_WHEEL_RADIUS_M = 0.305
+"""Road-wheel radius [m] for the wheel envelope.  Source: Project Chrono's open M113 model
+(``M113_RoadWheel::m_wheel_radius = 0.305`` m), the model the reference set's unsprung mass
+comes from (``reference.toml``, ``M_w``); the Tosan/FV101 figure is not published."""
+
+WHEEL_PATHS = ("point", "envelope", "bridging")
+"""What the wheel rolls on: the profile itself (point contact, the article's and today's default),
+the envelope of a wheel of radius R rolling over it, or a track-bridging moving average."""
 
 
 class InputError(ValueError):
@@ -144,6 +156,88 @@ class RoadProfile:
         """Forward slope dz/dx [-] at distances ``x`` [m]."""
         return _pwl_eval(self.x, self.z, np.atleast_1d(np.asarray(x, float)))[1]
 
+    def envelope(self, radius_m: float = ROAD_WHEEL_RADIUS_M, spacing: float | None = None
+                 ) -> "RoadProfile":
+        """The locus of the bottom of a wheel of radius ``radius_m`` [m] rolling over the road.
+
+        The wheel centre rides at ``y(x) = max_u [z(u) + sqrt(R^2 - (x - u)^2)]`` (the highest
+        point of contact within ``|x - u| <= R``), computed exactly at samples ``spacing`` apart
+        (default ``min(5 mm, R/50)``) from the road's vertices, its segments (tangent contact)
+        and the flat ground beyond its ends; the returned road is ``y - R`` joined linearly
+        between samples (chord error at most ``spacing^2 / (8 R)``, 10 um for R = 0.305 m).
+        Corners are rounded (arcs of radius R over convex corners) and a jump becomes a quarter
+        circle, so the wheel path is continuous.  The wheel meets a rise ``R`` before its centre
+        is over it; the returned profile is shifted ``R`` forward (``meta['wheel_path']
+        ['x_shift_m']``) so that it starts at the road's first knot, where station 1 is at
+        ``t = t0``: time zero stays the first contact with the feature.
+        """
+        R = _check_positive(radius_m, "envelope", "the road-wheel radius in m")
+        ds = min(0.005, R / 50) if spacing is None else _check_positive(spacing, "spacing", "m")
+        u, z = self.x, self.z
+        xs = np.arange(u[0] - R, u[-1] + R + ds, ds)
+        y = np.full(xs.shape, -np.inf)
+        du = np.diff(u)
+        seg = du > 0
+        m = np.where(seg, np.diff(z) / np.where(seg, du, 1.0), 0.0)
+        cn = 1.0 / np.sqrt(1.0 + m * m)
+        for lo in range(0, xs.size, 400):
+            x = xs[lo:lo + 400, None]
+            dx = x - u[None, :]
+            vert = np.where(np.abs(dx) <= R, z[None, :] + np.sqrt(np.maximum(R * R - dx * dx,
+                                                                           0.0)), -np.inf)
+            ut = x + m[None, :] * R * cn[None, :]
+            inside = seg[None, :] & (ut >= u[None, :-1]) & (ut <= u[None, 1:])
+            tang = np.where(inside, z[None, :-1] + m[None, :] * (ut - u[None, :-1])
+                            + R * cn[None, :], -np.inf)
+            yy = np.maximum(vert.max(axis=1), tang.max(axis=1) if tang.size else -np.inf)
+            xf = xs[lo:lo + 400]
+            yy = np.where(xf <= u[0], np.maximum(yy, z[0] + R), yy)
+            yy = np.where(xf >= u[-1], np.maximum(yy, z[-1] + R), yy)
+            y[lo:lo + 400] = yy
+        meta = dict(self.meta)
+        meta["wheel_path"] = {"kind": "envelope", "radius_m": R, "spacing_m": ds,
+                              "source": self.name, "x_shift_m": R}
+        return RoadProfile(xs + R, y - R, name=f"{self.name} (envelope R={R:g} m)", meta=meta)
+
+    def bridged(self, span_m: float, spacing: float = 0.005, max_span_m: float | None = None
+                ) -> "RoadProfile":
+        """A track-bridging filter: the moving average of the road over ``span_m`` [m].
+
+        ``z_b(x) = (1/S) * integral of z over [x - S/2, x + S/2]``, exact at samples
+        ``spacing`` apart (the integral of the piecewise-linear road is piecewise quadratic),
+        joined linearly.  It models a track whose tension spreads each wheel's load over a
+        length ``S`` of ground (a documented choice, e.g. the road-wheel spacing, 0.6 m in the
+        reference set); ``max_span_m`` (the vehicle's first-to-last station length) bounds it.
+        Shifted ``S/2`` forward, like :meth:`envelope`, so that it starts at the road's first
+        knot.
+        """
+        S = _check_positive(span_m, "bridging", "m")
+        if max_span_m is not None and S > max_span_m:
+            raise InputError(f"bridging: got {S:g} m; allowed: 0 < span <= {max_span_m:g} m "
+                             "(the vehicle's first-to-last station length)")
+        ds = _check_positive(spacing, "spacing", "m")
+        u, z = self.x, self.z
+        xs = np.arange(u[0] - S / 2, u[-1] + S / 2 + ds, ds)
+        Ik = np.concatenate([[0.0], np.cumsum(0.5 * (z[1:] + z[:-1]) * np.diff(u))])
+
+        def I(v):  # integral of z from u[0] to v (constant continuation beyond the ends)
+            v = np.asarray(v, float)
+            k = np.clip(np.searchsorted(u, v, side="right") - 1, 0, u.size - 1)
+            zk, sl = _pwl_eval(u, z, np.clip(v, u[0], u[-1]))
+            # value and slope at the knot k (right segment), then the quadratic from it
+            zk0 = z[k]
+            m = sl
+            d = np.clip(v, u[0], u[-1]) - u[k]
+            inner = Ik[k] + zk0 * d + 0.5 * m * d * d
+            return np.where(v < u[0], z[0] * (v - u[0]),
+                            np.where(v > u[-1], Ik[-1] + z[-1] * (v - u[-1]), inner))
+
+        zb = (I(xs + S / 2) - I(xs - S / 2)) / S
+        meta = dict(self.meta)
+        meta["wheel_path"] = {"kind": "bridging", "span_m": S, "spacing_m": ds,
+                              "source": self.name, "x_shift_m": S / 2}
+        return RoadProfile(xs + S / 2, zb, name=f"{self.name} (bridging {S:g} m)", meta=meta)
+
     def at_speed(self, speed_mps: float, L: Sequence[float], t0: float = 0.0) -> StationInputs:
         """Time histories under the five stations at constant speed ``speed_mps`` [m/s].
 
@@ -157,6 +251,30 @@ class RoadProfile:
         ts = tuple(t0 + (self.x + (L[0] - L[i])) / V for i in range(N_STATIONS))
         return StationInputs(ts, tuple(self.z for _ in range(N_STATIONS)),
                              name=f"{self.name}@{V * 3.6:g}km/h")
+
+
+def _check_positive(value, name: str, unit: str) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: got {value!r}; allowed: finite and > 0 ({unit})") from None
+    if not (math.isfinite(v) and v > 0):
+        raise InputError(f"{name}: got {value!r}; allowed: finite and > 0 ({unit})")
+    return v
+
+
+def wheel_path(road: RoadProfile, envelope: float | None = None, bridging: float | None = None,
+               max_span_m: float | None = None) -> RoadProfile:
+    """What the wheels roll on: ``road`` itself (point contact), its wheel envelope of radius
+    ``envelope`` [m] (:meth:`RoadProfile.envelope`), or its track-bridging average over
+    ``bridging`` [m] (:meth:`RoadProfile.bridged`, at most ``max_span_m``).  Give one at most."""
+    if envelope is not None and bridging is not None:
+        raise InputError("envelope, bridging: give one of them at most")
+    if envelope is not None:
+        return road.envelope(envelope)
+    if bridging is not None:
+        return road.bridged(bridging, max_span_m=max_span_m)
+    return road
 
 
 def hill(h: float = 0.15, x1: float = 0.15, x2: float = 0.15, x3: float | None = None,
