@@ -84,7 +84,8 @@ from .params import G, N_STATIONS, VehicleParams, load_params
 from .solver import OutputTable, SolverError, default_t_end
 
 __all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "ContactResponse",
-           "simulate_contact", "contact_metrics", "mode_matrices", "ALL_ON"]
+           "simulate_contact", "contact_metrics", "mode_matrices", "ALL_ON", "sweep",
+           "critical_speed"]
 
 CONTACT_MODELS = ("linear", "unilateral")
 """``linear``: the article's model (:func:`trackmodel.solver.simulate`); ``unilateral``: this one."""
@@ -190,8 +191,16 @@ def _modal(p: VehicleParams, mode: int):
 
 
 def _phis(z):
-    from .solver import _phis as ph  # the linear solver's accurate phi functions
-    return ph(z)
+    """``(e^z, phi1, phi2)`` with ``phi1 = (e^z - 1)/z``, ``phi2 = (e^z - 1 - z)/z^2`` (complex):
+    from ``expm1`` where ``|z| >= 0.05``, a Taylor series (error < 1e-16) below."""
+    small = np.abs(z) < 0.05
+    zs = np.where(small, 1.0, z)
+    em1 = np.expm1(z)
+    p1 = np.where(small, 1 + z * (0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z / 720)))),
+                  em1 / zs)
+    p2 = np.where(small, 0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z * (
+        1 / 720 + z * (1 / 5040 + z / 40320))))), (em1 - z) / (zs * zs))
+    return em1 + 1.0, p1, p2
 
 
 def _propagate(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray, tau: float
@@ -233,6 +242,16 @@ def _sigmas(p: VehicleParams, x: np.ndarray, a: np.ndarray, s: np.ndarray) -> np
     return np.concatenate([sc, d - tr], axis=-1)
 
 
+def _sigma_one(p: VehicleParams, x: np.ndarray, a: np.ndarray, s: np.ndarray, b: int) -> float:
+    """Switching function ``b`` (0-9) of one state [m] (see :func:`_sigmas`)."""
+    c0, r, L, tr = _sigma_data(p)
+    if b < NS:
+        c = c0[b] + a[b] - x[4 + 2 * b]
+        return min(c, c + r[b] * (s[b] - x[5 + 2 * b]))
+    i = b - NS
+    return x[4 + 2 * i] - x[0] - L[i] * x[2] - tr[i]
+
+
 def _bits(mode) -> np.ndarray:
     mode = np.asarray(mode)
     return (mode[..., None] >> np.arange(2 * NS)) & 1
@@ -264,6 +283,24 @@ class _Roads:
             return z[:, 0], sl[:, 0]
         return z, sl
 
+    def w1(self, c: int, t: float, t_slope: float) -> tuple[np.ndarray, np.ndarray]:
+        """Case ``c``: heights (5,) at ``t`` and slopes (5,) [m/s] at ``t_slope``."""
+        x, z, m = self.road.x, self.road.z, self._m
+        V = self.V[c]
+        xs = V * t - self.off
+        j = np.clip(np.searchsorted(x, xs, side="right") - 1, 0, x.size - 1)
+        a = np.where(xs <= x[0], z[0], np.where(xs >= x[-1], z[-1], z[j] + m[j] * (xs - x[j])))
+        xm = V * t_slope - self.off
+        k = np.searchsorted(x, xm, side="right") - 1
+        s = np.where((k >= 0) & (k < x.size - 1), m[np.clip(k, 0, x.size - 1)], 0.0) * V
+        return a, s
+
+    def __post_init__(self):
+        x, z = self.road.x, self.road.z
+        dx = np.diff(x)
+        m = np.where(dx > 0, np.diff(z) / np.where(dx > 0, dx, 1.0), 0.0)
+        self._m = np.concatenate([m, [0.0]])
+
     def corner_steps(self, t: np.ndarray) -> np.ndarray:
         """(n, n_t - 1) True where a road corner lies inside grid step (t_j, t_j+1) for some
         station (a corner within round-off of a grid point counts as inside)."""
@@ -291,8 +328,7 @@ def _advance(p, roads: _Roads, c: int, x, mode: int, ta: float, tb: float, log: 
         j = np.searchsorted(kn, t, side="right")
         te = min(tb, kn[j]) if j < kn.size else tb
         h = te - t
-        a = roads.w(t, [c])[0][0]
-        s = roads.w(t + 0.5 * h if h > 0 else t, [c])[1][0]   # the slope of this piece
+        a, s = roads.w1(c, t, t + 0.5 * h if h > 0 else t)     # s: the slope of this piece
         # instantaneous switches at t (a corner can make the rate input, hence sigma, jump)
         bad = _inconsistent(_sigmas(p, x, a, s), mode)
         for b in np.nonzero(bad)[0]:
@@ -314,7 +350,7 @@ def _advance(p, roads: _Roads, c: int, x, mode: int, ta: float, tb: float, log: 
 
             def fb(tau, b=b, thr=thr, mode=mode, x=x, w=w, a=a, s=s):
                 xt = _propagate(p, mode, x, w, tau)
-                return _sigmas(p, xt, a + s * tau, s)[b] - thr
+                return _sigma_one(p, xt, a + s * tau, s, b) - thr
 
             f0 = fb(0.0)
             if (f0 > 0) != bool(on[b]):      # already across the threshold: switch now
@@ -608,3 +644,92 @@ def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:
             "airborne_s": [float(v) for v in resp.airborne_s[case]],
             "bump_stop_hits": [int(v) for v in resp.bump_stop_hits[case]],
             "n_switches": int(resp.n_switches[case])}
+
+
+# -- sweeps over speed -----------------------------------------------------------------------
+def sweep(params: "VehicleParams | str | None", road: RoadProfile, speeds_mps, *,
+          settle: float = 1.5, dt: float = 1e-3, max_ratio: float = 1.5, chunk: int = 256,
+          refine: bool = False, output: str = "y_o_ddot") -> dict:
+    """Contact-model runs of many speeds, batched in groups of similar simulated length.
+
+    Speeds are sorted and grouped so that within a group the slowest case's length
+    ``(x_end + L_1 - L_5)/V + settle`` is at most ``max_ratio`` times the fastest one's (one
+    :func:`simulate_contact` call per group).
+
+    Returns
+    -------
+    dict of arrays (n,) in the order of ``speeds_mps``
+        ``min``, ``max`` of ``output`` (grid values, or refined between grid points with
+        ``refine``), ``peak`` (largest absolute value), ``n_switches``, ``lift_off``,
+        ``airborne_s`` (n, 5), ``bump_stop_hits`` (n, 5), and ``t_end`` the simulated length.
+    """
+    p = load_params(params)
+    V = np.atleast_1d(np.asarray(speeds_mps, float))
+    span = float(road.x[-1]) + (p.L[0] - p.L[-1])
+
+    def t_end(v):
+        return span / v + settle
+
+    order = np.argsort(V, kind="stable")
+    n = V.size
+    out = {"min": np.empty(n), "max": np.empty(n), "n_switches": np.empty(n, int),
+           "lift_off": np.empty(n, bool), "airborne_s": np.empty((n, NS)),
+           "bump_stop_hits": np.empty((n, NS), int), "t_end": np.empty(n)}
+    s = 0
+    while s < n:
+        e = s + 1
+        while e < n and e - s < chunk and t_end(V[order[s]]) <= max_ratio * t_end(V[order[e]]):
+            e += 1
+        sel = order[s:e]
+        te = t_end(V[sel].min())
+        r = simulate_contact(p, road, V[sel], t_end=te, dt=dt, outputs=[output])
+        if refine:
+            ex = r.extrema(output)
+            lo, hi = ex["min"], ex["max"]
+        else:
+            lo, hi = r.y[:, :, 0].min(axis=1), r.y[:, :, 0].max(axis=1)
+        out["min"][sel], out["max"][sel] = lo, hi
+        out["n_switches"][sel] = r.n_switches
+        out["lift_off"][sel] = r.lift_off
+        out["airborne_s"][sel] = r.airborne_s
+        out["bump_stop_hits"][sel] = r.bump_stop_hits
+        out["t_end"][sel] = te
+        s = e
+    out["peak"] = np.maximum(np.abs(out["min"]), np.abs(out["max"]))
+    out["speed_mps"] = V
+    return out
+
+
+def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limit_mps2: float,
+                   v_min: float = 2.0 / 3.6, v_max: float = 100.0 / 3.6, n_sweep: int = 50,
+                   xtol: float = 1e-4, dt: float = 1e-3):
+    """Lowest speed at which the contact model's peak ``|hull acceleration|`` reaches a limit.
+
+    As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then Brent's
+    method on the refined peak inside that sweep interval), with a coarser default sweep (50
+    speeds from 2 km/h: the contact runs cost more).  Returns a
+    :class:`trackmodel.metrics.CriticalSpeed`.
+    """
+    from .metrics import CriticalSpeed
+
+    p = load_params(params)
+    if not (math.isfinite(limit_mps2) and limit_mps2 > 0):
+        raise InputError(f"limit: got {limit_mps2!r} m/s^2; allowed: finite and > 0")
+    if not (0 < v_min < v_max):
+        raise InputError(f"speed range: got [{v_min!r}, {v_max!r}] m/s; allowed: 0 < v_min < v_max")
+    Vs = np.linspace(v_min, v_max, int(n_sweep))
+    peaks = sweep(p, road, Vs, dt=dt, refine=True)["peak"]
+    over = np.nonzero(peaks >= limit_mps2)[0]
+    if over.size == 0:
+        return CriticalSpeed(math.nan, (float(Vs[-1]), math.inf), limit_mps2, False, True, Vs,
+                             peaks)
+    i = int(over[0])
+    if i == 0:
+        return CriticalSpeed(float(Vs[0]), (0.0, float(Vs[0])), limit_mps2, True, False, Vs, peaks)
+
+    def f(v):
+        return float(sweep(p, road, [v], dt=dt, refine=True)["peak"][0]) - limit_mps2
+
+    v = brentq(f, Vs[i - 1], Vs[i], xtol=xtol)
+    return CriticalSpeed(float(v), (float(Vs[i - 1]), float(Vs[i])), limit_mps2, True, True, Vs,
+                         peaks)

@@ -125,7 +125,8 @@ def run_case(kind: str, speed_kmh: float | None = None,
              terrain: "str | Path | RoadProfile | None" = None, hill_kw: dict | None = None,
              t_end: float | None = None, dt: float = 1e-3, method: str = "exact",
              settling_band: float = SETTLING_BAND, x0: np.ndarray | None = None,
-             step_height: float = 1.0) -> CaseResult:
+             step_height: float = 1.0, contact: str = "linear",
+             envelope: float | None = None, bridging: float | None = None) -> CaseResult:
     """Run one study case of the article.
 
     Parameters
@@ -141,15 +142,42 @@ def run_case(kind: str, speed_kmh: float | None = None,
     t_end, dt, method : see :func:`trackmodel.solver.simulate`.
     settling_band : float
         Relative band of :func:`trackmodel.metrics.settling_time`.
+    contact : {'linear', 'unilateral'}
+        ``linear``: the article's model (every wheel held on the ground, default);
+        ``unilateral``: the contact model of :mod:`trackmodel.contact` (wheels may leave the
+        ground, bump stops), hill and terrain only.
+    envelope, bridging : float, optional
+        What the wheels roll on (:func:`trackmodel.inputs.wheel_path`): the envelope of a wheel
+        of this radius [m], or a track-bridging average over this span [m] (at most the
+        vehicle's first-to-last station length).  Either model.
 
     Returns
     -------
     CaseResult
         ``metrics`` holds ``kind``, ``speed_kmh``, ``params``, ``hull_accel_min``,
         ``hull_accel_max`` [m/s^2, up positive, exact], ``t_hull_accel_min``, ``t_hull_accel_max``
-        [s], ``hull_accel_peak_g`` [g], ``settling_time`` [s] and ``settling_band``.
+        [s], ``hull_accel_peak_g`` [g], ``settling_time`` [s] and ``settling_band``; with
+        ``contact='unilateral'`` also ``contact``, ``lift_off``, ``airborne_s`` (per station,
+        s), ``bump_stop_hits`` (per station) and ``n_switches``; ``wheel_path`` names the road
+        option.
     """
+    from .contact import CONTACT_MODELS
+    from .inputs import wheel_path
+
+    if contact not in CONTACT_MODELS:
+        raise InputError(f"contact: got {contact!r}; allowed: {', '.join(CONTACT_MODELS)}")
     p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
+    if (envelope is not None or bridging is not None or contact != "linear") and road is None:
+        raise InputError(f"contact, envelope, bridging: apply to hill and terrain; got {kind!r}")
+    if road is not None:
+        road = wheel_path(road, envelope, bridging, max_span_m=p.L[0] - p.L[-1])
+    if contact == "unilateral":
+        from .contact import contact_metrics, simulate_contact
+        resp = simulate_contact(p, road, v / 3.6, t_end=t_end, dt=dt)
+        metrics = case_metrics(kind, v, p, resp, "exact", settling_band)
+        metrics.update(contact_metrics(resp))
+        metrics["wheel_path"] = road.meta.get("wheel_path", {}).get("kind", "point")
+        return CaseResult(kind, v, p, resp, metrics, road)
     if road is not None:
         resp = simulate(p, road, v / 3.6, t_end=t_end, dt=dt, method=method)
     elif kind == "step":
@@ -158,6 +186,8 @@ def run_case(kind: str, speed_kmh: float | None = None,
         resp = simulate(p, None, t_end=t_end, dt=dt, method=method,
                         x0=initial_state() if x0 is None else x0)
     metrics = case_metrics(kind, v, p, resp, method, settling_band)
+    if envelope is not None or bridging is not None:
+        metrics["wheel_path"] = road.meta["wheel_path"]["kind"]
     return CaseResult(kind, v, p, resp, metrics, road)
 
 
