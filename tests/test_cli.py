@@ -137,3 +137,60 @@ def test_bad_terrain_files(tmp_path, content, fragment):
 def test_main_returns_status_in_process(capsys):
     assert main(["run", "hill", "--speed", "0"]) == 2
     assert "speed" in capsys.readouterr().err
+
+
+# -- the contact model (issue 11) ------------------------------------------------------------
+def test_run_hill_contact_json_has_the_contact_keys(ref):
+    rc, out, err = run("run", "hill", "--speed", "25", "--contact", "unilateral", "--json")
+    assert rc == 0, err
+    d = json.loads(out)
+    for key in ("hull_accel_min", "hull_accel_max", "t_hull_accel_min", "t_hull_accel_max",
+                "settling_time", "contact", "lift_off", "airborne_s", "bump_stop_hits"):
+        assert key in d
+    assert d["contact"] == "unilateral" and len(d["airborne_s"]) == 5
+    from trackmodel.contact import simulate_contact
+    r = simulate_contact(ref, tm.hill(), 25 / 3.6)
+    assert d["lift_off"] == bool(r.lift_off[0])
+    assert d["airborne_s"] == pytest.approx(list(r.airborne_s[0]), abs=1e-12)
+    assert d["hull_accel_max"] == pytest.approx(r.extrema("y_o_ddot")["max"][0], rel=1e-12)
+
+
+def test_run_linear_stays_the_default():
+    rc, out, _ = run("run", "hill", "--speed", "10", "--json")
+    assert rc == 0 and "contact" not in json.loads(out)
+
+
+def test_run_envelope_changes_the_road_not_the_model(ref):
+    rc, out, err = run("run", "hill", "--speed", "25", "--envelope", "0.305", "--json")
+    assert rc == 0, err
+    d = json.loads(out)
+    e = tm.simulate(ref, tm.hill().envelope(0.305), 25 / 3.6).extrema("y_o_ddot")
+    assert d["wheel_path"] == "envelope"
+    assert d["hull_accel_max"] == pytest.approx(e["max"][0], rel=1e-9)
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (("run", "hill", "--speed", "10", "--envelope", "-0.3"), "envelope: got -0.3"),
+    (("run", "hill", "--speed", "10", "--contact", "unilateral", "--bridging", "5"),
+     "bridging: got 5 m; allowed: 0 < span <= 2.4 m"),
+    (("critical-speed", "hill", "--contact", "unilateral", "--bridging", "0"),
+     "bridging: got 0.0; allowed: finite and > 0"),
+    (("run", "hill", "--speed", "10", "--contact", "sticky"), "--contact"),
+    (("run", "step", "--contact", "unilateral"), "apply to hill and terrain"),
+])
+def test_contact_bad_input_one_line_exit_2(args, fragment):
+    rc, out, err = run(*args)
+    assert rc == 2 and out == ""
+    assert fragment in err and err.count("\n") == 1
+
+
+def test_bump_travel_not_positive_is_rejected(tmp_path):
+    f = tmp_path / "stop.json"
+    f.write_text('{"bump_travel": 0}')
+    rc, out, err = run("run", "hill", "--speed", "10", "--contact", "unilateral",
+                       "--params", str(f))
+    assert rc == 2 and out == ""
+    assert "bump_travel: got 0; allowed: finite and > 0 (m)" in err and err.count("\n") == 1
+    rc, out, _ = run("params", "--json")
+    d = json.loads(out)
+    assert d["bump_travel"] == [0.2] * 5 and d["bump_stiffness"] == [1.1e6] * 5

@@ -8,6 +8,10 @@
                    [--out DIR] [--json]
     trackmodel critical-speed {hill,terrain} [--limit-g 3.2] [--params FILE|NAME] [--json]
 
+    run and critical-speed over hill/terrain also take
+        [--contact linear|unilateral] [--envelope R | --bridging SPAN]
+    (the contact model of trackmodel.contact; what the wheels roll on, trackmodel.inputs).
+
 Bad input prints one line on stderr naming what is wrong and exits with status 2; nothing is
 written.
 """
@@ -61,6 +65,20 @@ def _hill_kw(a) -> dict:
     return kw
 
 
+def _contact_options(parser: argparse.ArgumentParser) -> None:
+    g = parser.add_argument_group("contact model and wheel path (hill and terrain)")
+    g.add_argument("--contact", choices=["linear", "unilateral"], default="linear",
+                   help="linear: the article's model, wheels held on the ground (default); "
+                        "unilateral: wheels may leave the ground, bump stops (trackmodel.contact)")
+    w = g.add_mutually_exclusive_group()
+    w.add_argument("--envelope", type=float, default=None, metavar="R",
+                   help="roll on the envelope of a wheel of radius R [m] (0.305: Project "
+                        "Chrono's M113 road wheel)")
+    w.add_argument("--bridging", type=float, default=None, metavar="SPAN",
+                   help="roll on the moving average of the road over SPAN [m] (track bridging; "
+                        "at most the first-to-last station length)")
+
+
 def _build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="trackmodel", description="7-DOF tracked-vehicle ride model (trackride).")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -77,6 +95,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="tosan: the linear model (default); amcp: the AMCP-style reference model")
     pr.add_argument("--terrain", default=None, help="terrain CSV with columns x_m,z_m")
     _hill_options(pr)
+    _contact_options(pr)
     pr.add_argument("--out", default=None, help="write timeseries.csv and metrics.json here")
     pr.add_argument("--json", action="store_true", help="print the metrics as JSON")
 
@@ -86,6 +105,7 @@ def _build_parser() -> argparse.ArgumentParser:
     pc.add_argument("--params", default=None)
     pc.add_argument("--terrain", default=None)
     _hill_options(pc)
+    _contact_options(pc)
     pc.add_argument("--json", action="store_true")
     return p
 
@@ -106,13 +126,22 @@ def _cmd_run(a) -> int:
 
     if a.kind in ("hill", "terrain") and a.speed is None:
         raise InputError(f"--speed: required for {a.kind}; allowed: 0 < speed <= 150 km/h")
+    uses_contact = a.contact != "linear" or a.envelope is not None or a.bridging is not None
+    if uses_contact and a.kind not in ("hill", "terrain"):
+        raise InputError(f"--contact, --envelope, --bridging: apply to hill and terrain; got "
+                         f"{a.kind}")
     if a.model == "amcp":
+        if uses_contact:
+            raise InputError("--contact, --envelope, --bridging: allowed with --model tosan only")
         from .amcp import run_case as run_amcp
         res = run_amcp(a.kind, speed_kmh=a.speed, params=a.params, terrain=a.terrain,
                        hill_kw=_hill_kw(a))
     else:
+        kw = {}
+        if uses_contact:
+            kw = {"contact": a.contact, "envelope": a.envelope, "bridging": a.bridging}
         res = run_case(a.kind, speed_kmh=a.speed, params=a.params, terrain=a.terrain,
-                       hill_kw=_hill_kw(a))
+                       hill_kw=_hill_kw(a), **kw)
     if a.out:
         paths = write_outputs(res, a.out)
         if not a.json:
@@ -124,6 +153,11 @@ def _cmd_run(a) -> int:
         print(f"{a.kind} at {m['speed_kmh']} km/h: hull acceleration min {m['hull_accel_min']:.4g}"
               f" m/s^2, max {m['hull_accel_max']:.4g} m/s^2, settling time "
               f"{m['settling_time']:.3g} s")
+        if "airborne_s" in m:
+            air = ", ".join(f"{v:.3f}" for v in m["airborne_s"])
+            print(f"contact {m['contact']}: lift-off {'yes' if m['lift_off'] else 'no'}, "
+                  f"airborne per station [{air}] s, bump-stop hits {m['bump_stop_hits']}, "
+                  f"{m['n_switches']} switches")
     return 0
 
 
@@ -133,9 +167,21 @@ def _cmd_critical(a) -> int:
 
     if not (math.isfinite(a.limit_g) and a.limit_g > 0):
         raise InputError(f"--limit-g: got {a.limit_g!r}; allowed: finite and > 0")
+    from .inputs import wheel_path
+
     road = make_road(a.kind, terrain=a.terrain, **(_hill_kw(a) if a.kind == "hill" else {}))
-    cs = critical_speed(load_params(a.params), road, a.limit_g * G)
+    p = load_params(a.params)
+    uses_path = a.envelope is not None or a.bridging is not None
+    road = wheel_path(road, a.envelope, a.bridging, max_span_m=p.L[0] - p.L[-1])
+    if a.contact == "unilateral":
+        from .contact import critical_speed as critical_contact
+        cs = critical_contact(p, road, a.limit_g * G)
+    else:
+        cs = critical_speed(p, road, a.limit_g * G)
     d = {"kind": a.kind, "limit_g": a.limit_g, **cs.to_dict()}
+    if a.contact != "linear" or uses_path:
+        d["contact"] = a.contact
+        d["wheel_path"] = road.meta.get("wheel_path", {}).get("kind", "point")
     if a.json:
         print(json.dumps(d, indent=2, sort_keys=True))
     elif cs.found:
