@@ -700,7 +700,7 @@ def sweep(params: "VehicleParams | str | None", road: RoadProfile, speeds_mps, *
     return out
 
 
-def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limit_mps2: float,
+def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limit_mps2,
                    v_min: float = 2.0 / 3.6, v_max: float = 100.0 / 3.6, n_sweep: int = 50,
                    xtol: float = 1e-4, dt: float = 1e-3):
     """Lowest speed at which the contact model's peak ``|hull acceleration|`` reaches a limit.
@@ -708,17 +708,23 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
     As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then Brent's
     method on the refined peak inside that sweep interval), with a coarser default sweep (50
     speeds from 2 km/h: the contact runs cost more).  Returns a
-    :class:`trackmodel.metrics.CriticalSpeed`.
+    :class:`trackmodel.metrics.CriticalSpeed`, or a list of them if ``limit_mps2`` is a
+    sequence (one sweep shared by all limits).
     """
-    from .metrics import CriticalSpeed
-
     p = load_params(params)
-    if not (math.isfinite(limit_mps2) and limit_mps2 > 0):
+    lims = np.atleast_1d(np.asarray(limit_mps2, float))
+    if not np.all(np.isfinite(lims) & (lims > 0)):
         raise InputError(f"limit: got {limit_mps2!r} m/s^2; allowed: finite and > 0")
     if not (0 < v_min < v_max):
         raise InputError(f"speed range: got [{v_min!r}, {v_max!r}] m/s; allowed: 0 < v_min < v_max")
     Vs = np.linspace(v_min, v_max, int(n_sweep))
     peaks = sweep(p, road, Vs, dt=dt, refine=True)["peak"]
+    out = [_critical_from_sweep(p, road, float(lim), Vs, peaks, xtol, dt) for lim in lims]
+    return out if np.ndim(limit_mps2) else out[0]
+
+
+def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt):
+    from .metrics import CriticalSpeed
     over = np.nonzero(peaks >= limit_mps2)[0]
     if over.size == 0:
         return CriticalSpeed(math.nan, (float(Vs[-1]), math.inf), limit_mps2, False, True, Vs,

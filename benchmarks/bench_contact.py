@@ -1,0 +1,85 @@
+"""Benchmark: the contact model's hill sweep (200 speeds, 2-80 km/h) against solve_ivp.
+
+Times, in one run on the same machine, (1) :func:`trackmodel.contact.sweep` (exact, batched over
+speeds in groups of similar simulated length) and (2) a loop of ``scipy.integrate.solve_ivp``
+(DOP853, rtol 1e-10, terminal events at every contact/stop switch, restarted at every road
+corner: ``tests/contact_ivp.py``), and checks that they agree: the number of switches per case,
+and the peak hull acceleration on the output grid.  solve_ivp costs seconds per case, so by
+default it runs on ``--ivp-speeds`` speeds spread over the range and its time is scaled to the
+full sweep (printed as such); ``--ivp-speeds 200`` runs all of them.  Target: ratio >= 50x.
+Not a test: timings depend on the machine; the ratio is what to read.
+
+Usage: python benchmarks/bench_contact.py [--n-speeds 200] [--ivp-speeds 8]
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import trackmodel as tm
+from trackmodel import contact as ct
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from contact_ivp import reference  # noqa: E402
+
+
+def hull_accel(p, Z):
+    """Hull acceleration [m/s^2] from states (n_t, 14), written from the equations."""
+    L = np.asarray(p.L)
+    d = Z[:, 4::2] - Z[:, :1] - L * Z[:, 2:3]
+    dd = Z[:, 5::2] - Z[:, 1:2] - L * Z[:, 3:4]
+    stop = p.bump_travel is not None
+    F = np.asarray(p.k) * d + np.asarray(p.D) * dd
+    if stop:
+        F = F + np.asarray(p.bump_stiffness) * np.maximum(d - np.asarray(p.bump_travel), 0)
+    return F.sum(axis=1) / p.M_o
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--n-speeds", type=int, default=200)
+    ap.add_argument("--ivp-speeds", type=int, default=8)
+    a = ap.parse_args()
+    p = tm.reference_params()
+    road = tm.hill()
+    V = np.linspace(2, 80, a.n_speeds) / 3.6
+    print(f"[bench] contact sweep: {a.n_speeds} speeds 2-80 km/h over the hill, dt = 1 ms",
+          flush=True)
+    t0 = time.perf_counter()
+    sw = ct.sweep(p, road, V)
+    t_sweep = time.perf_counter() - t0
+    print(f"[bench] trackmodel.contact.sweep: {t_sweep:.2f} s "
+          f"({1e3 * t_sweep / V.size:.1f} ms per speed)", flush=True)
+
+    pick = np.unique(np.linspace(0, V.size - 1, a.ivp_speeds).round().astype(int))
+    t_ivp, worst_peak, sw_ok = 0.0, 0.0, 0
+    for n, k in enumerate(pick):
+        t_eval = 1e-3 * np.arange(int(round(sw["t_end"][k] / 1e-3)) + 1)
+        t1 = time.perf_counter()
+        Z, switches = reference(p, road, V[k], t_eval)
+        t_ivp += time.perf_counter() - t1
+        acc = hull_accel(p, Z)
+        peak_ivp = np.abs(acc).max()
+        rel = abs(sw["peak"][k] / peak_ivp - 1)
+        worst_peak = max(worst_peak, rel)
+        sw_ok += int(len(switches) == sw["n_switches"][k])
+        print(f"[bench] solve_ivp {n + 1}/{pick.size}: {V[k] * 3.6:5.1f} km/h, "
+              f"{len(switches)} switches (trackmodel {sw['n_switches'][k]}), grid peak "
+              f"{peak_ivp:.6f} vs {sw['peak'][k]:.6f} m/s^2 (rel. diff {rel:.1e}), "
+              f"{time.perf_counter() - t1:.1f} s", flush=True)
+    per_case = t_ivp / pick.size
+    scaled = per_case * V.size
+    how = "measured" if pick.size == V.size else f"scaled from {pick.size} speeds"
+    print(f"[bench] agreement: switch counts equal in {sw_ok}/{pick.size} cases; largest relative "
+          f"difference of the grid peak {worst_peak:.1e}")
+    print(f"[bench] solve_ivp loop: {per_case:.2f} s per speed, {scaled:.0f} s for {V.size} "
+          f"speeds ({how})")
+    print(f"[bench] ratio solve_ivp loop / contact sweep: {scaled / t_sweep:.0f}x (target >= 50x)")
+
+
+if __name__ == "__main__":
+    main()
