@@ -20,7 +20,7 @@ def test_params_json_round_trip(tmp_path):
     rc, out, err = run("params", "--json")
     assert rc == 0
     d = json.loads(out)
-    assert d == tm.reference_params().to_dict()
+    assert d == tm.reference_params().to_dict(include_optional=True)
     d["M_o"] = 4000.0
     f = tmp_path / "edited.json"
     f.write_text(json.dumps(d))

@@ -116,7 +116,7 @@ def _cmd_params(a) -> int:
         print(p.to_json())
     else:
         print(f"parameter set: {p.name}")
-        for k, v in p.to_dict().items():
+        for k, v in p.to_dict(include_optional=True).items():
             print(f"  {k:4s} = {v}")
     return 0
 

@@ -129,11 +129,17 @@ class VehicleParams:
                                  "finite and > 0 (N/m), a scalar or a list of 5")
 
     # -- conversions -------------------------------------------------------------------------
-    def to_dict(self) -> dict[str, Any]:
-        """The full set in the file schema: scalars as floats, per-station values as lists of 5
-        (an optional key without a value is ``None``: JSON ``null``)."""
+    def to_dict(self, include_optional: bool = False) -> dict[str, Any]:
+        """The set in the file schema: scalars as floats, per-station values as lists of 5.
+
+        The optional contact-model keys (:data:`OPTIONAL`) are included with
+        ``include_optional=True`` (``None`` where absent: JSON ``null``); by default the dict
+        holds the linear model's eight fields, as before those keys existed.
+        """
         out: dict[str, Any] = {}
         for f in FIELDS:
+            if f in OPTIONAL and not include_optional:
+                continue
             v = getattr(self, f)
             if v is None:
                 out[f] = None
@@ -141,14 +147,15 @@ class VehicleParams:
                 out[f] = float(v) if f in SCALARS else [float(x) for x in v]
         return out
 
+    def to_json(self) -> str:
+        """JSON text of the full set, optional keys included (stable key order), loadable again
+        by :func:`load_params`."""
+        return json.dumps(self.to_dict(include_optional=True), indent=2)
+
     @property
     def has_bump_stop(self) -> bool:
         """True if a bump stop is defined (``bump_travel`` set)."""
         return self.bump_travel is not None
-
-    def to_json(self) -> str:
-        """JSON text of :meth:`to_dict` (stable key order), loadable again by :func:`load_params`."""
-        return json.dumps(self.to_dict(), indent=2)
 
     def replace(self, **changes: Any) -> "VehicleParams":
         """A validated copy with some fields changed (``name`` defaults to ``'custom'``)."""
@@ -263,7 +270,7 @@ def params_from_dict(data: Mapping[str, Any], base: VehicleParams | None = None,
         raise ParameterError(
             f"{unknown[0]}: unknown parameter; allowed keys: " + ", ".join(FIELDS))
     base = reference_params() if base is None else base
-    merged = base.to_dict()
+    merged = base.to_dict(include_optional=True)
     merged.update(data)
     return VehicleParams(**merged, name=name)
 
