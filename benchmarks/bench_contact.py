@@ -2,8 +2,10 @@
 
 Times, in one run on the same machine, (1) :func:`trackmodel.contact.sweep` (exact, batched over
 speeds in groups of similar simulated length) and (2) a loop of ``scipy.integrate.solve_ivp``
-(DOP853, rtol 1e-10, terminal events at every contact/stop switch, restarted at every road
-corner: ``tests/contact_ivp.py``), and checks that they agree: the number of switches per case,
+(DOP853, rtol 1e-10, steps of at most 1 ms like the contact solver's grid check, terminal
+events at every contact/stop switch, restarted at every road corner: ``tests/contact_ivp.py``;
+without the step bound solve_ivp steps over brief contacts, e.g. a 1.3 ms landing of station 3
+at 13 km/h), and checks that they agree: the number of switches per case,
 and the peak hull acceleration on the output grid.  solve_ivp costs seconds per case, so by
 default it runs on ``--ivp-speeds`` speeds spread over the range and its time is scaled to the
 full sweep (printed as such); ``--ivp-speeds 200`` runs all of them.  Target: ratio >= 50x.
@@ -60,7 +62,7 @@ def main() -> None:
     for n, k in enumerate(pick):
         t_eval = 1e-3 * np.arange(int(round(sw["t_end"][k] / 1e-3)) + 1)
         t1 = time.perf_counter()
-        Z, switches = reference(p, road, V[k], t_eval)
+        Z, switches = reference(p, road, V[k], t_eval, max_step=1e-3)
         t_ivp += time.perf_counter() - t1
         acc = hull_accel(p, Z)
         peak_ivp = np.abs(acc).max()

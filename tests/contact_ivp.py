@@ -14,8 +14,14 @@ from scipy.integrate import solve_ivp
 from trackmodel.model import static_equilibrium
 
 
-def reference(p, road, V, t_eval, rtol=1e-10, atol=1e-13, method="DOP853"):
-    """States on ``t_eval`` and the switch list ``[(t, station 1-5, kind, new_state)]``."""
+def reference(p, road, V, t_eval, rtol=1e-10, atol=1e-13, method="DOP853",
+              max_step=np.inf):
+    """States on ``t_eval`` and the switch list ``[(t, station 1-5, kind, new_state)]``.
+
+    solve_ivp sees an event only where the event function changes sign between two of its
+    steps; ``max_step`` bounds the steps so that a brief contact (two switches close together)
+    is not stepped over (the contact module checks on its 1 ms output grid).
+    """
     Fs = static_equilibrium(p)["track_load_N"]
     L = np.asarray(p.L)
     k, D = np.asarray(p.k), np.asarray(p.D)
@@ -83,7 +89,8 @@ def reference(p, road, V, t_eval, rtol=1e-10, atol=1e-13, method="DOP853"):
                 evs.append(f)
             te_mask = (t_eval > t) & (t_eval <= tb)
             sol = solve_ivp(rhs, (t, tb), z, method=method, rtol=rtol, atol=atol,
-                            args=(on, eng, mid), events=evs, dense_output=True)
+                            max_step=max_step, args=(on, eng, mid), events=evs,
+                            dense_output=True)
             t_stop = sol.t[-1]
             idx = np.nonzero(te_mask & (t_eval <= t_stop))[0]
             if idx.size:

@@ -43,12 +43,13 @@ Within a mode the model is LTI, :math:`\dot x = A_m x + G_m w`, with the road ve
   inside the step;
 * inside a step (to a corner, to a switching instant, or to evaluate a switching function) by
   the cached eigen-decomposition of :math:`A_m`,
-  :math:`q(\tau) = e^{\Lambda\tau}q_0 + \tau\varphi_1(\Lambda\tau)g_0 + \tau^2\varphi_2(\Lambda\tau)g_1`,
+  :math:`q(\tau) = e^{\Lambda\tau}q_0 + \tau\varphi_1(\Lambda\tau)g_0
+  + \tau^2\varphi_2(\Lambda\tau)g_1`,
   or, for a defective :math:`A_m` (one wheel or none on the ground: a rigid-body mode), by
   ``expm`` of the augmented matrix.
 
-The switching functions are, per station, :math:`\sigma_i = \min(c_i, c_i + (D_{w,i}/K_{w,i})\dot c_i)`
-[m] (contact iff > 0) and :math:`d_i - d_{b,i}` [m] (stop engaged iff > 0).  At the end of each
+The switching functions are, per station,
+:math:`\sigma_i = \min(c_i, c_i + (D_{w,i}/K_{w,i})\dot c_i)` [m] (contact iff > 0) and :math:`d_i - d_{b,i}` [m] (stop engaged iff > 0).  At the end of each
 step they are checked against the mode; where one disagrees, its root inside the step is found by
 :func:`scipy.optimize.brentq` on the exact within-step solution (``xtol`` 1e-15 s), the state is
 propagated to the earliest root, the mode switches and the step continues.  The root is that of
@@ -88,7 +89,8 @@ __all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "Conta
            "critical_speed"]
 
 CONTACT_MODELS = ("linear", "unilateral")
-"""``linear``: the article's model (:func:`trackmodel.solver.simulate`); ``unilateral``: this one."""
+"""``linear``: the article's model (:func:`trackmodel.solver.simulate`); ``unilateral``: this
+one."""
 NS = N_STATIONS
 NX = 2 * (2 + NS)
 NW = 2 * NS + 1
