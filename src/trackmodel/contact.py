@@ -50,7 +50,8 @@ Within a mode the model is LTI, :math:`\dot x = A_m x + G_m w`, with the road ve
 
 The switching functions are, per station,
 :math:`\sigma_i = \min(c_i, c_i + (D_{w,i}/K_{w,i})\dot c_i)` [m] (contact iff > 0) and
-:math:`d_i - d_{b,i}` [m] (stop engaged iff > 0).  At the end of each step they are checked against the mode; where one disagrees, its root inside the step is found by
+:math:`d_i - d_{b,i}` [m] (stop engaged iff > 0).  At the end of each step they are checked
+against the mode; where one disagrees, its root inside the step is found by
 :func:`scipy.optimize.brentq` on the exact within-step solution (``xtol`` 1e-15 s), the state is
 propagated to the earliest root, the mode switches and the step continues.  The root is that of
 :math:`\sigma = \mp\epsilon/2` with :math:`\epsilon` = :data:`SIGMA_TOL` = 1e-13 m (so that a
