@@ -26,7 +26,7 @@ from .params import G, VehicleParams, load_params
 from .solver import Response, simulate
 
 __all__ = ["KINDS", "MAX_SPEED_KMH", "CaseResult", "run_case", "check_speed_kmh", "make_road",
-           "prepare_case", "case_metrics", "write_outputs", "format_frame"]
+           "prepare_case", "case_metrics", "write_outputs", "format_frame", "MODEL_VARIANTS", "compare_models"]
 
 KINDS = ("step", "initial", "hill", "terrain")
 MAX_SPEED_KMH = 150.0
@@ -212,3 +212,48 @@ def write_outputs(result: CaseResult, out_dir: "str | Path") -> dict[str, Path]:
     _atomic_write(paths["timeseries"], ts_text)
     _atomic_write(paths["metrics"], m_text)
     return paths
+
+
+MODEL_VARIANTS = {
+    "linear": {"contact": "linear"},
+    "contact": {"contact": "unilateral"},
+    "linear, wheel envelope": {"contact": "linear", "envelope": "default"},
+    "contact, wheel envelope": {"contact": "unilateral", "envelope": "default"},
+}
+"""The four models the book sets side by side: the article's linear model, the contact model
+that lets wheels leave the ground (:mod:`trackmodel.contact`), each on the point-contact road or
+on the envelope of a road wheel of radius :data:`trackmodel.inputs.ROAD_WHEEL_RADIUS_M`."""
+
+
+def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
+                   hill_kw: dict | None = None) -> dict[str, dict]:
+    """The metrics of one case under each of :data:`MODEL_VARIANTS`.
+
+    Parameters
+    ----------
+    kind : {'hill', 'terrain'}
+        The road.
+    speed_kmh : float
+        Vehicle speed [km/h].
+    params : VehicleParams, shipped set name or file path, optional
+        Default: the reference set.
+    terrain, hill_kw : optional
+        See :func:`make_road`.
+
+    Returns
+    -------
+    dict
+        Variant name -> the :func:`run_case` metrics of that variant (``hull_accel_min``,
+        ``hull_accel_max`` [m/s^2], ``hull_accel_peak_g`` [g], ``settling_time`` [s]; the contact
+        variants also ``lift_off``, ``airborne_s`` [s] per station and ``n_switches``).
+    """
+    from .inputs import ROAD_WHEEL_RADIUS_M
+
+    out = {}
+    for name, kw in MODEL_VARIANTS.items():
+        kw = dict(kw)
+        if kw.get("envelope") == "default":
+            kw["envelope"] = ROAD_WHEEL_RADIUS_M
+        out[name] = run_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw,
+                             **kw).metrics
+    return out
