@@ -21,14 +21,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from trackmodel.constants import ACCEL_LIMITS_G
 from trackmodel.params import G
 from trackmodel.pipeline import format_frame
 
 __all__ = ["G", "LIMITS_G", "setup", "save_csv", "save_json", "show", "every", "g_axis",
            "limit_lines", "load_runs", "build_params", "ARTICLE_FMT", "md_table", "md_escape"]
 
-LIMITS_G = (3.2, 4.0)
-"""The article's acceleration limits [g]: 4 g allowed (section 3.4), 3.2 g = 20 % below it (sec. 9)."""
+LIMITS_G = ACCEL_LIMITS_G
+"""The article's acceleration limits [g] (:data:`trackmodel.constants.ACCEL_LIMITS_G`)."""
 
 
 def setup() -> None:

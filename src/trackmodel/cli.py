@@ -29,6 +29,7 @@ import sys
 from typing import Sequence
 
 from ._tools import atomic_write_text
+from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
 from .inputs import InputError
 from .params import G, ParameterError, load_params
 from .solver import SolverError
@@ -48,7 +49,8 @@ def _speed(text: str) -> float:
     try:
         v = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"speed: got {text!r}; allowed: a number in (0, 150] km/h")
+        raise argparse.ArgumentTypeError(f"speed: got {text!r}; allowed: a number in "
+                                         f"(0, {MAX_SPEED_KMH:g}] km/h")
     return v
 
 
@@ -112,7 +114,8 @@ def _build_parser() -> argparse.ArgumentParser:
 
     pc = sub.add_parser("critical-speed", help="lowest speed at which |hull accel| reaches a limit")
     pc.add_argument("kind", choices=["hill", "terrain"])
-    pc.add_argument("--limit-g", type=float, default=3.2, help="limit [g] (default 3.2)")
+    pc.add_argument("--limit-g", type=float, default=SAFE_ACCEL_G,
+                    help=f"limit [g] (default {SAFE_ACCEL_G:g}, the article's safety limit)")
     pc.add_argument("--params", default=None, help=PARAMS_HELP)
     pc.add_argument("--terrain", default=None, help="terrain CSV with columns x_m,z_m")
     _hill_options(pc)
@@ -171,7 +174,8 @@ def _cmd_run(a) -> int:
     from .pipeline import run_case, write_outputs
 
     if a.kind in ("hill", "terrain") and a.speed is None:
-        raise InputError(f"--speed: required for {a.kind}; allowed: 0 < speed <= 150 km/h")
+        raise InputError(f"--speed: required for {a.kind}; allowed: 0 < speed <= "
+                         f"{MAX_SPEED_KMH:g} km/h")
     uses_contact = a.contact != "linear" or a.envelope is not None or a.bridging is not None
     if uses_contact and a.kind not in ("hill", "terrain"):
         raise InputError(f"--contact, --envelope, --bridging: apply to hill and terrain; got "

@@ -55,6 +55,7 @@ import numpy as np
 
 from .comfort import RIDE_LIMIT_W
 from .inputs import RoadProfile, hill, reference_terrain
+from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction
@@ -67,7 +68,7 @@ __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "grid_params", "
 DESIGN_POINT = (110e3, 20e3)
 """The article's design point (k [N/m], D [N s/m]), section 4."""
 QUANTITIES = ("critical_speed", "ride_limited_speed")
-CRITICAL_LIMIT_MPS2 = 3.2 * G
+CRITICAL_LIMIT_MPS2 = SAFE_ACCEL_G * G
 """The article's critical-speed limit, 3.2 g [m/s^2]."""
 
 
@@ -346,7 +347,7 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
     if v_min is None:
         v_min = (3.0 if quantity == "critical_speed" else 1.0) / 3.6
     if v_max is None:
-        v_max = (100.0 if quantity == "critical_speed" else 150.0) / 3.6
+        v_max = (100.0 if quantity == "critical_speed" else MAX_SPEED_KMH) / 3.6
     settings = dict(base=load_params(base), road=road if quantity == "critical_speed" else None,
                     road_class=road_class, limit=float(limit), v_min=float(v_min),
                     v_max=float(v_max), n_sweep=int(n_sweep),

@@ -45,6 +45,7 @@ import numpy as np
 import pandas as pd
 
 from . import comfort
+from .constants import MAX_SPEED_MPS
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 from .roughness import N_BAND, gd_n0, road_psd
@@ -503,7 +504,7 @@ def spectral_ride(params, speed_mps, road_class: "str | float" = "D",
 
 def ride_limited_speed(params, road_class: "str | float" = "D",
                        limit_w: float = comfort.RIDE_LIMIT_W, x_d: float | None = None,
-                       v_min: float = 1.0 / 3.6, v_max: float = 150.0 / 3.6,
+                       v_min: float = 1.0 / 3.6, v_max: float = MAX_SPEED_MPS,
                        n_sweep: int = 40, xtol: float = 1e-4, n_band: tuple = N_BAND,
                        n_per_decade: int = 400) -> dict:
     """NRMM ride-limited speed: the lowest speed at which absorbed power reaches ``limit_w``.

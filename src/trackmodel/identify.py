@@ -48,6 +48,7 @@ from typing import Mapping, Sequence
 import numpy as np
 from scipy.optimize import least_squares
 
+from .constants import ACCEL_LIMITS_G
 from .article import MPH, TABLE1, TABLE3
 from .inputs import RoadProfile, hill
 from .params import G, N_STATIONS, VehicleParams, load_params, reference_params
@@ -715,7 +716,7 @@ def held_out_table3(p: VehicleParams, road: RoadProfile, sign: str = "up",
 
 
 # -- critical speeds ---------------------------------------------------------------------------
-def article_critical_speeds(limits_g: Sequence[float] = (3.2, 4.0)):
+def article_critical_speeds(limits_g: Sequence[float] = ACCEL_LIMITS_G):
     """What the article's own Table 1 (and the identical Table 2) imply, by interpolation.
 
     Parameters
@@ -744,7 +745,7 @@ def article_critical_speeds(limits_g: Sequence[float] = (3.2, 4.0)):
 
 
 def critical_speed_check(sets: Mapping[str, tuple[VehicleParams, RoadProfile]],
-                         limits_g: Sequence[float] = (3.2, 4.0), v_min_kmh: float = 5.0,
+                         limits_g: Sequence[float] = ACCEL_LIMITS_G, v_min_kmh: float = 5.0,
                          v_max_kmh: float = 80.0, n_sweep: int = 76, chunk: int = 32):
     """Critical speeds from the model for several (set, road) pairs and limits.
 

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from ._tools import atomic_write_text
+from .constants import MAX_SPEED_KMH
 from .inputs import (InputError, RoadProfile, hill, initial_state, reference_terrain,
                      step_input, terrain_from_csv)
 from .metrics import SETTLING_BAND, settling_time
@@ -29,7 +30,6 @@ __all__ = ["KINDS", "MAX_SPEED_KMH", "CaseResult", "run_case", "check_speed_kmh"
            "prepare_case", "case_metrics", "write_outputs", "format_frame", "MODEL_VARIANTS", "compare_models"]
 
 KINDS = ("step", "initial", "hill", "terrain")
-MAX_SPEED_KMH = 150.0
 
 
 def check_speed_kmh(speed_kmh: Any) -> float:

@@ -57,6 +57,7 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
+from .constants import ACCEL_LIMITS_G
 from .inputs import RoadProfile, hill
 from .params import FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params
 
@@ -281,7 +282,7 @@ def _gtag(g: float) -> str:
 
 
 def quantity_names(speeds_kmh: Sequence[float] = (10, 25, 30, 40),
-                   limits_g: Sequence[float] = (3.2, 4.0)) -> list[str]:
+                   limits_g: Sequence[float] = ACCEL_LIMITS_G) -> list[str]:
     """Column names of the outputs: ``hull_accel_min_v10`` [m/s^2] ..., then the speeds [km/h]."""
     out = []
     for v in speeds_kmh:
@@ -309,7 +310,7 @@ class UQSettings:
 
     road: RoadProfile = field(default_factory=hill)
     speeds_kmh: tuple = (10.0, 25.0, 30.0, 40.0)
-    limits_g: tuple = (3.2, 4.0)
+    limits_g: tuple = ACCEL_LIMITS_G
     dt: float = 4e-3
     settle: float = 0.5
     crit_v: tuple = tuple(float(v) for v in range(10, 61, 5))
