@@ -95,7 +95,19 @@ class Factor:
     source: str
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
-        """Inverse CDF: values [unit] of uniform numbers ``u`` in [0, 1]."""
+        """Inverse CDF: values [unit] of uniform numbers ``u`` in [0, 1].
+
+        Parameters
+        ----------
+        u : array_like of float
+            Probabilities in [0, 1] [-], any shape.
+
+        Returns
+        -------
+        numpy.ndarray
+            The factor's values at those probabilities, same shape as ``u``, in the factor's
+            unit ``unit`` (e.g. kg, N/m, m).
+        """
         u = np.asarray(u, float)
         a, b = self.lo, self.hi
         if self.dist == "uniform":
@@ -107,7 +119,13 @@ class Factor:
                         b - np.sqrt((1 - u) * (b - a) * (b - self.mode)))
 
     def moments(self) -> tuple[float, float]:
-        """Mean and standard deviation of the distribution [unit] (closed forms)."""
+        """Mean and standard deviation of the distribution [unit] (closed forms).
+
+        Returns
+        -------
+        tuple of float
+            ``(mean, sd)`` in the factor's unit ``unit``.
+        """
         a, b, c = self.lo, self.hi, self.mode
         if self.dist == "uniform":
             return (a + b) / 2, (b - a) / math.sqrt(12)
@@ -133,26 +151,68 @@ class Priors:
 
     @property
     def names(self) -> list[str]:
+        """The factor names, in the order of :attr:`factors` (the columns of the samples)."""
         return [f.name for f in self.factors]
 
     @property
     def dim(self) -> int:
+        """Number of factors ``d``."""
         return len(self.factors)
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
-        """Factor values (n, d) of uniform numbers (n, d) in [0, 1]."""
+        """Factor values (n, d) of uniform numbers (n, d) in [0, 1].
+
+        Parameters
+        ----------
+        u : array_like of float, shape (n, d) or (d,)
+            Probabilities in [0, 1] [-], one column per factor (in the order of
+            :attr:`factors`); a single row may be given as (d,).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, d)
+            Column ``j`` is :meth:`Factor.ppf` of factor ``j`` [factor ``j``'s unit].
+
+        Raises
+        ------
+        ValueError
+            If ``u`` does not have one column per factor.
+        """
         u = np.atleast_2d(np.asarray(u, float))
         if u.shape[1] != self.dim:
             raise ValueError(f"u: expected {self.dim} columns (one per factor), got {u.shape[1]}")
         return np.column_stack([f.ppf(u[:, j]) for j, f in enumerate(self.factors)])
 
     def sample(self, n: int, rng: "np.random.Generator | int | None" = None) -> np.ndarray:
-        """``n`` independent draws (n, d) [factor units] from a seeded Generator."""
+        """``n`` independent draws (n, d) [factor units] from a seeded Generator.
+
+        Parameters
+        ----------
+        n : int
+            Number of draws, >= 0.
+        rng : numpy.random.Generator, int or None
+            The generator, or a seed for :func:`numpy.random.default_rng` (None: fresh,
+            unseeded entropy; the draws are then not reproducible).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, d)
+            One row per draw, one column per factor [factor units].
+        """
         rng = np.random.default_rng(rng)
         return self.ppf(rng.random((int(n), self.dim)))
 
     def reference_values(self) -> np.ndarray:
-        """The factor values (d,) of the base set itself (the single sourced value)."""
+        """The factor values (d,) of the base set itself (the single sourced value).
+
+        Returns
+        -------
+        numpy.ndarray, shape (d,)
+            One value per factor [factor units]: the base set's field for ``'scalar'`` and
+            ``'all_stations'`` (station 1), ``sqrt(J_o / M_o)`` [m] for
+            ``'radius_of_gyration'``, ``L_1 - L_5`` [m] for ``'span'`` and ``-(L_1 + L_5) / 2``
+            [m] for ``'centroid_offset'``.
+        """
         b = self.base
         span0 = b.L[0] - b.L[-1]
         out = []
@@ -170,7 +230,30 @@ class Priors:
         return np.array(out, float)
 
     def to_params(self, values: np.ndarray, name: str = "sample") -> list[VehicleParams]:
-        """Validated parameter sets, one per row of factor values (``base.replace(...)``)."""
+        """Validated parameter sets, one per row of factor values (``base.replace(...)``).
+
+        Parameters
+        ----------
+        values : array_like of float, shape (n, d) or (d,)
+            Factor values, one column per factor [factor units] (e.g. from :meth:`sample` or
+            :meth:`ppf`).
+        name : str
+            Prefix of the sets' names (free text; default ``'sample'``): row ``i`` is named
+            ``f"{name}{i}"``.
+
+        Returns
+        -------
+        list of VehicleParams
+            One set per row (SI units): the base set with each factor applied as its ``apply``
+            says; the stations keep their relative spacing, scaled to the span and shifted by
+            the centroid offset; ``J_o = M_o r^2`` when the radius of gyration ``r`` [m] is a
+            factor.
+
+        Raises
+        ------
+        trackmodel.params.ParameterError
+            If a resulting set is invalid (one line naming the field).
+        """
         values = np.atleast_2d(np.asarray(values, float))
         b = self.base
         Lsym = np.asarray(b.L) + (b.L[0] + b.L[-1]) / 2       # centred on the centroid
@@ -198,7 +281,15 @@ class Priors:
         return out
 
     def frame(self):
-        """The priors as a table: factor, parameter, shape, range, mode, mean, sd, source."""
+        """The priors as a table: factor, parameter, shape, range, mode, mean, sd, source.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per factor: ``factor``, ``sets``, ``how``, ``unit``, ``shape``, ``low``,
+            ``mode`` (NaN unless triangular), ``high``, ``mean``, ``sd``, ``reference`` (the
+            base set's value) and ``source``; values in the factor's ``unit``.
+        """
         import pandas as pd
 
         ref = self.reference_values()
@@ -213,7 +304,13 @@ class Priors:
 
 
 def available_priors() -> list[str]:
-    """Names of the shipped priors (``'reference'``)."""
+    """Names of the shipped priors (``'reference'``).
+
+    Returns
+    -------
+    list of str
+        The stems of ``data/priors/*.toml``, sorted.
+    """
     return sorted(p.name[:-5] for p in resources.files(_DATA).iterdir()
                   if p.name.endswith(".toml"))
 
@@ -249,7 +346,26 @@ def _factor(name: str, d: Mapping) -> Factor:
 def load_priors(name: str = "reference", base: "VehicleParams | str | None" = None) -> Priors:
     """The shipped priors ``data/priors/<name>.toml`` (see its comments for every source).
 
-    ``base`` overrides the file's base parameter set (it provides the fixed ``k`` and ``D``).
+    Parameters
+    ----------
+    name : str
+        Name of a shipped priors file, one of :func:`available_priors` (default
+        ``'reference'``).
+    base : VehicleParams, str or None
+        The base parameter set, anything :func:`trackmodel.params.load_params` accepts (SI
+        units); it provides every field the factors do not set, among them the fixed ``k``
+        [N/m] and ``D`` [N s/m].  None (default): the file's ``base`` entry.
+
+    Returns
+    -------
+    Priors
+        The factors (independent), the base set, the fixed fields and their source.
+
+    Raises
+    ------
+    PriorError
+        One line naming the factor and the field, if the file is invalid or ``name`` is not
+        shipped.
     """
     res = resources.files(_DATA).joinpath(f"{name}.toml")
     if not res.is_file():
@@ -282,7 +398,22 @@ def _gtag(g: float) -> str:
 
 def quantity_names(speeds_kmh: Sequence[float] = (10, 25, 30, 40),
                    limits_g: Sequence[float] = (3.2, 4.0)) -> list[str]:
-    """Column names of the outputs: ``hull_accel_min_v10`` [m/s^2] ..., then the speeds [km/h]."""
+    """Column names of the outputs: ``hull_accel_min_v10`` [m/s^2] ..., then the speeds [km/h].
+
+    Parameters
+    ----------
+    speeds_kmh : sequence of float
+        Speeds of the Table 1 peaks [km/h] (default the article's 10, 25, 30, 40).
+    limits_g : sequence of float
+        Critical-speed limits [g] (default 3.2 and 4).
+
+    Returns
+    -------
+    list of str
+        ``hull_accel_min_v<speed>`` and ``hull_accel_max_v<speed>`` per speed [m/s^2], then
+        ``critical_speed_<limit>g_kmh`` per limit, ``lift_off_kmh`` and ``ride_limited_kmh``
+        [km/h]; a decimal point in a tag is written ``p`` (``3p2g``).
+    """
     out = []
     for v in speeds_kmh:
         out += [f"hull_accel_min_v{_vtag(v)}", f"hull_accel_max_v{_vtag(v)}"]
@@ -327,6 +458,7 @@ class UQSettings:
 
     @property
     def names(self) -> list[str]:
+        """The quantities computed, :func:`quantity_names` of ``speeds_kmh`` and ``limits_g``."""
         return quantity_names(self.speeds_kmh, self.limits_g)
 
 
@@ -339,7 +471,26 @@ class LinearModel:
     name = "linear"
 
     def hull_peaks(self, plist, road, speeds, s: UQSettings) -> np.ndarray:
-        """(n, 2): exact min and max hull vertical acceleration [m/s^2]."""
+        """(n, 2): exact min and max hull vertical acceleration [m/s^2].
+
+        Parameters
+        ----------
+        plist : sequence of VehicleParams, length n
+            Parameter sets (SI units), one per case.
+        road : RoadProfile
+            The road, heights over distance [m] (the hill).
+        speeds : array_like of float, shape (n,)
+            Speed of each case [m/s], > 0.
+        s : UQSettings
+            The settings; used: ``dt`` [s], ``settle`` [s] and ``n_candidates`` (of
+            :meth:`trackmodel.solver.Response.extrema`).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2)
+            Column 0 the minimum, column 1 the maximum of ``y_o_ddot`` over the run [m/s^2],
+            exact between grid points.
+        """
         from .validity import simulate_reduce
 
         def red(resp):
@@ -350,7 +501,27 @@ class LinearModel:
                                dt=s.dt)
 
     def force_margin(self, plist, road, speeds, s: UQSettings) -> np.ndarray:
-        """(n,): min over stations and time of ``P_tot_i`` / static load share (< 0: lift-off)."""
+        """(n,): min over stations and time of ``P_tot_i`` / static load share (< 0: lift-off).
+
+        Parameters
+        ----------
+        plist : sequence of VehicleParams, length n
+            Parameter sets (SI units), one per case.
+        road : RoadProfile
+            The road, heights over distance [m] (the hill).
+        speeds : array_like of float, shape (n,)
+            Speed of each case [m/s], > 0.
+        s : UQSettings
+            The settings; used: ``dt_force`` [s] (the force's grid minimum is taken, the force
+            having a direct feed-through) and ``settle`` [s].
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,)
+            The smallest total track force of any station over the run divided by that
+            station's static load (:func:`trackmodel.model.static_equilibrium`) [-]: 1 at
+            rest, negative where a station would pull on the ground (lift-off).
+        """
         from .model import static_equilibrium
         from .validity import FORCE_OUTPUTS, simulate_reduce
 
@@ -363,7 +534,23 @@ class LinearModel:
                                dt=s.dt_force)
 
     def ride_limited_speed(self, plist, s: UQSettings) -> np.ndarray:
-        """(n,): NRMM ride-limited speed [m/s] on the ISO 8608 road ``s.ride_class``."""
+        """(n,): NRMM ride-limited speed [m/s] on the ISO 8608 road ``s.ride_class``.
+
+        Parameters
+        ----------
+        plist : sequence of VehicleParams, length n
+            Parameter sets (SI units).
+        s : UQSettings
+            The settings; used: ``ride_class`` (ISO 8608 class letter), ``ride_limit_w`` [W],
+            ``ride_v`` (search range [km/h]), ``ride_n_sweep``, ``ride_n_per_decade`` and
+            ``xtol_kmh`` [km/h] (see :func:`trackmodel.frequency.ride_limited_speed`).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,)
+            Lowest speed at which the absorbed power at the hull centroid reaches
+            ``ride_limit_w`` [m/s]; NaN where it is not reached by ``ride_v[1]``.
+        """
         from .frequency import ride_limited_speed
 
         r = ride_limited_speed(plist, s.ride_class, s.ride_limit_w, None, s.ride_v[0] / 3.6,
@@ -396,6 +583,12 @@ def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
 
 def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     """Every quantity of :func:`quantity_names` for each sample of a chunk (pure function).
+
+    Parameters
+    ----------
+    chunk : SampleChunk
+        The factor values (m, d) [factor units], the priors that turn them into parameter
+        sets, and the settings (which name the model, a key of :data:`MODELS`).
 
     Returns
     -------
@@ -455,8 +648,34 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
              ) -> dict[str, np.ndarray]:
     """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order).
 
-    ``chunk_size``: samples per chunk, the unit of work of ``map_fn`` (default 100: the solver's
-    per-call costs are amortised from about 100 samples on; 25 costs 40 % more per sample).
+    Parameters
+    ----------
+    values : array_like of float, shape (n, d) or (d,)
+        Factor values, one column per factor of ``priors`` [factor units].
+    priors : Priors
+        The priors whose factors the columns are (they build the parameter sets).
+    settings : UQSettings, optional
+        What is computed and how (default ``UQSettings()``).
+    chunk_size : int
+        Samples per chunk, an integer >= 1, the unit of work of ``map_fn`` (default 100: the
+        solver's per-call costs are amortised from about 100 samples on; 25 costs 40 % more per
+        sample).
+    map_fn : callable
+        ``map_fn(evaluate_chunk, chunks)`` -> iterable of the chunks' results in the order of
+        ``chunks`` (default the built-in ``map``; e.g. ``ProcessPoolExecutor().map``).
+    progress : bool
+        Show a progress bar (tqdm, on stdout, one step per chunk; default False).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray, shape (n,)
+        One entry per quantity of :attr:`UQSettings.names`, as :func:`evaluate_chunk`: hull
+        acceleration extrema [m/s^2], speeds [km/h] (NaN: not reached on the grid).
+
+    Raises
+    ------
+    ValueError
+        If ``chunk_size`` is not an integer >= 1.
     """
     s = UQSettings() if settings is None else settings
     values = np.atleast_2d(np.asarray(values, float))
@@ -480,7 +699,14 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
 # -- parameter columns of a sample ---------------------------------------------------------
 def param_columns() -> list[str]:
     """``M_o``, ``J_o``, ``M_w_1`` .. ``M_w_5``, ..., ``L_5``: the keys of ``trackmodel params
-    --json``, one column per key and station."""
+    --json``, one column per key and station.
+
+    Returns
+    -------
+    list of str
+        The scalar fields, then each per-station field with the station number 1..5 appended
+        (SI units of :class:`trackmodel.params.VehicleParams`).
+    """
     cols = list(SCALARS)
     for f in PER_STATION:
         cols += [f"{f}_{i}" for i in range(1, N_STATIONS + 1)]
@@ -497,7 +723,26 @@ def _param_row(p: VehicleParams) -> dict:
 
 
 def params_from_row(row: Mapping, name: str = "row") -> VehicleParams:
-    """The parameter set of one row of a samples table (columns :func:`param_columns`)."""
+    """The parameter set of one row of a samples table (columns :func:`param_columns`).
+
+    Parameters
+    ----------
+    row : mapping of str to float
+        At least every column of :func:`param_columns`, in SI units (e.g. a row of
+        :func:`sample_frame` or of ``samples.csv``); other keys are ignored.
+    name : str
+        Name of the set (free text; default ``'row'``).
+
+    Returns
+    -------
+    VehicleParams
+        The validated set.
+
+    Raises
+    ------
+    trackmodel.params.ParameterError
+        If a value is outside its allowed range (one line naming the field).
+    """
     data = {k: float(row[k]) for k in SCALARS}
     for f in PER_STATION:
         data[f] = [float(row[f"{f}_{i}"]) for i in range(1, N_STATIONS + 1)]
@@ -505,7 +750,24 @@ def params_from_row(row: Mapping, name: str = "row") -> VehicleParams:
 
 
 def sample_frame(values: np.ndarray, priors: Priors, results: Mapping[str, np.ndarray]):
-    """One row per sample: ``sample``, the factor values, every parameter, every quantity."""
+    """One row per sample: ``sample``, the factor values, every parameter, every quantity.
+
+    Parameters
+    ----------
+    values : numpy.ndarray, shape (n, d)
+        Factor values, one column per factor of ``priors`` [factor units].
+    priors : Priors
+        The priors that turn them into parameter sets.
+    results : mapping of str to array (n,)
+        Quantities of the same samples (as :func:`evaluate`): [m/s^2] for the hull
+        acceleration extrema, [km/h] for the speeds.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``sample`` (0..n-1), ``factor_<name>`` [factor units], the
+        :func:`param_columns` [SI], then one column per key of ``results``.
+    """
     import pandas as pd
 
     plist = priors.to_params(values)
@@ -533,9 +795,17 @@ class MCResult:
 
     @property
     def n(self) -> int:
+        """Number of draws."""
         return self.values.shape[0]
 
     def frame(self):
+        """The run as a table, one row per draw (see :func:`sample_frame`).
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``sample``, the factor values, every parameter [SI] and every quantity.
+        """
         return sample_frame(self.values, self.priors, self.results)
 
 
@@ -543,7 +813,32 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
                 settings: UQSettings | None = None, **kw) -> MCResult:
     """``n`` seeded draws from the priors propagated to every quantity (reproducible: the same
     ``n`` and ``seed`` give the same draws, and the first ``m`` draws of a run of ``n > m`` are
-    the run of ``m``)."""
+    the run of ``m``).
+
+    Parameters
+    ----------
+    n : int
+        Number of draws, an integer >= 1.
+    seed : int
+        Seed of the :class:`numpy.random.Generator` (default 0).
+    priors : Priors, optional
+        The priors (default :func:`load_priors`, the ``'reference'`` priors).
+    settings : UQSettings, optional
+        What is computed and how (default ``UQSettings()``).
+    **kw
+        Passed to :func:`evaluate`: ``chunk_size``, ``map_fn``, ``progress``.
+
+    Returns
+    -------
+    MCResult
+        The draws (n, d) [factor units], the quantities (n,) ([m/s^2], [km/h]), the seed and
+        the wall time [s].
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not an integer >= 1.
+    """
     import time
 
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
@@ -580,6 +875,17 @@ def quantile_table(results: Mapping[str, np.ndarray], q=(0.05, 0.5, 0.95),
     """Quantiles of each quantity; a sample where a limit is not reached on the grid (NaN)
     counts as above every reached value, so a quantile among those is +inf.
 
+    Parameters
+    ----------
+    results : mapping of str to array_like (n,)
+        Quantity name -> one value per sample (as :func:`evaluate`; [m/s^2] or [km/h]).
+    q : sequence of float
+        Probabilities in [0, 1] [-] (default 0.05, 0.5, 0.95); linear interpolation between
+        order statistics.
+    reference : mapping of str to float, optional
+        A value per quantity to show beside the quantiles (e.g. :func:`reference_values`), in
+        the quantity's unit; it must hold every key of ``results``.
+
     Returns
     -------
     pandas.DataFrame
@@ -603,7 +909,21 @@ def quantile_table(results: Mapping[str, np.ndarray], q=(0.05, 0.5, 0.95),
 def convergence(results: Mapping[str, np.ndarray], sizes: Sequence[int], q=(0.05, 0.5, 0.95)):
     """The quantiles of each quantity over the first ``m`` samples, for each ``m`` in ``sizes``.
 
-    Returns a long DataFrame: ``quantity``, ``n_samples``, one column per quantile.
+    Parameters
+    ----------
+    results : mapping of str to array_like (n,)
+        Quantity name -> one value per sample, in draw order (as :func:`evaluate`; [m/s^2] or
+        [km/h]); NaN (not reached) as in :func:`quantile_table`.
+    sizes : sequence of int
+        Numbers of leading samples, each >= 1 (a size above ``n`` uses all ``n``).
+    q : sequence of float
+        Probabilities in [0, 1] [-] (default 0.05, 0.5, 0.95).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Long format: ``quantity``, ``n_samples``, then one column per quantile (``q5``,
+        ``q50``, ``q95`` for the default ``q``) in the quantity's unit.
     """
     import pandas as pd
 
@@ -618,7 +938,22 @@ def convergence(results: Mapping[str, np.ndarray], sizes: Sequence[int], q=(0.05
 
 def reference_values(priors: Priors | None = None, settings: UQSettings | None = None
                      ) -> dict[str, float]:
-    """Every quantity for the single sourced set (the base of the priors), same settings."""
+    """Every quantity for the single sourced set (the base of the priors), same settings.
+
+    Parameters
+    ----------
+    priors : Priors, optional
+        The priors (default :func:`load_priors`); the factor values are
+        :meth:`Priors.reference_values`.
+    settings : UQSettings, optional
+        What is computed and how (default ``UQSettings()``).
+
+    Returns
+    -------
+    dict of str to float
+        One value per quantity of :attr:`UQSettings.names`: [m/s^2] for the hull acceleration
+        extrema, [km/h] for the speeds (NaN: not reached on the grid).
+    """
     pr = load_priors() if priors is None else priors
     s = UQSettings() if settings is None else settings
     r = evaluate_chunk(SampleChunk(pr.reference_values()[None, :], pr, s))
@@ -627,14 +962,26 @@ def reference_values(priors: Priors | None = None, settings: UQSettings | None =
 
 def salib_problem(priors: Priors) -> dict:
     """The SALib problem of the priors, on the unit hypercube (the inverse CDFs are applied to
-    SALib's samples by :meth:`Priors.ppf`, so each factor keeps its documented shape)."""
+    SALib's samples by :meth:`Priors.ppf`, so each factor keeps its documented shape).
+
+    Parameters
+    ----------
+    priors : Priors
+        The priors whose factors are the problem's variables.
+
+    Returns
+    -------
+    dict
+        ``num_vars`` (d), ``names`` (the factor names) and ``bounds`` ([0, 1] for each, [-]).
+    """
     return {"num_vars": priors.dim, "names": priors.names, "bounds": [[0.0, 1.0]] * priors.dim}
 
 
 @dataclass
 class SobolResult:
     """Sobol indices: ``indices`` long DataFrame (quantity, factor, S1, S1_conf, ST, ST_conf),
-    ``n_base`` the Saltelli base sample, ``n_evaluations`` = n_base (2 d + 2)."""
+    ``n_base`` the Saltelli base sample, ``n_evaluations`` = n_base (d + 2) (no second-order
+    indices)."""
 
     indices: object
     n_base: int
@@ -653,6 +1000,28 @@ def sobol_indices(n_base: int = 64, seed: int = 0, priors: Priors | None = None,
     ``SALib.analyze.sobol.analyze`` gives S1, ST and their bootstrap 95 % confidence half-widths.
     A sample where a quantity is NaN (limit not reached) is replaced by the grid's top speed for
     that quantity's analysis (stated in the page).
+
+    Parameters
+    ----------
+    n_base : int
+        Saltelli base sample size, >= 1; a power of 2 keeps the Sobol sequence balanced
+        (scipy's Sobol generator warns otherwise; default 64).
+    seed : int
+        Seed of SALib's scrambling and of its bootstrap (default 0).
+    priors : Priors, optional
+        The priors (default :func:`load_priors`).
+    settings : UQSettings, optional
+        What is computed and how (default ``UQSettings()``).
+    **kw
+        Passed to :func:`evaluate`: ``chunk_size``, ``map_fn``, ``progress``.
+
+    Returns
+    -------
+    SobolResult
+        The indices per quantity and factor ([-], with 95 % confidence half-widths), the
+        ``n_base (d + 2)`` factor vectors [factor units] and their quantities ([m/s^2],
+        [km/h]), and the wall time [s].  A quantity that does not vary over the sample gets
+        all indices 0.
     """
     import time
 
