@@ -61,7 +61,16 @@ CHI2_95 = 3.841458820694124
 
 
 def prior_bounds() -> dict[str, tuple[float, float, str]]:
-    """Bounds of the fitted quantities from the priors (same layout as ``identify.BOUNDS``)."""
+    """Bounds of the fitted quantities from the priors (same layout as ``identify.BOUNDS``).
+
+    Returns
+    -------
+    dict of str to (float, float, str)
+        For each quantity of :data:`trackmodel.identify.BOUNDS`: ``(low, high, reason)`` in SI
+        units (``M_o``, ``M_w`` [kg], ``K_w`` [N/m], ``D_w`` [N s/m], ``span`` [m]), the range of
+        the prior factor of the same name where there is one (the reason then starts with
+        ``'prior range: '``), else that of ``BOUNDS``.
+    """
     from .uncertainty import load_priors
 
     pr = load_priors()
@@ -73,12 +82,39 @@ def prior_bounds() -> dict[str, tuple[float, float, str]]:
 
 
 def loglik(rss: float, n: int) -> float:
-    """Gaussian log-likelihood with the standard deviation profiled out (module docstring)."""
+    """Gaussian log-likelihood with the standard deviation profiled out (module docstring).
+
+    Parameters
+    ----------
+    rss : float
+        Residual sum of squares of the relative residuals [-], > 0.
+    n : int
+        Number of residuals, >= 1.
+
+    Returns
+    -------
+    float
+        ``-n/2 (ln(2 pi rss/n) + 1)`` [-].
+    """
     return -0.5 * n * (math.log(2 * math.pi * rss / n) + 1.0)
 
 
 def information_criteria(fit: "idf.FitResult") -> dict:
-    """n, k, RSS, sigma, log-likelihood, AIC, AICc, BIC of a fit (k = free + 1)."""
+    """n, k, RSS, sigma, log-likelihood, AIC, AICc, BIC of a fit (k = free + 1).
+
+    Parameters
+    ----------
+    fit : trackmodel.identify.FitResult
+        A fit (its relative residuals and its fitted quantities are used).
+
+    Returns
+    -------
+    dict
+        ``n`` (residuals), ``k`` (fitted quantities + 1 for ``sigma``), ``rss`` [-],
+        ``sigma_pct`` (``100 sqrt(rss/n)``, [%]), ``loglik`` (:func:`loglik`), ``AIC``
+        (``2k - 2 loglik``), ``AICc`` (``AIC + 2k(k+1)/(n-k-1)``, +inf when ``n - k - 1 <= 0``)
+        and ``BIC`` (``k ln n - 2 loglik``), all [-].
+    """
     r = np.asarray(fit.residual, float).ravel()
     n = r.size
     k = len(fit.free) + 1
@@ -92,7 +128,26 @@ def information_criteria(fit: "idf.FitResult") -> dict:
 
 def wald_intervals(fit: "idf.FitResult", level_chi2: float = CHI2_95, h: float = 1e-4) -> dict:
     """Wald intervals of the fitted quantities, ``exp(log v +- z se)`` with ``se`` from
-    ``sigma^2 (J^T J)^-1`` (``J`` by forward differences in log value, one batched run)."""
+    ``sigma^2 (J^T J)^-1`` (``J`` by forward differences in log value, one batched run).
+
+    Parameters
+    ----------
+    fit : trackmodel.identify.FitResult
+        A fit of Table 1 (:func:`trackmodel.identify.fit_peaks`); its ``geometry`` must be a
+        key of :data:`trackmodel.identify.GEOMETRIES`.
+    level_chi2 : float
+        Chi-square (1 degree of freedom) quantile of the level [-], > 0; ``z =
+        sqrt(level_chi2)`` (default :data:`CHI2_95`: z = 1.96, 95 %).
+    h : float
+        Forward-difference step in the natural logarithm of each value [-] (default 1e-4,
+        0.01 %).
+
+    Returns
+    -------
+    dict of str to (float, float)
+        For each fitted quantity, ``(low, high)`` in its SI unit (kg, N/m, N s/m, m); ``(0,
+        inf)`` for all if :func:`numpy.linalg.inv` cannot invert ``J^T J`` (singular).
+    """
     free = fit.free
     th0 = np.log([fit.values[n] for n in free])
     sets = [idf.params_from_values(dict(zip(free, np.exp(th0 + h * e))), fit.params)
@@ -120,6 +175,22 @@ def profile_interval(fit: "idf.FitResult", name: str, n_grid: int = 7,
     The quantity is fixed on ``n_grid`` points each side of its estimate (geometric, out to its
     bounds), the other fitted quantities refitted from the estimate, and the deviance
     ``n ln(RSS/RSS_min)`` interpolated at ``level_chi2`` (log scale).
+
+    Parameters
+    ----------
+    fit : trackmodel.identify.FitResult
+        A fit of Table 1 (:func:`trackmodel.identify.fit_peaks`), taken as the minimum of the
+        RSS; its ``geometry`` must be a key of :data:`trackmodel.identify.GEOMETRIES`.
+    name : str
+        The quantity to profile, one of ``fit.free`` and a key of ``bounds``.
+    n_grid : int
+        Grid points each side of the estimate, an integer >= 1 (default 7); each side stops at
+        the first point whose deviance reaches ``level_chi2``.
+    bounds : mapping of str to tuple, optional
+        Per-quantity ``(low, high, ...)`` in SI units (kg, N/m, N s/m, m), ``0 < low < high``:
+        the ends of the grid and the bounds of the refits (default :func:`prior_bounds`).
+    level_chi2 : float
+        Deviance level [-], > 0 (default :data:`CHI2_95`, 95 %).
 
     Returns
     -------
@@ -171,6 +242,22 @@ def profile_interval(fit: "idf.FitResult", name: str, n_grid: int = 7,
 def near_bound(fit: "idf.FitResult", rel: float = 0.01, bounds: dict | None = None
                ) -> list[str]:
     """Fitted quantities within ``rel`` (relative) of a bound, e.g. ``'M_o (0.6 % from upper)'``.
+
+    Parameters
+    ----------
+    fit : trackmodel.identify.FitResult
+        A fit (its fitted quantities and their values are used).
+    rel : float
+        Relative distance ``|value/bound - 1|`` counted as near [-], >= 0 (default 0.01, 1 %).
+    bounds : mapping of str to tuple, optional
+        Per-quantity ``(low, high, ...)`` in SI units (default :func:`prior_bounds`); it must
+        hold every fitted quantity.
+
+    Returns
+    -------
+    list of str
+        One entry per quantity and bound it is near, ``'<name> (<distance> % from lower|upper)'``
+        (empty: none).
     """
     b = prior_bounds() if bounds is None else bounds
     out = []
@@ -185,7 +272,19 @@ def near_bound(fit: "idf.FitResult", rel: float = 0.01, bounds: dict | None = No
 
 def implausible(p) -> list[str]:
     """The derived quantities of a set outside their expected range
-    (:func:`trackmodel.identify.plausibility`), as short strings ``'quantity = value'``."""
+    (:func:`trackmodel.identify.plausibility`), as short strings ``'quantity = value'``.
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
+
+    Returns
+    -------
+    list of str
+        One entry per implausible quantity, ``'<quantity> = <value> <unit> (expected
+        <low>-<high>)'`` (empty: all plausible).
+    """
     pl = idf.plausibility(p)
     bad = pl[~pl["plausible"]]
     return [f"{r.quantity} = {r.value:.3g} {r.unit} (expected {r.low:g}-{r.high:g})"
@@ -195,10 +294,27 @@ def implausible(p) -> list[str]:
 def selection_table(fits: Sequence["idf.FitResult"], with_wald: bool = True):
     """Model-selection table of fitted candidates, best AICc first.
 
-    Columns: ``candidate``, ``free`` (the fitted quantities), ``k``, ``rms_pct``, ``sigma_pct``,
-    ``AIC``, ``AICc``, ``BIC``, ``dAICc`` (from the best), ``weight`` (Akaike weight from AICc),
-    ``table3_rms_pct`` (held out), ``at_bound`` (quantities on a bound), ``n_implausible`` and
-    ``implausible`` (see :func:`implausible`), and per fitted quantity its value and Wald interval.
+    Parameters
+    ----------
+    fits : sequence of trackmodel.identify.FitResult
+        The fitted candidates (fits of the same Table 1 data; each ``geometry`` a key of
+        :data:`trackmodel.identify.GEOMETRIES`), at least one.
+    with_wald : bool
+        Add each fitted quantity's Wald interval (:func:`wald_intervals`, one batched run per
+        fit; default True).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per fit, sorted by ``dAICc`` then ``dAIC``.  Columns: ``candidate``, ``free``
+        (the fitted quantities), ``k``, ``rms_pct`` and ``max_abs_pct`` (relative residuals,
+        [%]), ``sigma_pct`` [%], ``AIC``, ``AICc``, ``BIC`` [-], ``table3_rms_pct`` (held out,
+        [%]), ``at_bound`` (quantities on a bound), ``near_bound`` (:func:`near_bound`),
+        ``combat_mass_t`` (``2 (M_o + sum M_w)`` [t]), ``n_implausible`` and ``implausible``
+        (:func:`implausible`), per fitted quantity its value [SI] and, with ``with_wald``,
+        ``<name>_wald_low`` and ``<name>_wald_high`` [SI]; then ``dAICc`` (from the best finite
+        AICc; +inf where AICc is not finite), ``weight`` (Akaike weight from AICc [-]),
+        ``dAIC`` and ``dBIC`` (from the lowest).
     """
     import pandas as pd
 
