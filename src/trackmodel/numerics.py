@@ -52,7 +52,30 @@ pulses at the step (their samples)."""
 def peaks_by_method(p: VehicleParams, road: RoadProfile, speeds_kmh: Sequence[float],
                     methods: Mapping[str, tuple[str, float]] = METHODS, t_end: float = 4.0
                     ) -> dict[str, np.ndarray]:
-    """Hull acceleration min and max per method, ``{name: array (2, n_speeds)}`` [m/s^2]."""
+    """Hull acceleration min and max per method, ``{name: array (2, n_speeds)}`` [m/s^2].
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (SI units).
+    road : RoadProfile
+        The road, heights over distance [m] (the hill).
+    speeds_kmh : sequence of float
+        Speeds [km/h], > 0.
+    methods : mapping of str to (str, float)
+        Method name -> ``(kind, step)``: ``kind`` one of ``'exact'``, ``'sampled'``,
+        ``'zoh'`` (see :data:`METHODS`), ``step`` the time step [s], > 0 (default
+        :data:`METHODS`).
+    t_end : float
+        Simulated time [s], > 0 (default 4 s); it should cover the passage of every station
+        over the road, ``(x_end + L_1 - L_5) / V``, for the peaks to be those of the whole hill.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray, shape (2, n_speeds)
+        Per method, row 0 the minimum and row 1 the maximum of ``y_o_ddot`` [m/s^2]: exact
+        between grid points for ``'exact'``, the extreme sample otherwise.
+    """
     V = np.asarray(speeds_kmh, float) / 3.6
     out = {}
     for name, (kind, h) in methods.items():
@@ -74,9 +97,14 @@ def article_numerics(params: "VehicleParams | str | None" = None,
 
     Parameters
     ----------
-    params : the parameter set (default the reference set).
-    road : the hill (default the printed geometry, ``hill()``).
-    methods : see :data:`METHODS` (must hold ``'exact'``).
+    params : VehicleParams, str or None
+        The parameter set, anything :func:`trackmodel.params.load_params` accepts (SI units;
+        default None: the reference set).
+    road : RoadProfile, optional
+        The hill, heights over distance [m] (default the printed geometry, ``hill()``).
+    methods : mapping of str to (str, float)
+        Method name -> ``(kind, step [s])`` as :data:`METHODS` (the default); it must hold
+        ``'exact'``, the baseline of every change.
 
     Returns
     -------
@@ -86,6 +114,11 @@ def article_numerics(params: "VehicleParams | str | None" = None,
         ``method_mps2``, ``change_pct`` = method/exact - 1, ``gap_pct`` (Table 1: article/exact
         - 1; Table 3: AMCP/TOSAN - 1 of the article) and ``explained`` (Table 1: (method - exact)
         / (article - exact); Table 3: change/gap).
+
+    Raises
+    ------
+    ValueError
+        If ``methods`` has no ``'exact'`` entry.
     """
     import pandas as pd
 
