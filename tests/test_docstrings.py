@@ -31,6 +31,9 @@ MODULES = [
     "trackmodel.model",
     "trackmodel.metrics",
     "trackmodel.reporting",
+    "trackmodel.uncertainty",
+    "trackmodel.identify_intervals",
+    "trackmodel.numerics",
 ]
 """Modules whose public functions (``__all__``) must pass :func:`docstring_problems`."""
 
