@@ -9,7 +9,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: venv test test-unit lock bench help
+.PHONY: venv test test-unit lock bench lint help
 .DEFAULT_GOAL := help
 
 help:
@@ -51,6 +51,10 @@ test-unit: $(STAMP)
 regen: sweep
 	-@$(PY) -m pytest -q tests/test_figure_regression.py -k test_figure_data --force-regen >/dev/null
 	$(PY) -m pytest -q tests/test_figure_regression.py -k test_figure_data
+
+lint: $(STAMP)
+	$(PY) -m ruff check src scripts tests benchmarks notebooks/booktools.py
+	$(PY) -m pytest -q tests/test_docstrings.py
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_solver.py

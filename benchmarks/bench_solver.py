@@ -200,7 +200,6 @@ def main() -> None:
         return qb.view(np.float64) @ W    # the outputs: one real matmul
 
     t_floor, _ = best_of(floor, a.repeat)
-    del qa
 
     err_lsim = np.abs(y_lsim - y_batch).max() / np.abs(y_batch).max()
     print(f"\nhill sweep: {V.size} speeds, {t_end:g} s each, dt = {dt * 1e3:g} ms, "

@@ -7,7 +7,8 @@
 Times the Monte Carlo of ``trackmodel.uncertainty`` (``--samples`` draws of the shipped priors,
 seed 0): the Table 1 peaks at 10, 25, 30, 40 km/h, the 3.2 g and 4 g critical speeds, the
 lift-off speed and the ride-limited speed of every sample, with the chunks handed to
-``--workers`` processes (a dask LocalCluster, ``trackmodel.parallel``, through ``map_fn``).  Beside it, the same
+``--workers`` processes (a dask LocalCluster, ``trackmodel.parallel``, through ``map_fn``).
+Beside it, the same
 quantities for the first ``--scalar`` samples by the scalar routines, one sample at a time
 (``simulate`` per sample, ``metrics.critical_speed`` per limit, ``validity.validity_limit_speed``
 and ``frequency.ride_limited_speed`` per sample), serially, and their largest difference.  Prints

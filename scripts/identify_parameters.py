@@ -26,7 +26,6 @@ import numpy as np
 
 from trackmodel import identify as idf
 from trackmodel import settling_study as sst
-from trackmodel.params import reference_params
 
 OUT = Path(__file__).resolve().parents[1] / "src" / "trackmodel" / "data" / "params" / "identified.toml"
 

@@ -264,7 +264,8 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.write(
             f"{prefix} FAILED: notebook {name} {speed_msg}, code cell "
             f"{'?' if src_index is None else src_index + 1} "
-            f"({where}: {first.strip()[:70]}): {exc.ename}: {str(exc.evalue).splitlines()[0] if exc.evalue else ''}\n"
+            f"({where}: {first.strip()[:70]}): {exc.ename}: "
+            f"{str(exc.evalue).splitlines()[0] if exc.evalue else ''}\n"
             f"{prefix}   executed copy with the traceback: {failed}\n"
             f"{prefix}   the previous good run (if any) is left in {out}\n")
         return EXIT_NOTEBOOK_FAILED

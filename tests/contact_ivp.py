@@ -83,7 +83,8 @@ def reference(p, road, V, t_eval, rtol=1e-10, atol=1e-13, method="DOP853",
             on, eng = state[:5].astype(float), state[5:].astype(float)
             evs = []
             for b in range(10):
-                f = (lambda tt, zz, *args, b=b: sig(tt, zz, mid)[b])
+                def f(tt, zz, *args, b=b):
+                    return (sig(tt, zz, mid)[b])
                 f.terminal = True
                 f.direction = -1.0 if state[b] else 1.0
                 evs.append(f)

@@ -96,7 +96,7 @@ def test_step_rate_impulse(ref):
     h = 0.01
     r = tm.simulate(ref, tm.step_input(h), t_end=0.01, dt=1e-4, outputs=None)
     x0_expected = ref.D_w[0] * h / ref.M_w[0]
-    ss = tm.state_space(ref)
+    tm.state_space(ref)
     # the wheel velocity is not an output: reconstruct from the wheel displacement slope
     yw = r["y_w1"][0]
     assert (yw[1] - yw[0]) / 1e-4 == pytest.approx(x0_expected, rel=0.05)

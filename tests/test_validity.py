@@ -120,7 +120,8 @@ def test_first_crossing_finds_linear_roots_exactly():
 
 def test_first_crossing_takes_the_earliest_of_several_crossings():
     # g = sin(v) - 0.5 crosses at pi/6 + 2 pi k; a sweep dense enough sees the first one
-    g = lambda i, v: np.sin(v + 0.0 * i) - 0.5
+    def g(i, v):
+        return np.sin(v + 0.0 * i) - 0.5
     r = va.first_crossing(g, 1, 0.1, 20.0, n_sweep=60, xtol=1e-9)
     assert r["speed_mps"][0] == pytest.approx(np.pi / 6, rel=1e-7)
 

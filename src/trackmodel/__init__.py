@@ -14,7 +14,8 @@ station positions ``L`` forward positive; SI units throughout.
 """
 from .params import VehicleParams, load_params, reference_params, ParameterError
 from .model import state_space, static_equilibrium, modal_analysis, OUTPUT_NAMES, STATE_NAMES, INPUT_NAMES
-from .inputs import RoadProfile, StationInputs, hill, step_input, initial_state, reference_terrain, terrain_from_csv, InputError
+from .inputs import (RoadProfile, StationInputs, hill, step_input, initial_state,
+                     reference_terrain, terrain_from_csv, InputError)
 from .solver import simulate, Response, SolverError
 
 __version__ = "0.1.0"

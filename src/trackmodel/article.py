@@ -28,14 +28,14 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 import numpy as np
 from scipy.linalg import expm
 
 from .inputs import RoadProfile, StationInputs, hill
-from .params import G, N_STATIONS, VehicleParams, load_params
+from .params import N_STATIONS, VehicleParams, load_params
 
 __all__ = [
     "PeakTable", "TABLE1", "TABLE2", "TABLE3", "TABLE3_DIFF_PRINTED", "HILL_TEXT",

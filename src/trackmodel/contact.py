@@ -82,7 +82,7 @@ from scipy.optimize import brentq
 from .inputs import InputError, RoadProfile, _pwl_eval
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
-from .params import G, N_STATIONS, VehicleParams, load_params
+from .params import N_STATIONS, VehicleParams, load_params
 from .solver import OutputTable, SolverError, default_t_end
 
 __all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "ContactResponse",

@@ -147,8 +147,9 @@ def mode_shape_on_vehicle(params: "VehicleParams | str | None" = None, mode: int
     """Coordinates to draw one mode shape on the side view of the vehicle.
 
     The complex shape is scaled by :func:`trackmodel.model.canonical_shape` (its reference
-    component, the first of the largest moduli, becomes exactly 1) and its real part is drawn, scaled so that the largest vertical displacement on the drawing (hull
-    ends or wheels) is ``scale`` [m].  The hull is rigid: its height at ``x`` is
+    component, the first of the largest moduli, becomes exactly 1) and its real part is drawn,
+    scaled so that the largest vertical displacement on the drawing (hull ends or wheels) is
+    ``scale`` [m].  The hull is rigid: its height at ``x`` is
     ``y_o + x theta``.
 
     Parameters

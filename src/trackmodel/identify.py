@@ -51,7 +51,7 @@ from scipy.optimize import least_squares
 from .constants import ACCEL_LIMITS_G
 from .article import MPH, TABLE1, TABLE3
 from .inputs import RoadProfile, hill
-from .params import G, N_STATIONS, VehicleParams, load_params, reference_params
+from .params import G, N_STATIONS, VehicleParams, reference_params
 from .solver import simulate
 
 __all__ = ["FIT_NAMES", "IDENTIFIABLE", "profile", "table3_error", "BOUNDS", "DAMPER_LAYOUTS",

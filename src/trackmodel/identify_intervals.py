@@ -43,7 +43,6 @@ candidate yet: it does not exist in the library.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np

@@ -220,7 +220,7 @@ class RoadProfile:
         xs = np.arange(u[0] - S / 2, u[-1] + S / 2 + ds, ds)
         Ik = np.concatenate([[0.0], np.cumsum(0.5 * (z[1:] + z[:-1]) * np.diff(u))])
 
-        def I(v):  # integral of z from u[0] to v (constant continuation beyond the ends)
+        def integral(v):  # integral of z from u[0] to v (constant continuation beyond the ends)
             v = np.asarray(v, float)
             k = np.clip(np.searchsorted(u, v, side="right") - 1, 0, u.size - 1)
             zk, sl = _pwl_eval(u, z, np.clip(v, u[0], u[-1]))
@@ -232,7 +232,7 @@ class RoadProfile:
             return np.where(v < u[0], z[0] * (v - u[0]),
                             np.where(v > u[-1], Ik[-1] + z[-1] * (v - u[-1]), inner))
 
-        zb = (I(xs + S / 2) - I(xs - S / 2)) / S
+        zb = (integral(xs + S / 2) - integral(xs - S / 2)) / S
         meta = dict(self.meta)
         meta["wheel_path"] = {"kind": "bridging", "span_m": S, "spacing_m": ds,
                               "source": self.name, "x_shift_m": S / 2}

@@ -108,9 +108,10 @@ OUTPUT_NAMES: tuple[str, ...] = (
     + tuple(f"P_tot_{i}" for i in _ST)
 )
 """Output names: hull bounce, velocity, acceleration; pitch, its rate and acceleration; wheel
-displacements ``y_w{i}`` and velocities ``y_w{i}_dot``; suspension deflections ``defl_{i}`` (compression positive); dynamic
-track forces ``P_dyn_{i}`` and total track forces ``P_tot_{i}`` (static share + dynamic,
-compression positive: a negative value means the wheel would lift off)."""
+displacements ``y_w{i}`` and velocities ``y_w{i}_dot``; suspension deflections ``defl_{i}``
+(compression positive); dynamic track forces ``P_dyn_{i}`` and total track forces ``P_tot_{i}``
+(static share + dynamic, compression positive: a negative value means the wheel would lift
+off)."""
 
 OUTPUT_UNITS: dict[str, str] = {
     "y_o": "m", "y_o_dot": "m/s", "y_o_ddot": "m/s^2",

@@ -27,7 +27,8 @@ from .params import G, VehicleParams, load_params
 from .solver import Response, simulate
 
 __all__ = ["KINDS", "MAX_SPEED_KMH", "CaseResult", "run_case", "check_speed_kmh", "make_road",
-           "prepare_case", "case_metrics", "write_outputs", "format_frame", "MODEL_VARIANTS", "compare_models"]
+           "prepare_case", "case_metrics", "write_outputs", "format_frame", "MODEL_VARIANTS",
+           "compare_models"]
 
 KINDS = ("step", "initial", "hill", "terrain")
 

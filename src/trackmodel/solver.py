@@ -1110,6 +1110,7 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
         Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
         valid_prev = np.zeros((2, nc_cases), bool)
+        nb_prev = 0
         for b0 in range(0, n_t, B):
             b1 = min(b0 + B, n_t)
             nb = b1 - b0
