@@ -137,3 +137,27 @@ def test_design_map_on_a_dask_cluster_equals_the_single_process_map():
         on_dask = design.design_map(k, D, scheduler=cluster.scheduler_address, **kw)
     np.testing.assert_array_equal(on_dask.speed_mps, serial.speed_mps)
     np.testing.assert_array_equal(on_dask.sweep_value, serial.sweep_value)
+
+
+def test_contact_sweep_gives_the_extrema_of_run(tmp_path):
+    """`sweep --contact unilateral` = `run --contact unilateral` (the same exact contact solve)."""
+    import json as _json
+    import subprocess as _sp
+    import sys as _sys
+
+    import pandas as _pd
+
+    out = tmp_path / "c.csv"
+    p = _sp.run([_sys.executable, "-m", "trackmodel.cli", "sweep", "hill", "--speed-min", "10",
+                 "--speed-max", "25", "--n", "2", "--contact", "unilateral", "--out", str(out),
+                 "--quiet"], capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    df = _pd.read_csv(out)
+    for v, row in zip((10, 25), df.itertuples()):
+        r = _sp.run([_sys.executable, "-m", "trackmodel.cli", "run", "hill", "--speed", str(v),
+                     "--contact", "unilateral", "--json"], capture_output=True, text=True,
+                    timeout=600)
+        m = _json.loads(r.stdout)
+        assert row.hull_accel_max == pytest.approx(m["hull_accel_max"], rel=1e-9, abs=1e-9)
+        assert row.hull_accel_min == pytest.approx(m["hull_accel_min"], rel=1e-9, abs=1e-9)
+        assert row.lift_off == 1

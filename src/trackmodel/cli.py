@@ -156,6 +156,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="speeds per chunk, the unit of work (default 256; results do not "
                          "depend on the engine)")
     ps.add_argument("--quiet", action="store_true", help="no progress bar")
+    _contact_options(ps)
     return p
 
 
@@ -342,9 +343,24 @@ def _cmd_sweep(a) -> int:
         raise InputError(f"--chunk: got {chunk}; allowed: an integer >= 1")
     p = load_params(a.params)
     road = make_road(a.kind, terrain=a.terrain, **(_hill_kw(a) if a.kind == "hill" else {}))
+    from .inputs import wheel_path
+
+    road = wheel_path(road, a.envelope, a.bridging, max_span_m=p.L[0] - p.L[-1])
     kmh = np.linspace(lo, hi, a.n)
-    df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
-               progress=not a.quiet)
+    if a.contact == "unilateral":
+        import pandas as pd
+
+        from .contact import sweep as contact_sweep
+
+        r = contact_sweep(p, road, kmh / 3.6, refine=True)
+        df = pd.DataFrame({"speed_kmh": kmh, "hull_accel_min": r["min"],
+                           "hull_accel_max": r["max"], "n_switches": r["n_switches"],
+                           "lift_off": r["lift_off"].astype(int),
+                           "airborne_s_total": r["airborne_s"].sum(axis=1),
+                           "t_end_s": r["t_end"]})
+    else:
+        df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
+                   progress=not a.quiet)
     df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
     from pathlib import Path
 
