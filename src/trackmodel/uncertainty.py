@@ -59,7 +59,8 @@ import numpy as np
 
 from .constants import ACCEL_LIMITS_G
 from .inputs import RoadProfile, hill
-from .params import FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params
+from .params import (FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params,
+                     params_from_dict)
 
 __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "UQSettings",
            "SampleChunk",
@@ -723,7 +724,8 @@ def _param_row(p: VehicleParams) -> dict:
     return row
 
 
-def params_from_row(row: Mapping, name: str = "row") -> VehicleParams:
+def params_from_row(row: Mapping, name: str = "row",
+                    base: "VehicleParams | None" = None) -> VehicleParams:
     """The parameter set of one row of a samples table (columns :func:`param_columns`).
 
     Parameters
@@ -733,6 +735,9 @@ def params_from_row(row: Mapping, name: str = "row") -> VehicleParams:
         :func:`sample_frame` or of ``samples.csv``); other keys are ignored.
     name : str
         Name of the set (free text; default ``'row'``).
+    base : VehicleParams, optional
+        The set that gives the keys the samples do not vary (the optional bump-stop keys of
+        the contact model); default the reference set.
 
     Returns
     -------
@@ -747,7 +752,7 @@ def params_from_row(row: Mapping, name: str = "row") -> VehicleParams:
     data = {k: float(row[k]) for k in SCALARS}
     for f in PER_STATION:
         data[f] = [float(row[f"{f}_{i}"]) for i in range(1, N_STATIONS + 1)]
-    return VehicleParams(**data, name=name)
+    return params_from_dict(data, base=base, name=name)
 
 
 def sample_frame(values: np.ndarray, priors: Priors, results: Mapping[str, np.ndarray]):
