@@ -704,13 +704,17 @@ def sweep(params: "VehicleParams | str | None", road: RoadProfile, speeds_mps, *
 
 
 def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limit_mps2,
-                   v_min: float = 2.0 / 3.6, v_max: float = 100.0 / 3.6, n_sweep: int = 50,
+                   v_min: float = 5.0 / 3.6, v_max: float = 100.0 / 3.6, n_sweep: int = 30,
                    xtol: float = 1e-4, dt: float = 1e-3):
     """Lowest speed at which the contact model's peak ``|hull acceleration|`` reaches a limit.
 
     As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then Brent's
-    method on the refined peak inside that sweep interval), with a coarser default sweep (50
-    speeds from 2 km/h: the contact runs cost more).  Returns a
+    method on the refined peak inside that sweep interval), with a coarser default sweep (30
+    speeds from 5 to 100 km/h, a spacing of 3.3 km/h: the contact runs cost more, and the slow
+    speeds most, since a run lasts the time to cross the road; on the reference set this takes
+    a seventh of the time of 50 speeds from 2 km/h and moves the critical speeds by less than
+    1e-4 km/h).  A crossing of the limit and back between two sweep speeds is missed, as in
+    :func:`trackmodel.metrics.critical_speed`.  Returns a
     :class:`trackmodel.metrics.CriticalSpeed`, or a list of them if ``limit_mps2`` is a
     sequence (one sweep shared by all limits).
     """

@@ -139,7 +139,8 @@ def reproduced(values_pct: Iterable[float], tol_pct: float = REPRODUCED_PCT) -> 
     return bool(math.isfinite(w) and w <= tol_pct)
 
 
-def size_word(values_pct: Iterable[float], tol_pct: float = REPRODUCED_PCT) -> str:
+def size_word(values_pct: Iterable[float], tol_pct: float = REPRODUCED_PCT,
+              words: tuple[str, str] = ("smaller in magnitude", "larger in magnitude")) -> str:
     """How a set of differences compares in size, as a phrase with its range.
 
     ``'of the printed size (within 6 %)'`` when :func:`reproduced`;
@@ -153,6 +154,9 @@ def size_word(values_pct: Iterable[float], tol_pct: float = REPRODUCED_PCT) -> s
     tol_pct : float
         Largest magnitude [%] still called "of the printed size" (default
         :data:`REPRODUCED_PCT`).
+    words : tuple of str
+        The words for all smaller and all larger (default ``'smaller in magnitude'``,
+        ``'larger in magnitude'``; ``('shorter', 'longer')`` for times).
 
     Returns
     -------
@@ -165,9 +169,9 @@ def size_word(values_pct: Iterable[float], tol_pct: float = REPRODUCED_PCT) -> s
     if reproduced(a, tol_pct):
         return f"of the printed size ({within_text(a)})"
     if np.all(a < 0):
-        return f"smaller in magnitude ({pct_range(a)})"
+        return f"{words[0]} ({pct_range(a)})"
     if np.all(a > 0):
-        return f"larger in magnitude ({pct_range(a)})"
+        return f"{words[1]} ({pct_range(a)})"
     return f"mixed, some smaller and some larger ({pct_range(a)})"
 
 
