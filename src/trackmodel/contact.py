@@ -6,7 +6,7 @@ a wheel down.  This model keeps every equation of :mod:`trackmodel.model` and ch
 two forces that cannot be linear:
 
 Model (deviations from static equilibrium, as in :mod:`trackmodel.model`)
-------------------------------------------------------------------------
+-------------------------------------------------------------------------
 * **Track contact, unilateral.**  The compression of the track/tyre under station *i* is
   :math:`c_i = F_{s,i}/K_{w,i} + a_i - y_{wi}`, with :math:`F_{s,i}` the static track load
   (:func:`trackmodel.model.static_equilibrium`: the hull weight at the centroid shared by the
