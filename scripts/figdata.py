@@ -29,7 +29,7 @@ A point passes when ``|new - ref| <= atol + RTOL |ref|`` (numpy's ``isclose``) w
   ``JSON_ATOL = 1e-9`` (SI units: 1 nm, 1 ns, 1e-9 N), and the notebooks write quantities that are
   zero in exact arithmetic as exactly zero or leave them out (e.g. the derivation page's
   verdict instead of its residual);
-* :data:`OVERRIDES` lists the columns with a floor of their own, each with its reason.
+* :data:`OVERRIDES` lists the columns with tolerances of their own, each with its reason.
 
 Text, integer and boolean columns must match exactly; they are never derived from round-off
 (mode names list coordinates in coordinate order, mode shapes are normalised by a documented
@@ -37,6 +37,7 @@ rule, :func:`trackmodel.model.canonical_shape`).
 """
 from __future__ import annotations
 
+import fnmatch
 import json
 import math
 import os
@@ -52,10 +53,18 @@ RTOL = 1e-6
 FLOOR = 1e-7
 JSON_ATOL = 1e-9
 
-OVERRIDES: dict[tuple[str, str], tuple[float, str]] = {
-    # (file name, column): (absolute floor in the column's unit, reason)
+OVERRIDES: dict[tuple[str, str], dict] = {
+    # (file name, column pattern): {"rtol": ..., "atol": ...} (either or both) and the reason
+    ("model_selection.csv", "*_wald_*"): {
+        "rtol": 1e-3,
+        "reason": "Wald bounds come from a finite-difference Hessian (relative step 1e-4) at a "
+                  "fit converged to its optimiser's tolerance; for the ill-conditioned "
+                  "five-quantity fits another BLAS kernel moves them by up to 2e-4 relative. "
+                  "The page shows the profile-likelihood intervals (profile_intervals.csv); "
+                  "the Wald bounds are in the data file only, for comparison."},
 }
-"""Columns whose floor is not ``FLOOR * max|ref|``: ``(file name, column) -> (atol, reason)``."""
+"""Columns with tolerances of their own (``fnmatch`` patterns of column names), each with its
+reason; the others get ``RTOL`` and ``FLOOR * max|ref|``."""
 
 
 def data_files(top: Path) -> list[Path]:
@@ -122,15 +131,17 @@ def tolerances(ref: pd.DataFrame, name: str, is_json: bool) -> dict[str, dict[st
         col = table[c]
         if not pd.api.types.is_numeric_dtype(col) or pd.api.types.is_bool_dtype(col):
             continue
+        rtol = RTOL
         if is_json:
             atol = JSON_ATOL
-        elif (name, c) in OVERRIDES:
-            atol = OVERRIDES[(name, c)][0]
         else:
             v = col.to_numpy(float)
             v = v[np.isfinite(v)]
             atol = FLOOR * float(np.abs(v).max()) if v.size else 0.0
-        out[str(c)] = {"rtol": RTOL, "atol": atol}
+        for (fname, pattern), o in OVERRIDES.items():
+            if fname == name and fnmatch.fnmatchcase(str(c), pattern):
+                rtol, atol = o.get("rtol", rtol), o.get("atol", atol)
+        out[str(c)] = {"rtol": rtol, "atol": atol}
     return out
 
 

@@ -115,3 +115,13 @@ def test_make_regen_command_is_documented():
     assert "--force-regen" in text
     p = subprocess.run([sys.executable, "-c", "import pytest_regressions"], capture_output=True)
     assert p.returncode == 0
+
+
+def test_overrides_apply_to_matching_columns_only():
+    ref = pd.DataFrame({"candidate": ["a"], "M_o_wald_low": [1.0], "M_o": [2.0]})
+    tol = figdata.tolerances(ref, "model_selection.csv", is_json=False)
+    assert tol["M_o_wald_low"]["rtol"] == 1e-3
+    assert tol["M_o"]["rtol"] == figdata.RTOL
+    assert figdata.tolerances(ref, "other.csv", is_json=False)["M_o_wald_low"]["rtol"] == figdata.RTOL
+    for o in figdata.OVERRIDES.values():
+        assert o["reason"]
