@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.linalg import expm
 
 from trackmodel import article as ar
 from trackmodel.inputs import hill
@@ -149,8 +150,63 @@ def test_eq12_sign_breaks_reciprocity(ref):
     assert abs(asym_part[5, 1]) == pytest.approx(2 * ref.k[3] * abs(ref.L[3]), rel=1e-12)
 
 
+def _van_loan_reference(model, inputs, t, x0=None):
+    """An independent exact integrator (the one article.py carried before issue 13): between
+    consecutive break points (grid and every input knot) the input is linear, and one step is
+    ``x1 = Phi x0 + G1 u0 + G2 u1`` from the exponential of the augmented matrix
+    ``[[A tau, B tau, 0], [0, 0, I tau], [0, 0, 0]]`` (Van Loan 1978)."""
+    A, B = model.A, model.B
+    n, m = B.shape
+    knots = np.unique(np.concatenate(inputs.t))
+    tb = np.unique(np.concatenate([t, knots[(knots > t[0]) & (knots < t[-1])]]))
+    a, ad = inputs.values(tb)
+    U0 = np.empty((tb.size, m))
+    U0[:, 0::2], U0[:, 1::2] = a.T, ad.T
+    U1 = np.zeros_like(U0)
+    U1[:, 0::2] = ad.T
+    x = np.zeros(n) if x0 is None else np.asarray(x0, float).copy()
+    X = np.empty((tb.size, n))
+    X[0] = x
+    cache = {}
+    for j in range(tb.size - 1):
+        tau = tb[j + 1] - tb[j]
+        if round(tau, 15) not in cache:
+            Z = np.zeros((n + 2 * m, n + 2 * m))
+            Z[:n, :n], Z[:n, n:n + m], Z[n:n + m, n + m:] = A * tau, B * tau, np.eye(m) * tau
+            cache[round(tau, 15)] = expm(Z)
+        E = cache[round(tau, 15)]
+        x = E[:n, :n] @ x + E[:n, n:n + m] @ U0[j] + E[:n, n + m:] @ U1[j]
+        X[j + 1] = x
+    return (X @ model.C.T + U0 @ model.D.T)[np.isin(tb, t)]
+
+
+@pytest.mark.parametrize("which", ["consistent", "printed a", "printed a asym", "printed b"])
+def test_simulate_lti_agrees_with_an_independent_integrator(ref, asym, which):
+    # the printed models run on the library's modal solver (solver.simulate_ss) against the
+    # augmented-matrix integrator above, stable and unstable, from rest and from a state
+    model = {"consistent": ar.consistent_state_space(ref),
+             "printed a": ar.printed_state_space(ref, "a"),
+             "printed a asym": ar.printed_state_space(asym, "a"),
+             "printed b": ar.printed_state_space(ref, "b")}[which]
+    p = asym if which.endswith("asym") else ref
+    t_end = 0.15 if which == "printed b" else 1.5
+    t = np.arange(int(round(t_end / 1e-3)) + 1) * 1e-3
+    inp = hill().at_speed(25 / 3.6, p.L)
+    x0 = np.zeros(14)
+    x0[[0, 2, 4]] = 0.01, 0.005, -0.002
+    for start in (None, x0):
+        y = ar.simulate_lti(model, inp, t, start)
+        y_ref = _van_loan_reference(model, inp, t, start)
+        # round-off of two exact methods: relative to each output's largest value (for the
+        # unstable model, which grows by about 1e11 over 0.15 s, to its largest value so far)
+        scale = (np.abs(y_ref).max(axis=0) if model.stable else
+                 np.maximum.accumulate(np.abs(y_ref), axis=0) + np.abs(y_ref[:20]).max(axis=0))
+        assert np.all(np.abs(y - y_ref) <= 1e-8 * scale), which
+
+
 def test_simulate_lti_agrees_with_the_library_solver(ref):
-    # two independent exact integrators (augmented-matrix FOH here, modal in trackmodel.solver)
+    # the consistent model in printed form through simulate_ss, and the parameter set through
+    # simulate: the same outputs
     road = hill()
     t = np.arange(3001) * 1e-3
     for v in (10 / 3.6, 40 / 3.6):
@@ -158,6 +214,13 @@ def test_simulate_lti_agrees_with_the_library_solver(ref):
         r = simulate(ref, road, v, t_end=3.0, dt=1e-3, outputs=list(ar.HULL_OUTPUTS))
         scale = np.abs(r.y[0]).max(axis=0)
         assert np.all(np.abs(y - r.y[0]).max(axis=0) <= 1e-8 * scale)
+
+
+def test_simulate_lti_needs_a_uniform_grid_from_zero(ref):
+    m, inp = ar.consistent_state_space(ref), hill().at_speed(5.0, ref.L)
+    for t in (np.array([0.0, 1e-3, 3e-3]), np.arange(1, 11) * 1e-3, np.array([0.0])):
+        with pytest.raises(ValueError, match="uniform grid"):
+            ar.simulate_lti(m, inp, t)
 
 
 def test_literal_a_on_the_reference_set_differs_only_through_eq12(ref):

@@ -2,16 +2,67 @@
 
 Modules, named after what they hold:
 
-- :mod:`trackmodel.params`  - validated parameter sets and their loaders
-- :mod:`trackmodel.model`   - the equations of motion and state-space matrices
-- :mod:`trackmodel.inputs`  - road inputs: step, initial condition, Belgian-block hill, terrain
-- :mod:`trackmodel.solver`  - the exact, batched time response
-- :mod:`trackmodel.metrics` - peaks, settling time, critical speed
-- :mod:`trackmodel.cli`     - the ``trackmodel`` command line
+The model
+
+- :mod:`trackmodel.params`    - validated parameter sets and their loaders
+- :mod:`trackmodel.model`     - the equations of motion and state-space matrices
+- :mod:`trackmodel.constants` - named constants defined once (gravity, the article's limits)
+
+Inputs
+
+- :mod:`trackmodel.inputs`    - road inputs: step, initial condition, Belgian-block hill, terrain
+- :mod:`trackmodel.roughness` - ISO 8608 random road profiles, PSD estimates
+
+The solver
+
+- :mod:`trackmodel.solver`    - the exact, batched time response (:func:`simulate`; any
+  state-space system: :func:`trackmodel.solver.simulate_ss`)
+- :mod:`trackmodel.sweep`, :mod:`trackmodel.parallel` - speed sweeps in bounded memory, run in
+  process or on a dask cluster
+
+Metrics and the study pipeline
+
+- :mod:`trackmodel.metrics`   - peaks, settling time, critical speed
+- :mod:`trackmodel.pipeline`  - one study case in, response and metrics out
+- :mod:`trackmodel.reporting` - comparison words computed from numbers
+- :mod:`trackmodel.cli`       - the ``trackmodel`` command line
+- :mod:`trackmodel._tools`    - private helpers (atomic file writes)
+
+Beyond the article
+
+- :mod:`trackmodel.validity`    - wheel lift-off and bump-stop contact, and from which speed
+- :mod:`trackmodel.contact`     - the model with unilateral track contact and bump stops
+- :mod:`trackmodel.comfort`     - ISO 2631-1 weightings, VDV, absorbed power, NRMM limits
+- :mod:`trackmodel.frequency`   - modes, transmissibility, spectral ride metrics
+- :mod:`trackmodel.design`      - critical-speed and ride-limited-speed maps over k and D
+- :mod:`trackmodel.uncertainty` - priors, Monte Carlo and Sobol indices of the headline numbers
+
+The article's own studies: the subpackage :mod:`trackmodel.article`
+
+- :mod:`trackmodel.article.tables`, :mod:`trackmodel.article.printed` - its tables as printed
+  and its printed equations built literally (both re-exported by :mod:`trackmodel.article`)
+- :mod:`trackmodel.article.errata` - the errata page's summary and effect wording
+- :mod:`trackmodel.article.amcp` - an independent AMCP-706-356-style model (Table 3)
+- :mod:`trackmodel.article.identify`, :mod:`trackmodel.article.identify_checks`,
+  :mod:`trackmodel.article.identify_intervals` - the unpublished parameters fitted to Table 1,
+  their sensitivity and plausibility, their intervals
+- :mod:`trackmodel.article.settling_study` - settling-time definitions against Table 1
+- :mod:`trackmodel.article.numerics` - Tables 1 and 3 rerun with the article's probable numerics
+
+The general modules never import :mod:`trackmodel.article`.  Its studies' former flat paths
+(``trackmodel.amcp``, ``trackmodel.identify``, ``trackmodel.identify_intervals``,
+``trackmodel.settling_study``, ``trackmodel.numerics``) still import: a finder below maps each to
+its module in the subpackage (the same module object, loaded on first use, so ``import
+trackmodel`` stays as light as before and no shim files stand beside the general modules).
 
 Sign convention: displacements, accelerations and hull forces up positive, pitch nose-up positive,
 station positions ``L`` forward positive; SI units throughout.
 """
+import importlib
+import importlib.abc
+import importlib.util
+import sys
+
 from .params import VehicleParams, load_params, reference_params, ParameterError
 from .model import state_space, static_equilibrium, modal_analysis, OUTPUT_NAMES, STATE_NAMES, INPUT_NAMES
 from .inputs import (RoadProfile, StationInputs, hill, step_input, initial_state,
@@ -28,3 +79,28 @@ __all__ = [
     "reference_terrain", "terrain_from_csv", "InputError",
     "simulate", "Response", "SolverError",
 ]
+
+
+# -- former flat paths of the article's studies ------------------------------------------------
+_MOVED = {f"trackmodel.{m}": f"trackmodel.article.{m}"
+          for m in ("amcp", "identify", "identify_intervals", "settling_study", "numerics")}
+"""Former module path -> its module in :mod:`trackmodel.article` (moved in issue 13)."""
+
+
+class _MovedModuleFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+    """Import a former path as the module it moved to (one module object under two names)."""
+
+    def find_spec(self, fullname, path=None, target=None):
+        if fullname not in _MOVED:
+            return None
+        return importlib.util.spec_from_loader(fullname, self)
+
+    def create_module(self, spec):
+        return importlib.import_module(_MOVED[spec.name])
+
+    def exec_module(self, module):
+        pass   # already executed under its new name
+
+
+if not any(isinstance(f, _MovedModuleFinder) for f in sys.meta_path):
+    sys.meta_path.insert(0, _MovedModuleFinder())

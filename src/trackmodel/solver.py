@@ -1163,3 +1163,129 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
             rms_out[nm][sl] = np.sqrt(sumsq[nm] / ntc)
     return ReducedResponse(speed_mps=speeds, params=plist, t_end=np.asarray(t_case, float),
                            dt=float(dt), extrema=ext_out, rms=rms_out)
+
+
+# -- a given state-space system ------------------------------------------------------------------
+__all__ += ["simulate_ss"]
+
+
+def _modal_system(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray,
+                  y_offset: np.ndarray) -> _Modal:
+    """Modal data of one given system, as :func:`_modal_one` builds it from a parameter set, but
+    without the stability check (an unstable mode grows, exactly)."""
+    lam, V = np.linalg.eig(A)
+    scale = np.abs(A).max()
+    if np.any(np.abs(lam) <= 1e-12 * scale):
+        raise SolverError("sys: A has an eigenvalue at zero (a free integrator); allowed: "
+                          "nonzero eigenvalues")
+    Vinv = np.linalg.inv(V)
+    err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / scale
+    if not err < 1e-8:
+        raise SolverError(f"sys: A is (nearly) defective; modal reconstruction error {err:.1e} "
+                          "(allowed < 1e-8)")
+    if np.count_nonzero(lam.imag > 0) != np.count_nonzero(lam.imag < 0):
+        raise SolverError("sys: eigenvalues of A not in conjugate pairs")
+    keep = lam.imag >= 0
+    w = np.where(lam.imag[keep] > 0, 2.0, 1.0)
+    Bm = (Vinv[keep] @ B)[None]
+    return _Modal(lam[keep][None].astype(complex), Vinv[keep][None].astype(complex),
+                  Bm[:, :, 0::2].astype(complex), Bm[:, :, 1::2].astype(complex),
+                  ((C @ V)[:, keep] * w[None, :])[None].astype(complex), D[None],
+                  y_offset[None])
+
+
+def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
+                speed_mps: float | None = None, *, L: Sequence[float] | None = None,
+                t_end: float | None = None, dt: float = 1e-3, t0: float = 0.0,
+                x0: np.ndarray | None = None,
+                outputs: Sequence[str] | None = None) -> Response:
+    """Exact response of a given state-space system, on the machinery of :func:`simulate`.
+
+    :func:`simulate` builds the consistent model from parameter sets; this runs any system
+    ``x' = A x + B u``, ``y = C x + D u (+ y_offset)`` whose inputs are the station heights and
+    rates of :data:`trackmodel.model.INPUT_NAMES` (e.g. the article's literal printed models,
+    :func:`trackmodel.article.printed_state_space`), as python-control's ``forced_response``
+    takes a system.  Same method (modal, first-order hold with every road corner placed
+    exactly), so the outputs at the grid points are exact to round-off; unlike :func:`simulate`
+    an unstable system is allowed (it grows, just as exactly).  One case per call.
+
+    Parameters
+    ----------
+    sys : object with ``A``, ``B``, ``C``, ``D``
+        ``A`` (n, n) [1/s], ``B`` (n, 10) for the inputs of
+        :data:`trackmodel.model.INPUT_NAMES` (SI), ``C`` (ny, n), ``D`` (ny, 10); optional
+        ``output_names`` (default ``'y0'``, ``'y1'``, ...) and ``y_offset`` (ny,) [output unit].
+        ``A`` must be diagonalisable with no eigenvalue at zero.
+    road : RoadProfile, StationInputs or None
+        A road over distance [m] (needs ``speed_mps`` and ``L``), time histories under the
+        stations, or ``None`` for the free response from ``x0``.
+    speed_mps : float, optional
+        Vehicle speed [m/s], > 0, for a road profile.
+    L : sequence of 5 float, optional
+        Station positions [m], forward positive, for a road profile.
+    t_end : float, optional
+        Simulated time [s] (default :func:`default_t_end`).
+    dt : float
+        Output step [s] (default 1 ms).
+    t0 : float
+        Time at which station 1 reaches ``x = 0`` of a road profile [s].
+    x0 : array (n,), optional
+        Initial state (default rest).
+    outputs : sequence of str, optional
+        Subset of the system's output names (default all).
+
+    Returns
+    -------
+    Response
+        One case: ``t`` [s], ``y`` (1, n_t, n_outputs), named outputs; its ``extrema`` are exact
+        between grid points for outputs without feed-through.
+    """
+    A, B, C, D = (np.atleast_2d(np.asarray(getattr(sys, k), float)) for k in "ABCD")
+    nx = A.shape[0]
+    if A.shape != (nx, nx) or B.shape != (nx, 2 * N_STATIONS) or C.shape[1] != nx or \
+            D.shape != (C.shape[0], 2 * N_STATIONS):
+        raise SolverError(f"sys: shapes A {A.shape}, B {B.shape}, C {C.shape}, D {D.shape}; "
+                          f"allowed: A (n, n), B (n, {2 * N_STATIONS}), C (ny, n), "
+                          f"D (ny, {2 * N_STATIONS})")
+    all_names = tuple(getattr(sys, "output_names", None) or
+                      (f"y{k}" for k in range(C.shape[0])))
+    off = np.asarray(getattr(sys, "y_offset", None) if getattr(sys, "y_offset", None) is not None
+                     else np.zeros(C.shape[0]), float)
+    names = all_names if outputs is None else tuple(outputs)
+    for nm in names:
+        if nm not in all_names:
+            raise SolverError(f"outputs: unknown output {nm!r}; allowed: {', '.join(all_names)}")
+    rows = [all_names.index(nm) for nm in names]
+    speed = math.nan
+    if isinstance(road, RoadProfile):
+        if speed_mps is None or L is None:
+            raise InputError("speed, L: required for a road profile")
+        speed = float(speed_mps)
+        road = road.at_speed(speed, L, t0)
+    elif road is not None and not isinstance(road, StationInputs):
+        raise InputError(f"road: expected a RoadProfile, StationInputs or None, got {type(road)}")
+    if t_end is None:
+        t_end = default_t_end(None, None, ())
+    if not (math.isfinite(dt) and dt > 0):
+        raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
+    n_t = int(np.rint(t_end / dt)) + 1
+    if not (math.isfinite(t_end) and n_t >= 2):
+        raise SolverError(f"t_end: got {t_end!r} s; allowed: finite and >= one step dt={dt!r} s")
+    if x0 is not None:
+        x0 = np.asarray(x0, float)
+        if x0.shape != (nx,):
+            raise SolverError(f"x0: expected shape ({nx},), got {x0.shape}")
+        x0 = x0[None]
+    t = dt * np.arange(n_t)
+    md = _modal_system(A, B, C[rows], D[rows], off[rows])
+    include_rate = np.array([float(road.include_rate) if road is not None else 1.0])
+    knots, corners = _chunk_knots(road, [None], np.array([speed]), t, t0)
+    eng = _Engine(md, knots, corners, include_rate, t, x0, "exact", True)
+    H, S, has = knots.fill(0, n_t)
+    Q = np.empty((n_t, 1, md.lam.shape[1]), complex)
+    eng.states(Q, 0, None, H, S, None, None)
+    Y = np.swapaxes(eng.outputs(Q, H, S, has), 0, 1)
+    return Response(t=t, y=Y, output_names=names, speed_mps=np.array([speed]), params=[sys],
+                    method="exact", inputs=[road], _modal=md, _q=[Q],
+                    _h=[np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,)))],
+                    _s=[S], _chunk=1, _corners=corners, _include_rate=include_rate)

@@ -46,9 +46,12 @@ import math
 from typing import Sequence
 
 import numpy as np
+import pandas as pd
 
+from ..uncertainty import load_priors
 from . import identify as idf
-from .article import TABLE1
+from .identify_checks import plausibility
+from .tables import TABLE1
 
 __all__ = ["ERROR_MODEL", "prior_bounds", "loglik", "information_criteria", "wald_intervals",
            "profile_interval", "selection_table", "implausible", "near_bound", "CHI2_95"]
@@ -70,8 +73,6 @@ def prior_bounds() -> dict[str, tuple[float, float, str]]:
         the prior factor of the same name where there is one (the reason then starts with
         ``'prior range: '``), else that of ``BOUNDS``.
     """
-    from .uncertainty import load_priors
-
     pr = load_priors()
     out = dict(idf.BOUNDS)
     for f in pr.factors:
@@ -198,8 +199,6 @@ def profile_interval(fit: "idf.FitResult", name: str, n_grid: int = 7,
         deviance stays below the level up to the bound, the interval reaches it), and
         ``profile`` (DataFrame: ``value``, ``deviance``).
     """
-    import pandas as pd
-
     b = prior_bounds() if bounds is None else bounds
     lo, hi = b[name][0], b[name][1]
     est = fit.values[name]
@@ -284,7 +283,7 @@ def implausible(p) -> list[str]:
         One entry per implausible quantity, ``'<quantity> = <value> <unit> (expected
         <low>-<high>)'`` (empty: all plausible).
     """
-    pl = idf.plausibility(p)
+    pl = plausibility(p)
     bad = pl[~pl["plausible"]]
     return [f"{r.quantity} = {r.value:.3g} {r.unit} (expected {r.low:g}-{r.high:g})"
             for r in bad.itertuples()]
@@ -315,8 +314,6 @@ def selection_table(fits: Sequence["idf.FitResult"], with_wald: bool = True):
         AICc; +inf where AICc is not finite), ``weight`` (Akaike weight from AICc [-]),
         ``dAIC`` and ``dBIC`` (from the lowest).
     """
-    import pandas as pd
-
     rows = []
     for f in fits:
         ic = information_criteria(f)

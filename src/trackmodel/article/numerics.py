@@ -28,11 +28,12 @@ from __future__ import annotations
 from typing import Mapping, Sequence
 
 import numpy as np
+import pandas as pd
 
-from .article import MPH, TABLE1, TABLE3
-from .inputs import RoadProfile, hill
-from .params import VehicleParams, load_params
-from .solver import simulate
+from ..inputs import RoadProfile, hill
+from ..params import VehicleParams, load_params
+from ..solver import simulate
+from .tables import MPH, TABLE1, TABLE3
 
 __all__ = ["METHODS", "peaks_by_method", "article_numerics"]
 
@@ -120,8 +121,6 @@ def article_numerics(params: "VehicleParams | str | None" = None,
     ValueError
         If ``methods`` has no ``'exact'`` entry.
     """
-    import pandas as pd
-
     if "exact" not in methods:
         raise ValueError("methods: must include 'exact'")
     p = load_params(params)

@@ -64,13 +64,17 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+import pandas as pd
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
-from .inputs import InputError, RoadProfile, StationInputs, hill, initial_state, step_input
-from .model import OUTPUT_NAMES
-from .params import G, N_STATIONS, VehicleParams, load_params
-from .solver import OutputTable
+from ..inputs import InputError, RoadProfile, StationInputs, hill, initial_state, step_input
+from ..metrics import SETTLING_BAND
+from ..model import OUTPUT_NAMES
+from ..params import G, N_STATIONS, VehicleParams, load_params
+from ..pipeline import CaseResult, case_metrics, prepare_case
+from ..solver import OutputTable, default_t_end, simulate
+from .tables import MPH, TABLE3, table3_differences
 
 __all__ = ["GRAVITY_VARIANTS", "SPRING_FREE_LENGTH", "TRACK_FREE_LENGTH", "AmcpModel",
            "AmcpResponse", "simulate_amcp", "run_case", "compare_models", "table3_rebuild",
@@ -483,10 +487,6 @@ def run_case(kind: str, speed_kmh: float | None = None,
     trackmodel.pipeline.CaseResult
         With an :class:`AmcpResponse` as ``response``; ``frame()`` gives the time series.
     """
-    from .metrics import SETTLING_BAND
-    from .pipeline import CaseResult, case_metrics, prepare_case
-    from .solver import default_t_end
-
     band = SETTLING_BAND if settling_band is None else settling_band
     p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
     if road is not None:
@@ -541,10 +541,6 @@ def compare_models(p: "VehicleParams | str | None" = None, speeds_kmh: Sequence[
         ``|AMCP - TOSAN|`` on the grid over TOSAN's peak ``|y|``) [-].  With
         ``return_responses=True`` a tuple ``(table, Response, dict)``.
     """
-    import pandas as pd
-
-    from .solver import simulate
-
     p = load_params(p)
     road = hill() if road is None else road
     V = np.asarray(speeds_kmh, float) / 3.6
@@ -602,10 +598,6 @@ def table3_rebuild(p: "VehicleParams | str | None" = None,
         ``amcp_mps2`` [m/s^2], ``diff_pct`` [%], and for the article's two speeds
         ``article_tosan_mps2``, ``article_amcp_mps2`` [m/s^2] and ``article_diff_pct`` [%].
     """
-    import pandas as pd
-
-    from .article import MPH, TABLE3, table3_differences
-
     if speeds_kmh is None:
         speeds_kmh = (5 * MPH, 15 * MPH)
     df = compare_models(p, speeds_kmh, road, t_end, dt, gravity_variants=("correct",),

@@ -26,12 +26,13 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+import pandas as pd
 
-from .article import TABLE1
-from .inputs import RoadProfile
-from .metrics import settling_time
-from .params import VehicleParams
-from .solver import simulate
+from ..inputs import RoadProfile
+from ..metrics import settling_time
+from ..params import VehicleParams
+from ..solver import simulate
+from .tables import TABLE1
 
 __all__ = ["SettlingDefinition", "DEFINITIONS", "settling_table", "study", "verdict"]
 
@@ -117,8 +118,6 @@ def settling_table(p: VehicleParams, road: RoadProfile,
         (fitted lead-in: s for ``'time'``, m for ``'distance'``, else NaN), ``rms_error_s``,
         ``max_abs_error_s``, ``max_rel_error_pct`` against ``target``.
     """
-    import pandas as pd
-
     V = np.asarray(speeds_kmh, float) / 3.6
     target = np.asarray(target, float)
     sig = sorted({d.signal for d in definitions})
@@ -162,8 +161,6 @@ def study(sets: dict[str, tuple[VehicleParams, RoadProfile]], **kw):
         settling times [s], then the rows of :func:`settling_table` for each case, with a
         ``set`` column holding its label.
     """
-    import pandas as pd
-
     art = {"set": "article (Table 1)", "definition": "undefined"}
     art.update({f"T@{v:g}": t for v, t in zip(TABLE1.speeds_kmh, TABLE1.settling_s)})
     parts = [pd.DataFrame([art])]

@@ -25,7 +25,8 @@ name      meaning                         bounds and why
 
 ``J_o`` is *not* fitted: with the stations symmetric about the centroid and equal springs, the
 bounce of the hull is exactly decoupled from its pitch, so the hull's vertical acceleration does
-not depend on ``J_o`` at all (:func:`sensitivity` computes a zero column; it is not assumed).
+not depend on ``J_o`` at all (:func:`trackmodel.article.identify_checks.sensitivity` computes a
+zero column; it is not assumed).
 The fit is done in the logarithm of each value (scale-free steps), with residuals relative to the
 article's values, ``model / article - 1``.
 
@@ -42,24 +43,29 @@ layout is a candidate.  :func:`compare_candidates` fits all eight.
 from __future__ import annotations
 
 import math
+import tomllib
 from dataclasses import dataclass, field
+from importlib import resources
 from typing import Mapping, Sequence
 
 import numpy as np
+import pandas as pd
 from scipy.optimize import least_squares
 
-from .constants import ACCEL_LIMITS_G
-from .article import MPH, TABLE1, TABLE3
-from .inputs import RoadProfile, hill
-from .params import G, N_STATIONS, VehicleParams, reference_params
-from .solver import simulate
+from ..constants import ACCEL_LIMITS_G
+from ..inputs import RoadProfile, hill
+from ..metrics import critical_speed
+from ..params import G, N_STATIONS, VehicleParams, reference_params
+from ..solver import simulate
+from .tables import MPH, TABLE1, TABLE3, table_critical_speed
 
 __all__ = ["FIT_NAMES", "IDENTIFIABLE", "profile", "table3_error", "BOUNDS", "DAMPER_LAYOUTS",
            "GEOMETRIES",
            "SIGNS", "span", "params_from_values",
            "values_of", "candidate_road", "model_peaks", "FitResult", "fit_peaks",
-           "fit_table1", "compare_candidates", "sensitivity", "plausibility", "held_out_table3",
-           "critical_speed_check", "article_critical_speeds", "identified_toml"]
+           "fit_table1", "compare_candidates", "held_out_table3",
+           "critical_speed_check", "article_critical_speeds", "FITS", "fit_record",
+           "fitted_hill_kw", "identified_hill", "UNITS"]
 
 FIT_NAMES = ("M_o", "M_w", "K_w", "D_w", "span")
 """The quantities that may be fitted (see the module docstring)."""
@@ -94,7 +100,16 @@ GEOMETRIES = {"x3": {"x3": 0.375}, "beta45": {"beta_deg": 45.0}}
 SIGNS = ("up", "down")
 """Sign conventions of the article's reported acceleration."""
 
-_UNITS = {"M_o": "kg", "M_w": "kg", "K_w": "N/m", "D_w": "N s/m", "span": "m", "J_o": "kg m^2"}
+UNITS = {"M_o": "kg", "M_w": "kg", "K_w": "N/m", "D_w": "N s/m", "span": "m", "J_o": "kg m^2"}
+"""SI unit of each fitted quantity."""
+
+FITS = resources.files("trackmodel.data").joinpath("fits")
+"""Where the record of each shipped fitted set lives: ``data/fits/<set>.toml`` beside the set's
+``data/params/<set>.toml``, written with it by ``scripts/identify_parameters.py``.  A record
+holds ``set``, ``geometry`` (a key of :data:`GEOMETRIES`), ``sign``, ``dampers`` (a key of
+:data:`DAMPER_LAYOUTS`), ``fitted`` (the quantities fitted) and a table ``[hill]``: the keyword
+arguments of :func:`trackmodel.inputs.hill` for the reading of section 6's hill the set was
+fitted on (the data of the fit, so that no page repeats it by hand)."""
 
 
 def span(p: VehicleParams) -> float:
@@ -280,8 +295,6 @@ class FitResult:
 
     def frame(self):
         """Per-peak table: speed, extremum, article, model, residual [%]."""
-        import pandas as pd
-
         rows = []
         for j, v in enumerate(self.speeds_kmh):
             for r, lab in enumerate(("min", "max")):
@@ -493,8 +506,6 @@ def compare_candidates(n_starts: int = 2, dampers: Sequence[str] = tuple(DAMPER_
     (list of FitResult, pandas.DataFrame)
         The fits, best first (lowest rms), and their summary table.
     """
-    import pandas as pd
-
     fits = [fit_table1(g, s, n_starts=n_starts, dampers=d, **kw)
             for d in dampers for g in geometries for s in signs]
     fits.sort(key=lambda f: f.rms)
@@ -554,8 +565,6 @@ def profile(name: str, values: Sequence[float], geometry: str = "beta45", sign: 
     pandas.DataFrame
         ``name``, ``value``, ``rms_pct``, ``max_abs_pct`` and the refitted ``free`` values.
     """
-    import pandas as pd
-
     base = reference_params() if base is None else base
     rows = []
     for v in values:
@@ -564,118 +573,6 @@ def profile(name: str, values: Sequence[float], geometry: str = "beta45", sign: 
         rows.append({"name": name, "value": float(v), "rms_pct": 100 * f.rms,
                      "max_abs_pct": 100 * f.max_abs, **{n: f.values[n] for n in free}})
     return pd.DataFrame(rows)
-
-
-# -- sensitivity -------------------------------------------------------------------------------
-ELASTICITY_FLOOR = 1e-8
-"""Elasticities of smaller magnitude are zero in exact arithmetic: :func:`sensitivity` writes 0."""
-
-
-def sensitivity(p: VehicleParams, road: RoadProfile,
-                speeds_kmh: Sequence[float] = TABLE1.speeds_kmh, sign: str = "up",
-                names: Sequence[str] = ("M_o", "J_o", "M_w", "K_w", "D_w", "span"),
-                rel_step: float = 0.01, t_end: float = 3.0, dt: float = 2e-3):
-    """Elasticity of every extremum to every quantity, ``d ln|peak| / d ln(value)``.
-
-    Central differences at +-``rel_step`` (relative), all sets in one batched simulation.  An
-    elasticity of -1 means the peak is inversely proportional to the quantity; 0 means it does
-    not depend on it.
-
-    Parameters
-    ----------
-    p : VehicleParams
-        Parameter set (SI units).
-    road : RoadProfile
-        Road height over distance [m].
-    speeds_kmh : sequence of float
-        Speeds [km/h], > 0 (default Table 1's).
-    sign : {'up', 'down'}
-        Sign convention of the article's acceleration (:func:`model_peaks`; default ``'up'``).
-    names : sequence of str
-        Quantities to perturb, of :data:`FIT_NAMES` and ``J_o`` (default all six).
-    rel_step : float
-        Relative step [-], ``0 < rel_step < 1`` (default 0.01).
-    t_end, dt : float
-        Simulated time and output step [s] (defaults 3 s and 2 ms; extrema are exact
-        regardless of ``dt``).
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index ``'<min|max>@<speed> km/h'``, one column per quantity [-].
-    """
-    import pandas as pd
-
-    v0 = values_of(p, names)
-    sets = []
-    for n in names:
-        for f in (1 + rel_step, 1 - rel_step):
-            sets.append(params_from_values({n: v0[n] * f}, p))
-    m = model_peaks(sets, road, speeds_kmh, sign, t_end, dt)     # (2*len(names), 2, n_v)
-    out = {}
-    d = math.log((1 + rel_step) / (1 - rel_step))
-    for j, n in enumerate(names):
-        up, dn = np.abs(m[2 * j]), np.abs(m[2 * j + 1])
-        e = (np.log(up) - np.log(dn)).ravel() / d
-        out[n] = np.where(np.abs(e) < ELASTICITY_FLOOR, 0.0, e)
-    idx = [f"{lab}@{v:g} km/h" for lab in ("min", "max") for v in speeds_kmh]
-    return pd.DataFrame(out, index=idx)
-
-
-# -- plausibility -------------------------------------------------------------------------------
-def plausibility(p: VehicleParams):
-    """Derived physical quantities of a set beside the range expected for an 8 t class vehicle.
-
-    Parameters
-    ----------
-    p : VehicleParams
-        Parameter set (SI units).
-
-    Returns
-    -------
-    pandas.DataFrame
-        ``quantity``, ``value``, ``unit``, ``low``, ``high``, ``plausible`` and ``basis``.
-    """
-    import pandas as pd
-
-    from scipy.linalg import eigh
-
-    from .model import mass_damping_stiffness, static_equilibrium
-
-    M, C, K = mass_damping_stiffness(p)
-    f = np.sqrt(eigh(K, M, eigvals_only=True)) / (2 * math.pi)   # undamped, ascending
-    st = static_equilibrium(p)
-    Mw, Kw, Dw = p.M_w[0], p.K_w[0], p.D_w[0]
-    ks, ds = sum(p.k), sum(p.D)
-    kp = sum(k * l * l for k, l in zip(p.k, p.L))
-    dp = sum(d * l * l for d, l in zip(p.D, p.L))
-    rows = [
-        ("combat mass 2(M_o + 5 M_w)", 2 * (p.M_o + sum(p.M_w)) / 1000, "t", 7.0, 9.0,
-         "8 t class (FV101 Scorpion 7.9-8.1 t)"),
-        ("half sprung mass M_o", p.M_o, "kg", *BOUNDS["M_o"][:2], BOUNDS["M_o"][2]),
-        ("unsprung mass per station M_w", Mw, "kg", *BOUNDS["M_w"][:2], BOUNDS["M_w"][2]),
-        ("track stiffness K_w", Kw, "N/m", *BOUNDS["K_w"][:2], BOUNDS["K_w"][2]),
-        ("track damping D_w", Dw, "N s/m", *BOUNDS["D_w"][:2], BOUNDS["D_w"][2]),
-        ("first-to-last station", span(p), "m", *BOUNDS["span"][:2], BOUNDS["span"][2]),
-        ("pitch radius of gyration sqrt(J_o/M_o)", math.sqrt(p.J_o / p.M_o), "m", 1.0, 1.6,
-         "0.23-0.36 of a 4.4 m hull"),
-        ("lowest undamped ride frequency", f[0], "Hz", 0.8, 2.5,
-         "ride modes of tracked vehicles ~1-2 Hz"),
-        ("second undamped ride frequency", f[1], "Hz", 0.8, 2.5, "ride modes ~1-2 Hz"),
-        ("bounce damping ratio sum(D)/(2 sqrt(sum(k) M_o))", ds / (2 * math.sqrt(ks * p.M_o)),
-         "-", 0.1, 0.7, "ride damping of road vehicles ~0.2-0.5; 1 = critical"),
-        ("pitch damping ratio sum(D L^2)/(2 sqrt(sum(k L^2) J_o))",
-         dp / (2 * math.sqrt(kp * p.J_o)), "-", 0.1, 0.7, "as for bounce"),
-        ("wheel-hop frequency sqrt((K_w+k)/M_w)/2pi", math.sqrt((Kw + p.k[0]) / Mw) / (2 * math.pi),
-         "Hz", 10.0, 40.0, "road-wheel hop of tracked vehicles, ~10-30 Hz"),
-        ("track damping ratio D_w/(2 sqrt(K_w M_w))", Dw / (2 * math.sqrt(Kw * Mw)), "-", 0.02,
-         0.3, "rubber-padded track"),
-        ("static suspension sag", -float(st["q"][0]), "m", 0.03, 0.15,
-         "torsion-bar static deflection"),
-    ]
-    df = pd.DataFrame(rows, columns=["quantity", "value", "unit", "low", "high", "basis"])
-    df.insert(5, "plausible", (df["value"] >= df["low"]) & (df["value"] <= df["high"]))
-    return df
 
 
 # -- held-out predictions ------------------------------------------------------------------------
@@ -702,8 +599,6 @@ def held_out_table3(p: VehicleParams, road: RoadProfile, sign: str = "up",
     pandas.DataFrame
         ``label``, ``speed_kmh``, ``extremum``, ``article_mps2``, ``predicted_mps2``, ``error_pct``.
     """
-    import pandas as pd
-
     pairs = [("5 mph", 5 * MPH, 0), ("15 mph", 15 * MPH, 1), ("'10 km/h'", 10.0, 0),
              ("'25 km/h'", 25.0, 1)]
     m = model_peaks([p], road, [v for _, v, _ in pairs], sign, t_end, dt)[0]
@@ -731,10 +626,6 @@ def article_critical_speeds(limits_g: Sequence[float] = ACCEL_LIMITS_G):
         ``|max|``; :func:`trackmodel.article.table_critical_speed`), the interpolated speed
         [km/h] at which Table 1 reaches it.
     """
-    import pandas as pd
-
-    from .article import table_critical_speed
-
     rows = []
     for lg in limits_g:
         row = {"limit_g": lg, "limit_mps2": lg * G}
@@ -769,10 +660,6 @@ def critical_speed_check(sets: Mapping[str, tuple[VehicleParams, RoadProfile]],
     pandas.DataFrame
         ``case``, ``limit_g``, ``critical_speed_kmh`` (NaN if not reached), ``bracket_kmh``.
     """
-    import pandas as pd
-
-    from .metrics import critical_speed
-
     rows = []
     for lab, (p, road) in sets.items():
         for lg in limits_g:
@@ -785,120 +672,72 @@ def critical_speed_check(sets: Mapping[str, tuple[VehicleParams, RoadProfile]],
     return pd.DataFrame(rows)
 
 
-# -- the identified parameter file -------------------------------------------------------------
-def identified_toml(fit: FitResult, candidates=None, held_out=None, settling_note: str = "",
-                    extra_note: str = "",
-                    generator: str = "scripts/identify_parameters.py") -> str:
-    """Text of ``identified.toml``: the fitted set with its provenance as comments.
-
-    Every value is written with the statement that it is FITTED to Table 1, what was fitted, the
-    bounds, the candidate comparison and every residual.
+# -- the record of a shipped fit -------------------------------------------------------------------
+def fit_record(name: str = "identified") -> dict:
+    """The record of a shipped fitted set: what it was fitted on (:data:`FITS`).
 
     Parameters
     ----------
-    fit : FitResult
-        The chosen fit (:func:`fit_table1`).
-    candidates : sequence of FitResult, optional
-        All fits compared (:func:`compare_candidates`), listed with their Table 1 and held-out
-        Table 3 errors [%].
-    held_out : pandas.DataFrame, optional
-        The table of :func:`held_out_table3` for the chosen fit.
-    settling_note : str
-        Free text written as comment lines (e.g. the settling-time verdict); empty: none.
-    extra_note : str
-        Further free text written as comment lines; empty: none.
-    generator : str
-        Name of the script that writes the file, quoted in its header.
+    name : str
+        Name of a shipped fitted parameter set (default ``'identified'``).
 
     Returns
     -------
-    str
-        The TOML text (values in SI units, provenance in comments).
+    dict
+        ``set``, ``geometry``, ``sign``, ``dampers``, ``fitted`` and ``hill`` (keyword arguments
+        of :func:`trackmodel.inputs.hill`, lengths in m, angles in degrees).
+
+    Raises
+    ------
+    KeyError
+        If no record of that name ships.
     """
-    p = fit.params
-    ref = reference_params()
-    lines = [
-        '# trackride identified parameter set ("identified"): one side of the vehicle, SI units.',
-        "#",
-        "# FITTED, NOT MEASURED.  These values were fitted by bounded least squares to the eight",
-        "# hull-acceleration extrema of the article's Table 1 (hill at 10, 25, 30, 40 km/h).  They",
-        "# reproduce Table 1 only as well as the residuals below say; Table 1 is therefore not a",
-        "# prediction of this set.  Held out (not fitted): Table 3 and the settling times.",
-        f"# Generated by {generator} (trackmodel.identify); do not edit by hand.",
-        "#",
-        f"# Candidate used: hill geometry '{fit.geometry}' "
-        f"({GEOMETRIES[fit.geometry]}), sign convention '{fit.sign}', suspension dampers "
-        f"'{fit.dampers}' ({_DAMPER_TEXT.get(fit.dampers, '')}).",
-        "# Use this set with that hill geometry: trackmodel.inputs.hill("
-        + ", ".join(f"{k}={v}" for k, v in GEOMETRIES[fit.geometry].items()) + ").",
-        f"# Fitted quantities (one value for all stations): {', '.join(fit.free)}.",
-        "# Not fitted: k and the value of D (published by the article, section 4); J_o (the hull",
-        "# bounce of this symmetric layout does not depend on it: zero sensitivity), kept from the",
-        "# reference set.",
-        "# Bounds (physical, never widened to force agreement):",
-    ]
-    for n in fit.free:
-        lo, hi, why = BOUNDS[n]
-        flag = f"  <- at its {fit.at_bound[n]} bound" if fit.at_bound.get(n) else ""
-        lines.append(f"#   {n:5s} [{lo:g}, {hi:g}] {_UNITS[n]}: {why}{flag}")
-    lines += ["#", "# Residuals of the fit (model / article - 1):",
-              "#   speed km/h   extremum   article m/s^2   model m/s^2   residual"]
-    for j, v in enumerate(fit.speeds_kmh):
-        for r, lab in enumerate(("min", "max")):
-            lines.append(f"#   {v:10g}   {lab:8s}   {fit.target[r, j]:13.2f}   "
-                         f"{fit.model[r, j]:11.2f}   {100 * fit.residual[r, j]:+7.1f} %")
-    lines.append(f"#   rms {100 * fit.rms:.1f} %, largest {100 * fit.max_abs:.1f} %; "
-                 f"{int(np.count_nonzero(np.abs(fit.residual) <= 0.1))} of 8 within 10 %.")
-    if candidates is not None:
-        lines += ["#", "# Candidates compared: Table 1 fit rms / largest residual; held-out Table 3"
-                       " rms error (TOSAN row, 5 and 15 mph):"]
-        for f in candidates:
-            b = ", ".join(f"{n} at {f.at_bound[n]}" for n in f.free if f.at_bound[n])
-            t3 = table3_error(f)[0]
-            lines.append(f"#   {f.label:19s} fitting {'+'.join(f.free):22s} rms "
-                         f"{100 * f.rms:5.1f} %  max {100 * f.max_abs:5.1f} %  Table 3 {t3:5.1f} %"
-                         + (f"  ({b})" if b else ""))
-    if held_out is not None:
-        lines += ["#", "# Held-out prediction of Table 3's TOSAN row (not fitted):"]
-        for _, r in held_out.iterrows():
-            lines.append(f"#   {r['label']:10s} ({r['speed_kmh']:.2f} km/h) {r['extremum']}: "
-                         f"article {r['article_mps2']:.2f}, predicted {r['predicted_mps2']:.2f} "
-                         f"({r['error_pct']:+.1f} %)")
-    for note in (settling_note, extra_note):
-        if note:
-            lines += ["#"] + [f"# {s}" for s in note.splitlines()]
-    def how(n: str, what: str) -> str:
-        if n in fit.free:
-            return f"# {what}: FITTED (bounds above)."
-        return f"# {what}: NOT fitted; the reference value (see reference.toml)."
-
-    lines += ["", how("M_o", "Half sprung mass [kg]") + f" Reference: {ref.M_o:g}.",
-              f"M_o = {p.M_o:.6g}", "",
-              "# Half pitch inertia [kg m^2]: NOT fitted (no sensitivity); the reference value.",
-              f"J_o = {p.J_o:.6g}", "",
-              how("M_w", "Unsprung mass per station [kg], equal at every station"),
-              f"M_w = {_tlist(p.M_w)}", "",
-              how("K_w", "Track/tyre stiffness per station [N/m], equal at every station")
-              + f" Reference: {ref.K_w[0]:g}.",
-              f"K_w = {_tlist(p.K_w)}", "",
-              how("D_w", "Track/tyre damping per station [N s/m], equal at every station"),
-              f"D_w = {_tlist(p.D_w)}", "",
-              "# Suspension stiffness: the article (section 4), as in the reference.",
-              f"k = {_tlist(p.k)}", "",
-              "# Suspension damping: the article's 20 kN.s/m (section 4); its LAYOUT is a candidate"
-              " of the fit",
-              f"# (chosen: '{fit.dampers}', {_DAMPER_TEXT.get(fit.dampers, '')}).",
-              f"D = {_tlist(p.D)}", "",
-              how("span", f"Station positions [m], equally spaced about the centroid, "
-                          f"{span(p):.4g} m first to last"),
-              f"L = {_tlist(p.L)}", ""]
-    return "\n".join(lines)
+    res = FITS.joinpath(f"{name}.toml")
+    if not res.is_file():
+        have = sorted(f.name[:-5] for f in FITS.iterdir() if f.name.endswith(".toml"))
+        raise KeyError(f"fit: no record of a fitted set named {name!r}; available: "
+                       + ", ".join(have))
+    return tomllib.loads(res.read_text(encoding="utf-8"))
 
 
-_DAMPER_TEXT = {"1+5": "stations 1 and 5 only, as eqs. 1-2 and 6-14 print",
-                "all": "every station, as section 4 and eq. 3 state; eqs. 1-2 and 6-14 print "
-                       "stations 1 and 5 only"}
+def fitted_hill_kw(name: str = "identified") -> dict[str, float]:
+    """Keyword arguments of :func:`trackmodel.inputs.hill` for the hill a set was fitted on.
+
+    Parameters
+    ----------
+    name : str
+        Name of a shipped fitted parameter set (default ``'identified'``).
+
+    Returns
+    -------
+    dict of str to float
+        E.g. ``{'beta_deg': 45.0}`` (lengths in m, angles in degrees), from :func:`fit_record`.
+    """
+    return dict(fit_record(name)["hill"])
 
 
-def _tlist(v) -> str:
-    return "[" + ", ".join(f"{x:.6g}" for x in v) + "]"
+def identified_hill(name: str = "identified") -> RoadProfile:
+    """The hill a shipped fitted set was fitted on, to run that set on.
+
+    Parameters
+    ----------
+    name : str
+        Name of a shipped fitted parameter set (default ``'identified'``).
+
+    Returns
+    -------
+    RoadProfile
+        :func:`trackmodel.inputs.hill` with :func:`fitted_hill_kw`, heights and distances [m].
+    """
+    return hill(**fitted_hill_kw(name))
+
+
+def __getattr__(name: str):
+    # sensitivity and plausibility moved to identify_checks, which imports this module: resolved
+    # on first use (an import here at the top would be a cycle), so ``identify.sensitivity``
+    # keeps working.
+    if name in ("sensitivity", "plausibility", "ELASTICITY_FLOOR"):
+        from . import identify_checks
+
+        return getattr(identify_checks, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
