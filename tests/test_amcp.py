@@ -1,8 +1,8 @@
-"""The AMCP-style reference model (trackmodel.amcp) against the linear model and physics."""
+"""The AMCP-style reference model (trackmodel.article.amcp) against the linear model and physics."""
 import numpy as np
 import pytest
 
-from trackmodel import amcp
+from trackmodel.article import amcp
 from trackmodel.inputs import hill, step_input
 from trackmodel.model import static_equilibrium
 from trackmodel.params import G, reference_params

@@ -1,4 +1,4 @@
-"""The article's data and its literal printed models (trackmodel.article).
+"""The article's data and its literal printed models (trackmodel.article: tables and printed).
 
 Expected values come from the printed tables (transcribed independently here), from hand
 arithmetic, or from physics (an isolated wheel with a negative spring), never from the code.
@@ -247,3 +247,22 @@ def test_bad_errata_rejected(ref):
         ar.printed_state_space(ref, "a", errata=("eq3_Kw_sign",))
     with pytest.raises(ValueError, match="variant"):
         ar.printed_state_space(ref, "c")
+
+
+def test_former_module_paths_import_the_moved_modules():
+    # the article's studies moved into trackmodel.article (issue 13); the old paths are the same
+    # module objects, and the article's names are still reachable from trackmodel.article
+    import importlib
+
+    import trackmodel.article.printed
+    import trackmodel.article.tables
+    for old in ("amcp", "identify", "identify_intervals", "settling_study", "numerics"):
+        assert importlib.import_module(f"trackmodel.{old}") is importlib.import_module(
+            f"trackmodel.article.{old}")
+    from trackmodel import amcp, identify
+    assert amcp.__name__ == "trackmodel.article.amcp"
+    assert identify.__name__ == "trackmodel.article.identify"
+    assert ar.TABLE1 is trackmodel.article.tables.TABLE1
+    assert ar.printed_state_space is trackmodel.article.printed.printed_state_space
+    for name in ar.__all__:
+        assert hasattr(ar, name), name

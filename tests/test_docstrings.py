@@ -23,17 +23,20 @@ from numpydoc.docscrape import NumpyDocString
 MODULES = [
     "trackmodel.comfort",
     "trackmodel.roughness",
-    "trackmodel.settling_study",
-    "trackmodel.amcp",
-    "trackmodel.article",
-    "trackmodel.identify",
+    "trackmodel.article.settling_study",
+    "trackmodel.article.amcp",
+    "trackmodel.article.tables",
+    "trackmodel.article.printed",
+    "trackmodel.article.errata",
+    "trackmodel.article.identify",
+    "trackmodel.article.identify_checks",
     "trackmodel.frequency",
     "trackmodel.model",
     "trackmodel.metrics",
     "trackmodel.reporting",
     "trackmodel.uncertainty",
-    "trackmodel.identify_intervals",
-    "trackmodel.numerics",
+    "trackmodel.article.identify_intervals",
+    "trackmodel.article.numerics",
 ]
 """Modules whose public functions (``__all__``) must pass :func:`docstring_problems`."""
 

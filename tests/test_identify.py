@@ -1,9 +1,15 @@
-"""Identification (trackmodel.identify): the fit recovers known parameters from synthetic peaks."""
+"""Identification (trackmodel.article.identify): the fit recovers known parameters from synthetic
+peaks; the shipped fit's record names the hill the set reproduces its residuals on."""
+from importlib import resources
+
 import numpy as np
 import pytest
 
-from trackmodel import identify as idf
-from trackmodel.params import reference_params
+from trackmodel.article import TABLE1
+from trackmodel.article import identify as idf
+from trackmodel.article import identify_checks as checks
+from trackmodel.inputs import hill
+from trackmodel.params import load_params, reference_params
 
 
 @pytest.fixture(scope="module")
@@ -54,11 +60,11 @@ def test_bounds_are_respected(road):
 def test_jo_does_not_affect_bounce_of_a_symmetric_vehicle(road):
     # physics: symmetric stations and springs decouple bounce from pitch exactly
     ref = reference_params()
-    s = idf.sensitivity(ref, road, speeds_kmh=(10.0, 40.0), names=("J_o", "M_o"))
+    s = checks.sensitivity(ref, road, speeds_kmh=(10.0, 40.0), names=("J_o", "M_o"))
     assert np.abs(s["J_o"]).max() < 1e-6
     assert np.all(s["M_o"] < -0.5)             # a heavier hull accelerates less
     off = ref.replace(L=[x + 0.3 for x in ref.L])
-    s2 = idf.sensitivity(off, road, speeds_kmh=(10.0, 40.0), names=("J_o",))
+    s2 = checks.sensitivity(off, road, speeds_kmh=(10.0, 40.0), names=("J_o",))
     assert np.abs(s2["J_o"]).max() > 1e-3      # coupled once the centroid is off-centre
 
 
@@ -72,15 +78,11 @@ def test_params_from_values():
 
 
 def test_identified_set_is_marked_fitted_and_reproduces_its_residuals():
-    from importlib import resources
-
-    from trackmodel.article import TABLE1
-    from trackmodel.params import load_params
-
     text = resources.files("trackmodel.data.params").joinpath("identified.toml").read_text()
     assert "FITTED" in text and "Table 1" in text
     p = load_params("identified")
-    m = idf.model_peaks([p], idf.candidate_road("beta45"), TABLE1.speeds_kmh)[0]
+    # on the hill its fit record names (data, not repeated here)
+    m = idf.model_peaks([p], idf.identified_hill(), TABLE1.speeds_kmh)[0]
     res = m / np.array([TABLE1.accel_min, TABLE1.accel_max]) - 1
     # the residual lines written in the file (rounded to 0.1 %) are those of the set itself
     for r in res.T.ravel():
@@ -93,3 +95,32 @@ def test_damper_layout_candidate_replaces_only_the_layout():
     assert f.params.k == reference_params().k
     g = idf.fit_table1("beta45", "up", free=("M_o",), dampers="1+5", n_starts=1)
     assert g.params.D == (20e3, 0.0, 0.0, 0.0, 20e3)
+
+
+def test_fit_record_of_the_identified_set():
+    rec = idf.fit_record("identified")
+    assert rec["set"] == "identified"
+    assert rec["geometry"] in idf.GEOMETRIES and rec["sign"] in idf.SIGNS
+    assert rec["dampers"] in idf.DAMPER_LAYOUTS
+    assert tuple(rec["fitted"]) == idf.IDENTIFIABLE
+    # the record's hill is the candidate geometry it names, and the damper layout is the set's
+    assert idf.fitted_hill_kw() == idf.GEOMETRIES[rec["geometry"]]
+    assert load_params("identified").D == idf.DAMPER_LAYOUTS[rec["dampers"]]
+    # the hill named in the set's own provenance comment (written by the same fit)
+    text = resources.files("trackmodel.data.params").joinpath("identified.toml").read_text()
+    kw = ", ".join(f"{k}={v}" for k, v in idf.fitted_hill_kw().items())
+    assert f"trackmodel.inputs.hill({kw})" in text
+    road, expected = idf.identified_hill(), hill(**idf.fitted_hill_kw())
+    assert np.array_equal(road.x, expected.x) and np.array_equal(road.z, expected.z)
+
+
+def test_fit_record_unknown_name():
+    with pytest.raises(KeyError, match="available: identified"):
+        idf.fit_record("nonesuch")
+
+
+def test_moved_checks_still_reachable_from_identify():
+    # sensitivity and plausibility moved to identify_checks; the old attribute path still works
+    assert idf.sensitivity is checks.sensitivity and idf.plausibility is checks.plausibility
+    with pytest.raises(AttributeError):
+        idf.no_such_name

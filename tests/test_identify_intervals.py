@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from trackmodel import identify as idf
-from trackmodel import identify_intervals as ii
+from trackmodel.article import identify as idf
+from trackmodel.article import identify_intervals as ii
 from trackmodel.article import TABLE1
 
 

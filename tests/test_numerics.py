@@ -1,10 +1,10 @@
-"""The article's probable numerics (trackmodel.numerics): invariants and convergence orders."""
+"""The article's probable numerics (trackmodel.article.numerics): invariants and convergence orders."""
 import numpy as np
 import pytest
 
 from trackmodel import hill, reference_params
 from trackmodel.article import TABLE3
-from trackmodel.numerics import article_numerics, peaks_by_method
+from trackmodel.article.numerics import article_numerics, peaks_by_method
 
 
 def test_samples_never_exceed_the_exact_peak_and_zoh_converges():
