@@ -575,7 +575,7 @@ def table3_rebuild(p: "VehicleParams | str | None" = None,
 
     ``speeds_kmh`` default: 5 and 15 mph (8.05 and 24.14 km/h).  Differences are
     ``100 |AMCP - TOSAN| / |TOSAN|``; the article's are taken from
-    :func:`trackmodel.article.table3_differences` (computed from its own printed extrema, which
+    :func:`trackmodel.article.tables.table3_differences` (computed from its own printed extrema, which
     is how its scrambled difference columns are resolved).
 
     Parameters

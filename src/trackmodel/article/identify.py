@@ -623,7 +623,7 @@ def article_critical_speeds(limits_g: Sequence[float] = ACCEL_LIMITS_G):
     -------
     pandas.DataFrame
         For each limit [g] and magnitude (``peak`` = ``max(|min|, |max|)``, ``|min|``,
-        ``|max|``; :func:`trackmodel.article.table_critical_speed`), the interpolated speed
+        ``|max|``; :func:`trackmodel.article.tables.table_critical_speed`), the interpolated speed
         [km/h] at which Table 1 reaches it.
     """
     rows = []

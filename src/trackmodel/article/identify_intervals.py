@@ -1,6 +1,6 @@
 r"""Identification from Table 1 as a statistical problem: error model, intervals, model selection.
 
-:mod:`trackmodel.identify` fits the unpublished parameters to Table 1's eight hull-acceleration
+:mod:`trackmodel.article.identify` fits the unpublished parameters to Table 1's eight hull-acceleration
 extrema by bounded least squares.  This module states what that fit means statistically and what
 the eight numbers can and cannot decide.
 
@@ -19,7 +19,7 @@ so least squares is maximum likelihood, and every comparison below is a function
 Bounds
 ------
 The fitted quantities are bounded by the ranges of the priors (``data/priors/reference.toml``,
-:func:`trackmodel.uncertainty.load_priors`), which are those of :data:`trackmodel.identify.BOUNDS`.
+:func:`trackmodel.uncertainty.load_priors`), which are those of :data:`trackmodel.article.identify.BOUNDS`.
 
 Intervals
 ---------
@@ -33,11 +33,11 @@ J)^-1`` in the logarithm of each value) is given for every candidate as a cheape
 
 Model selection
 ---------------
-Across the candidate readings that :mod:`trackmodel.identify` enumerates (hill geometry, sign
+Across the candidate readings that :mod:`trackmodel.article.identify` enumerates (hill geometry, sign
 convention, damper layout) and the number of fitted quantities, :func:`selection_table` gives
 AIC, the small-sample AICc, BIC (``k`` = fitted quantities + 1 for ``sigma``), the Akaike weights
 from AICc, the held-out Table 3 error and the plausibility checks of
-:func:`trackmodel.identify.plausibility`.  A contact model (wheels leaving the ground) is not a
+:func:`trackmodel.article.identify_checks.plausibility`.  A contact model (wheels leaving the ground) is not a
 candidate yet: it does not exist in the library.
 """
 from __future__ import annotations
@@ -68,7 +68,7 @@ def prior_bounds() -> dict[str, tuple[float, float, str]]:
     Returns
     -------
     dict of str to (float, float, str)
-        For each quantity of :data:`trackmodel.identify.BOUNDS`: ``(low, high, reason)`` in SI
+        For each quantity of :data:`trackmodel.article.identify.BOUNDS`: ``(low, high, reason)`` in SI
         units (``M_o``, ``M_w`` [kg], ``K_w`` [N/m], ``D_w`` [N s/m], ``span`` [m]), the range of
         the prior factor of the same name where there is one (the reason then starts with
         ``'prior range: '``), else that of ``BOUNDS``.
@@ -104,7 +104,7 @@ def information_criteria(fit: "idf.FitResult") -> dict:
 
     Parameters
     ----------
-    fit : trackmodel.identify.FitResult
+    fit : trackmodel.article.identify.FitResult
         A fit (its relative residuals and its fitted quantities are used).
 
     Returns
@@ -132,9 +132,9 @@ def wald_intervals(fit: "idf.FitResult", level_chi2: float = CHI2_95, h: float =
 
     Parameters
     ----------
-    fit : trackmodel.identify.FitResult
-        A fit of Table 1 (:func:`trackmodel.identify.fit_peaks`); its ``geometry`` must be a
-        key of :data:`trackmodel.identify.GEOMETRIES`.
+    fit : trackmodel.article.identify.FitResult
+        A fit of Table 1 (:func:`trackmodel.article.identify.fit_peaks`); its ``geometry`` must be a
+        key of :data:`trackmodel.article.identify.GEOMETRIES`.
     level_chi2 : float
         Chi-square (1 degree of freedom) quantile of the level [-], > 0; ``z =
         sqrt(level_chi2)`` (default :data:`CHI2_95`: z = 1.96, 95 %).
@@ -178,9 +178,9 @@ def profile_interval(fit: "idf.FitResult", name: str, n_grid: int = 7,
 
     Parameters
     ----------
-    fit : trackmodel.identify.FitResult
-        A fit of Table 1 (:func:`trackmodel.identify.fit_peaks`), taken as the minimum of the
-        RSS; its ``geometry`` must be a key of :data:`trackmodel.identify.GEOMETRIES`.
+    fit : trackmodel.article.identify.FitResult
+        A fit of Table 1 (:func:`trackmodel.article.identify.fit_peaks`), taken as the minimum of the
+        RSS; its ``geometry`` must be a key of :data:`trackmodel.article.identify.GEOMETRIES`.
     name : str
         The quantity to profile, one of ``fit.free`` and a key of ``bounds``.
     n_grid : int
@@ -243,7 +243,7 @@ def near_bound(fit: "idf.FitResult", rel: float = 0.01, bounds: dict | None = No
 
     Parameters
     ----------
-    fit : trackmodel.identify.FitResult
+    fit : trackmodel.article.identify.FitResult
         A fit (its fitted quantities and their values are used).
     rel : float
         Relative distance ``|value/bound - 1|`` counted as near [-], >= 0 (default 0.01, 1 %).
@@ -270,7 +270,7 @@ def near_bound(fit: "idf.FitResult", rel: float = 0.01, bounds: dict | None = No
 
 def implausible(p) -> list[str]:
     """The derived quantities of a set outside their expected range
-    (:func:`trackmodel.identify.plausibility`), as short strings ``'quantity = value'``.
+    (:func:`trackmodel.article.identify_checks.plausibility`), as short strings ``'quantity = value'``.
 
     Parameters
     ----------
@@ -294,9 +294,9 @@ def selection_table(fits: Sequence["idf.FitResult"], with_wald: bool = True):
 
     Parameters
     ----------
-    fits : sequence of trackmodel.identify.FitResult
+    fits : sequence of trackmodel.article.identify.FitResult
         The fitted candidates (fits of the same Table 1 data; each ``geometry`` a key of
-        :data:`trackmodel.identify.GEOMETRIES`), at least one.
+        :data:`trackmodel.article.identify.GEOMETRIES`), at least one.
     with_wald : bool
         Add each fitted quantity's Wald interval (:func:`wald_intervals`, one batched run per
         fit; default True).
