@@ -3,6 +3,7 @@
 Expected values come from the printed tables (transcribed independently here), from hand
 arithmetic, or from physics (an isolated wheel with a negative spring), never from the code.
 """
+import importlib
 import math
 
 import numpy as np
@@ -10,6 +11,7 @@ import pytest
 from scipy.linalg import expm
 
 from trackmodel import article as ar
+from trackmodel.article import printed, tables
 from trackmodel.inputs import hill
 from trackmodel.model import mass_damping_stiffness, state_space
 from trackmodel.params import reference_params
@@ -252,17 +254,14 @@ def test_bad_errata_rejected(ref):
 def test_former_module_paths_import_the_moved_modules():
     # the article's studies moved into trackmodel.article (issue 13); the old paths are the same
     # module objects, and the article's names are still reachable from trackmodel.article
-    import importlib
-
-    import trackmodel.article.printed
-    import trackmodel.article.tables
     for old in ("amcp", "identify", "identify_intervals", "settling_study", "numerics"):
-        assert importlib.import_module(f"trackmodel.{old}") is importlib.import_module(
-            f"trackmodel.article.{old}")
+        mod = importlib.import_module(f"trackmodel.{old}")
+        assert mod is importlib.import_module(f"trackmodel.article.{old}")
+        assert mod.__spec__.name == f"trackmodel.article.{old}"   # its own spec, kept
     from trackmodel import amcp, identify
     assert amcp.__name__ == "trackmodel.article.amcp"
     assert identify.__name__ == "trackmodel.article.identify"
-    assert ar.TABLE1 is trackmodel.article.tables.TABLE1
-    assert ar.printed_state_space is trackmodel.article.printed.printed_state_space
+    assert ar.TABLE1 is tables.TABLE1
+    assert ar.printed_state_space is printed.printed_state_space
     for name in ar.__all__:
         assert hasattr(ar, name), name

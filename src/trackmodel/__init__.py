@@ -96,10 +96,14 @@ class _MovedModuleFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         return importlib.util.spec_from_loader(fullname, self)
 
     def create_module(self, spec):
-        return importlib.import_module(_MOVED[spec.name])
+        module = importlib.import_module(_MOVED[spec.name])
+        spec.loader_state = module.__spec__   # its own spec, which the import system replaces
+        return module
 
     def exec_module(self, module):
-        pass   # already executed under its new name
+        # already executed under its new name; give it back its own __spec__ (relative imports
+        # in it check __spec__.parent against __package__)
+        module.__spec__ = module.__spec__.loader_state
 
 
 if not any(isinstance(f, _MovedModuleFinder) for f in sys.meta_path):
