@@ -1224,7 +1224,8 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
     L : sequence of 5 float, optional
         Station positions [m], forward positive, for a road profile.
     t_end : float, optional
-        Simulated time [s] (default :func:`default_t_end`).
+        Simulated time [s], >= ``dt`` (default :func:`default_t_end`: for a road profile long
+        enough for every station to cross it and settle, else 6 s).
     dt : float
         Output step [s] (default 1 ms).
     t0 : float
@@ -1261,6 +1262,8 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
         if speed_mps is None or L is None:
             raise InputError("speed, L: required for a road profile")
         speed = float(speed_mps)
+        if t_end is None:
+            t_end = default_t_end(road, np.array([speed]), (L[0], L[-1]), t0)
         road = road.at_speed(speed, L, t0)
     elif road is not None and not isinstance(road, StationInputs):
         raise InputError(f"road: expected a RoadProfile, StationInputs or None, got {type(road)}")
@@ -1268,9 +1271,9 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
         t_end = default_t_end(None, None, ())
     if not (math.isfinite(dt) and dt > 0):
         raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
-    n_t = int(np.rint(t_end / dt)) + 1
-    if not (math.isfinite(t_end) and n_t >= 2):
+    if not (math.isfinite(t_end) and t_end >= dt):
         raise SolverError(f"t_end: got {t_end!r} s; allowed: finite and >= one step dt={dt!r} s")
+    n_t = int(np.rint(t_end / dt)) + 1
     if x0 is not None:
         x0 = np.asarray(x0, float)
         if x0.shape != (nx,):
