@@ -137,7 +137,8 @@ def test_cli_quantiles_and_recomputable_rows(tmp_path, capsys):
 @pytest.mark.parametrize("argv, field", [
     (["--samples", "0"], "--samples"), (["--seed", "-1"], "--seed"),
     (["--samples-out", "x.txt"], "--samples-out"), (["--priors", "nope"], "priors"),
-    (["--samples", "abc"], "--samples")])
+    (["--samples", "abc"], "--samples"), (["--contact", "elastic"], "--contact"),
+    (["--envelope", "0.3", "--bridging", "1"], "--bridging")])
 def test_cli_bad_input_one_line_exit_2(tmp_path, capsys, argv, field, monkeypatch):
     from trackmodel.cli import main
 
@@ -174,3 +175,27 @@ def test_param_columns_are_the_params_json_keys_per_station():
     assert uq.param_columns() == want
     row = uq._param_row(reference_params())
     assert uq.params_from_row(row) == reference_params()
+
+
+# -- the contact model ------------------------------------------------------------------------
+def test_contact_model_computes_peaks_and_critical_speeds_only():
+    s = uq.UQSettings(model="unilateral")
+    assert "lift_off_kmh" not in s.names and "ride_limited_kmh" not in s.names
+    assert [k for k in s.names if k.startswith("critical")] == [
+        "critical_speed_3p2g_kmh", "critical_speed_4g_kmh"]
+    assert uq.UQSettings().names == uq.quantity_names()
+
+
+def test_contact_model_peaks_are_the_contact_solvers(priors):
+    """Two draws at two speeds in one batch: each case's peaks are those of a separate
+    contact.simulate_contact run of that set and speed alone (the exact solution on the grid
+    does not depend on the batch), over the hill pages' default length."""
+    from trackmodel.contact import simulate_contact
+
+    ps = priors.to_params(priors.sample(2, np.random.default_rng(3)))
+    V = np.array([25.0, 40.0]) / 3.6
+    got = uq.ContactModel().hull_peaks([ps[0], ps[1], ps[0]], hill(), V[[0, 0, 1]],
+                                       uq.UQSettings(model="unilateral"))
+    for (p, v), row in zip(((ps[0], V[0]), (ps[1], V[0]), (ps[0], V[1])), got):
+        y = simulate_contact(p, hill(), [v], outputs=["y_o_ddot"]).y[0, :, 0]
+        np.testing.assert_allclose(row, [y.min(), y.max()], rtol=1e-9)

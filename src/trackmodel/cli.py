@@ -8,11 +8,12 @@
                    [--out DIR] [--json]
     trackmodel critical-speed {hill,terrain} [--limit-g 3.2] [--params FILE|NAME] [--json]
     trackmodel uncertainty hill [--samples N] [--seed S] [--workers W] [--json]
-                   [--samples-out FILE.csv]
+                   [--samples-out FILE.csv] [--contact linear|unilateral]
+                   [--envelope R | --bridging SPAN]
     trackmodel sweep {hill,terrain} --speed-min KMH --speed-max KMH --n N --out CSV
                      [--params FILE|NAME] [--terrain CSV] [--workers N] [--scheduler ADDR]
 
-    run and critical-speed over hill/terrain also take
+    run, critical-speed and sweep over hill/terrain (and uncertainty) also take
         [--contact linear|unilateral] [--envelope R | --bridging SPAN]
     (the contact model of trackmodel.contact; what the wheels roll on, trackmodel.inputs).
 
@@ -136,6 +137,7 @@ def _build_parser() -> argparse.ArgumentParser:
     pu.add_argument("--samples-out", default=None,
                     help="write every sample's parameters and results to this CSV")
     pu.add_argument("--json", action="store_true", help="print the quantiles as JSON")
+    _contact_options(pu)
 
     ps = sub.add_parser("sweep", help="exact hull-acceleration extrema and contact margins over "
                                       "many speeds, one CSV row per speed")
@@ -266,14 +268,18 @@ def _cmd_uncertainty(a) -> int:
         priors = uq.load_priors(a.priors)
     except uq.PriorError as exc:
         raise InputError(str(exc)) from None
-    from .parallel import run_chunks
+    # chunks of a fixed size: the engine (in-process, LocalCluster, a scheduler) changes the
+    # time, never a bit of the result
+    map_fn = uq.chunk_map(a.workers, a.scheduler)
+    from .inputs import hill, wheel_path
 
-    def map_fn(func, chunks):
-        # chunks of a fixed size: the engine (in-process, LocalCluster, a scheduler) changes the
-        # time, never a bit of the result
-        return run_chunks(func, list(chunks), workers=a.workers, scheduler=a.scheduler)
-
-    mc = uq.monte_carlo(a.samples, a.seed, priors, map_fn=map_fn)
+    # the contact model (--contact unilateral) computes the peaks and the critical speeds only
+    # (trackmodel.uncertainty.ContactModel says why); one sample per chunk, as it is slow
+    road = wheel_path(hill(), a.envelope, a.bridging,
+                      max_span_m=priors.base.L[0] - priors.base.L[-1])
+    settings = uq.UQSettings(road=road, model=a.contact)
+    chunk = 1 if a.contact == "unilateral" else 100
+    mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn, chunk_size=chunk)
     tab = uq.quantile_table(mc.results)
     if out is not None:
         atomic_write_text(out, mc.frame().to_csv(index=False, float_format="%.17g",
@@ -283,7 +289,9 @@ def _cmd_uncertainty(a) -> int:
         return None if math.isnan(x) else ("inf" if math.isinf(x) else x)
 
     d = {"kind": a.kind, "samples": a.samples, "seed": a.seed, "priors": priors.name,
-         "model": mc.settings.model, "elapsed_s": round(mc.elapsed_s, 3),
+         "model": mc.settings.model, "contact": a.contact,
+         "wheel_path": road.meta.get("wheel_path", {}).get("kind", "point"),
+         "elapsed_s": round(mc.elapsed_s, 3),
          "units": "hull_accel_*: m/s^2; *_kmh: km/h; 'inf': limit not reached on the grid",
          "quantiles": {k: {"q5": num(r["q5"]), "q50": num(r["q50"]), "q95": num(r["q95"]),
                            "n_not_reached": int(r["n_not_reached"])}

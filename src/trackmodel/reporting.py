@@ -21,7 +21,10 @@ import numpy as np
 import pandas as pd
 
 __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text",
-           "reproduced", "size_word", "limit_word", "compare_printed", "speed_text"]
+           "reproduced", "size_word", "limit_word", "compare_printed", "speed_text",
+           "diffs_of", "model_gap", "crit_text", "change_range", "steps_along", "holds_word",
+           "reproduced_verdict", "safe_word", "interval_text", "claim_verdict", "position_word",
+           "kmh_text", "quantity_text", "interval_brackets", "last_doubling_change"]
 
 REPRODUCED_PCT = 10.0
 """Largest magnitude of a relative difference [%] for which the book calls a printed number
@@ -254,3 +257,302 @@ def compare_printed(runs: Sequence[Mapping], printed: Mapping[float, Mapping[str
                          "ours": r[key], "difference [%]": pct_diff(r[key], a),
                          "a wheel lifts off (ours)": "yes" if r["contact"]["lift_off"] else "no"})
     return pd.DataFrame(rows).set_index(["speed [km/h]", "quantity"])
+
+
+# -- helpers of the results and uncertainty pages -------------------------------------------
+def diffs_of(table: pd.DataFrame, prefix: str) -> pd.Series:
+    """The ``difference [%]`` of the rows of a :func:`compare_printed` table whose quantity
+    starts with ``prefix`` (e.g. ``'max'``, ``'min'``, ``'settling'``).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        As :func:`compare_printed` returns: index levels ``speed [km/h]`` and ``quantity``, a
+        column ``difference [%]``.
+    prefix : str
+        Start of the quantity label.
+
+    Returns
+    -------
+    pandas.Series
+        The matching differences [%], indexed as ``table``.
+    """
+    q = table.index.get_level_values("quantity")
+    return table["difference [%]"][q.str.startswith(prefix)]
+
+
+def model_gap(src: Mapping, speeds_mph: Sequence[float]) -> pd.DataFrame:
+    """``|AMCP - TOSAN| / |TOSAN|`` [%] for the min and max hull acceleration at each speed.
+
+    Parameters
+    ----------
+    src : mapping
+        ``src[model][mph] = (min, max)`` [m/s^2] for ``model`` in ``'TOSAN'``, ``'AMCP'``.
+    speeds_mph : sequence of float
+        The speeds [mph], the columns of the result.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``'min [%]'``, ``'max [%]'``; one column ``'<v> mph'`` per speed; values [%].
+    """
+    gap = {f"{mph:g} mph": {q: abs(pct_diff(src["AMCP"][mph][i], src["TOSAN"][mph][i]))
+                            for i, q in enumerate(("min [%]", "max [%]"))}
+           for mph in speeds_mph}
+    return pd.DataFrame(gap)
+
+
+def crit_text(c: Mapping, v_max_kmh: float) -> str:
+    """``'at 23.6 km/h'`` or ``'nowhere up to 150 km/h'`` for a critical speed.
+
+    Parameters
+    ----------
+    c : mapping
+        :meth:`trackmodel.metrics.CriticalSpeed.to_dict`: ``found`` (bool) and
+        ``critical_speed_kmh`` [km/h].
+    v_max_kmh : float
+        Top of the searched speeds [km/h].
+
+    Returns
+    -------
+    str
+    """
+    return (f"at {c['critical_speed_kmh']:.1f} km/h" if c["found"]
+            else f"nowhere up to {v_max_kmh:g} km/h")
+
+
+def change_range(table: pd.DataFrame, col: str, variant: str, ref: str = "linear") -> str:
+    """Range of the relative change [%] of a column from model ``ref`` to ``variant``, over the
+    speeds of ``table`` (:func:`pct_range` of ``pct_diff(variant, ref)`` per speed).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Indexed by (speed [km/h], model), with column ``col`` (any unit).
+    col : str
+        The column compared.
+    variant, ref : str
+        Model names of the index's second level.
+
+    Returns
+    -------
+    str
+        As :func:`pct_range`, e.g. ``'-52.3 to -6.1 %'``.
+    """
+    h = table[col]
+    return pct_range([pct_diff(h[(v, variant)], h[(v, ref)])
+                      for v in h.index.get_level_values(0).unique()])
+
+
+def steps_along(runs: Sequence[Mapping], key: str) -> np.ndarray:
+    """Differences of ``key`` between consecutive runs (sorted by speed), in ``key``'s unit.
+
+    Parameters
+    ----------
+    runs : sequence of mapping
+        Saved run metrics, sorted by speed.
+    key : str
+        A numeric key of every run.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(runs) - 1,)
+    """
+    return np.diff([r[key] for r in runs])
+
+
+def holds_word(flag: bool) -> str:
+    """``'holds'`` or ``'does **not** hold'``."""
+    return "holds" if flag else "does **not** hold"
+
+
+def reproduced_verdict(values_pct: Iterable[float], what: str) -> str:
+    """``'yes, within N %, by <what>'`` or ``'**no** by <what>'`` (:func:`reproduced`).
+
+    Parameters
+    ----------
+    values_pct : iterable of float
+        Relative differences [%].
+    what : str
+        Who reproduces it (e.g. ``'the sourced set'``).
+
+    Returns
+    -------
+    str
+    """
+    return (f"yes, {within_text(values_pct)}, by {what}" if reproduced(values_pct)
+            else f"**no** by {what}")
+
+
+def safe_word(v_crit: float | None, claim_kmh: float) -> str:
+    """Is the claimed safe speed below the speed at which 3.2 g is reached?
+
+    Parameters
+    ----------
+    v_crit : float or None
+        The critical speed [km/h]; None or NaN: the limit is never reached.
+    claim_kmh : float
+        The claimed safe speed [km/h] (the article's 25 km/h).
+
+    Returns
+    -------
+    str
+        ``'supported (22.1 km/h)'``, ``'contradicted (22.1 km/h)'`` or
+        ``'supported (3.2 g never reached)'``.
+    """
+    if v_crit is None or not np.isfinite(v_crit):
+        return "supported (3.2 g never reached)"
+    return ("supported" if v_crit >= claim_kmh else "contradicted") + f" ({v_crit:.1f} km/h)"
+
+
+def _num(x) -> float:
+    """None (a JSON null: not reached) -> +inf; otherwise float."""
+    return math.inf if x is None else float(x)
+
+
+def interval_text(q: Mapping, unit: str = "km/h") -> str:
+    """``'between 19.3 and 26.1 km/h'`` or ``'from 19.3 km/h to beyond the searched speeds'``.
+
+    Parameters
+    ----------
+    q : mapping
+        ``q5``, ``q95`` in ``unit`` (None or inf: not reached on the searched grid).
+    unit : str
+        Unit printed (text only).
+
+    Returns
+    -------
+    str
+    """
+    if not math.isfinite(_num(q["q95"])):
+        return f"from {q['q5']:.1f} {unit} to beyond the searched speeds"
+    return f"between {q['q5']:.1f} and {q['q95']:.1f} {unit}"
+
+
+def claim_verdict(q5, q95, claim: float) -> str:
+    """A claim "``claim`` is at or below the critical speed" judged over an interval.
+
+    ``'supported'`` when the whole interval is at or above ``claim``, ``'contradicted'`` when
+    the whole interval is below it, otherwise ``'undecided'`` (it depends on the unknowns).
+
+    Parameters
+    ----------
+    q5, q95 : float or None
+        The interval's ends [km/h] (None or inf: beyond the searched speeds).
+    claim : float
+        The claimed safe speed [km/h].
+
+    Returns
+    -------
+    str
+        ``'supported'``, ``'contradicted'`` or ``'undecided'``.
+    """
+    lo, hi = _num(q5), _num(q95)
+    if lo >= claim:
+        return "supported"
+    if hi < claim:
+        return "contradicted"
+    return "undecided"
+
+
+def position_word(x: float, lo: float, hi: float) -> str:
+    """``'inside'``, ``'below'`` or ``'above'`` the interval ``[lo, hi]`` (same unit as x)."""
+    return "inside" if lo <= x <= hi else ("below" if x < lo else "above")
+
+
+def kmh_text(v: float, top_kmh: float) -> str:
+    """``'23.6 km/h'``, or ``'above 60 km/h'`` for a speed not reached below ``top_kmh``.
+
+    Parameters
+    ----------
+    v : float or None
+        Speed [km/h]; None, NaN or inf: not reached on the grid.
+    top_kmh : float
+        Top of the searched grid [km/h].
+
+    Returns
+    -------
+    str
+    """
+    v = math.nan if v is None else float(v)
+    return f"{v:.1f} km/h" if np.isfinite(v) else f"above {top_kmh:g} km/h"
+
+
+def quantity_text(key: str, v, top_kmh: float, g: float = 9.80665) -> str:
+    """A quantity of the uncertainty study as the book prints it.
+
+    Parameters
+    ----------
+    key : str
+        Quantity name; one ending in ``kmh`` is a speed [km/h], any other a hull acceleration
+        [m/s^2].
+    v : float or None
+        The value (None, NaN or inf: not reached on the grid).
+    top_kmh : float
+        Top of the searched speed grid [km/h].
+    g : float
+        Standard gravity [m/s^2] for the value in g (default 9.80665).
+
+    Returns
+    -------
+    str
+        ``'23.6'`` (speeds, km/h implied), ``'above 60'``, ``'35.61 (+3.63 g)'``
+        (accelerations), or ``'-'`` for a missing acceleration.
+    """
+    v = math.nan if v is None else float(v)
+    if not np.isfinite(v):
+        return f"above {top_kmh:g}" if "kmh" in key else "-"
+    return f"{v:.1f}" if "kmh" in key else f"{v:.2f} ({v / g:+.2f} g)"
+
+
+def interval_brackets(q: Mapping | None, digits: int = 2, unit: str = "") -> str:
+    """``'[19.3, 26.1]'`` or ``'[19.3, beyond]'``: a 5-95 % interval beside a value.
+
+    Parameters
+    ----------
+    q : mapping or None
+        ``q5``, ``q95`` (None or inf: beyond the searched speeds); None gives ``''``.
+    digits : int
+        Decimals (default 2).
+    unit : str
+        Appended after a space when given (text only).
+
+    Returns
+    -------
+    str
+    """
+    if q is None:
+        return ""
+    ends = []
+    for k in ("q5", "q95"):
+        x = _num(q[k])
+        ends.append(f"{x:.{digits}f}" if math.isfinite(x) else "beyond")
+    return f"[{ends[0]}, {ends[1]}]" + (f" {unit}" if unit else "")
+
+
+def last_doubling_change(conv: pd.DataFrame) -> float:
+    """Largest move of the 5 % or 95 % quantile over the last step of a convergence table, as a
+    fraction of the interval's width at the largest sample (NaN-ignoring).
+
+    Parameters
+    ----------
+    conv : pandas.DataFrame
+        As :func:`trackmodel.uncertainty.convergence`: ``quantity``, ``n_samples``, ``q5``,
+        ``q95``, in increasing ``n_samples`` per quantity (any unit, one per quantity).
+
+    Returns
+    -------
+    float
+        ``max |q(last) - q(second last)| / (q95 - q5)(last)`` over the quantities and both
+        quantiles [-]; NaN if no quantity has finite values.
+    """
+    out = []
+    for _, d in conv.groupby("quantity", sort=False):
+        width = d.q95.iloc[-1] - d.q5.iloc[-1]
+        # a NaN change (an end beyond the grid at both sizes) is skipped, as pandas' max does
+        ch = pd.Series([abs(d.q5.iloc[-1] - d.q5.iloc[-2]),
+                        abs(d.q95.iloc[-1] - d.q95.iloc[-2])]).max()
+        out.append(ch / width)
+    a = np.asarray(out, float)
+    a = a[np.isfinite(a)]
+    return float(a.max()) if a.size else math.nan

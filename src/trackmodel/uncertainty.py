@@ -50,24 +50,34 @@ the ground) plugs in by registering an object with the same three methods as
 from __future__ import annotations
 
 import math
+import sys
+import time
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
+import pandas as pd
+from tqdm import tqdm
 
+from . import contact
 from .constants import ACCEL_LIMITS_G
+from .frequency import ride_limited_speed
 from .inputs import RoadProfile, hill
+from .model import static_equilibrium
+from .parallel import run_chunks
 from .params import (FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params,
                      params_from_dict)
+from .validity import FORCE_OUTPUTS, first_crossing, simulate_reduce
 
 __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "UQSettings",
            "SampleChunk",
-           "LinearModel", "MODELS", "evaluate_chunk", "evaluate", "monte_carlo",
+           "LinearModel", "ContactModel", "MODELS", "evaluate_chunk", "evaluate", "monte_carlo",
            "sobol_indices", "quantile_table", "convergence", "reference_values",
            "param_columns", "params_from_row", "quantity_names", "QUANTITY_LABELS",
-           "sample_frame", "MCResult", "SobolResult", "salib_problem"]
+           "sample_frame", "MCResult", "SobolResult", "salib_problem", "chunk_map",
+           "paired_changes"]
 
 _DATA = "trackmodel.data.priors"
 DISTRIBUTIONS = ("uniform", "triangular", "loguniform")
@@ -292,8 +302,6 @@ class Priors:
             ``mode`` (NaN unless triangular), ``high``, ``mean``, ``sd``, ``reference`` (the
             base set's value) and ``source``; values in the factor's ``unit``.
         """
-        import pandas as pd
-
         ref = self.reference_values()
         rows = []
         for f, r in zip(self.factors, ref):
@@ -457,11 +465,16 @@ class UQSettings:
     ride_n_per_decade: int = 100
     model: str = "linear"
     n_candidates: int = 2
+    contact_dt: float = 1e-3
 
     @property
     def names(self) -> list[str]:
-        """The quantities computed, :func:`quantity_names` of ``speeds_kmh`` and ``limits_g``."""
-        return quantity_names(self.speeds_kmh, self.limits_g)
+        """The quantities computed: :func:`quantity_names` of ``speeds_kmh`` and ``limits_g``,
+        less those the model does not compute (its ``computes`` attribute)."""
+        comp = set(getattr(MODELS[self.model], "computes", ("lift_off", "ride")))
+        return [k for k in quantity_names(self.speeds_kmh, self.limits_g)
+                if not ((k == "lift_off_kmh" and "lift_off" not in comp)
+                        or (k == "ride_limited_kmh" and "ride" not in comp))]
 
 
 class LinearModel:
@@ -493,8 +506,6 @@ class LinearModel:
             Column 0 the minimum, column 1 the maximum of ``y_o_ddot`` over the run [m/s^2],
             exact between grid points.
         """
-        from .validity import simulate_reduce
-
         def red(resp):
             e = resp.extrema("y_o_ddot", n_candidates=s.n_candidates)
             return np.stack([e["min"], e["max"]], axis=1)
@@ -524,9 +535,6 @@ class LinearModel:
             station's static load (:func:`trackmodel.model.static_equilibrium`) [-]: 1 at
             rest, negative where a station would pull on the ground (lift-off).
         """
-        from .model import static_equilibrium
-        from .validity import FORCE_OUTPUTS, simulate_reduce
-
         def red(resp):
             P = np.stack([resp[nm] for nm in FORCE_OUTPUTS], axis=1)
             st = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
@@ -553,16 +561,81 @@ class LinearModel:
             Lowest speed at which the absorbed power at the hull centroid reaches
             ``ride_limit_w`` [m/s]; NaN where it is not reached by ``ride_v[1]``.
         """
-        from .frequency import ride_limited_speed
-
         r = ride_limited_speed(plist, s.ride_class, s.ride_limit_w, None, s.ride_v[0] / 3.6,
                                s.ride_v[1] / 3.6, n_sweep=s.ride_n_sweep,
                                xtol=s.xtol_kmh / 3.6, n_per_decade=s.ride_n_per_decade)
         return np.asarray(r["speed_mps"], float)
 
 
-MODELS: dict[str, object] = {"linear": LinearModel()}
-"""Models by name; a contact model registers here with :class:`LinearModel`'s methods."""
+class ContactModel:
+    """The contact model (:func:`trackmodel.contact.simulate_contact`: wheels may leave the
+    ground, bump stops; issue 11): the Table 1 peaks and the critical speeds only.
+
+    Not computed for this model (``computes`` lists what is):
+
+    * the lift-off speed: the contact model *is* the linear model until its first switch
+      (a wheel leaving the ground or a bump stop engaging; same equations, module docstring of
+      :mod:`trackmodel.contact`), so its first lift-off is the linear model's wherever no bump
+      stop engages first; and lift-off is no longer a validity limit of this model;
+    * the ride-limited speed: the spectral route of :func:`trackmodel.frequency.ride_limited_speed`
+      needs a linear model (a transfer function).
+
+    Every method is batched over pairs ``(plist[j], speeds[j])`` [m/s]; the cases that share a
+    parameter set go to one :func:`~trackmodel.contact.simulate_contact` call (it takes one set
+    and many speeds).
+    """
+
+    name = "unilateral"
+    computes = ("peaks", "critical")
+
+    def hull_peaks(self, plist, road, speeds, s: UQSettings) -> np.ndarray:
+        """(n, 2): min and max hull vertical acceleration of the contact model [m/s^2].
+
+        Parameters
+        ----------
+        plist : sequence of VehicleParams, length n
+            Parameter sets (SI units), one per case; cases with the same object share a run.
+        road : RoadProfile
+            The road, heights over distance [m] (the hill; continuous, as the contact model
+            needs).
+        speeds : array_like of float, shape (n,)
+            Speed of each case [m/s], > 0.
+        s : UQSettings
+            The settings; used: ``contact_dt`` [s] (output step of the exact solution).  Each
+            run lasts :func:`trackmodel.solver.default_t_end` (as on the hill pages), not
+            ``settle``: the contact model's peaks can come seconds after the block.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 2)
+            Column 0 the minimum, column 1 the maximum of ``y_o_ddot`` on the output grid
+            (step ``contact_dt``) [m/s^2]; the grid values are exact to round-off, the extremum
+            between grid points is not searched (:meth:`~trackmodel.contact.ContactResponse.extrema`
+            would double the cost; at 1 ms it moves the peaks by less than the sampling error
+            of the subsample, see ``benchmarks/bench_uncertainty.py``).
+        """
+        speeds = np.asarray(speeds, float)
+        out = np.empty((len(plist), 2))
+        groups: dict[int, list[int]] = {}
+        for j, p in enumerate(plist):
+            groups.setdefault(id(p), []).append(j)
+        for idx in groups.values():
+            # the default length of the hill pages (trackmodel.solver.default_t_end: 4 s after
+            # the last station leaves the road, at least 6 s), not ``settle``: after a flight
+            # the wheels land and hit the bump stops, and the peaks can come seconds after the
+            # block (measured: a draw's 40 km/h maximum 0.7 s, its minimum 1.9 s after it)
+            r = contact.simulate_contact(plist[idx[0]], road, speeds[idx], dt=s.contact_dt,
+                                         outputs=["y_o_ddot"])
+            y = r.y[:, :, 0]
+            out[idx, 0], out[idx, 1] = y.min(axis=1), y.max(axis=1)
+        return out
+
+
+MODELS: dict[str, object] = {"linear": LinearModel(), "unilateral": ContactModel()}
+"""Models by name (the ``--contact`` choices of the CLI): ``'linear'`` :class:`LinearModel`,
+``'unilateral'`` :class:`ContactModel`.  A model has ``hull_peaks`` and, if it computes them
+(its ``computes`` attribute lists ``'lift_off'``, ``'ride'``; default both),
+``force_margin`` and ``ride_limited_speed``."""
 
 
 @dataclass(frozen=True)
@@ -576,8 +649,6 @@ class SampleChunk:
 
 def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
     """Batched first crossing on a fixed grid [km/h] via validity.first_crossing (m/s)."""
-    from .validity import first_crossing
-
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
                           xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, gtol=gtol)
@@ -636,12 +707,15 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
                    m * n_l, s.crit_v, s.xtol_kmh, s.gtol)
     for j, lg in enumerate(s.limits_g):
         out[f"critical_speed_{_gtag(lg)}g_kmh"] = r["speed_mps"][j * m:(j + 1) * m] * 3.6
+    names = s.names
     # 3. lift-off speed
-    r = _crossings(lambda idx, v: -model.force_margin([plist[i] for i in idx], road, v, s), m,
-                   s.lift_v, s.xtol_kmh, s.gtol)
-    out["lift_off_kmh"] = r["speed_mps"] * 3.6
+    if "lift_off_kmh" in names:
+        r = _crossings(lambda idx, v: -model.force_margin([plist[i] for i in idx], road, v, s),
+                       m, s.lift_v, s.xtol_kmh, s.gtol)
+        out["lift_off_kmh"] = r["speed_mps"] * 3.6
     # 4. ride-limited speed
-    out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6
+    if "ride_limited_kmh" in names:
+        out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6
     return {k: out[k] for k in s.names}
 
 
@@ -688,10 +762,6 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
               for a in range(0, values.shape[0], chunk_size)]
     results = map_fn(evaluate_chunk, chunks)
     if progress:
-        import sys
-
-        from tqdm import tqdm
-
         results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stdout,
                        desc=f"{values.shape[0]} samples", mininterval=1.0)
     parts = list(results)
@@ -774,8 +844,6 @@ def sample_frame(values: np.ndarray, priors: Priors, results: Mapping[str, np.nd
         Columns ``sample`` (0..n-1), ``factor_<name>`` [factor units], the
         :func:`param_columns` [SI], then one column per key of ``results``.
     """
-    import pandas as pd
-
     plist = priors.to_params(values)
     rows = []
     for i, p in enumerate(plist):
@@ -845,8 +913,6 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
     ValueError
         If ``n`` is not an integer >= 1.
     """
-    import time
-
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise ValueError(f"samples: got {n!r}; allowed: an integer >= 1")
     pr = load_priors() if priors is None else priors
@@ -898,8 +964,6 @@ def quantile_table(results: Mapping[str, np.ndarray], q=(0.05, 0.5, 0.95),
         Index the quantity; columns ``q5``, ``q50``, ``q95`` (for the default ``q``), ``n``,
         ``n_not_reached`` and, if given, ``reference``.
     """
-    import pandas as pd
-
     rows = {}
     for k, v in results.items():
         v = np.asarray(v, float)
@@ -931,8 +995,6 @@ def convergence(results: Mapping[str, np.ndarray], sizes: Sequence[int], q=(0.05
         Long format: ``quantity``, ``n_samples``, then one column per quantile (``q5``,
         ``q50``, ``q95`` for the default ``q``) in the quantity's unit.
     """
-    import pandas as pd
-
     rows = []
     for k, v in results.items():
         v = np.asarray(v, float)
@@ -1029,9 +1091,9 @@ def sobol_indices(n_base: int = 64, seed: int = 0, priors: Priors | None = None,
         [km/h]), and the wall time [s].  A quantity that does not vary over the sample gets
         all indices 0.
     """
-    import time
-
-    import pandas as pd
+    # SALib stays a local import: measured `python -X importtime`, SALib.analyze.sobol costs
+    # about 1.5 s cumulative on the idle 2-core machine (6 s under load), which every user of
+    # this module (the CLI, the results page) would pay without computing a Sobol index
     from SALib.analyze import sobol as sobol_analyze
     from SALib.sample import sobol as sobol_sample
 
@@ -1060,3 +1122,70 @@ def sobol_indices(n_base: int = 64, seed: int = 0, priors: Priors | None = None,
                          "ST_conf": float(a["ST_conf"][j])})
     return SobolResult(pd.DataFrame(rows), int(n_base), int(vals.shape[0]), vals, res,
                        time.perf_counter() - t0)
+
+
+# -- engines and the two models side by side ------------------------------------------------
+def chunk_map(workers: int = 1, scheduler: str | None = None, progress: bool = False
+              ) -> Callable:
+    """A ``map_fn`` for :func:`evaluate` on :func:`trackmodel.parallel.run_chunks`.
+
+    Parameters
+    ----------
+    workers : int
+        Local worker processes (1: this process; > 1: a dask LocalCluster for the call).
+    scheduler : str, optional
+        Address of an existing dask scheduler (default ``$DASK_SCHEDULER_ADDRESS``).
+    progress : bool
+        A tqdm bar of the chunks done, on stderr (default False).
+
+    Returns
+    -------
+    callable
+        ``map_fn(func, chunks) -> list`` of the chunks' results in order; the chunks depend on
+        the problem only, so the engine changes the time, never a bit of the result.
+    """
+    def map_fn(func, chunks):
+        return run_chunks(func, list(chunks), workers=workers, scheduler=scheduler,
+                          progress=progress, unit="chunk")
+
+    return map_fn
+
+
+def paired_changes(linear: Mapping[str, np.ndarray], other: Mapping[str, np.ndarray]
+                   ) -> pd.DataFrame:
+    """Per-draw relative change of each quantity from the linear model to another model, over
+    the draws both computed (the first ``n`` of the same seeded draws).
+
+    Parameters
+    ----------
+    linear : mapping of str to array (n_lin,)
+        The linear model's quantities in draw order ([m/s^2] or [km/h]; NaN: not reached).
+    other : mapping of str to array (n,)
+        Another model's quantities of the first ``n <= n_lin`` draws (same keys or a subset).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index the quantities of ``other``; columns ``n`` (draws), ``linear_lo``,
+        ``linear_hi``, ``other_lo``, ``other_hi`` (smallest and largest value over those
+        draws, in the quantity's unit; inf where a draw does not reach the limit),
+        ``change_lo_pct``, ``change_hi_pct`` (smallest and largest ``100 (other - linear) /
+        linear`` over the draws where both are finite [%], the book's convention of
+        :func:`trackmodel.reporting.pct_diff`: -50 % is half the magnitude, whatever the sign;
+        NaN if none) and
+        ``n_compared`` (those draws).
+    """
+    rows = {}
+    for k, v in other.items():
+        b = np.asarray(v, float)
+        a = np.asarray(linear[k], float)[:b.size]
+        ok = np.isfinite(a) & np.isfinite(b) & (a != 0)
+        ch = 100.0 * (b[ok] - a[ok]) / a[ok]
+        aa = np.where(np.isfinite(a), a, np.inf)
+        bb = np.where(np.isfinite(b), b, np.inf)
+        rows[k] = {"n": int(b.size), "linear_lo": float(aa.min()), "linear_hi": float(aa.max()),
+                   "other_lo": float(bb.min()), "other_hi": float(bb.max()),
+                   "change_lo_pct": float(ch.min()) if ch.size else math.nan,
+                   "change_hi_pct": float(ch.max()) if ch.size else math.nan,
+                   "n_compared": int(ok.sum())}
+    return pd.DataFrame(rows).T.rename_axis("quantity")
