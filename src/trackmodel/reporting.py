@@ -24,7 +24,8 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "reproduced", "size_word", "limit_word", "compare_printed", "speed_text",
            "diffs_of", "model_gap", "crit_text", "change_range", "steps_along", "holds_word",
            "reproduced_verdict", "safe_word", "interval_text", "claim_verdict", "position_word",
-           "kmh_text", "quantity_text", "interval_brackets", "last_doubling_change"]
+           "kmh_text", "quantity_text", "interval_brackets", "last_doubling_change", "claim_text",
+           "uq_key", "table_intervals", "interval_pct_range", "interval_pcts"]
 
 REPRODUCED_PCT = 10.0
 """Largest magnitude of a relative difference [%] for which the book calls a printed number
@@ -556,3 +557,130 @@ def last_doubling_change(conv: pd.DataFrame) -> float:
     a = np.asarray(out, float)
     a = a[np.isfinite(a)]
     return float(a.max()) if a.size else math.nan
+
+
+def claim_text(v_crit: float | None, q: Mapping | None, claim_kmh: float,
+               over: str = "over the priors") -> str:
+    """The claim "``claim_kmh`` is safe" judged by a single value and, if given, an interval.
+
+    The word is never stronger than the interval: ``'contradicted'`` or ``'supported'`` for
+    the unknowns as a whole only when the whole interval says so (:func:`claim_verdict`).
+
+    Parameters
+    ----------
+    v_crit : float or None
+        The single sourced set's critical speed [km/h] (None or NaN: never reached).
+    q : mapping or None
+        ``q5``, ``q95`` [km/h] of the critical speed (None or inf ends: beyond the searched
+        speeds); None: no interval computed.
+    claim_kmh : float
+        The claimed safe speed [km/h].
+    over : str
+        What the interval is over (text, default ``'over the priors'``).
+
+    Returns
+    -------
+    str
+        E.g. ``'contradicted for the single sourced set (21.9 km/h), and over the priors
+        undecided (5-95 %: 19.3-26.1 km/h)'``; without ``q``: ``'contradicted for the single
+        sourced set (21.9 km/h)'``.
+    """
+    single = safe_word(v_crit, claim_kmh)
+    word, _, rest = single.partition(" ")
+    out = f"{word} for the single sourced set {rest}"
+    if q is None:
+        return out
+    iv = interval_brackets(q, 1).strip("[]").replace(", ", "-")
+    return out + f", and {over} {claim_verdict(q['q5'], q['q95'], claim_kmh)} (5-95 %: {iv} km/h)"
+
+
+def uq_key(quantity: str, speed_kmh: float) -> str | None:
+    """The uncertainty study's column of a :func:`compare_printed` row, or None.
+
+    Parameters
+    ----------
+    quantity : str
+        A row label of :func:`compare_printed` (``'min acceleration [m/s²]'``, ...).
+    speed_kmh : float
+        The row's speed [km/h].
+
+    Returns
+    -------
+    str or None
+        ``'hull_accel_min_v25'`` / ``'hull_accel_max_v25'`` for the acceleration rows
+        (a decimal point written ``p``), None for the others (settling time).
+    """
+    for q, key, _ in QUANTITIES[:2]:
+        if quantity.startswith(q):
+            return f"{key}_v{speed_text(speed_kmh).replace('.', 'p')}"
+    return None
+
+
+def table_intervals(table: pd.DataFrame, quantiles: Mapping, digits: int = 2) -> list[str]:
+    """The 5-95 % interval of each row of a :func:`compare_printed` table, as text.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Index levels ``speed [km/h]`` and ``quantity``.
+    quantiles : mapping
+        The uncertainty run's ``quantiles``: key (:func:`uq_key`) -> ``{'q5', 'q95', ...}``
+        in the quantity's unit ([m/s^2]).
+    digits : int
+        Decimals (default 2).
+
+    Returns
+    -------
+    list of str
+        :func:`interval_brackets` per row; ``''`` where the study has no such quantity.
+    """
+    out = []
+    for v, q in table.index:
+        k = uq_key(q, v)
+        out.append(interval_brackets(quantiles.get(k), digits) if k else "")
+    return out
+
+
+def interval_pct_range(table: pd.DataFrame, quantiles: Mapping, prefix: str) -> str:
+    """Range of the differences [%] from the printed values of the 5 % and 95 % quantiles of
+    the rows whose quantity starts with ``prefix`` (:func:`pct_range` of both ends).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        A :func:`compare_printed` table (column ``article`` in the quantity's unit).
+    quantiles : mapping
+        As in :func:`table_intervals` ([m/s^2]).
+    prefix : str
+        ``'min'`` or ``'max'``.
+
+    Returns
+    -------
+    str
+        E.g. ``'-29.4 to +12.1 %'``; ``'no comparable values'`` without any.
+    """
+    return pct_range(interval_pcts(table, quantiles, prefix))
+
+
+def interval_pcts(table: pd.DataFrame, quantiles: Mapping, prefix: str) -> list[float]:
+    """The differences [%] from the printed values of the 5 % and 95 % quantiles, two per row
+    whose quantity starts with ``prefix`` (the extremes of the interval's differences, since a
+    difference is monotonic in the value).
+
+    Parameters
+    ----------
+    table, quantiles, prefix
+        As in :func:`interval_pct_range`.
+
+    Returns
+    -------
+    list of float
+        ``pct_diff(q5, article)``, ``pct_diff(q95, article)`` per matching row [%] (NaN for a
+        missing article value; rows without a quantity in the study are skipped).
+    """
+    vals = []
+    for (v, q), art in zip(table.index, table["article"]):
+        k = uq_key(q, v)
+        if q.startswith(prefix) and k in quantiles:
+            vals += [pct_diff(_num(quantiles[k][e]), art) for e in ("q5", "q95")]
+    return vals
