@@ -2,7 +2,7 @@
 """How fast is the uncertainty study, batched and chunked, against a per-sample scalar loop?
 
     .venv/bin/python benchmarks/bench_uncertainty.py [--samples 2000] [--workers 2]
-                                                     [--scalar 6] [--chunk 100]
+                                                     [--scalar 6] [--chunk 100] [--contact 4]
 
 Times the Monte Carlo of ``trackmodel.uncertainty`` (``--samples`` draws of the shipped priors,
 seed 0): the Table 1 peaks at 10, 25, 30, 40 km/h, the 3.2 g and 4 g critical speeds, the
@@ -13,7 +13,14 @@ quantities for the first ``--scalar`` samples by the scalar routines, one sample
 (``simulate`` per sample, ``metrics.critical_speed`` per limit, ``validity.validity_limit_speed``
 and ``frequency.ride_limited_speed`` per sample), serially, and their largest difference.  Prints
 the time, the samples per second and the ratio.  The issue's target: >= 2000 samples in < 60 s
-on the 2-core machine.  Not a test; nothing is asserted.
+on the 2-core machine.
+
+The contact part: the first ``--contact`` of the same draws through the contact model
+(``UQSettings(model="unilateral")``, the settings of the uncertainty page: Table 1 peaks and
+critical speeds refined to 0.25 km/h), one draw per chunk on the same engine; prints its time,
+samples per second and the ratio of the time per draw to the linear study's, and how much the
+peaks of its first draw move when refined between the 1 ms grid points
+(``ContactResponse.extrema``), the step the study keeps.  Not a test; nothing is asserted.
 """
 from __future__ import annotations
 
@@ -60,9 +67,12 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--scalar", type=int, default=6, help="samples for the scalar loop (0: skip)")
     ap.add_argument("--chunk", type=int, default=100, help="samples per chunk")
+    ap.add_argument("--contact", type=int, default=4,
+                    help="draws through the contact model (0: skip)")
     a = ap.parse_args(argv)
-    if a.samples < 1 or a.workers < 1 or a.scalar < 0 or a.chunk < 1:
-        print("bench_uncertainty: samples, workers, chunk >= 1 and scalar >= 0", file=sys.stderr)
+    if a.samples < 1 or a.workers < 1 or a.scalar < 0 or a.chunk < 1 or a.contact < 0:
+        print("bench_uncertainty: samples, workers, chunk >= 1 and scalar, contact >= 0",
+              file=sys.stderr)
         return 2
     pr = uq.load_priors()
     s = uq.UQSettings()
@@ -105,7 +115,31 @@ def main(argv=None) -> int:
         print(f"ratio batched/scalar: {rate_b / rate_s:6.1f}x ({a.workers} worker(s) against 1)")
         worst = max(diff, key=lambda k: diff[k] if np.isfinite(diff[k]) else -1)
         print(f"largest difference batched vs scalar: {diff[worst]:.2e} ({worst}; m/s^2 or km/h)")
+    if a.contact:
+        contact_part(pr, a, t_b / a.samples)
     return 0
+
+
+def contact_part(pr, a, t_linear_per_draw: float) -> None:
+    from trackmodel.contact import simulate_contact
+
+    cs = uq.UQSettings(model="unilateral", xtol_kmh=0.25, gtol=2e-3)
+    t0 = time.perf_counter()
+    mcc = uq.monte_carlo(a.contact, 0, pr, cs, chunk_size=1,
+                         map_fn=uq.chunk_map(a.workers, progress=True))
+    t_c = time.perf_counter() - t0
+    print(f"contact model ({a.contact} draws, chunks of 1, {a.workers} worker(s)): {t_c:8.2f} s "
+          f" {a.contact / t_c:8.3f} samples/s  ({t_c / a.contact:.1f} s per draw, "
+          f"{t_c / a.contact / t_linear_per_draw:.0f}x the linear study's time per draw)")
+    p = pr.to_params(mcc.values[:1])[0]
+    V = np.asarray(cs.speeds_kmh) / 3.6
+    r = simulate_contact(p, cs.road, V, dt=cs.contact_dt, outputs=["y_o_ddot"])
+    grid = np.stack([r.y[:, :, 0].min(axis=1), r.y[:, :, 0].max(axis=1)], axis=1)
+    e = r.extrema("y_o_ddot")
+    ex = np.stack([e["min"], e["max"]], axis=1)
+    rel = np.abs(ex - grid) / np.abs(ex)
+    print(f"contact peaks of draw 0 on the {1e3 * cs.contact_dt:g} ms grid vs refined between "
+          f"grid points: largest relative difference {rel.max():.2e}")
 
 
 if __name__ == "__main__":

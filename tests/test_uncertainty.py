@@ -199,3 +199,17 @@ def test_contact_model_peaks_are_the_contact_solvers(priors):
     for (p, v), row in zip(((ps[0], V[0]), (ps[1], V[0]), (ps[0], V[1])), got):
         y = simulate_contact(p, hill(), [v], outputs=["y_o_ddot"]).y[0, :, 0]
         np.testing.assert_allclose(row, [y.min(), y.max()], rtol=1e-9)
+
+
+def test_paired_changes_by_hand():
+    lin = {"x": np.array([10.0, -20.0, 5.0, 7.0]), "v": np.array([20.0, np.nan, 30.0, 1.0])}
+    con = {"x": np.array([9.0, -10.0]), "v": np.array([22.0, 25.0])}
+    t = uq.paired_changes(lin, con)
+    # x: (9 - 10)/10 = -10 %, (-10 + 20)/-20 = -50 %; only the first two draws count
+    assert t.loc["x", "change_lo_pct"] == pytest.approx(-50.0)
+    assert t.loc["x", "change_hi_pct"] == pytest.approx(-10.0)
+    assert t.loc["x", "linear_lo"] == -20.0 and t.loc["x", "other_hi"] == 9.0
+    # v: draw 2 not reached in the linear model: compared on draw 1 only, (22 - 20)/20 = +10 %
+    assert t.loc["v", "n_compared"] == 1
+    assert t.loc["v", "change_lo_pct"] == pytest.approx(10.0)
+    assert math.isinf(t.loc["v", "linear_hi"])

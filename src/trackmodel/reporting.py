@@ -363,7 +363,17 @@ def steps_along(runs: Sequence[Mapping], key: str) -> np.ndarray:
 
 
 def holds_word(flag: bool) -> str:
-    """``'holds'`` or ``'does **not** hold'``."""
+    """``'holds'`` or ``'does **not** hold'``.
+
+    Parameters
+    ----------
+    flag : bool
+        Whether the check holds.
+
+    Returns
+    -------
+    str
+    """
     return "holds" if flag else "does **not** hold"
 
 
@@ -457,7 +467,19 @@ def claim_verdict(q5, q95, claim: float) -> str:
 
 
 def position_word(x: float, lo: float, hi: float) -> str:
-    """``'inside'``, ``'below'`` or ``'above'`` the interval ``[lo, hi]`` (same unit as x)."""
+    """``'inside'``, ``'below'`` or ``'above'`` the interval ``[lo, hi]``.
+
+    Parameters
+    ----------
+    x : float
+        The value (any unit).
+    lo, hi : float
+        The interval's ends, same unit (``hi`` may be inf).
+
+    Returns
+    -------
+    str
+    """
     return "inside" if lo <= x <= hi else ("below" if x < lo else "above")
 
 
@@ -553,7 +575,8 @@ def last_doubling_change(conv: pd.DataFrame) -> float:
         # a NaN change (an end beyond the grid at both sizes) is skipped, as pandas' max does
         ch = pd.Series([abs(d.q5.iloc[-1] - d.q5.iloc[-2]),
                         abs(d.q95.iloc[-1] - d.q95.iloc[-2])]).max()
-        out.append(ch / width)
+        with np.errstate(invalid="ignore"):         # inf / inf: an end beyond the grid
+            out.append(np.float64(ch) / width)
     a = np.asarray(out, float)
     a = a[np.isfinite(a)]
     return float(a.max()) if a.size else math.nan

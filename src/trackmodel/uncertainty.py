@@ -43,9 +43,13 @@ splits the samples into chunks and hands them to ``map_fn`` (default the built-i
 Contact model
 -------------
 The quantities are computed through a *model* object named by the ``model`` setting
-(:data:`MODELS`; ``'linear'``: the article's linear model).  A contact model (wheels that may leave
-the ground) plugs in by registering an object with the same three methods as
-:class:`LinearModel`: ``hull_peaks``, ``force_margin`` and ``ride_limited_speed``.
+(:data:`MODELS`): ``'linear'``, the article's linear model (:class:`LinearModel`), or
+``'unilateral'``, the contact model of :mod:`trackmodel.contact` (:class:`ContactModel`: wheels
+may leave the ground, bump stops), which computes the Table 1 peaks and the critical speeds only
+(its ``computes``; :attr:`UQSettings.names` leaves the others out) and costs seconds per draw
+instead of milliseconds (``benchmarks/bench_uncertainty.py`` prints the ratio), so the book runs
+it on the first draws of the same seeded sample (:func:`paired_changes`).  Another model plugs
+in by registering an object with :class:`LinearModel`'s methods.
 """
 from __future__ import annotations
 
@@ -445,7 +449,8 @@ class UQSettings:
     stops where ``|g| <= gtol`` (``g = ln(peak/limit)`` for the critical speeds, the force
     margin for lift-off: 2e-4 is a 0.02 % peak, within about 0.05 km/h of the scalar routines
     where the peak rises slowly with speed); ``ride_class``,
-    ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`.
+    ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`;
+    ``contact_dt`` [s]: the output step of the contact model's exact solution.
     """
 
     road: RoadProfile = field(default_factory=hill)
