@@ -213,3 +213,26 @@ def test_paired_changes_by_hand():
     assert t.loc["v", "n_compared"] == 1
     assert t.loc["v", "change_lo_pct"] == pytest.approx(10.0)
     assert math.isinf(t.loc["v", "linear_hi"])
+
+
+def test_cli_contact_model(tmp_path, capsys):
+    """--contact unilateral: only the quantities the contact model computes, and each row's
+    peaks are a separate contact-model run of that row's parameter set."""
+    import json
+
+    import pandas as pd
+
+    from trackmodel.cli import main
+    from trackmodel.contact import simulate_contact
+
+    out = tmp_path / "c.csv"
+    assert main(["uncertainty", "hill", "--samples", "1", "--seed", "5", "--contact",
+                 "unilateral", "--json", "--samples-out", str(out)]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["contact"] == "unilateral" and d["wheel_path"] == "point"
+    assert "lift_off_kmh" not in d["quantiles"] and "ride_limited_kmh" not in d["quantiles"]
+    row = pd.read_csv(out).iloc[0]
+    y = simulate_contact(uq.params_from_row(row), hill(), [25 / 3.6],
+                         outputs=["y_o_ddot"]).y[0, :, 0]
+    assert row["hull_accel_max_v25"] == pytest.approx(y.max(), rel=1e-9)
+    assert row["hull_accel_min_v25"] == pytest.approx(y.min(), rel=1e-9)
