@@ -107,7 +107,7 @@ def test_interval_words_never_stronger_than_the_interval():
     assert rp.interval_brackets(None) == ""
     assert rp.claim_text(23.64, {"q5": 19.34, "q95": 26.12}, 25.0) == (
         "contradicted for the single sourced set (23.6 km/h), and over the priors undecided "
-        "(5-95 %: 19.3-26.1 km/h)")
+        "(5-95 %: between 19.3 and 26.1 km/h)")
     assert rp.claim_text(23.64, None, 25.0) == \
         "contradicted for the single sourced set (23.6 km/h)"
 
@@ -129,6 +129,15 @@ def test_table_intervals_and_interval_differences():
     assert rp.interval_pct_range(t, quant, "max") == "-25.0 to +20.0 %"
     # min at 25 km/h against -25: (-30 + 25)/-25 = +20 %, (-15 + 25)/-25 = -40 %
     assert rp.interval_pct_range(t, quant, "min") == "-40.0 to +20.0 %"
+    # max: 10 km/h spans -10..+20 % (not all within 10 %), 25 km/h -25..+10 %: neither speed is
+    # wholly beyond 10 % on one side -> depends; within 30 % -> yes
+    assert rp.interval_reproduced(t, quant, "max") == "depends"
+    assert rp.interval_reproduced(t, quant, "max", tol_pct=30) == "yes"
+    # min at 25 km/h: -40..+20 % -> depends; a 25 km/h interval [-40, -32] gives +28..+60 %,
+    # wholly beyond 10 % -> no
+    assert rp.interval_reproduced(t, quant, "min") == "depends"
+    quant["hull_accel_min_v25"] = {"q5": -40.0, "q95": -32.0}
+    assert rp.interval_reproduced(t, quant, "min") == "no"
 
 
 def test_last_doubling_change():

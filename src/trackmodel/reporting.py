@@ -25,7 +25,8 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "diffs_of", "model_gap", "crit_text", "change_range", "steps_along", "holds_word",
            "reproduced_verdict", "safe_word", "interval_text", "claim_verdict", "position_word",
            "kmh_text", "quantity_text", "interval_brackets", "last_doubling_change", "claim_text",
-           "uq_key", "table_intervals", "interval_pct_range", "interval_pcts"]
+           "uq_key", "table_intervals", "interval_pct_range", "interval_pcts",
+           "interval_reproduced"]
 
 REPRODUCED_PCT = 10.0
 """Largest magnitude of a relative difference [%] for which the book calls a printed number
@@ -605,16 +606,16 @@ def claim_text(v_crit: float | None, q: Mapping | None, claim_kmh: float,
     -------
     str
         E.g. ``'contradicted for the single sourced set (21.9 km/h), and over the priors
-        undecided (5-95 %: 19.3-26.1 km/h)'``; without ``q``: ``'contradicted for the single
-        sourced set (21.9 km/h)'``.
+        undecided (5-95 %: between 19.3 and 26.1 km/h)'``; without ``q``: ``'contradicted for
+        the single sourced set (21.9 km/h)'``.
     """
     single = safe_word(v_crit, claim_kmh)
     word, _, rest = single.partition(" ")
     out = f"{word} for the single sourced set {rest}"
     if q is None:
         return out
-    iv = interval_brackets(q, 1).strip("[]").replace(", ", "-")
-    return out + f", and {over} {claim_verdict(q['q5'], q['q95'], claim_kmh)} (5-95 %: {iv} km/h)"
+    return (out + f", and {over} {claim_verdict(q['q5'], q['q95'], claim_kmh)} (5-95 %: "
+            f"{interval_text(q)})")
 
 
 def uq_key(quantity: str, speed_kmh: float) -> str | None:
@@ -707,3 +708,37 @@ def interval_pcts(table: pd.DataFrame, quantiles: Mapping, prefix: str) -> list[
         if q.startswith(prefix) and k in quantiles:
             vals += [pct_diff(_num(quantiles[k][e]), art) for e in ("q5", "q95")]
     return vals
+
+
+def interval_reproduced(table: pd.DataFrame, quantiles: Mapping, prefix: str,
+                        tol_pct: float = REPRODUCED_PCT) -> str:
+    """Is a row of printed values reproduced over the 5-95 % intervals of the unknowns?
+
+    Per speed, the interval's differences from the printed value run from
+    ``pct_diff(q5, article)`` to ``pct_diff(q95, article)`` (:func:`interval_pcts`).
+
+    Parameters
+    ----------
+    table, quantiles, prefix
+        As in :func:`interval_pct_range`.
+    tol_pct : float
+        Largest magnitude [%] called reproduced (default :data:`REPRODUCED_PCT`).
+
+    Returns
+    -------
+    str
+        ``'yes'`` when every end at every speed is within ``tol_pct`` (the whole intervals
+        reproduce the row); ``'no'`` when at some speed the whole interval is beyond
+        ``tol_pct`` on one side (no draw in it reproduces that value); otherwise
+        ``'depends'``; ``'not comparable'`` without any finite pair.
+    """
+    v = np.asarray(interval_pcts(table, quantiles, prefix), float).reshape(-1, 2)
+    v = v[np.all(np.isfinite(v), axis=1)]
+    if not v.size:
+        return "not comparable"
+    lo, hi = v.min(axis=1), v.max(axis=1)
+    if np.all(np.maximum(np.abs(lo), np.abs(hi)) <= tol_pct):
+        return "yes"
+    if np.any((lo > tol_pct) | (hi < -tol_pct)):
+        return "no"
+    return "depends"
