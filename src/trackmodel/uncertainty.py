@@ -1096,9 +1096,10 @@ def sobol_indices(n_base: int = 64, seed: int = 0, priors: Priors | None = None,
         [km/h]), and the wall time [s].  A quantity that does not vary over the sample gets
         all indices 0.
     """
-    # SALib stays a local import: measured `python -X importtime`, SALib.analyze.sobol costs
-    # about 1.5 s cumulative on the idle 2-core machine (6 s under load), which every user of
-    # this module (the CLI, the results page) would pay without computing a Sobol index
+    # SALib stays a local import (a measured import cost): `python -X importtime -c "import
+    # trackmodel.uncertainty; import SALib.analyze.sobol"` gives SALib.analyze.sobol 3.3-3.9 s
+    # on top of this module's imports (2-core machine at a load of 4.5), which every user of
+    # the module (the CLI's Monte Carlo, the bench) would pay without computing a Sobol index
     from SALib.analyze import sobol as sobol_analyze
     from SALib.sample import sobol as sobol_sample
 
