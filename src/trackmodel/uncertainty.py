@@ -616,8 +616,9 @@ class ContactModel:
             Column 0 the minimum, column 1 the maximum of ``y_o_ddot`` on the output grid
             (step ``contact_dt``) [m/s^2]; the grid values are exact to round-off, the extremum
             between grid points is not searched (:meth:`~trackmodel.contact.ContactResponse.extrema`
-            would double the cost; at 1 ms it moves the peaks by less than the sampling error
-            of the subsample, see ``benchmarks/bench_uncertainty.py``).
+            would double the cost), so a peak can be smaller in magnitude than the exact one:
+            ``benchmarks/bench_uncertainty.py`` prints by how much (measured: up to 2 % at 1 ms
+            on its first draw, against 5-95 % intervals 30-70 % wide).
         """
         speeds = np.asarray(speeds, float)
         out = np.empty((len(plist), 2))
