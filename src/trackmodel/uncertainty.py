@@ -618,7 +618,8 @@ class ContactModel:
             between grid points is not searched (:meth:`~trackmodel.contact.ContactResponse.extrema`
             would double the cost), so a peak can be smaller in magnitude than the exact one:
             ``benchmarks/bench_uncertainty.py`` prints by how much (measured: up to 2 % at 1 ms
-            on its first draw, against 5-95 % intervals 30-70 % wide).
+            on its first draw, against linear 5-95 % intervals 23-68 % of the sourced value
+            wide on the book's 256 draws).
         """
         speeds = np.asarray(speeds, float)
         out = np.empty((len(plist), 2))
