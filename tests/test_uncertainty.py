@@ -137,7 +137,8 @@ def test_cli_quantiles_and_recomputable_rows(tmp_path, capsys):
 @pytest.mark.parametrize("argv, field", [
     (["--samples", "0"], "--samples"), (["--seed", "-1"], "--seed"),
     (["--samples-out", "x.txt"], "--samples-out"), (["--priors", "nope"], "priors"),
-    (["--samples", "abc"], "--samples")])
+    (["--samples", "abc"], "--samples"), (["--contact", "elastic"], "--contact"),
+    (["--envelope", "0.3", "--bridging", "1"], "--bridging")])
 def test_cli_bad_input_one_line_exit_2(tmp_path, capsys, argv, field, monkeypatch):
     from trackmodel.cli import main
 
@@ -174,3 +175,64 @@ def test_param_columns_are_the_params_json_keys_per_station():
     assert uq.param_columns() == want
     row = uq._param_row(reference_params())
     assert uq.params_from_row(row) == reference_params()
+
+
+# -- the contact model ------------------------------------------------------------------------
+def test_contact_model_computes_peaks_and_critical_speeds_only():
+    s = uq.UQSettings(model="unilateral")
+    assert "lift_off_kmh" not in s.names and "ride_limited_kmh" not in s.names
+    assert [k for k in s.names if k.startswith("critical")] == [
+        "critical_speed_3p2g_kmh", "critical_speed_4g_kmh"]
+    assert uq.UQSettings().names == uq.quantity_names()
+
+
+def test_contact_model_peaks_are_the_contact_solvers(priors):
+    """Two draws at two speeds in one batch: each case's peaks are those of a separate
+    contact.simulate_contact run of that set and speed alone (the exact solution on the grid
+    does not depend on the batch), over the hill pages' default length."""
+    from trackmodel.contact import simulate_contact
+
+    ps = priors.to_params(priors.sample(2, np.random.default_rng(3)))
+    V = np.array([25.0, 40.0]) / 3.6
+    got = uq.ContactModel().hull_peaks([ps[0], ps[1], ps[0]], hill(), V[[0, 0, 1]],
+                                       uq.UQSettings(model="unilateral"))
+    for (p, v), row in zip(((ps[0], V[0]), (ps[1], V[0]), (ps[0], V[1])), got):
+        y = simulate_contact(p, hill(), [v], outputs=["y_o_ddot"]).y[0, :, 0]
+        np.testing.assert_allclose(row, [y.min(), y.max()], rtol=1e-9)
+
+
+def test_paired_changes_by_hand():
+    lin = {"x": np.array([10.0, -20.0, 5.0, 7.0]), "v": np.array([20.0, np.nan, 30.0, 1.0])}
+    con = {"x": np.array([9.0, -10.0]), "v": np.array([22.0, 25.0])}
+    t = uq.paired_changes(lin, con)
+    # x: (9 - 10)/10 = -10 %, (-10 + 20)/-20 = -50 %; only the first two draws count
+    assert t.loc["x", "change_lo_pct"] == pytest.approx(-50.0)
+    assert t.loc["x", "change_hi_pct"] == pytest.approx(-10.0)
+    assert t.loc["x", "linear_lo"] == -20.0 and t.loc["x", "other_hi"] == 9.0
+    # v: draw 2 not reached in the linear model: compared on draw 1 only, (22 - 20)/20 = +10 %
+    assert t.loc["v", "n_compared"] == 1
+    assert t.loc["v", "change_lo_pct"] == pytest.approx(10.0)
+    assert math.isinf(t.loc["v", "linear_hi"])
+
+
+def test_cli_contact_model(tmp_path, capsys):
+    """--contact unilateral: only the quantities the contact model computes, and each row's
+    peaks are a separate contact-model run of that row's parameter set."""
+    import json
+
+    import pandas as pd
+
+    from trackmodel.cli import main
+    from trackmodel.contact import simulate_contact
+
+    out = tmp_path / "c.csv"
+    assert main(["uncertainty", "hill", "--samples", "1", "--seed", "5", "--contact",
+                 "unilateral", "--json", "--samples-out", str(out)]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["contact"] == "unilateral" and d["wheel_path"] == "point"
+    assert "lift_off_kmh" not in d["quantiles"] and "ride_limited_kmh" not in d["quantiles"]
+    row = pd.read_csv(out).iloc[0]
+    y = simulate_contact(uq.params_from_row(row), hill(), [25 / 3.6],
+                         outputs=["y_o_ddot"]).y[0, :, 0]
+    assert row["hull_accel_max_v25"] == pytest.approx(y.max(), rel=1e-9)
+    assert row["hull_accel_min_v25"] == pytest.approx(y.min(), rel=1e-9)

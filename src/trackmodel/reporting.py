@@ -21,7 +21,12 @@ import numpy as np
 import pandas as pd
 
 __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text",
-           "reproduced", "size_word", "limit_word", "compare_printed", "speed_text"]
+           "reproduced", "size_word", "limit_word", "compare_printed", "speed_text",
+           "diffs_of", "model_gap", "crit_text", "change_range", "steps_along", "holds_word",
+           "reproduced_verdict", "safe_word", "interval_text", "claim_verdict", "position_word",
+           "kmh_text", "quantity_text", "interval_brackets", "last_doubling_change", "claim_text",
+           "uq_key", "table_intervals", "interval_pct_range", "interval_pcts",
+           "interval_reproduced"]
 
 REPRODUCED_PCT = 10.0
 """Largest magnitude of a relative difference [%] for which the book calls a printed number
@@ -254,3 +259,486 @@ def compare_printed(runs: Sequence[Mapping], printed: Mapping[float, Mapping[str
                          "ours": r[key], "difference [%]": pct_diff(r[key], a),
                          "a wheel lifts off (ours)": "yes" if r["contact"]["lift_off"] else "no"})
     return pd.DataFrame(rows).set_index(["speed [km/h]", "quantity"])
+
+
+# -- helpers of the results and uncertainty pages -------------------------------------------
+def diffs_of(table: pd.DataFrame, prefix: str) -> pd.Series:
+    """The ``difference [%]`` of the rows of a :func:`compare_printed` table whose quantity
+    starts with ``prefix`` (e.g. ``'max'``, ``'min'``, ``'settling'``).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        As :func:`compare_printed` returns: index levels ``speed [km/h]`` and ``quantity``, a
+        column ``difference [%]``.
+    prefix : str
+        Start of the quantity label.
+
+    Returns
+    -------
+    pandas.Series
+        The matching differences [%], indexed as ``table``.
+    """
+    q = table.index.get_level_values("quantity")
+    return table["difference [%]"][q.str.startswith(prefix)]
+
+
+def model_gap(src: Mapping, speeds_mph: Sequence[float]) -> pd.DataFrame:
+    """``|AMCP - TOSAN| / |TOSAN|`` [%] for the min and max hull acceleration at each speed.
+
+    Parameters
+    ----------
+    src : mapping
+        ``src[model][mph] = (min, max)`` [m/s^2] for ``model`` in ``'TOSAN'``, ``'AMCP'``.
+    speeds_mph : sequence of float
+        The speeds [mph], the columns of the result.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``'min [%]'``, ``'max [%]'``; one column ``'<v> mph'`` per speed; values [%].
+    """
+    gap = {f"{mph:g} mph": {q: abs(pct_diff(src["AMCP"][mph][i], src["TOSAN"][mph][i]))
+                            for i, q in enumerate(("min [%]", "max [%]"))}
+           for mph in speeds_mph}
+    return pd.DataFrame(gap)
+
+
+def crit_text(c: Mapping, v_max_kmh: float) -> str:
+    """``'at 23.6 km/h'`` or ``'nowhere up to 150 km/h'`` for a critical speed.
+
+    Parameters
+    ----------
+    c : mapping
+        :meth:`trackmodel.metrics.CriticalSpeed.to_dict`: ``found`` (bool) and
+        ``critical_speed_kmh`` [km/h].
+    v_max_kmh : float
+        Top of the searched speeds [km/h].
+
+    Returns
+    -------
+    str
+    """
+    return (f"at {c['critical_speed_kmh']:.1f} km/h" if c["found"]
+            else f"nowhere up to {v_max_kmh:g} km/h")
+
+
+def change_range(table: pd.DataFrame, col: str, variant: str, ref: str = "linear") -> str:
+    """Range of the relative change [%] of a column from model ``ref`` to ``variant``, over the
+    speeds of ``table`` (:func:`pct_range` of ``pct_diff(variant, ref)`` per speed).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Indexed by (speed [km/h], model), with column ``col`` (any unit).
+    col : str
+        The column compared.
+    variant, ref : str
+        Model names of the index's second level.
+
+    Returns
+    -------
+    str
+        As :func:`pct_range`, e.g. ``'-52.3 to -6.1 %'``.
+    """
+    h = table[col]
+    return pct_range([pct_diff(h[(v, variant)], h[(v, ref)])
+                      for v in h.index.get_level_values(0).unique()])
+
+
+def steps_along(runs: Sequence[Mapping], key: str) -> np.ndarray:
+    """Differences of ``key`` between consecutive runs (sorted by speed), in ``key``'s unit.
+
+    Parameters
+    ----------
+    runs : sequence of mapping
+        Saved run metrics, sorted by speed.
+    key : str
+        A numeric key of every run.
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(runs) - 1,)
+    """
+    return np.diff([r[key] for r in runs])
+
+
+def holds_word(flag: bool) -> str:
+    """``'holds'`` or ``'does **not** hold'``.
+
+    Parameters
+    ----------
+    flag : bool
+        Whether the check holds.
+
+    Returns
+    -------
+    str
+    """
+    return "holds" if flag else "does **not** hold"
+
+
+def reproduced_verdict(values_pct: Iterable[float], what: str) -> str:
+    """``'yes, within N %, by <what>'`` or ``'**no** by <what>'`` (:func:`reproduced`).
+
+    Parameters
+    ----------
+    values_pct : iterable of float
+        Relative differences [%].
+    what : str
+        Who reproduces it (e.g. ``'the sourced set'``).
+
+    Returns
+    -------
+    str
+    """
+    return (f"yes, {within_text(values_pct)}, by {what}" if reproduced(values_pct)
+            else f"**no** by {what}")
+
+
+def safe_word(v_crit: float | None, claim_kmh: float) -> str:
+    """Is the claimed safe speed below the speed at which 3.2 g is reached?
+
+    Parameters
+    ----------
+    v_crit : float or None
+        The critical speed [km/h]; None or NaN: the limit is never reached.
+    claim_kmh : float
+        The claimed safe speed [km/h] (the article's 25 km/h).
+
+    Returns
+    -------
+    str
+        ``'supported (22.1 km/h)'``, ``'contradicted (22.1 km/h)'`` or
+        ``'supported (3.2 g never reached)'``.
+    """
+    if v_crit is None or not np.isfinite(v_crit):
+        return "supported (3.2 g never reached)"
+    return ("supported" if v_crit >= claim_kmh else "contradicted") + f" ({v_crit:.1f} km/h)"
+
+
+def _num(x) -> float:
+    """None (a JSON null: not reached) -> +inf; otherwise float."""
+    return math.inf if x is None else float(x)
+
+
+def interval_text(q: Mapping, unit: str = "km/h") -> str:
+    """``'between 19.3 and 26.1 km/h'`` or ``'from 19.3 km/h to beyond the searched speeds'``.
+
+    Parameters
+    ----------
+    q : mapping
+        ``q5``, ``q95`` in ``unit`` (None or inf: not reached on the searched grid).
+    unit : str
+        Unit printed (text only).
+
+    Returns
+    -------
+    str
+    """
+    if not math.isfinite(_num(q["q95"])):
+        return f"from {q['q5']:.1f} {unit} to beyond the searched speeds"
+    return f"between {q['q5']:.1f} and {q['q95']:.1f} {unit}"
+
+
+def claim_verdict(q5, q95, claim: float) -> str:
+    """A claim "``claim`` is at or below the critical speed" judged over an interval.
+
+    ``'supported'`` when the whole interval is at or above ``claim``, ``'contradicted'`` when
+    the whole interval is below it, otherwise ``'undecided'`` (it depends on the unknowns).
+
+    Parameters
+    ----------
+    q5, q95 : float or None
+        The interval's ends [km/h] (None or inf: beyond the searched speeds).
+    claim : float
+        The claimed safe speed [km/h].
+
+    Returns
+    -------
+    str
+        ``'supported'``, ``'contradicted'`` or ``'undecided'``.
+    """
+    lo, hi = _num(q5), _num(q95)
+    if lo >= claim:
+        return "supported"
+    if hi < claim:
+        return "contradicted"
+    return "undecided"
+
+
+def position_word(x: float, lo: float, hi: float) -> str:
+    """``'inside'``, ``'below'`` or ``'above'`` the interval ``[lo, hi]``.
+
+    Parameters
+    ----------
+    x : float
+        The value (any unit).
+    lo, hi : float
+        The interval's ends, same unit (``hi`` may be inf).
+
+    Returns
+    -------
+    str
+    """
+    return "inside" if lo <= x <= hi else ("below" if x < lo else "above")
+
+
+def kmh_text(v: float, top_kmh: float) -> str:
+    """``'23.6 km/h'``, or ``'above 60 km/h'`` for a speed not reached below ``top_kmh``.
+
+    Parameters
+    ----------
+    v : float or None
+        Speed [km/h]; None, NaN or inf: not reached on the grid.
+    top_kmh : float
+        Top of the searched grid [km/h].
+
+    Returns
+    -------
+    str
+    """
+    v = math.nan if v is None else float(v)
+    return f"{v:.1f} km/h" if np.isfinite(v) else f"above {top_kmh:g} km/h"
+
+
+def quantity_text(key: str, v, top_kmh: float, g: float = 9.80665) -> str:
+    """A quantity of the uncertainty study as the book prints it.
+
+    Parameters
+    ----------
+    key : str
+        Quantity name; one ending in ``kmh`` is a speed [km/h], any other a hull acceleration
+        [m/s^2].
+    v : float or None
+        The value (None, NaN or inf: not reached on the grid).
+    top_kmh : float
+        Top of the searched speed grid [km/h].
+    g : float
+        Standard gravity [m/s^2] for the value in g (default 9.80665).
+
+    Returns
+    -------
+    str
+        ``'23.6'`` (speeds, km/h implied), ``'above 60'``, ``'35.61 (+3.63 g)'``
+        (accelerations), or ``'-'`` for a missing acceleration.
+    """
+    v = math.nan if v is None else float(v)
+    if not np.isfinite(v):
+        return f"above {top_kmh:g}" if "kmh" in key else "-"
+    return f"{v:.1f}" if "kmh" in key else f"{v:.2f} ({v / g:+.2f} g)"
+
+
+def interval_brackets(q: Mapping | None, digits: int = 2, unit: str = "") -> str:
+    """``'[19.3, 26.1]'`` or ``'[19.3, beyond]'``: a 5-95 % interval beside a value.
+
+    Parameters
+    ----------
+    q : mapping or None
+        ``q5``, ``q95`` (None or inf: beyond the searched speeds); None gives ``''``.
+    digits : int
+        Decimals (default 2).
+    unit : str
+        Appended after a space when given (text only).
+
+    Returns
+    -------
+    str
+    """
+    if q is None:
+        return ""
+    ends = []
+    for k in ("q5", "q95"):
+        x = _num(q[k])
+        ends.append(f"{x:.{digits}f}" if math.isfinite(x) else "beyond")
+    return f"[{ends[0]}, {ends[1]}]" + (f" {unit}" if unit else "")
+
+
+def last_doubling_change(conv: pd.DataFrame) -> float:
+    """Largest move of the 5 % or 95 % quantile over the last step of a convergence table, as a
+    fraction of the interval's width at the largest sample (NaN-ignoring).
+
+    Parameters
+    ----------
+    conv : pandas.DataFrame
+        As :func:`trackmodel.uncertainty.convergence`: ``quantity``, ``n_samples``, ``q5``,
+        ``q95``, in increasing ``n_samples`` per quantity (any unit, one per quantity).
+
+    Returns
+    -------
+    float
+        ``max |q(last) - q(second last)| / (q95 - q5)(last)`` over the quantities and both
+        quantiles [-]; NaN if no quantity has finite values.
+    """
+    out = []
+    for _, d in conv.groupby("quantity", sort=False):
+        width = d.q95.iloc[-1] - d.q5.iloc[-1]
+        # a NaN change (an end beyond the grid at both sizes) is skipped, as pandas' max does
+        ch = pd.Series([abs(d.q5.iloc[-1] - d.q5.iloc[-2]),
+                        abs(d.q95.iloc[-1] - d.q95.iloc[-2])]).max()
+        with np.errstate(invalid="ignore"):         # inf / inf: an end beyond the grid
+            out.append(np.float64(ch) / width)
+    a = np.asarray(out, float)
+    a = a[np.isfinite(a)]
+    return float(a.max()) if a.size else math.nan
+
+
+def claim_text(v_crit: float | None, q: Mapping | None, claim_kmh: float,
+               over: str = "over the priors") -> str:
+    """The claim "``claim_kmh`` is safe" judged by a single value and, if given, an interval.
+
+    The word is never stronger than the interval: ``'contradicted'`` or ``'supported'`` for
+    the unknowns as a whole only when the whole interval says so (:func:`claim_verdict`).
+
+    Parameters
+    ----------
+    v_crit : float or None
+        The single sourced set's critical speed [km/h] (None or NaN: never reached).
+    q : mapping or None
+        ``q5``, ``q95`` [km/h] of the critical speed (None or inf ends: beyond the searched
+        speeds); None: no interval computed.
+    claim_kmh : float
+        The claimed safe speed [km/h].
+    over : str
+        What the interval is over (text, default ``'over the priors'``).
+
+    Returns
+    -------
+    str
+        E.g. ``'contradicted for the single sourced set (21.9 km/h), and over the priors
+        undecided (5-95 %: between 19.3 and 26.1 km/h)'``; without ``q``: ``'contradicted for
+        the single sourced set (21.9 km/h)'``.
+    """
+    single = safe_word(v_crit, claim_kmh)
+    word, _, rest = single.partition(" ")
+    out = f"{word} for the single sourced set {rest}"
+    if q is None:
+        return out
+    return (out + f", and {over} {claim_verdict(q['q5'], q['q95'], claim_kmh)} (5-95 %: "
+            f"{interval_text(q)})")
+
+
+def uq_key(quantity: str, speed_kmh: float) -> str | None:
+    """The uncertainty study's column of a :func:`compare_printed` row, or None.
+
+    Parameters
+    ----------
+    quantity : str
+        A row label of :func:`compare_printed` (``'min acceleration [m/s²]'``, ...).
+    speed_kmh : float
+        The row's speed [km/h].
+
+    Returns
+    -------
+    str or None
+        ``'hull_accel_min_v25'`` / ``'hull_accel_max_v25'`` for the acceleration rows
+        (a decimal point written ``p``), None for the others (settling time).
+    """
+    for q, key, _ in QUANTITIES[:2]:
+        if quantity.startswith(q):
+            return f"{key}_v{speed_text(speed_kmh).replace('.', 'p')}"
+    return None
+
+
+def table_intervals(table: pd.DataFrame, quantiles: Mapping, digits: int = 2) -> list[str]:
+    """The 5-95 % interval of each row of a :func:`compare_printed` table, as text.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Index levels ``speed [km/h]`` and ``quantity``.
+    quantiles : mapping
+        The uncertainty run's ``quantiles``: key (:func:`uq_key`) -> ``{'q5', 'q95', ...}``
+        in the quantity's unit ([m/s^2]).
+    digits : int
+        Decimals (default 2).
+
+    Returns
+    -------
+    list of str
+        :func:`interval_brackets` per row; ``''`` where the study has no such quantity.
+    """
+    out = []
+    for v, q in table.index:
+        k = uq_key(q, v)
+        out.append(interval_brackets(quantiles.get(k), digits) if k else "")
+    return out
+
+
+def interval_pct_range(table: pd.DataFrame, quantiles: Mapping, prefix: str) -> str:
+    """Range of the differences [%] from the printed values of the 5 % and 95 % quantiles of
+    the rows whose quantity starts with ``prefix`` (:func:`pct_range` of both ends).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        A :func:`compare_printed` table (column ``article`` in the quantity's unit).
+    quantiles : mapping
+        As in :func:`table_intervals` ([m/s^2]).
+    prefix : str
+        ``'min'`` or ``'max'``.
+
+    Returns
+    -------
+    str
+        E.g. ``'-29.4 to +12.1 %'``; ``'no comparable values'`` without any.
+    """
+    return pct_range(interval_pcts(table, quantiles, prefix))
+
+
+def interval_pcts(table: pd.DataFrame, quantiles: Mapping, prefix: str) -> list[float]:
+    """The differences [%] from the printed values of the 5 % and 95 % quantiles, two per row
+    whose quantity starts with ``prefix`` (the extremes of the interval's differences, since a
+    difference is monotonic in the value).
+
+    Parameters
+    ----------
+    table, quantiles, prefix
+        As in :func:`interval_pct_range`.
+
+    Returns
+    -------
+    list of float
+        ``pct_diff(q5, article)``, ``pct_diff(q95, article)`` per matching row [%] (NaN for a
+        missing article value; rows without a quantity in the study are skipped).
+    """
+    vals = []
+    for (v, q), art in zip(table.index, table["article"]):
+        k = uq_key(q, v)
+        if q.startswith(prefix) and k in quantiles:
+            vals += [pct_diff(_num(quantiles[k][e]), art) for e in ("q5", "q95")]
+    return vals
+
+
+def interval_reproduced(table: pd.DataFrame, quantiles: Mapping, prefix: str,
+                        tol_pct: float = REPRODUCED_PCT) -> str:
+    """Is a row of printed values reproduced over the 5-95 % intervals of the unknowns?
+
+    Per speed, the interval's differences from the printed value run from
+    ``pct_diff(q5, article)`` to ``pct_diff(q95, article)`` (:func:`interval_pcts`).
+
+    Parameters
+    ----------
+    table, quantiles, prefix
+        As in :func:`interval_pct_range`.
+    tol_pct : float
+        Largest magnitude [%] called reproduced (default :data:`REPRODUCED_PCT`).
+
+    Returns
+    -------
+    str
+        ``'yes'`` when every end at every speed is within ``tol_pct`` (the whole intervals
+        reproduce the row); ``'no'`` when at some speed the whole interval is beyond
+        ``tol_pct`` on one side (no draw in it reproduces that value); otherwise
+        ``'depends'``; ``'not comparable'`` without any finite pair.
+    """
+    v = np.asarray(interval_pcts(table, quantiles, prefix), float).reshape(-1, 2)
+    v = v[np.all(np.isfinite(v), axis=1)]
+    if not v.size:
+        return "not comparable"
+    lo, hi = v.min(axis=1), v.max(axis=1)
+    if np.all(np.maximum(np.abs(lo), np.abs(hi)) <= tol_pct):
+        return "yes"
+    if np.any((lo > tol_pct) | (hi < -tol_pct)):
+        return "no"
+    return "depends"
