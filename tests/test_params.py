@@ -15,17 +15,66 @@ def test_reference_has_article_values(ref):
     assert ref.name == "reference"
 
 
-def test_reference_file_documents_a_source_for_every_field():
-    from importlib import resources
-    text = resources.files("trackmodel.data.params").joinpath("reference.toml").read_text()
-    lines = text.splitlines()
+def test_reference_set_records_a_source_and_unit_for_every_field():
+    """The data, not comment text: the reference set's [sources] and [units] tables."""
+    from trackmodel.params import FIELDS, UNITS, sources
+    src = sources("reference")
+    assert set(src) == set(FIELDS)
     for field in ("M_o", "J_o", "M_w", "K_w", "D_w", "k", "D", "L"):
-        i = next(n for n, line in enumerate(lines) if line.startswith(f"{field} ="))
-        comment = lines[i - 1]
-        assert comment.startswith("#") and "Source" in "\n".join(lines[max(0, i - 4):i]), field
+        assert "Source:" in src[field], field
     for field in ("bump_travel", "bump_stiffness"):     # no published value: an assumption
-        i = next(n for n, line in enumerate(lines) if line.startswith(f"{field} ="))
-        assert "ASSUMPTION" in "\n".join(lines[max(0, i - 4):i]), field
+        assert "ASSUMPTION" in src[field], field
+    assert "the article, section 4" in src["k"] and "the article, section 4" in src["D"]
+    assert UNITS["J_o"] == "kg m²" and UNITS["K_w"] == "N/m"
+
+
+@pytest.mark.parametrize("name", tm.params.available_sets())
+def test_every_shipped_set_documents_each_value_it_sets(name):
+    import tomllib
+    from importlib import resources
+
+    from trackmodel.params import FIELDS, UNITS
+    data = tomllib.loads(resources.files("trackmodel.data.params").joinpath(f"{name}.toml")
+                        .read_text(encoding="utf-8"))
+    values = [k for k in data if k in FIELDS]
+    assert values and set(data["sources"]) == set(values), name
+    assert all(data["sources"][k].strip() for k in values)
+    assert data["units"] == {k: UNITS[k] for k in values}     # the model's SI units
+
+
+def test_a_user_file_may_carry_sources_and_units(tmp_path, ref):
+    from trackmodel.params import parameter_sources, sources
+    f = tmp_path / "mine.toml"
+    f.write_text('M_o = 5000.0\n[units]\nM_o = "kg"\nJ_o = "kg m^2"\n'
+                 '[sources]\nM_o = "weighed on 2026-12-01"\n')
+    p = load_params(f)
+    assert p.M_o == 5000.0 and p.J_o == ref.J_o
+    assert sources(f) == {"M_o": "weighed on 2026-12-01"}
+    t = parameter_sources(f)
+    assert t.loc["M_o", "source"] == ("SET IN mine.toml (the reference set has 3700): "
+                                      "weighed on 2026-12-01")
+    assert t.loc["J_o", "source"].startswith("not in mine.toml: the reference set's value. "
+                                             "Half pitch inertia")
+    g = tmp_path / "bare.toml"          # no tables at all: as before
+    g.write_text("k = [1e5, 1e5, 1e5, 1e5, 1e5]\n")
+    assert sources(g) == {}
+    assert parameter_sources(g).loc["k", "source"] == (
+        "SET IN bare.toml (the reference set has 110000, 110000, 110000, 110000, 110000)")
+
+
+@pytest.mark.parametrize("text, fragment", [
+    ('M_o = 5000.0\n[units]\nM_o = "t"\n', "units.M_o: got 't'; allowed: kg (the model's SI unit"),
+    ('[sources]\nM_oo = "typo"\n', "sources.M_oo: unknown parameter"),
+    ('[sources]\nM_o = 3\n', "sources.M_o: got 3; allowed: a string"),
+    ('sources = "all mine"\n', "sources: got 'all mine'; allowed: a table"),
+])
+def test_bad_sources_or_units_table_is_one_line(tmp_path, text, fragment):
+    f = tmp_path / "bad.toml"
+    f.write_text(text)
+    with pytest.raises(ParameterError) as e:
+        load_params(f)
+    msg = str(e.value)
+    assert fragment in msg and "\n" not in msg and msg.startswith(str(f))
 
 
 def test_subset_overrides_defaults(tmp_path, ref):

@@ -24,9 +24,12 @@ each a scalar (all stations) or a list of 5, or absent / ``null`` for no bump st
 ``bump_stiffness``  N/m    stiffness of the bump stop once engaged (> 0)
 ==================  =====  ===============================================================
 
-Named parameter sets live as TOML files in ``trackmodel/data/params/``; each value there carries
-its source in a comment.  The article publishes only ``k`` and ``D`` (section 4); the ``reference``
-set chooses the others from public sources (see ``reference.toml``):
+Named parameter sets live as TOML files in ``trackmodel/data/params/``; each file holds the
+values, a ``[units]`` table (the SI unit of each value, checked against :data:`UNITS` on loading)
+and a ``[sources]`` table (where each value comes from, read by :func:`sources`).  A user's file
+may carry the same two tables (both optional).  The article publishes only ``k`` and ``D``
+(section 4); the ``reference`` set chooses the others from public sources (see its
+``[sources]`` table):
 
 * ``M_o = 3700 kg``: FV101 Scorpion / Tosan combat mass 8 t, less 10 unsprung stations, halved.
 * ``J_o = 7330 kg m^2``: uniform box of the hull envelope (4.4 m x 2.1 m) with mass ``M_o``.
@@ -42,12 +45,13 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import math
 import tomllib
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
+
+from ._tools import check_number, field_error
 
 __all__ = [
     "N_STATIONS",
@@ -60,6 +64,10 @@ __all__ = [
     "load_params",
     "params_from_dict",
     "reference_params",
+    "sources",
+    "parameter_sources",
+    "UNITS",
+    "MEANINGS",
 ]
 
 N_STATIONS = 5
@@ -82,8 +90,12 @@ _RULES = {
     "bump_travel": "positive",
     "bump_stiffness": "positive",
 }
-_UNITS = {"M_o": "kg", "J_o": "kg m^2", "M_w": "kg", "K_w": "N/m", "D_w": "N s/m",
-          "k": "N/m", "D": "N s/m", "L": "m", "bump_travel": "m", "bump_stiffness": "N/m"}
+UNITS: dict[str, str] = {"M_o": "kg", "J_o": "kg m²", "M_w": "kg", "K_w": "N/m",
+                         "D_w": "N s/m", "k": "N/m", "D": "N s/m", "L": "m",
+                         "bump_travel": "m", "bump_stiffness": "N/m"}
+"""Unit of each field (SI), as shown in tables; the ``[units]`` table of a file must agree."""
+META = ("sources", "units")
+"""Tables of a parameter file that describe the values rather than set them."""
 
 
 class ParameterError(ValueError):
@@ -184,18 +196,20 @@ def _number(field: str, value: Any, where: str = "") -> float:
     return float(value)
 
 
+_BOUNDS = {"positive": (0.0, True), "nonnegative": (0.0, False), "position": (None, True)}
+
+
+def _ascii_unit(field: str) -> str:
+    return UNITS[field].replace("²", "^2")
+
+
 def _check_value(field: str, x: float, where: str = "") -> float:
-    rule = _RULES[field]
-    unit = _UNITS[field]
-    if not math.isfinite(x):
-        allowed = {"positive": "finite and > 0", "nonnegative": "finite and >= 0",
-                   "position": "finite"}[rule]
-        raise ParameterError(f"{field}{where}: got {x!r}; allowed: {allowed} ({unit})")
-    if rule == "positive" and not x > 0:
-        raise ParameterError(f"{field}{where}: got {x:g}; allowed: finite and > 0 ({unit})")
-    if rule == "nonnegative" and not x >= 0:
-        raise ParameterError(f"{field}{where}: got {x:g}; allowed: finite and >= 0 ({unit})")
-    return x
+    lo, lo_open = _BOUNDS[_RULES[field]]
+    allowed = {"positive": "finite and > 0", "nonnegative": "finite and >= 0",
+               "position": "finite"}[_RULES[field]]
+    return check_number(x, f"{field}{where}", lo=lo, lo_open=lo_open,
+                        allowed=f"{allowed} ({_ascii_unit(field)})", error=ParameterError,
+                        fmt="g")
 
 
 def _check_scalar(field: str, value: Any) -> float:
@@ -265,13 +279,75 @@ def _builtin_mapping(name: str) -> dict[str, Any]:
     return tomllib.loads(res.read_text(encoding="utf-8"))
 
 
+def _split_meta(data: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, str]]:
+    """The values of a parameter mapping, and its ``[sources]`` table, both checked.
+
+    The ``[units]`` table, if present, must give each field its SI unit (:data:`UNITS`; ``^2``
+    may stand for ``²``): the file documents its units, it cannot change them.
+    """
+    values = {k: v for k, v in data.items() if k not in META}
+    for table in META:
+        meta = data.get(table, {})
+        if not isinstance(meta, Mapping):
+            raise field_error(table, meta, f"a table of {{field = text}} for fields among "
+                              f"{', '.join(FIELDS)}", error=ParameterError)
+        for key, text in meta.items():
+            if key not in FIELDS:
+                raise ParameterError(f"{table}.{key}: unknown parameter; allowed keys: "
+                                     + ", ".join(FIELDS))
+            if not isinstance(text, str):
+                raise field_error(f"{table}.{key}", text, "a string", error=ParameterError)
+            if table == "units" and text.replace("^2", "²") != UNITS[key]:
+                raise field_error(f"units.{key}", text, f"{_ascii_unit(key)} (the model's SI "
+                                  "unit; convert the value instead)", error=ParameterError)
+    return values, dict(data.get("sources", {}))
+
+
+def sources(source: "str | Path | None" = None) -> dict[str, str]:
+    """Where each value of a parameter set comes from: its ``[sources]`` table.
+
+    Parameters
+    ----------
+    source : str or path, optional
+        The name of a shipped set (default ``'reference'``) or the path of a ``.toml``/``.json``
+        parameter file.
+
+    Returns
+    -------
+    dict of str
+        Field name -> source text, for the fields the table documents (a user's file without
+        a ``[sources]`` table gives an empty dict).
+    """
+    text = "reference" if source is None else str(source)
+    path = Path(text)
+    if path.suffix.lower() in (".json", ".toml") or "/" in text or path.exists():
+        return _split_meta(_read_mapping(path))[1]
+    return _split_meta(_builtin_mapping(text))[1]
+
+
 def params_from_dict(data: Mapping[str, Any], base: VehicleParams | None = None,
                      name: str = "custom") -> VehicleParams:
     """Build a validated set from a mapping holding any subset of the fields.
 
     Missing fields come from ``base`` (default: the reference set).  Unknown keys are rejected so
-    that a typo is never silently ignored.
+    that a typo is never silently ignored.  The description tables :data:`META` (``sources``,
+    ``units``) may be present; they are checked and set no value.
+
+    Parameters
+    ----------
+    data : mapping
+        Field name -> value (SI units, see :data:`UNITS`; per-station fields as lists of 5).
+    base : VehicleParams, optional
+        Where the missing fields come from (default: the reference set).
+    name : str
+        Name of the new set.
+
+    Returns
+    -------
+    VehicleParams
+        The validated set.
     """
+    data, _ = _split_meta(data)
     unknown = sorted(set(data) - set(FIELDS))
     if unknown:
         raise ParameterError(
@@ -318,10 +394,6 @@ def load_params(source: "str | Path | Mapping[str, Any] | VehicleParams | None" 
         raise ParameterError(f"{path}: {exc}") from None
 
 
-UNITS: dict[str, str] = {"M_o": "kg", "J_o": "kg m²", "M_w": "kg", "K_w": "N/m",
-                         "D_w": "N s/m", "k": "N/m", "D": "N s/m", "L": "m"}
-"""Unit of each field (SI)."""
-
 MEANINGS: dict[str, str] = {
     "M_o": "half sprung (hull) mass", "J_o": "half hull pitch inertia",
     "M_w": "unsprung mass per station", "K_w": "track/tyre stiffness per station",
@@ -330,56 +402,41 @@ MEANINGS: dict[str, str] = {
 """What each field is (the article's nomenclature, section 11)."""
 
 
-def _toml_comments(text: str) -> dict[str, str]:
-    """The comment block directly above each ``key = ...`` line of a TOML text."""
-    out: dict[str, str] = {}
-    block: list[str] = []
-    for line in text.splitlines():
-        st = line.strip()
-        if st.startswith("#"):
-            block.append(st.lstrip("#").strip())
-            continue
-        key = st.split("=", 1)[0].strip() if "=" in st else ""
-        if key.isidentifier():
-            out[key] = " ".join(block)
-        block = []
-    return out
-
-
-def _shipped_text(name: str) -> str:
-    return resources.files(_DATA).joinpath(f"{name}.toml").read_text(encoding="utf-8")
-
-
 def parameter_sources(source: "str | Path | None" = None):
     """Each value of a set with its unit, meaning and where it comes from.
 
-    A shipped set shows the source written beside each of its values.  A user's file
+    A shipped set shows the source its ``[sources]`` table gives for each value.  A user's file
     (``.toml`` or ``.json``) shows every value it changes as ``SET IN <file name>`` (with the
-    file's own comment when the value differs from the reference set's and the comment is not
-    the reference's copied one), so a changed value is never shown beside the shipped value's
-    source; values it leaves out, or that equal the reference set's, show the reference set's
-    source.
+    file's own ``[sources]`` entry when the value differs from the reference set's and the entry
+    is not the reference's copied one), so a changed value is never shown beside the shipped
+    value's source; values it leaves out, or that equal the reference set's, show the reference
+    set's source.
+
+    Parameters
+    ----------
+    source : str or path, optional
+        A shipped set's name (default ``'reference'``) or a user's ``.toml``/``.json`` file.
 
     Returns
     -------
     pandas.DataFrame
         Index ``field``; columns ``meaning``, ``value (stations 1-5)``, ``unit``, ``source``.
     """
+    # local import: pandas costs PANDAS_MS ms at `import trackmodel` (python -X importtime),
+    # which every other use of this module (the solver, the CLI's run) does not need
     import pandas as pd
 
     p = load_params(source)
     ref = reference_params().to_dict()
-    ref_src = _toml_comments(_shipped_text("reference"))
+    ref_src = sources("reference")
     text = str(source) if source is not None else "reference"
     path = Path(text)
     user_file = path.suffix.lower() in (".toml", ".json") and path.is_file()
     if user_file:
-        raw = path.read_text(encoding="utf-8")
-        given = set(_read_mapping(path))
-        own = _toml_comments(raw) if path.suffix.lower() == ".toml" else {}
+        given, own = _split_meta(_read_mapping(path))
     else:
         given = set(FIELDS)
-        own = _toml_comments(_shipped_text(text))
+        own = sources(text)
     rows = []
     for field, value in p.to_dict().items():
         shown = (", ".join(f"{v:g}" for v in value) if isinstance(value, list)
@@ -409,5 +466,6 @@ def reference_params() -> VehicleParams:
     """The sourced reference set (``data/params/reference.toml``); see the module docstring."""
     global _REFERENCE
     if _REFERENCE is None:
-        _REFERENCE = VehicleParams(**_builtin_mapping("reference"), name="reference")
+        _REFERENCE = VehicleParams(**_split_meta(_builtin_mapping("reference"))[0],
+                                   name="reference")
     return _REFERENCE
