@@ -1,11 +1,39 @@
-"""Private helpers shared by the modules of the package (not part of the public API)."""
+"""Private helpers shared by the modules of the package (not part of the public API).
+
+One home for the generic numerics and the input validation that several modules need (the
+pvlib-python ``tools`` pattern); the public modules re-export what users call:
+
+* **Validation** -- :func:`check_number`, :func:`check_int`, :func:`check_range`,
+  :func:`check_choice` and :func:`field_error` write the package's one-line messages
+  ``"<field>: got <value> [unit]; allowed: <what is allowed>"`` (GUIDE: bad input gets one clear
+  line naming the field and the allowed range).  Each raises the exception class it is given
+  (:class:`trackmodel.params.ParameterError`, :class:`trackmodel.inputs.InputError`, ...; all
+  subclasses of :class:`ValueError`).
+* **The first speed that crosses a limit** -- :func:`first_crossing` for a function that can be
+  evaluated anywhere (batched sweep, then Illinois false position;
+  re-exported as :func:`trackmodel.validity.first_crossing`) and
+  :func:`first_crossing_sampled` for values known only at sampled speeds (interpolation between
+  the two samples that bracket the first crossing, linear or log-log; re-exported as
+  :func:`trackmodel.metrics.first_crossing_sampled`).
+* **Piecewise-linear evaluation** -- :func:`pwl_eval`, the right-continuous value and slope of a
+  piecewise-linear function with jumps (roads, station inputs; imported by
+  :mod:`trackmodel.inputs`, :mod:`trackmodel.solver`, :mod:`trackmodel.contact`).
+* **Files** -- :func:`atomic_write_text`, :func:`current_umask`.
+"""
 from __future__ import annotations
 
+import math
+import numbers
 import os
 import tempfile
 from pathlib import Path
+from typing import Any, Callable, Iterable
 
-__all__ = ["atomic_write_text", "current_umask"]
+import numpy as np
+
+__all__ = ["atomic_write_text", "current_umask", "field_error", "check_number", "check_int",
+           "check_range", "check_choice", "first_crossing", "first_crossing_sampled",
+           "pwl_eval"]
 
 
 def current_umask() -> int:
@@ -33,3 +61,396 @@ def atomic_write_text(path: "str | Path", text: str) -> Path:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+# -- validation: one line naming the field, the value and what is allowed --------------------
+def _shown(value: Any, fmt: str) -> str:
+    if fmt == "g" and isinstance(value, numbers.Real) and not isinstance(value, bool):
+        return format(float(value), "g")
+    if fmt == "s":
+        return str(value)
+    return repr(value)
+
+
+def field_error(field: str, value: Any, allowed: str, *, unit: str | None = None,
+                error: type[Exception] = ValueError, fmt: str = "r") -> Exception:
+    """The exception for a bad value: ``"<field>: got <value>[ <unit>]; allowed: <allowed>"``.
+
+    Parameters
+    ----------
+    field : str
+        The name the user wrote (a parameter key, ``--option``, argument name).
+    value : object
+        The value received, shown with ``repr`` (``fmt='r'``), ``format(value, 'g')``
+        (``fmt='g'``, numbers only) or ``str`` (``fmt='s'``).
+    allowed : str
+        What is allowed, in words or as a range (``"finite and > 0"``, ``"0 < speed <= 150"``).
+    unit : str, optional
+        Unit written after the value (e.g. ``'m'``, ``'km/h'``).
+    error : type
+        Exception class to build (default :class:`ValueError`).
+    fmt : {'r', 'g', 's'}
+        How the value is shown (see ``value``).
+
+    Returns
+    -------
+    Exception
+        An instance of ``error`` (to ``raise``), its message one line.
+    """
+    got = _shown(value, fmt) + (f" {unit}" if unit else "")
+    return error(f"{field}: got {got}; allowed: {allowed}")
+
+
+def _bound_words(field: str, lo, hi, lo_open: bool, hi_open: bool, fmt_b: str = "g") -> str:
+    if lo is not None and hi is not None:
+        return (f"{format(lo, fmt_b)} {'<' if lo_open else '<='} {field} "
+                f"{'<' if hi_open else '<='} {format(hi, fmt_b)}")
+    if lo is not None:
+        return f"finite and {'>' if lo_open else '>='} {format(lo, fmt_b)}"
+    if hi is not None:
+        return f"finite and {'<' if hi_open else '<='} {format(hi, fmt_b)}"
+    return "finite"
+
+
+def check_number(value: Any, field: str, *, lo: float | None = None, hi: float | None = None,
+                 lo_open: bool = True, hi_open: bool = False, unit: str | None = None,
+                 allowed: str | None = None, error: type[Exception] = ValueError,
+                 fmt: str = "r") -> float:
+    """A finite real number within optional bounds, as a float; else one clear error line.
+
+    Parameters
+    ----------
+    value : object
+        What was received (a number, or anything :class:`float` accepts except a bool).
+    field : str
+        Name of the field in the message.
+    lo, hi : float, optional
+        Bounds, in the unit of the value; ``None`` for none.
+    lo_open, hi_open : bool
+        Whether each bound is excluded (default: ``lo < value <= hi``).
+    unit : str, optional
+        Unit written after the value in the message.
+    allowed : str, optional
+        The "allowed" text; by default built from the bounds (``"finite and > 0"``,
+        ``"0 < field <= 90"``).
+    error : type
+        Exception class raised (default :class:`ValueError`).
+    fmt : {'r', 'g', 's'}
+        How the value is shown in the message (see :func:`field_error`).
+
+    Returns
+    -------
+    float
+        The value, in its unit.
+    """
+    words = allowed if allowed is not None else _bound_words(field, lo, hi, lo_open, hi_open)
+    if isinstance(value, bool):
+        raise field_error(field, value, words, unit=unit, error=error)
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise field_error(field, value, words, error=error) from None
+    ok = math.isfinite(x)
+    if ok and lo is not None:
+        ok = x > lo if lo_open else x >= lo
+    if ok and hi is not None:
+        ok = x < hi if hi_open else x <= hi
+    if not ok:
+        raise field_error(field, value, words, unit=unit, error=error, fmt=fmt)
+    return x
+
+
+def check_int(value: Any, field: str, *, lo: int | None = None, hi: int | None = None,
+              allowed: str | None = None, error: type[Exception] = ValueError) -> int:
+    """An integer within optional inclusive bounds; else one clear error line.
+
+    Parameters
+    ----------
+    value : object
+        What was received (an integer, or an integral float such as ``5.0``; not a bool).
+    field : str
+        Name of the field in the message.
+    lo, hi : int, optional
+        Inclusive bounds [-]; ``None`` for none.
+    allowed : str, optional
+        The "allowed" text; by default ``"an integer >= lo"`` or ``"an integer in [lo, hi]"``.
+    error : type
+        Exception class raised (default :class:`ValueError`).
+
+    Returns
+    -------
+    int
+        The value.
+    """
+    if allowed is None:
+        if lo is not None and hi is not None:
+            allowed = f"an integer in [{lo}, {hi}]"
+        elif lo is not None:
+            allowed = f"an integer >= {lo}"
+        elif hi is not None:
+            allowed = f"an integer <= {hi}"
+        else:
+            allowed = "an integer"
+    integral = (isinstance(value, numbers.Integral) or
+                (isinstance(value, float) and value.is_integer()))
+    if isinstance(value, bool) or not integral:
+        raise field_error(field, value, allowed, error=error)
+    n = int(value)
+    if (lo is not None and n < lo) or (hi is not None and n > hi):
+        raise field_error(field, value, allowed, error=error)
+    return n
+
+
+def check_range(lo: Any, hi: Any, field: str, *, unit: str | None = None, positive: bool = True,
+                error: type[Exception] = ValueError) -> tuple[float, float]:
+    """A finite interval ``(lo, hi)`` with ``lo < hi`` (and ``0 < lo`` if ``positive``).
+
+    Parameters
+    ----------
+    lo, hi : float
+        The ends of the interval, in the unit of the field.
+    field : str
+        Name of the pair in the message (e.g. ``'v_min, v_max'``).
+    unit : str, optional
+        Unit written after the pair in the message.
+    positive : bool
+        Also require ``lo > 0`` (default True).
+    error : type
+        Exception class raised (default :class:`ValueError`).
+
+    Returns
+    -------
+    tuple of float
+        ``(lo, hi)``.
+    """
+    names = [s.strip() for s in field.split(",")]
+    a, b = (names + names)[:2] if len(names) == 2 else ("lo", "hi")
+    words = f"0 < {a} < {b}" if positive else f"finite, {a} < {b}"
+    try:
+        x, y = float(lo), float(hi)
+    except (TypeError, ValueError):
+        raise field_error(field, (lo, hi), words, unit=unit, error=error) from None
+    if not (math.isfinite(x) and math.isfinite(y) and x < y and (x > 0 or not positive)):
+        raise field_error(field, (lo, hi), words, unit=unit, error=error)
+    return x, y
+
+
+def check_choice(value: Any, field: str, choices: Iterable, *,
+                 error: type[Exception] = ValueError) -> Any:
+    """One of a fixed set of values; else ``"<field>: got 'x'; allowed: a, b, c"``.
+
+    Parameters
+    ----------
+    value : object
+        What was received.
+    field : str
+        Name of the field in the message.
+    choices : iterable
+        The allowed values (shown with ``str``, comma separated).
+    error : type
+        Exception class raised (default :class:`ValueError`).
+
+    Returns
+    -------
+    object
+        The value, unchanged.
+    """
+    choices = tuple(choices)
+    if value not in choices:
+        raise field_error(field, value, ", ".join(str(c) for c in choices), error=error)
+    return value
+
+
+# -- the first speed that crosses a limit ---------------------------------------------------
+def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems: int,
+                   v_min: float, v_max: float, n_sweep: int = 40, xtol: float = 1e-3,
+                   max_iter: int = 40, spacing: str = "linear", progressive: bool = False,
+                   max_step: float | None = None, gtol: float | None = None) -> dict:
+    """Lowest ``v`` in ``[v_min, v_max]`` with ``g(v) >= 0``, for many problems at once.
+
+    Parameters
+    ----------
+    g : callable
+        ``g(idx, v) -> values``: ``idx`` (m,) problem indices and ``v`` (m,) points, one value
+        per pair; evaluated in batches (one call per sweep and one per refinement iteration).
+        ``g`` must be continuous in ``v`` for the refinement to converge to a crossing.
+    n_problems : int
+        Number of problems (``idx`` runs over ``0 .. n_problems - 1``).
+    v_min, v_max : float
+        Search range (``0 < v_min < v_max``; ``spacing='geometric'`` needs ``v_min > 0``).
+    n_sweep : int
+        Sweep points (>= 2), uniform (``'linear'``) or geometric.
+    xtol : float
+        Width of the final bracket (unit of ``v``).
+    max_iter : int
+        Cap on refinement iterations (Illinois false position; bisection when a false-position
+        point would fall outside the middle 98 % of the bracket).
+    max_step : float, optional
+        Largest allowed gap between sweep points (unit of ``v``): points are added to the
+        ``n_sweep`` ones wherever they are further apart (so a geometric sweep stays dense at
+        high speed, where a narrow excursion over the limit could otherwise be missed).
+    progressive : bool
+        Evaluate the sweep one speed at a time (one ``g`` call per sweep point), dropping the
+        problems that have already crossed; cheaper when ``g`` is expensive and most crossings
+        are early.  Otherwise the whole sweep is one ``g`` call.
+    gtol : float, optional
+        Also stop refining a problem as soon as a refinement point has ``|g| <= gtol`` (unit
+        of ``g``), and return that point (default None: the bracket width ``xtol`` alone).
+
+    Returns
+    -------
+    dict of arrays (n_problems,)
+        ``speed_mps`` the crossing (NaN if ``g < 0`` over the whole sweep; ``v_min`` if
+        ``g >= 0`` already at ``v_min``), ``found``, ``below_at_v_min``, ``bracket_lo``,
+        ``bracket_hi`` (the sweep interval that contains the crossing), ``iterations``, and
+        ``sweep_v`` (n_sweep,), ``sweep_g`` (n_problems, n_sweep; NaN where a progressive sweep
+        did not evaluate).
+    """
+    check_range(v_min, v_max, "v_min, v_max")
+    check_int(n_sweep, "n_sweep", lo=2)
+    check_number(xtol, "xtol", lo=0.0)
+    check_choice(spacing, "spacing", ("linear", "geometric"))
+    if spacing == "linear":
+        V = np.linspace(v_min, v_max, int(n_sweep))
+    else:
+        V = np.geomspace(v_min, v_max, int(n_sweep))
+    if max_step is not None:
+        check_number(max_step, "max_step", lo=0.0)
+        pts = [V[:1]]
+        for a, b in zip(V[:-1], V[1:]):
+            m = int(math.ceil((b - a) / max_step - 1e-12))
+            pts.append(np.linspace(a, b, max(m, 1) + 1)[1:])
+        V = np.concatenate(pts)
+    n = int(n_problems)
+    if progressive:
+        G = np.full((n, V.size), np.nan)
+        todo = np.arange(n)
+        for j, v in enumerate(V):
+            if todo.size == 0:
+                break
+            G[todo, j] = np.asarray(g(todo, np.full(todo.size, v)), float)
+            todo = todo[G[todo, j] < 0]
+    else:
+        idx = np.repeat(np.arange(n), V.size)
+        G = np.asarray(g(idx, np.tile(V, n)), float).reshape(n, V.size)
+    over = G >= 0
+    found = over.any(axis=1)
+    first = np.argmax(over, axis=1)
+    below = ~over[:, 0]
+    speed = np.full(n, np.nan)
+    lo_b = np.where(found, V[np.maximum(first - 1, 0)], V[-1])
+    hi_b = np.where(found, V[first], np.inf)
+    lo_b = np.where(found & ~below, 0.0, lo_b)
+    speed[found & ~below] = v_min
+    act = np.nonzero(found & below)[0]
+    lo, hi = V[first[act] - 1], V[first[act]]
+    glo, ghi = G[act, first[act] - 1], G[act, first[act]]
+    side = np.zeros(act.size, int)                 # +1: last step replaced hi, -1: lo
+    iters = np.zeros(n, int)
+    for _ in range(int(max_iter)):
+        live = (hi - lo) > xtol
+        if not np.any(live):
+            break
+        a, b, ga, gb = lo[live], hi[live], glo[live], ghi[live]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = (a * gb - b * ga) / (gb - ga)
+        w = b - a
+        bad = ~np.isfinite(x) | (x <= a + 0.01 * w) | (x >= b - 0.01 * w)
+        x = np.where(bad, 0.5 * (a + b), x)
+        gx = np.asarray(g(act[live], x), float)
+        iters[act[live]] += 1
+        up = gx >= 0
+        li = np.nonzero(live)[0]
+        s = side[li]
+        if gtol is not None:
+            hit = np.abs(gx) <= gtol
+            lo[li[hit]], hi[li[hit]] = x[hit], x[hit]
+            glo[li[hit]], ghi[li[hit]] = gx[hit] - 1.0, gx[hit]   # x comes back out below
+            up, s, li, x, gx = up[~hit], s[~hit], li[~hit], x[~hit], gx[~hit]
+        # replace hi where up, lo otherwise; Illinois: halve the retained end's value when the
+        # same end is replaced twice in a row
+        hi[li[up]], ghi[li[up]] = x[up], gx[up]
+        lo[li[~up]], glo[li[~up]] = x[~up], gx[~up]
+        glo[li[up & (s == 1)]] *= 0.5
+        ghi[li[~up & (s == -1)]] *= 0.5
+        side[li] = np.where(up, 1, -1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = (lo * ghi - hi * glo) / (ghi - glo)
+    x = np.where(np.isfinite(x) & (x >= lo) & (x <= hi), x, 0.5 * (lo + hi))
+    speed[act] = x
+    return {"speed_mps": speed, "found": found, "below_at_v_min": below, "bracket_lo": lo_b,
+            "bracket_hi": hi_b, "iterations": iters, "sweep_v": V, "sweep_g": G}
+
+
+def first_crossing_sampled(x, y, limit: float, scale: str = "linear") -> float:
+    """The first ``x`` at which sampled values ``y`` reach ``limit``, interpolated.
+
+    The interpolation rule: let ``i`` be the first sample with ``y[i] >= limit``.  If there is
+    none the result is NaN (the limit is not reached over the samples); if ``i == 0`` it is
+    ``x[0]`` (already reached at the first sample, so the crossing is at or below it); otherwise
+    ``(y, x)`` is interpolated between samples ``i - 1`` and ``i`` at ``y = limit``, linearly
+    (``scale='linear'``) or linearly in ``(log y, log x)`` (``scale='loglog'``, for a quantity
+    that grows as a power of ``x``, such as a power or an RMS against speed; needs positive
+    values).  A crossing that starts and ends between two samples is missed: the result is no
+    finer than the sampling.
+
+    Parameters
+    ----------
+    x : array_like (n,)
+        Increasing abscissae (e.g. speeds, in any unit: the result is in the same unit).
+    y : array_like (n,)
+        Values at ``x``, in the unit of ``limit``.
+    limit : float
+        The level to reach, in the unit of ``y``.
+    scale : {'linear', 'loglog'}
+        Interpolation between the two bracketing samples (default ``'linear'``).
+
+    Returns
+    -------
+    float
+        The crossing, in the unit of ``x`` (NaN if never reached, ``x[0]`` if reached at once).
+    """
+    check_choice(scale, "scale", ("linear", "loglog"))
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    i = np.nonzero(y >= limit)[0]
+    if i.size == 0:
+        return np.nan
+    j = i[0]
+    if j == 0:
+        return x[0]
+    if scale == "linear":
+        return float(np.interp(limit, [y[j - 1], y[j]], [x[j - 1], x[j]]))
+    return float(np.exp(np.interp(np.log(limit), np.log(y[j - 1:j + 1]), np.log(x[j - 1:j + 1]))))
+
+
+# -- piecewise-linear functions --------------------------------------------------------------
+def pwl_eval(tk: np.ndarray, zk: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Right-continuous value and right slope of a piecewise-linear function with jumps.
+
+    Parameters
+    ----------
+    tk : ndarray (n,)
+        Knots, non-decreasing (a repeated knot makes a jump), in the unit of ``t`` (s or m).
+    zk : ndarray (n,)
+        Values at the knots (any unit, e.g. m).
+    t : ndarray
+        Points at which to evaluate, in the unit of ``tk``.
+
+    Returns
+    -------
+    value, slope : ndarray (shape of ``t``)
+        ``z(t)`` (the value after a jump; constant beyond the ends) and its right-hand slope
+        (unit of ``zk`` per unit of ``tk``; 0 beyond the ends).
+    """
+    if tk.size == 1:
+        return np.full(t.shape, zk[0]), np.zeros(t.shape)
+    j = np.searchsorted(tk, t, side="right") - 1  # last knot <= t
+    inside = (j >= 0) & (j < tk.size - 1)
+    jj = np.clip(j, 0, tk.size - 2)
+    dt = tk[jj + 1] - tk[jj]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slope = np.where(dt > 0, (zk[jj + 1] - zk[jj]) / np.where(dt > 0, dt, 1.0), 0.0)
+    slope = np.where(inside, slope, 0.0)
+    val = np.where(inside, zk[jj] + slope * (t - tk[jj]), np.where(j < 0, zk[0], zk[-1]))
+    return val, slope

@@ -19,6 +19,8 @@ from typing import Sequence
 
 import numpy as np
 
+from ._tools import check_number, field_error
+from ._tools import pwl_eval as _pwl_eval  # the old private name (solver, contact)
 from .params import N_STATIONS
 
 __all__ = [
@@ -102,21 +104,6 @@ class StationInputs:
     def corner_times(self) -> np.ndarray:
         """Sorted unique knot times of all stations [s]."""
         return np.unique(np.concatenate(self.t))
-
-
-def _pwl_eval(tk: np.ndarray, zk: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Right-continuous value and right slope of a piecewise-linear function with jumps."""
-    if tk.size == 1:
-        return np.full(t.shape, zk[0]), np.zeros(t.shape)
-    j = np.searchsorted(tk, t, side="right") - 1  # last knot <= t
-    inside = (j >= 0) & (j < tk.size - 1)
-    jj = np.clip(j, 0, tk.size - 2)
-    dt = tk[jj + 1] - tk[jj]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        slope = np.where(dt > 0, (zk[jj + 1] - zk[jj]) / np.where(dt > 0, dt, 1.0), 0.0)
-    slope = np.where(inside, slope, 0.0)
-    val = np.where(inside, zk[jj] + slope * (t - tk[jj]), np.where(j < 0, zk[0], zk[-1]))
-    return val, slope
 
 
 @dataclass(frozen=True)
@@ -213,8 +200,9 @@ class RoadProfile:
         """
         S = _check_positive(span_m, "bridging", "m")
         if max_span_m is not None and S > max_span_m:
-            raise InputError(f"bridging: got {S:g} m; allowed: 0 < span <= {max_span_m:g} m "
-                             "(the vehicle's first-to-last station length)")
+            raise field_error("bridging", S, f"0 < span <= {max_span_m:g} m (the vehicle's "
+                              "first-to-last station length)", unit="m", fmt="g",
+                              error=InputError)
         ds = _check_positive(spacing, "spacing", "m")
         u, z = self.x, self.z
         xs = np.arange(u[0] - S / 2, u[-1] + S / 2 + ds, ds)
@@ -244,9 +232,7 @@ class RoadProfile:
         Station 1 is at ``x = 0`` at ``t = t0``; station *i* trails it by ``L[0] - L[i]`` metres
         and meets every feature ``(L[0] - L[i]) / V`` seconds later (article eqs. 19-22).
         """
-        V = float(speed_mps)
-        if not (math.isfinite(V) and V > 0):
-            raise InputError(f"speed: got {speed_mps!r} m/s; allowed: finite and > 0")
+        V = check_number(speed_mps, "speed", lo=0.0, unit="m/s", error=InputError)
         L = np.asarray(L, float)
         ts = tuple(t0 + (self.x + (L[0] - L[i])) / V for i in range(N_STATIONS))
         return StationInputs(ts, tuple(self.z for _ in range(N_STATIONS)),
@@ -254,13 +240,8 @@ class RoadProfile:
 
 
 def _check_positive(value, name: str, unit: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}: got {value!r}; allowed: finite and > 0 ({unit})") from None
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name}: got {value!r}; allowed: finite and > 0 ({unit})")
-    return v
+    return check_number(value, name, lo=0.0, allowed=f"finite and > 0 ({unit})",
+                        error=InputError)
 
 
 def wheel_path(road: RoadProfile, envelope: float | None = None, bridging: float | None = None,
@@ -301,17 +282,14 @@ def hill(h: float = 0.15, x1: float = 0.15, x2: float = 0.15, x3: float | None =
     if x3 is not None and beta_deg is not None:
         raise InputError("hill: give x3 or beta_deg, not both")
     if beta_deg is not None:
-        if not (0 < beta_deg <= 90):
-            raise InputError(f"beta_deg: got {beta_deg!r}; allowed: 0 < beta_deg <= 90")
+        check_number(beta_deg, "beta_deg", lo=0.0, hi=90.0, error=InputError)
         x3 = h / math.tan(math.radians(beta_deg)) if beta_deg < 90 else 0.0
     if x3 is None:
         x3 = 0.375
     for nm, v in (("h", h), ("x1", x1), ("x2", x2), ("x3", x3), ("start", start)):
-        if not math.isfinite(v):
-            raise InputError(f"{nm}: got {v!r}; allowed: finite")
+        check_number(v, nm, error=InputError)
     for nm, v in (("x1", x1), ("x2", x2), ("x3", x3)):
-        if v < 0:
-            raise InputError(f"{nm}: got {v:g} m; allowed: >= 0")
+        check_number(v, nm, lo=0.0, lo_open=False, unit="m", fmt="g", error=InputError)
     x = start + np.array([0.0, x1, x1 + x2, x1 + x2 + x3])
     z = np.array([0.0, h, h, 0.0])
     return RoadProfile(x, z, name="hill",
@@ -370,8 +348,7 @@ def spline_profile(x, z, spacing: float = 0.01, name: str = "terrain",
     x = np.asarray(x, float)
     z = np.asarray(z, float)
     _validate_terrain(x, z, name)
-    if not (spacing > 0 and math.isfinite(spacing)):
-        raise InputError(f"spacing: got {spacing!r} m; allowed: finite and > 0")
+    check_number(spacing, "spacing", lo=0.0, unit="m", error=InputError)
     cs = CubicSpline(x, z)
     n = max(int(math.ceil((x[-1] - x[0]) / spacing)), 1) + 1
     xs = np.linspace(x[0], x[-1], n)

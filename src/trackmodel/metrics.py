@@ -3,6 +3,11 @@
 The article reports the minimum and maximum hull vertical acceleration and a "settling time"
 (Tables 1-2) without defining the latter, and critical speeds at 3.2 g and 4 g (section 9).
 The definitions used here are stated in each docstring and are parameters.
+
+:func:`critical_speed` solves ``peak(V) = limit`` on the model itself (a sweep, then Brent's
+method); :func:`first_crossing_sampled` (from :mod:`trackmodel._tools`, the one home of the rule)
+finds the first crossing of values already computed at sampled speeds, by interpolation between
+the two bracketing samples.
 """
 from __future__ import annotations
 
@@ -13,12 +18,13 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import brentq
 
+from ._tools import first_crossing_sampled
 from .inputs import InputError, RoadProfile
 from .params import G, VehicleParams, load_params
 from .solver import simulate
 
 __all__ = ["G", "settling_time", "CriticalSpeed", "critical_speed",
-           "peak_abs_accel", "SETTLING_BAND"]
+           "peak_abs_accel", "SETTLING_BAND", "first_crossing_sampled"]
 
 SETTLING_BAND = 0.05
 """Default settling band: 5 % of the largest absolute value of the signal."""

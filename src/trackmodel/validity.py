@@ -35,16 +35,16 @@ speed by well under 0.1 km/h (compare ``dt`` = 0.25 ms in ``tests/test_validity.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Sequence
 
 import numpy as np
 
+from ._tools import check_choice, check_number, field_error, first_crossing
 from .inputs import RoadProfile
 from .model import static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
-from .solver import broadcast_cases
+from .solver import broadcast_cases, simulate
 
 __all__ = ["BUMP_STOP_TRAVEL_M", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
            "ValidityReport", "check_response", "first_crossing", "simulate_reduce",
@@ -60,13 +60,7 @@ CRITERIA = ("lift_off", "bump_stop", "either")
 
 
 def _check_travel(travel_m: float, name: str = "travel_m") -> float:
-    try:
-        v = float(travel_m)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}: got {travel_m!r}; allowed: a finite travel > 0 m") from None
-    if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"{name}: got {travel_m!r} m; allowed: finite and > 0")
-    return v
+    return check_number(travel_m, name, lo=0.0, unit="m")
 
 
 @dataclass
@@ -162,131 +156,6 @@ def check_response(resp, travel_m: float = BUMP_STOP_TRAVEL_M,
         travel_m=travel, rebound_m=rebound)
 
 
-# -- a batched first-crossing search ---------------------------------------------------------
-def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems: int,
-                   v_min: float, v_max: float, n_sweep: int = 40, xtol: float = 1e-3,
-                   max_iter: int = 40, spacing: str = "linear", progressive: bool = False,
-                   max_step: float | None = None, gtol: float | None = None) -> dict:
-    """Lowest ``v`` in ``[v_min, v_max]`` with ``g(v) >= 0``, for many problems at once.
-
-    Parameters
-    ----------
-    g : callable
-        ``g(idx, v) -> values``: ``idx`` (m,) problem indices and ``v`` (m,) points, one value
-        per pair; evaluated in batches (one call per sweep and one per refinement iteration).
-        ``g`` must be continuous in ``v`` for the refinement to converge to a crossing.
-    n_problems : int
-    v_min, v_max : float
-        Search range (``0 < v_min < v_max``; ``spacing='geometric'`` needs ``v_min > 0``).
-    n_sweep : int
-        Sweep points (>= 2), uniform (``'linear'``) or geometric.
-    xtol : float
-        Width of the final bracket (unit of ``v``).
-    max_iter : int
-        Cap on refinement iterations (Illinois false position; bisection when a false-position
-        point would fall outside the middle 98 % of the bracket).
-    max_step : float, optional
-        Largest allowed gap between sweep points (unit of ``v``): points are added to the
-        ``n_sweep`` ones wherever they are further apart (so a geometric sweep stays dense at
-        high speed, where a narrow excursion over the limit could otherwise be missed).
-    progressive : bool
-        Evaluate the sweep one speed at a time (one ``g`` call per sweep point), dropping the
-        problems that have already crossed; cheaper when ``g`` is expensive and most crossings
-        are early.  Otherwise the whole sweep is one ``g`` call.
-    gtol : float, optional
-        Also stop refining a problem as soon as a refinement point has ``|g| <= gtol`` (unit
-        of ``g``), and return that point (default None: the bracket width ``xtol`` alone).
-
-    Returns
-    -------
-    dict of arrays (n_problems,)
-        ``speed_mps`` the crossing (NaN if ``g < 0`` over the whole sweep; ``v_min`` if
-        ``g >= 0`` already at ``v_min``), ``found``, ``below_at_v_min``, ``bracket_lo``,
-        ``bracket_hi`` (the sweep interval that contains the crossing), ``iterations``, and
-        ``sweep_v`` (n_sweep,), ``sweep_g`` (n_problems, n_sweep; NaN where a progressive sweep
-        did not evaluate).
-    """
-    if not (math.isfinite(v_min) and math.isfinite(v_max) and 0 < v_min < v_max):
-        raise ValueError(f"v_min, v_max: got ({v_min!r}, {v_max!r}); allowed: 0 < v_min < v_max")
-    if int(n_sweep) < 2:
-        raise ValueError(f"n_sweep: got {n_sweep!r}; allowed: an integer >= 2")
-    if not (math.isfinite(xtol) and xtol > 0):
-        raise ValueError(f"xtol: got {xtol!r}; allowed: finite and > 0")
-    if spacing == "linear":
-        V = np.linspace(v_min, v_max, int(n_sweep))
-    elif spacing == "geometric":
-        V = np.geomspace(v_min, v_max, int(n_sweep))
-    else:
-        raise ValueError(f"spacing: got {spacing!r}; allowed: 'linear' or 'geometric'")
-    if max_step is not None:
-        if not (math.isfinite(max_step) and max_step > 0):
-            raise ValueError(f"max_step: got {max_step!r}; allowed: finite and > 0")
-        pts = [V[:1]]
-        for a, b in zip(V[:-1], V[1:]):
-            m = int(math.ceil((b - a) / max_step - 1e-12))
-            pts.append(np.linspace(a, b, max(m, 1) + 1)[1:])
-        V = np.concatenate(pts)
-    n = int(n_problems)
-    if progressive:
-        G = np.full((n, V.size), np.nan)
-        todo = np.arange(n)
-        for j, v in enumerate(V):
-            if todo.size == 0:
-                break
-            G[todo, j] = np.asarray(g(todo, np.full(todo.size, v)), float)
-            todo = todo[G[todo, j] < 0]
-    else:
-        idx = np.repeat(np.arange(n), V.size)
-        G = np.asarray(g(idx, np.tile(V, n)), float).reshape(n, V.size)
-    over = G >= 0
-    found = over.any(axis=1)
-    first = np.argmax(over, axis=1)
-    below = ~over[:, 0]
-    speed = np.full(n, np.nan)
-    lo_b = np.where(found, V[np.maximum(first - 1, 0)], V[-1])
-    hi_b = np.where(found, V[first], np.inf)
-    lo_b = np.where(found & ~below, 0.0, lo_b)
-    speed[found & ~below] = v_min
-    act = np.nonzero(found & below)[0]
-    lo, hi = V[first[act] - 1], V[first[act]]
-    glo, ghi = G[act, first[act] - 1], G[act, first[act]]
-    side = np.zeros(act.size, int)                 # +1: last step replaced hi, -1: lo
-    iters = np.zeros(n, int)
-    for _ in range(int(max_iter)):
-        live = (hi - lo) > xtol
-        if not np.any(live):
-            break
-        a, b, ga, gb = lo[live], hi[live], glo[live], ghi[live]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            x = (a * gb - b * ga) / (gb - ga)
-        w = b - a
-        bad = ~np.isfinite(x) | (x <= a + 0.01 * w) | (x >= b - 0.01 * w)
-        x = np.where(bad, 0.5 * (a + b), x)
-        gx = np.asarray(g(act[live], x), float)
-        iters[act[live]] += 1
-        up = gx >= 0
-        li = np.nonzero(live)[0]
-        s = side[li]
-        if gtol is not None:
-            hit = np.abs(gx) <= gtol
-            lo[li[hit]], hi[li[hit]] = x[hit], x[hit]
-            glo[li[hit]], ghi[li[hit]] = gx[hit] - 1.0, gx[hit]   # x comes back out below
-            up, s, li, x, gx = up[~hit], s[~hit], li[~hit], x[~hit], gx[~hit]
-        # replace hi where up, lo otherwise; Illinois: halve the retained end's value when the
-        # same end is replaced twice in a row
-        hi[li[up]], ghi[li[up]] = x[up], gx[up]
-        lo[li[~up]], glo[li[~up]] = x[~up], gx[~up]
-        glo[li[up & (s == 1)]] *= 0.5
-        ghi[li[~up & (s == -1)]] *= 0.5
-        side[li] = np.where(up, 1, -1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        x = (lo * ghi - hi * glo) / (ghi - glo)
-    x = np.where(np.isfinite(x) & (x >= lo) & (x <= hi), x, 0.5 * (lo + hi))
-    speed[act] = x
-    return {"speed_mps": speed, "found": found, "below_at_v_min": below, "bracket_lo": lo_b,
-            "bracket_hi": hi_b, "iterations": iters, "sweep_v": V, "sweep_g": G}
-
-
 # -- batched simulation of many (params, speed) pairs ----------------------------------------
 def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, reducer,
                     outputs: Sequence[str], settle: float = 1.5, dt: float = 1e-3,
@@ -317,17 +186,14 @@ def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, 
     -------
     ndarray (n, ...)
     """
-    from .solver import simulate
-
     plist = list(params)
     V = np.asarray(speeds, float)
     if V.shape != (len(plist),):
         raise ValueError(f"speeds: expected {len(plist)} speeds (one per params), got shape "
                          f"{V.shape}")
-    if not (math.isfinite(settle) and settle >= 0):
-        raise ValueError(f"settle: got {settle!r} s; allowed: finite and >= 0")
-    if not (max_ratio >= 1):
-        raise ValueError(f"max_ratio: got {max_ratio!r}; allowed: >= 1")
+    check_number(settle, "settle", lo=0.0, lo_open=False, unit="s")
+    if not max_ratio >= 1:            # inf allowed: one group
+        raise field_error("max_ratio", max_ratio, ">= 1 (inf: one group)")
     span = float(road.x[-1]) + max(p.L[0] - p.L[-1] for p in plist)
 
     def t_end(v):
@@ -455,8 +321,7 @@ def validity_limit_speed(params, road: RoadProfile, criterion: str = "lift_off",
     -------
     LimitSpeed
     """
-    if criterion not in CRITERIA:
-        raise ValueError(f"criterion: got {criterion!r}; allowed: {', '.join(CRITERIA)}")
+    check_choice(criterion, "criterion", CRITERIA)
     plist = _plist(params)
     travel = _check_travel(travel_m)
 
