@@ -18,10 +18,11 @@ from typing import Any
 
 import numpy as np
 
-from ._tools import atomic_write_text
+from ._tools import atomic_write_text, check_choice, check_number, field_error
 from .constants import MAX_SPEED_KMH
-from .inputs import (InputError, RoadProfile, hill, initial_state, reference_terrain,
-                     step_input, terrain_from_csv)
+from .contact import CONTACT_MODELS, contact_metrics, simulate_contact
+from .inputs import (ROAD_WHEEL_RADIUS_M, InputError, RoadProfile, hill, initial_state,
+                     reference_terrain, step_input, terrain_from_csv, wheel_path)
 from .metrics import SETTLING_BAND, settling_time
 from .params import G, VehicleParams, load_params
 from .solver import Response, simulate
@@ -34,16 +35,20 @@ KINDS = ("step", "initial", "hill", "terrain")
 
 
 def check_speed_kmh(speed_kmh: Any) -> float:
-    """Validate a speed in km/h: finite, > 0 and <= 150.  Returns it as float."""
-    try:
-        v = float(speed_kmh)
-    except (TypeError, ValueError):
-        raise InputError(f"speed: got {speed_kmh!r}; allowed: a number in (0, {MAX_SPEED_KMH:g}] "
-                         "km/h") from None
-    if not (math.isfinite(v) and 0 < v <= MAX_SPEED_KMH):
-        raise InputError(f"speed: got {speed_kmh!r} km/h; allowed: 0 < speed <= "
-                         f"{MAX_SPEED_KMH:g} km/h")
-    return v
+    """Validate a speed in km/h: finite, > 0 and <= 150 (:data:`MAX_SPEED_KMH`).
+
+    Parameters
+    ----------
+    speed_kmh : float or str
+        Vehicle speed [km/h] (anything :class:`float` accepts).
+
+    Returns
+    -------
+    float
+        The speed [km/h]; else :class:`InputError`, one line naming ``speed`` and the range.
+    """
+    return check_number(speed_kmh, "speed", lo=0.0, hi=MAX_SPEED_KMH, unit="km/h",
+                        allowed=f"0 < speed <= {MAX_SPEED_KMH:g} km/h", error=InputError)
 
 
 def make_road(kind: str, terrain: "str | Path | RoadProfile | None" = None,
@@ -58,7 +63,7 @@ def make_road(kind: str, terrain: "str | Path | RoadProfile | None" = None,
         if isinstance(terrain, RoadProfile):
             return terrain
         return terrain_from_csv(terrain)
-    raise InputError(f"kind: got {kind!r}; allowed: hill, terrain")
+    raise field_error("kind", kind, "hill, terrain", error=InputError)
 
 
 def prepare_case(kind: str, speed_kmh: float | None,
@@ -71,8 +76,7 @@ def prepare_case(kind: str, speed_kmh: float | None,
     The road is ``None`` for the standard inputs (``step``, ``initial``); the speed is required
     (0 < speed <= 150 km/h) for ``hill`` and ``terrain`` and optional otherwise.
     """
-    if kind not in KINDS:
-        raise InputError(f"kind: got {kind!r}; allowed: {', '.join(KINDS)}")
+    check_choice(kind, "kind", KINDS, error=InputError)
     p = load_params(params)
     if kind in ("hill", "terrain"):
         if speed_kmh is None:
@@ -161,18 +165,13 @@ def run_case(kind: str, speed_kmh: float | None = None,
         s), ``bump_stop_hits`` (per station) and ``n_switches``; ``wheel_path`` names the road
         option.
     """
-    from .contact import CONTACT_MODELS
-    from .inputs import wheel_path
-
-    if contact not in CONTACT_MODELS:
-        raise InputError(f"contact: got {contact!r}; allowed: {', '.join(CONTACT_MODELS)}")
+    check_choice(contact, "contact", CONTACT_MODELS, error=InputError)
     p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
     if (envelope is not None or bridging is not None or contact != "linear") and road is None:
         raise InputError(f"contact, envelope, bridging: apply to hill and terrain; got {kind!r}")
     if road is not None:
         road = wheel_path(road, envelope, bridging, max_span_m=p.L[0] - p.L[-1])
     if contact == "unilateral":
-        from .contact import contact_metrics, simulate_contact
         resp = simulate_contact(p, road, v / 3.6, t_end=t_end, dt=dt)
         metrics = case_metrics(kind, v, p, resp, "exact", settling_band)
         metrics.update(contact_metrics(resp))
@@ -226,8 +225,25 @@ that lets wheels leave the ground (:mod:`trackmodel.contact`), each on the point
 on the envelope of a road wheel of radius :data:`trackmodel.inputs.ROAD_WHEEL_RADIUS_M`."""
 
 
+def _same_linear_case(case: CaseResult, kind: str, speed_kmh: float, p: VehicleParams,
+                      road: RoadProfile) -> None:
+    """Check that ``case`` is the ``'linear'`` variant of this comparison (else one line)."""
+    m = case.metrics
+    dt = float(case.response.t[1] - case.response.t[0]) if case.response.t.size > 1 else math.nan
+    same = (case.kind == kind and case.speed_kmh == speed_kmh and case.params == p
+            and m.get("method") == "exact" and "contact" not in m and "wheel_path" not in m
+            and m.get("settling_band") == SETTLING_BAND and math.isclose(dt, 1e-3, rel_tol=1e-9)
+            and case.road is not None and np.array_equal(case.road.x, road.x)
+            and np.array_equal(case.road.z, road.z))
+    if not same:
+        raise InputError("linear: got a case that is not this comparison's linear variant; "
+                         f"allowed: run_case({kind!r}, {speed_kmh:g}, params) with the same road "
+                         "and the defaults (method 'exact', dt 1 ms, point contact)")
+
+
 def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
-                   hill_kw: dict | None = None) -> dict[str, dict]:
+                   hill_kw: dict | None = None, linear: CaseResult | None = None
+                   ) -> dict[str, dict]:
     """The metrics of one case under each of :data:`MODEL_VARIANTS`.
 
     Parameters
@@ -238,8 +254,14 @@ def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
         Vehicle speed [km/h].
     params : VehicleParams, shipped set name or file path, optional
         Default: the reference set.
-    terrain, hill_kw : optional
-        See :func:`make_road`.
+    terrain : str, path or RoadProfile, optional
+        The terrain profile (``kind='terrain'``), see :func:`make_road`.
+    hill_kw : dict, optional
+        Keyword arguments of :func:`trackmodel.inputs.hill` (``kind='hill'``; lengths [m]).
+    linear : CaseResult, optional
+        The ``'linear'`` variant already run (``run_case(kind, speed_kmh, params)`` with its
+        defaults), used instead of running it again; checked to be that case (same road, speed
+        and set, method ``'exact'``, ``dt`` 1 ms, point contact), else :class:`InputError`.
 
     Returns
     -------
@@ -248,10 +270,14 @@ def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
         ``hull_accel_max`` [m/s^2], ``hull_accel_peak_g`` [g], ``settling_time`` [s]; the contact
         variants also ``lift_off``, ``airborne_s`` [s] per station and ``n_switches``).
     """
-    from .inputs import ROAD_WHEEL_RADIUS_M
-
+    if linear is not None:
+        p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
+        _same_linear_case(linear, kind, v, p, road)
     out = {}
     for name, kw in MODEL_VARIANTS.items():
+        if name == "linear" and linear is not None:
+            out[name] = dict(linear.metrics)
+            continue
         kw = dict(kw)
         if kw.get("envelope") == "default":
             kw["envelope"] = ROAD_WHEEL_RADIUS_M
