@@ -26,13 +26,25 @@ import json
 import math
 import os
 import sys
+from pathlib import Path
 from typing import Sequence
 
-from ._tools import atomic_write_text
+import numpy as np
+
+from . import __version__
+from ._tools import atomic_write_text, check_int, check_number, field_error
 from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
-from .inputs import InputError
+from .inputs import InputError, wheel_path
+from .metrics import critical_speed
 from .params import G, ParameterError, load_params
+from .pipeline import check_speed_kmh, format_frame, make_road, run_case, write_outputs
 from .solver import SolverError
+from .sweep import DEFAULT_CHUNK, sweep
+
+# The article-specific AMCP model, the contact model's searches, the uncertainty study and the
+# parallel engine are imported by the commands that use them: together they add about
+# LAZY_MS ms to every command's start (python -X importtime; dask alone LAZY_DASK_MS ms),
+# which `trackmodel run hill` and `trackmodel params` do not need.
 
 EXIT_USAGE = 2
 PARAMS_HELP = ("parameter set: a shipped name (reference, identified) or a .toml/.json file with "
@@ -47,11 +59,10 @@ class _Parser(argparse.ArgumentParser):
 
 def _speed(text: str) -> float:
     try:
-        v = float(text)
+        return float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"speed: got {text!r}; allowed: a number in "
-                                         f"(0, {MAX_SPEED_KMH:g}] km/h")
-    return v
+        raise field_error("speed", text, f"a number in (0, {MAX_SPEED_KMH:g}] km/h",
+                          error=argparse.ArgumentTypeError) from None
 
 
 def _hill_options(parser: argparse.ArgumentParser) -> None:
@@ -90,8 +101,6 @@ def _contact_options(parser: argparse.ArgumentParser) -> None:
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    from . import __version__
-
     p = _Parser(prog="trackmodel", description="7-DOF tracked-vehicle ride model (trackride).")
     p.add_argument("--version", action="version", version=f"trackmodel {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -172,8 +181,6 @@ def _cmd_params(a) -> int:
 
 
 def _cmd_run(a) -> int:
-    from .pipeline import run_case, write_outputs
-
     if a.kind in ("hill", "terrain") and a.speed is None:
         raise InputError(f"--speed: required for {a.kind}; allowed: 0 < speed <= "
                          f"{MAX_SPEED_KMH:g} km/h")
@@ -184,7 +191,7 @@ def _cmd_run(a) -> int:
     if a.model == "amcp":
         if uses_contact:
             raise InputError("--contact, --envelope, --bridging: allowed with --model tosan only")
-        from .amcp import run_case as run_amcp
+        from .amcp import run_case as run_amcp      # lazy: see the note at the imports
         res = run_amcp(a.kind, speed_kmh=a.speed, params=a.params, terrain=a.terrain,
                        hill_kw=_hill_kw(a))
     else:
@@ -213,19 +220,13 @@ def _cmd_run(a) -> int:
 
 
 def _cmd_critical(a) -> int:
-    from .metrics import critical_speed
-    from .pipeline import make_road
-
-    if not (math.isfinite(a.limit_g) and a.limit_g > 0):
-        raise InputError(f"--limit-g: got {a.limit_g!r}; allowed: finite and > 0")
-    from .inputs import wheel_path
-
+    check_number(a.limit_g, "--limit-g", lo=0.0, error=InputError)
     road = make_road(a.kind, terrain=a.terrain, **(_hill_kw(a) if a.kind == "hill" else {}))
     p = load_params(a.params)
     uses_path = a.envelope is not None or a.bridging is not None
     road = wheel_path(road, a.envelope, a.bridging, max_span_m=p.L[0] - p.L[-1])
     if a.contact == "unilateral":
-        from .contact import critical_speed as critical_contact
+        from .contact import critical_speed as critical_contact   # lazy: see the imports
         cs = critical_contact(p, road, a.limit_g * G)
     else:
         cs = critical_speed(p, road, a.limit_g * G)
@@ -244,29 +245,24 @@ def _cmd_critical(a) -> int:
 
 
 def _cmd_uncertainty(a) -> int:
-    from pathlib import Path
+    from . import uncertainty as uq                # lazy: see the note at the imports
+    from .parallel import run_chunks
 
-    from . import uncertainty as uq
-
-    if not (1 <= a.samples <= 1_000_000):
-        raise InputError(f"--samples: got {a.samples}; allowed: an integer in [1, 1000000]")
-    if a.seed < 0:
-        raise InputError(f"--seed: got {a.seed}; allowed: an integer >= 0")
-    if not (1 <= a.workers <= 64):
-        raise InputError(f"--workers: got {a.workers}; allowed: an integer in [1, 64]")
+    check_int(a.samples, "--samples", lo=1, hi=1_000_000, error=InputError)
+    check_int(a.seed, "--seed", lo=0, error=InputError)
+    check_int(a.workers, "--workers", lo=1, hi=64, error=InputError)
     out = None
     if a.samples_out is not None:
         out = Path(a.samples_out)
         if out.suffix.lower() != ".csv":
-            raise InputError(f"--samples-out: got {a.samples_out!r}; allowed: a path ending "
-                             "in .csv")
+            raise field_error("--samples-out", a.samples_out, "a path ending in .csv",
+                              error=InputError)
         if not out.parent.is_dir():
             raise InputError(f"--samples-out: folder {str(out.parent)!r} does not exist")
     try:
         priors = uq.load_priors(a.priors)
     except uq.PriorError as exc:
         raise InputError(str(exc)) from None
-    from .parallel import run_chunks
 
     def map_fn(func, chunks):
         # chunks of a fixed size: the engine (in-process, LocalCluster, a scheduler) changes the
@@ -305,7 +301,6 @@ def _dispatch(args) -> int:
         return _cmd_params(args)
     if args.command == "run":
         if args.speed is not None:
-            from .pipeline import check_speed_kmh
             check_speed_kmh(args.speed)
         return _cmd_run(args)
     if args.command == "uncertainty":
@@ -316,11 +311,6 @@ def _dispatch(args) -> int:
 
 
 def _cmd_sweep(a) -> int:
-    import numpy as np
-
-    from .pipeline import check_speed_kmh, format_frame, make_road
-    from .sweep import DEFAULT_CHUNK, sweep
-
     speeds = {}
     for opt, v in (("--speed-min", a.speed_min), ("--speed-max", a.speed_max)):
         try:
@@ -328,27 +318,22 @@ def _cmd_sweep(a) -> int:
         except InputError as exc:
             raise InputError(f"{opt}: {exc}") from None
     lo, hi = speeds["--speed-min"], speeds["--speed-max"]
-    if a.n < 1 or a.n > 10_000_000:
-        raise InputError(f"--n: got {a.n}; allowed: an integer from 1 to 10000000")
+    check_int(a.n, "--n", lo=1, hi=10_000_000, error=InputError)
     if a.n == 1 and lo != hi:
         raise InputError("--n: got 1 with --speed-min != --speed-max; allowed: --n >= 2, or "
                          "equal speeds")
     if lo > hi:
         raise InputError(f"--speed-min: got {lo:g} km/h > --speed-max {hi:g} km/h; allowed: "
                          "speed-min <= speed-max")
-    if a.workers < 1:
-        raise InputError(f"--workers: got {a.workers}; allowed: an integer >= 1")
-    chunk = DEFAULT_CHUNK if a.chunk is None else a.chunk
-    if chunk < 1:
-        raise InputError(f"--chunk: got {chunk}; allowed: an integer >= 1")
+    check_int(a.workers, "--workers", lo=1, error=InputError)
+    chunk = check_int(DEFAULT_CHUNK if a.chunk is None else a.chunk, "--chunk", lo=1,
+                      error=InputError)
     p = load_params(a.params)
     road = make_road(a.kind, terrain=a.terrain, **(_hill_kw(a) if a.kind == "hill" else {}))
-    from .inputs import wheel_path
-
     road = wheel_path(road, a.envelope, a.bridging, max_span_m=p.L[0] - p.L[-1])
     kmh = np.linspace(lo, hi, a.n)
     if a.contact == "unilateral":
-        import pandas as pd
+        import pandas as pd                          # lazy: see the note at the imports
 
         from .contact import sweep as contact_sweep
 
@@ -362,8 +347,6 @@ def _cmd_sweep(a) -> int:
         df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
                    progress=not a.quiet)
     df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
-    from pathlib import Path
-
     atomic_write_text(Path(a.out), format_frame(df, "%.17g"))
     if not a.quiet:
         sys.stderr.write(f"trackmodel sweep: wrote {a.n} speeds to {a.out}\n")

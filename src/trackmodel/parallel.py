@@ -20,6 +20,8 @@ import os
 import sys
 from typing import Callable, Sequence
 
+from ._tools import check_int, field_error
+
 __all__ = ["run_chunks", "scheduler_address"]
 
 
@@ -53,8 +55,9 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
     list
         The results in the order of ``chunks``.
     """
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers: got {workers!r}; allowed: an integer >= 1")
+    if not isinstance(workers, int):   # an integral float is not a number of processes
+        raise field_error("workers", workers, "an integer >= 1")
+    check_int(workers, "workers", lo=1)
     chunks = list(chunks)
     bar = None
     if progress:

@@ -28,15 +28,17 @@ chunk size only, so the table is identical, bit for bit, whatever engine runs th
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
-from .inputs import RoadProfile
+from ._tools import check_int, check_number, field_error
+from .inputs import InputError, RoadProfile
 from .model import static_equilibrium
 from .params import VehicleParams, load_params
 from .parallel import run_chunks
+from .pipeline import make_road
 from .solver import Reduction, simulate
 from .validity import FORCE_OUTPUTS
 
@@ -100,21 +102,16 @@ def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | 
     -------
     pandas.DataFrame
     """
-    import pandas as pd
-
-    from .inputs import InputError
-    from .pipeline import make_road
-
     if isinstance(road, str):
         road = make_road(road)
     p = load_params(params)
     V = np.atleast_1d(np.asarray(speeds_mps, float))
     if V.ndim != 1 or V.size == 0 or not np.all(np.isfinite(V) & (V > 0)):
         raise InputError("speeds: allowed: one or more finite speeds > 0")
-    if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
-        raise ValueError(f"chunk: got {chunk!r}; allowed: an integer >= 1")
-    if not (math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt: got {dt!r} s; allowed: finite and > 0")
+    if isinstance(chunk, float):       # an integral float is not a chunk size either
+        raise field_error("chunk", chunk, "an integer >= 1")
+    check_int(chunk, "chunk", lo=1)
+    check_number(dt, "dt", lo=0.0, unit="s")
     chunks = [SweepChunk(p, road, tuple(float(v) for v in V[s:s + chunk]), float(dt))
               for s in range(0, V.size, chunk)]
     parts = run_chunks(sweep_chunk, chunks, workers=workers, scheduler=scheduler,
