@@ -32,19 +32,24 @@ from typing import Sequence
 import numpy as np
 
 from . import __version__
+from . import uncertainty as uq
 from ._tools import atomic_write_text, check_int, check_number, field_error
 from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
+from .contact import critical_speed as critical_contact
+from .contact import sweep as contact_sweep
 from .inputs import InputError, wheel_path
 from .metrics import critical_speed
+from .parallel import run_chunks
 from .params import G, ParameterError, load_params
 from .pipeline import check_speed_kmh, format_frame, make_road, run_case, write_outputs
 from .solver import SolverError
 from .sweep import DEFAULT_CHUNK, sweep
 
-# The article-specific AMCP model, the contact model's searches, the uncertainty study and the
-# parallel engine are imported by the commands that use them: together they add about
-# LAZY_MS ms to every command's start (python -X importtime; dask alone LAZY_DASK_MS ms),
-# which `trackmodel run hill` and `trackmodel params` do not need.
+# Two imports stay in the commands that use them, for a measured cost every other command
+# would pay at start (python -X importtime, after trackmodel.cli, on the 2-core build machine):
+# the article's AMCP model (trackmodel.amcp: scipy.integrate, about 0.2 s) and pandas (about
+# 0.6 s; the contact sweep's table).  dask is imported inside trackmodel.parallel.run_chunks,
+# only when a cluster is used.
 
 EXIT_USAGE = 2
 PARAMS_HELP = ("parameter set: a shipped name (reference, identified) or a .toml/.json file with "
@@ -226,7 +231,6 @@ def _cmd_critical(a) -> int:
     uses_path = a.envelope is not None or a.bridging is not None
     road = wheel_path(road, a.envelope, a.bridging, max_span_m=p.L[0] - p.L[-1])
     if a.contact == "unilateral":
-        from .contact import critical_speed as critical_contact   # lazy: see the imports
         cs = critical_contact(p, road, a.limit_g * G)
     else:
         cs = critical_speed(p, road, a.limit_g * G)
@@ -245,9 +249,6 @@ def _cmd_critical(a) -> int:
 
 
 def _cmd_uncertainty(a) -> int:
-    from . import uncertainty as uq                # lazy: see the note at the imports
-    from .parallel import run_chunks
-
     check_int(a.samples, "--samples", lo=1, hi=1_000_000, error=InputError)
     check_int(a.seed, "--seed", lo=0, error=InputError)
     check_int(a.workers, "--workers", lo=1, hi=64, error=InputError)
@@ -334,8 +335,6 @@ def _cmd_sweep(a) -> int:
     kmh = np.linspace(lo, hi, a.n)
     if a.contact == "unilateral":
         import pandas as pd                          # lazy: see the note at the imports
-
-        from .contact import sweep as contact_sweep
 
         r = contact_sweep(p, road, kmh / 3.6, refine=True)
         df = pd.DataFrame({"speed_kmh": kmh, "hull_accel_min": r["min"],

@@ -291,6 +291,8 @@ def apply_filter(a, fs: float, weighting: str, method: str = "fft",
         y = np.fft.irfft(np.fft.rfft(a, nfft, axis=-1) * h, nfft, axis=-1)
         return y[..., :n]
     if method == "bilinear":
+        # local import, measured: scipy.signal costs about 1.5 s (python -X importtime, after
+        # this module's 8 ms); only this optional method needs it
         from scipy.signal import bilinear, lfilter
 
         y = a

@@ -343,6 +343,9 @@ def spline_profile(x, z, spacing: float = 0.01, name: str = "terrain",
     spline is sampled every ``spacing`` metres (default 1 cm) so that the exact piecewise-linear
     solver applies; the spline itself stays available in ``meta['spline']``.
     """
+    # local import, measured: scipy.interpolate costs about 1 s and pandas (below) about 0.6 s
+    # at `import trackmodel` (python -X importtime; the package itself about 0.6 s); only the
+    # terrain profiles need them
     from scipy.interpolate import CubicSpline
 
     x = np.asarray(x, float)
@@ -377,7 +380,7 @@ def terrain_from_csv(path: str | Path, spacing: float = 0.01) -> RoadProfile:
     Lines starting with ``#`` are comments.  At least 4 points, strictly increasing ``x_m``, no
     missing values; otherwise :class:`InputError` naming the file and the column.
     """
-    import pandas as pd
+    import pandas as pd              # local import: measured cost, see spline_profile
 
     path = Path(path)
     try:

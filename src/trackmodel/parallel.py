@@ -16,9 +16,12 @@ Engines
 """
 from __future__ import annotations
 
+import logging
 import os
 import sys
 from typing import Callable, Sequence
+
+from tqdm import tqdm
 
 from ._tools import check_int, field_error
 
@@ -61,8 +64,6 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
     chunks = list(chunks)
     bar = None
     if progress:
-        from tqdm import tqdm
-
         bar = tqdm(total=len(chunks), desc=desc, unit=unit, file=sys.stderr, mininterval=0.5)
     try:
         address = scheduler_address(scheduler)
@@ -73,8 +74,8 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
                 if bar is not None:
                     bar.update(1)
             return out
-        import logging
-
+        # local imports, measured: dask.distributed costs 0.5-3.5 s (python -X importtime, on
+        # the shared 2-core machine), which the in-process engine (the default) never needs
         from distributed import Client, LocalCluster, as_completed
 
         if address is not None:

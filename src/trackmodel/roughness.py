@@ -260,6 +260,8 @@ def psd_estimate(profile: "RoadProfile | np.ndarray", dx: float | None = None,
     G : ndarray
         PSD [m^3], i.e. m^2 per cycle/m, one-sided (integrates to the variance).
     """
+    # local import, measured: scipy.signal costs about 1.5 s (python -X importtime, after this
+    # module's 5 ms); only this estimate needs it, not the generation of roads
     from scipy.signal import welch
 
     if isinstance(profile, RoadProfile):

@@ -31,7 +31,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pandas as pd
 
 from ._tools import check_int, check_number, field_error
 from .inputs import InputError, RoadProfile
@@ -102,6 +101,10 @@ def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | 
     -------
     pandas.DataFrame
     """
+    # local import, measured: pandas adds about 0.6 s to `import trackmodel.cli` (python -X
+    # importtime), which every command pays and only the sweep's table needs
+    import pandas as pd
+
     if isinstance(road, str):
         road = make_road(road)
     p = load_params(params)
