@@ -34,6 +34,14 @@ MODULES = [
     "trackmodel.uncertainty",
     "trackmodel.identify_intervals",
     "trackmodel.numerics",
+    "trackmodel.params",
+    "trackmodel.inputs",
+    "trackmodel.pipeline",
+    "trackmodel.validity",
+    "trackmodel.sweep",
+    "trackmodel.parallel",
+    "trackmodel.cli",
+    "trackmodel._tools",
 ]
 """Modules whose public functions (``__all__``) must pass :func:`docstring_problems`."""
 

@@ -48,6 +48,18 @@ def atomic_write_text(path: "str | Path", text: str) -> Path:
 
     A failure never leaves a half-written file; the file gets the permissions of an ordinary
     new file under the user's umask (``mkstemp`` alone would make it ``0600``).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file to write (its folder is created if missing).
+    text : str
+        The contents (written as UTF-8 with ``\\n`` line ends).
+
+    Returns
+    -------
+    Path
+        ``path``.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -280,6 +292,8 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         Search range (``0 < v_min < v_max``; ``spacing='geometric'`` needs ``v_min > 0``).
     n_sweep : int
         Sweep points (>= 2), uniform (``'linear'``) or geometric.
+    spacing : {'linear', 'geometric'}
+        Spacing of the sweep points (default uniform).
     xtol : float
         Width of the final bracket (unit of ``v``).
     max_iter : int

@@ -45,6 +45,8 @@ from .pipeline import check_speed_kmh, format_frame, make_road, run_case, write_
 from .solver import SolverError
 from .sweep import DEFAULT_CHUNK, sweep
 
+__all__ = ["main", "EXIT_USAGE"]
+
 # Two imports stay in the commands that use them, for a measured cost every other command
 # would pay at start (python -X importtime, after trackmodel.cli, on the 2-core build machine):
 # the article's AMCP model (trackmodel.amcp: scipy.integrate, about 0.2 s) and pandas (about
@@ -353,7 +355,18 @@ def _cmd_sweep(a) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``trackmodel`` console script; returns the exit status."""
+    """Entry point of the ``trackmodel`` console script.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments (default ``sys.argv[1:]``); speeds in km/h, limits in g, lengths in m.
+
+    Returns
+    -------
+    int
+        Exit status: 0, or :data:`EXIT_USAGE` (2) after one line on stderr for bad input.
+    """
     args = _build_parser().parse_args(argv)
     try:
         status = _dispatch(args)

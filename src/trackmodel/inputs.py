@@ -246,9 +246,26 @@ def _check_positive(value, name: str, unit: str) -> float:
 
 def wheel_path(road: RoadProfile, envelope: float | None = None, bridging: float | None = None,
                max_span_m: float | None = None) -> RoadProfile:
-    """What the wheels roll on: ``road`` itself (point contact), its wheel envelope of radius
-    ``envelope`` [m] (:meth:`RoadProfile.envelope`), or its track-bridging average over
-    ``bridging`` [m] (:meth:`RoadProfile.bridged`, at most ``max_span_m``).  Give one at most."""
+    """What the wheels roll on: ``road`` itself (point contact), its wheel envelope, or its
+    track-bridging average.  Give one of ``envelope`` and ``bridging`` at most.
+
+    Parameters
+    ----------
+    road : RoadProfile
+        Road height over distance [m].
+    envelope : float, optional
+        Radius of the road wheel [m] whose envelope the wheels follow
+        (:meth:`RoadProfile.envelope`).
+    bridging : float, optional
+        Span of the moving average [m] (:meth:`RoadProfile.bridged`).
+    max_span_m : float, optional
+        Largest allowed ``bridging`` span [m] (the vehicle's first-to-last station length).
+
+    Returns
+    -------
+    RoadProfile
+        ``road`` itself when neither option is given, else the derived profile [m].
+    """
     if envelope is not None and bridging is not None:
         raise InputError("envelope, bridging: give one of them at most")
     if envelope is not None:
@@ -325,8 +342,23 @@ def initial_state(y_o: float = 0.1, theta: float = 0.0, y_o_dot: float = 0.0,
                   theta_dot: float = 0.0) -> np.ndarray:
     """Initial state vector (14,) for the free response: hull displaced and released.
 
-    Parameters are the hull bounce [m], pitch [rad] and their rates [m/s, rad/s]; the wheels start
-    at rest at their equilibrium.  Default: the hull lifted 0.1 m and released.
+    The wheels start at rest at their equilibrium.  Default: the hull lifted 0.1 m and released.
+
+    Parameters
+    ----------
+    y_o : float
+        Hull bounce from static equilibrium [m], up positive.
+    theta : float
+        Hull pitch [rad], nose-up positive.
+    y_o_dot : float
+        Hull bounce rate [m/s].
+    theta_dot : float
+        Hull pitch rate [rad/s].
+
+    Returns
+    -------
+    ndarray (14,)
+        The state in the order of :data:`trackmodel.model.STATE_NAMES` [m, m/s, rad, rad/s].
     """
     x0 = np.zeros(2 * (2 + N_STATIONS))
     x0[0], x0[1], x0[2], x0[3] = y_o, y_o_dot, theta, theta_dot
@@ -342,6 +374,24 @@ def spline_profile(x, z, spacing: float = 0.01, name: str = "terrain",
     not-a-knot end conditions, as does :class:`scipy.interpolate.CubicSpline` by default.  The
     spline is sampled every ``spacing`` metres (default 1 cm) so that the exact piecewise-linear
     solver applies; the spline itself stays available in ``meta['spline']``.
+
+    Parameters
+    ----------
+    x : array_like (n,)
+        Sample distances [m], strictly increasing, at least 4.
+    z : array_like (n,)
+        Sample heights [m].
+    spacing : float
+        Spacing of the polyline [m], finite and > 0 (default 0.01).
+    name : str
+        Name of the profile (messages, outputs).
+    meta : dict, optional
+        Provenance kept in the profile's ``meta`` (the spline and the samples are added).
+
+    Returns
+    -------
+    RoadProfile
+        The spline sampled every ``spacing`` [m].
     """
     # local import, measured: scipy.interpolate costs about 1 s and pandas (below) about 0.6 s
     # at `import trackmodel` (python -X importtime; the package itself about 0.6 s); only the
@@ -379,6 +429,18 @@ def terrain_from_csv(path: str | Path, spacing: float = 0.01) -> RoadProfile:
 
     Lines starting with ``#`` are comments.  At least 4 points, strictly increasing ``x_m``, no
     missing values; otherwise :class:`InputError` naming the file and the column.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file (columns ``x_m`` [m], ``z_m`` [m]).
+    spacing : float
+        Spacing of the spline's polyline [m] (see :func:`spline_profile`; default 0.01).
+
+    Returns
+    -------
+    RoadProfile
+        The cubic spline through the samples, as a polyline.
     """
     import pandas as pd              # local import: measured cost, see spline_profile
 
@@ -408,6 +470,16 @@ def reference_terrain(spacing: float = 0.01) -> RoadProfile:
     The article's profile (Fig. 11) is not published.  This one is synthetic and documented in
     the file's header: 15 m of ISO 8608 class-E-like roughness sampled every 0.25 m, tapered to
     zero height over the first and last metre, from a fixed seed.
+
+    Parameters
+    ----------
+    spacing : float
+        Spacing of the spline's polyline [m] (see :func:`spline_profile`; default 0.01).
+
+    Returns
+    -------
+    RoadProfile
+        The profile, named ``'terrain'``.
     """
     res = resources.files("trackmodel.data").joinpath(REFERENCE_TERRAIN)
     with resources.as_file(res) as p:

@@ -29,7 +29,18 @@ __all__ = ["run_chunks", "scheduler_address"]
 
 
 def scheduler_address(scheduler: str | None = None) -> str | None:
-    """The scheduler to use: ``scheduler`` if given, else ``$DASK_SCHEDULER_ADDRESS`` or None."""
+    """The scheduler to use: ``scheduler`` if given, else ``$DASK_SCHEDULER_ADDRESS`` or None.
+
+    Parameters
+    ----------
+    scheduler : str, optional
+        Address ``tcp://HOST:PORT`` of a dask scheduler.
+
+    Returns
+    -------
+    str or None
+        The address, or None for no scheduler.
+    """
     if scheduler:
         return scheduler
     return os.environ.get("DASK_SCHEDULER_ADDRESS") or None
@@ -52,6 +63,10 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
         Address of an existing dask scheduler (default ``$DASK_SCHEDULER_ADDRESS``).
     progress : bool
         Show a tqdm bar on stderr (chunks done).
+    desc : str, optional
+        Label of the progress bar.
+    unit : str
+        Unit shown by the progress bar (default ``'chunk'``).
 
     Returns
     -------

@@ -53,8 +53,24 @@ def check_speed_kmh(speed_kmh: Any) -> float:
 
 def make_road(kind: str, terrain: "str | Path | RoadProfile | None" = None,
               **hill_kw: Any) -> RoadProfile:
-    """The road of a study: ``'hill'`` (:func:`trackmodel.inputs.hill` with ``hill_kw``) or
-    ``'terrain'`` (the shipped profile, a CSV path, or a :class:`RoadProfile`)."""
+    """The road of a study: the Belgian-block hill or a terrain profile.
+
+    Parameters
+    ----------
+    kind : {'hill', 'terrain'}
+        Which road.
+    terrain : str, path or RoadProfile, optional
+        For ``'terrain'``: a CSV file (columns ``x_m``, ``z_m`` [m]) or a profile; default the
+        shipped profile (:func:`trackmodel.inputs.reference_terrain`).
+    **hill_kw
+        For ``'hill'``: keyword arguments of :func:`trackmodel.inputs.hill` (``h``, ``x1``,
+        ``x2``, ``x3`` [m], ``beta_deg`` [deg]).
+
+    Returns
+    -------
+    RoadProfile
+        Road height over distance [m].
+    """
     if kind == "hill":
         return hill(**hill_kw)
     if kind == "terrain":
@@ -75,6 +91,25 @@ def prepare_case(kind: str, speed_kmh: float | None,
 
     The road is ``None`` for the standard inputs (``step``, ``initial``); the speed is required
     (0 < speed <= 150 km/h) for ``hill`` and ``terrain`` and optional otherwise.
+
+    Parameters
+    ----------
+    kind : {'step', 'initial', 'hill', 'terrain'}
+        The study case (see :func:`run_case`).
+    speed_kmh : float or None
+        Vehicle speed [km/h].
+    params : VehicleParams, shipped set name, file path or None
+        The parameter set (None: the reference set).
+    terrain : str, path or RoadProfile, optional
+        The terrain profile (``kind='terrain'``), see :func:`make_road`.
+    hill_kw : dict, optional
+        Keyword arguments of :func:`trackmodel.inputs.hill` (``kind='hill'``; lengths [m]).
+
+    Returns
+    -------
+    tuple
+        ``(params, speed_kmh, road)``: the validated set, the speed [km/h] (or None) and the
+        road [m] (or None); bad input raises :class:`InputError` or :class:`ParameterError`.
     """
     check_choice(kind, "kind", KINDS, error=InputError)
     p = load_params(params)
@@ -89,7 +124,29 @@ def prepare_case(kind: str, speed_kmh: float | None,
 
 def case_metrics(kind: str, speed_kmh: float | None, p: VehicleParams, resp, method: str,
                  settling_band: float = SETTLING_BAND) -> dict[str, Any]:
-    """The metrics of one case's response (see :func:`run_case` for the keys)."""
+    """The metrics of one case's response (see :func:`run_case` for the keys).
+
+    Parameters
+    ----------
+    kind : str
+        The study case (recorded).
+    speed_kmh : float or None
+        Vehicle speed [km/h] (recorded).
+    p : VehicleParams
+        The parameter set (its name is recorded).
+    resp : Response
+        A single-case response with the output ``y_o_ddot`` [m/s^2].
+    method : str
+        The solver method used (recorded).
+    settling_band : float
+        Relative band of :func:`trackmodel.metrics.settling_time` [-].
+
+    Returns
+    -------
+    dict
+        The metrics: extrema of the hull acceleration [m/s^2] and their times [s], the peak [g],
+        the settling time [s].
+    """
     ext = resp.extrema("y_o_ddot")
     a = resp["y_o_ddot"][0]
     peak = max(abs(float(ext["max"][0])), abs(float(ext["min"][0])))
@@ -142,10 +199,23 @@ def run_case(kind: str, speed_kmh: float | None = None,
         Vehicle speed [km/h], required for ``hill`` and ``terrain`` (0 < speed <= 150).
     params : VehicleParams, shipped set name or file path
         Default: the reference set.
-    terrain, hill_kw : see :func:`make_road`.
-    t_end, dt, method : see :func:`trackmodel.solver.simulate`.
+    terrain : str, path or RoadProfile, optional
+        The terrain profile (``kind='terrain'``), see :func:`make_road`.
+    hill_kw : dict, optional
+        Keyword arguments of :func:`trackmodel.inputs.hill` (``kind='hill'``; lengths [m]).
+    t_end : float, optional
+        Simulated time [s] (default: :func:`trackmodel.solver.default_t_end`).
+    dt : float
+        Output step [s] (default 1 ms).
+    method : str
+        Solver method of :func:`trackmodel.solver.simulate` (default ``'exact'``).
     settling_band : float
-        Relative band of :func:`trackmodel.metrics.settling_time`.
+        Relative band of :func:`trackmodel.metrics.settling_time` [-].
+    x0 : ndarray (14,), optional
+        Initial state of ``kind='initial'`` [m, m/s, rad, rad/s] (default
+        :func:`trackmodel.inputs.initial_state`: the hull lifted 0.1 m).
+    step_height : float
+        Height of the step of ``kind='step'`` [m] (default 1: the unit step).
     contact : {'linear', 'unilateral'}
         ``linear``: the article's model (every wheel held on the ground, default);
         ``unilateral``: the contact model of :mod:`trackmodel.contact` (wheels may leave the
@@ -195,7 +265,20 @@ def _atomic_write(path: Path, text: str) -> None:
 
 
 def format_frame(df, float_format: str = "%.9g") -> str:
-    """CSV text of a DataFrame with fixed float formatting (byte-reproducible)."""
+    """CSV text of a DataFrame with fixed float formatting (byte-reproducible).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The table (values in their units; not changed).
+    float_format : str
+        printf-style format of the floats (default ``'%.9g'``).
+
+    Returns
+    -------
+    str
+        CSV text, ``\\n`` line ends, no index.
+    """
     return df.to_csv(index=False, float_format=float_format, lineterminator="\n")
 
 
@@ -203,7 +286,19 @@ def write_outputs(result: CaseResult, out_dir: "str | Path") -> dict[str, Path]:
     """Write ``timeseries.csv`` and ``metrics.json`` into ``out_dir`` atomically.
 
     Each file is written to a temporary name in the same folder and moved into place, so a
-    failure never leaves a half-written file.  Returns the paths.
+    failure never leaves a half-written file.
+
+    Parameters
+    ----------
+    result : CaseResult
+        The case (its response's outputs in their units, its metrics).
+    out_dir : str or Path
+        Folder to write into (created if missing).
+
+    Returns
+    -------
+    dict of Path
+        ``'timeseries'`` and ``'metrics'``: the files written.
     """
     out = Path(out_dir)
     ts_text = format_frame(result.frame())

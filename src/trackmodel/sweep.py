@@ -61,7 +61,18 @@ class SweepChunk:
 
 
 def sweep_chunk(ch: SweepChunk) -> dict:
-    """Evaluate one chunk: a dict of the :data:`COLUMNS` arrays (pure function of ``ch``)."""
+    """Evaluate one chunk: a dict of the :data:`COLUMNS` arrays (pure function of ``ch``).
+
+    Parameters
+    ----------
+    ch : SweepChunk
+        The parameter set, the road [m], the speeds [m/s] and the output step [s].
+
+    Returns
+    -------
+    dict of ndarray
+        One array per column of :data:`COLUMNS` (units in the module docstring).
+    """
     V = np.asarray(ch.speeds_mps, float)
     red = Reduction(extrema=("y_o_ddot",), minima=FORCE_OUTPUTS, rms=("y_o_ddot",))
     r = simulate(ch.params, ch.road, V, dt=ch.dt, reduce=red, chunk=max(V.size, 1))
@@ -86,20 +97,26 @@ def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | 
     Parameters
     ----------
     road : RoadProfile, 'hill' or 'terrain'
+        Road height over distance [m], or the name of a study road (:func:`make_road`).
     speeds_mps : array_like
         Speeds [m/s], each finite and > 0 (sorted ascending keeps chunks' run lengths alike).
-    params : VehicleParams, shipped set name or file; default the reference set.
+    params : VehicleParams, shipped set name or file, optional
+        The parameter set (default: the reference set).
     dt : float
         Output step [s] (default 1 ms, as ``trackmodel run``).
     chunk : int
         Speeds per chunk (memory and unit of work; results do not depend on the engine).
-    workers, scheduler : see :func:`trackmodel.parallel.run_chunks`.
+    workers : int
+        Local worker processes (see :func:`trackmodel.parallel.run_chunks`; default 1).
+    scheduler : str, optional
+        Address of an existing dask scheduler (see :func:`trackmodel.parallel.run_chunks`).
     progress : bool
         Progress bar on stderr.
 
     Returns
     -------
     pandas.DataFrame
+        One row per speed, the :data:`COLUMNS` (units in the module docstring).
     """
     # local import, measured: pandas adds about 0.6 s to `import trackmodel.cli` (python -X
     # importtime), which every command pays and only the sweep's table needs

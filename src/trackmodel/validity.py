@@ -170,14 +170,24 @@ def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, 
     Parameters
     ----------
     params : sequence of VehicleParams (n,)
+        One parameter set per case.
     road : RoadProfile
-    speeds : array (n,) [m/s]
+        Road height over distance [m].
+    speeds : array (n,)
+        One speed per case [m/s], finite and > 0.
     reducer : callable
         ``reducer(resp)`` -> array (n_cases, ...) (any trailing shape, the same for all).
     outputs : sequence of str
         Outputs to simulate.
     settle : float
         Time simulated after station 5 leaves the road's last knot [s].
+    dt : float
+        Output step [s] (default 1 ms).
+    max_ratio : float
+        Largest ratio of simulated length to the fastest case's need within a group [-]
+        (>= 1; ``inf``: one group).
+    chunk : int
+        Largest number of cases simulated together.
     reduction : trackmodel.solver.Reduction, optional
         Simulate with ``simulate(..., reduce=reduction)`` (streaming, no histories held) and
         hand ``reducer`` the :class:`~trackmodel.solver.ReducedResponse`.
@@ -185,6 +195,7 @@ def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, 
     Returns
     -------
     ndarray (n, ...)
+        ``reducer``'s values, in the order of the cases (its unit).
     """
     plist = list(params)
     V = np.asarray(speeds, float)
@@ -233,6 +244,23 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
                      travel_m: float = BUMP_STOP_TRAVEL_M, rebound_m: float | None = None,
                      dt: float = 1e-3, settle: float = 1.5) -> dict:
     """Lift-off and travel margins for pairs (params, speed), broadcast (equal lengths or 1).
+
+    Parameters
+    ----------
+    params : VehicleParams, name, or sequence of them
+        Parameter set(s), broadcast against ``speeds_mps``.
+    road : RoadProfile
+        Road height over distance [m].
+    speeds_mps : float or array_like
+        Speed(s) [m/s], finite and > 0.
+    travel_m : float
+        Jounce travel to the bump stop [m] (default :data:`BUMP_STOP_TRAVEL_M`).
+    rebound_m : float, optional
+        Extension travel from the static position [m]; not checked if None.
+    dt : float
+        Output step of the simulations [s] (default 1 ms).
+    settle : float
+        Time simulated after station 5 leaves the road's last knot [s].
 
     Returns
     -------
@@ -303,6 +331,7 @@ def validity_limit_speed(params, road: RoadProfile, criterion: str = "lift_off",
     params : VehicleParams, name, or sequence of them
         One limit speed per parameter set (all searched together).
     road : RoadProfile
+        Road height over distance [m].
     criterion : {'lift_off', 'bump_stop', 'either'}
         Tensile track force at any station; suspension deflection beyond ``travel_m`` (or
         ``rebound_m``); or whichever comes first.
@@ -316,6 +345,8 @@ def validity_limit_speed(params, road: RoadProfile, criterion: str = "lift_off",
         Final bracket width [m/s] (default 1 mm/s = 0.0036 km/h).
     dt : float
         Output step of the simulations [s].
+    settle : float
+        Time simulated after station 5 leaves the road's last knot [s].
 
     Returns
     -------
