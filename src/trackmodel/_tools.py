@@ -173,13 +173,15 @@ def check_number(value: Any, field: str, *, lo: float | None = None, hi: float |
 
 
 def check_int(value: Any, field: str, *, lo: int | None = None, hi: int | None = None,
-              allowed: str | None = None, error: type[Exception] = ValueError) -> int:
+              allowed: str | None = None, error: type[Exception] = ValueError,
+              integral_float: bool = True) -> int:
     """An integer within optional inclusive bounds; else one clear error line.
 
     Parameters
     ----------
     value : object
-        What was received (an integer, or an integral float such as ``5.0``; not a bool).
+        What was received (an integer, or an integral float such as ``5.0`` if
+        ``integral_float``; never a bool).
     field : str
         Name of the field in the message.
     lo, hi : int, optional
@@ -188,6 +190,9 @@ def check_int(value: Any, field: str, *, lo: int | None = None, hi: int | None =
         The "allowed" text; by default ``"an integer >= lo"`` or ``"an integer in [lo, hi]"``.
     error : type
         Exception class raised (default :class:`ValueError`).
+    integral_float : bool
+        Accept a float with an integral value (default True; False for counts such as a seed,
+        a chunk size or a number of processes, where a float is a mistake).
 
     Returns
     -------
@@ -204,7 +209,7 @@ def check_int(value: Any, field: str, *, lo: int | None = None, hi: int | None =
         else:
             allowed = "an integer"
     integral = (isinstance(value, numbers.Integral) or
-                (isinstance(value, float) and value.is_integer()))
+                (integral_float and isinstance(value, float) and value.is_integer()))
     if isinstance(value, bool) or not integral:
         raise field_error(field, value, allowed, error=error)
     n = int(value)

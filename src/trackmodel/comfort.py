@@ -63,6 +63,7 @@ from typing import Sequence
 
 import numpy as np
 
+from ._tools import check_choice, check_number
 from .params import G
 
 __all__ = [
@@ -154,9 +155,7 @@ def sections(weighting: str) -> list[Section]:
 
 
 def _weighting_constants(weighting: str) -> dict:
-    if weighting not in WEIGHTINGS:
-        raise ValueError(f"weighting: got {weighting!r}; allowed: "
-                         + ", ".join(repr(k) for k in WEIGHTINGS))
+    check_choice(weighting, "weighting", WEIGHTINGS)
     return WEIGHTINGS[weighting]
 
 
@@ -234,12 +233,7 @@ def _check_signal(a, fs, name: str = "a") -> tuple[np.ndarray, float]:
                          f"{a.shape}")
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name}: contains NaN or infinite values; allowed: finite numbers")
-    try:
-        fs = float(fs)
-    except (TypeError, ValueError):
-        raise ValueError(f"fs: got {fs!r}; allowed: a finite number > 0 (Hz)") from None
-    if not (math.isfinite(fs) and fs > 0):
-        raise ValueError(f"fs: got {fs!r} Hz; allowed: finite and > 0")
+    fs = check_number(fs, "fs", lo=0.0, unit="Hz")
     return a, fs
 
 
@@ -390,8 +384,7 @@ def running_rms(a_w, fs: float, tau: float = 1.0) -> np.ndarray:
         Running RMS [m/s^2].
     """
     a_w, fs = _check_signal(a_w, fs, "a_w")
-    if not (math.isfinite(tau) and tau > 0):
-        raise ValueError(f"tau: got {tau!r} s; allowed: finite and > 0")
+    check_number(tau, "tau", lo=0.0, unit="s")
     m = int(round(tau * fs))
     if m < 1 or m > a_w.shape[-1]:
         raise ValueError(f"tau: {tau:g} s is {m} samples; allowed: between 1 sample and the "
@@ -542,10 +535,5 @@ def driver_accel(y_o_ddot, theta_ddot, x_d: float = DRIVER_X_M) -> np.ndarray:
     ndarray
         Vertical acceleration at ``x_d`` [m/s^2], the broadcast shape of the inputs.
     """
-    try:
-        x = float(x_d)
-    except (TypeError, ValueError):
-        raise ValueError(f"x_d: got {x_d!r}; allowed: a finite distance in m") from None
-    if not math.isfinite(x):
-        raise ValueError(f"x_d: got {x_d!r} m; allowed: finite")
+    x = check_number(x_d, "x_d", unit="m")
     return np.asarray(y_o_ddot, float) + x * np.asarray(theta_ddot, float)

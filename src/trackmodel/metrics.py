@@ -18,7 +18,7 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import brentq
 
-from ._tools import first_crossing_sampled
+from ._tools import check_number, check_range, first_crossing_sampled
 from .inputs import InputError, RoadProfile
 from .params import G, VehicleParams, load_params
 from .solver import simulate
@@ -179,10 +179,8 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
         The crossing speed [m/s], its sweep bracket and the sweep itself.
     """
     p = load_params(params)
-    if not (math.isfinite(limit_mps2) and limit_mps2 > 0):
-        raise InputError(f"limit: got {limit_mps2!r} m/s^2; allowed: finite and > 0")
-    if not (0 < v_min < v_max):
-        raise InputError(f"speed range: got [{v_min!r}, {v_max!r}] m/s; allowed: 0 < v_min < v_max")
+    check_number(limit_mps2, "limit", lo=0.0, unit="m/s^2", error=InputError)
+    check_range(v_min, v_max, "v_min, v_max", unit="m/s", error=InputError)
     V = np.linspace(v_min, v_max, int(n_sweep))
     peaks = peak_abs_accel(p, road, V, output, **sim_kw)
     over = np.nonzero(peaks >= limit_mps2)[0]

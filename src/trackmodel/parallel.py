@@ -73,9 +73,9 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
     list
         The results in the order of ``chunks``.
     """
-    if not isinstance(workers, int):   # an integral float is not a number of processes
+    if not isinstance(workers, int):   # a numpy integer was refused before: still is
         raise field_error("workers", workers, "an integer >= 1")
-    check_int(workers, "workers", lo=1)
+    check_int(workers, "workers", lo=1, integral_float=False)
     chunks = list(chunks)
     bar = None
     if progress:

@@ -28,6 +28,7 @@ from typing import Iterable
 
 import numpy as np
 
+from ._tools import check_int, check_number
 from .inputs import RoadProfile
 
 __all__ = ["N0", "WAVINESS", "ISO8608_CLASSES", "N_BAND", "gd_n0", "road_psd",
@@ -189,17 +190,13 @@ def iso8608_profile(road_class: "str | float", length: float = 200.0, dx: float 
     """
     g0 = gd_n0(road_class)
     _check_band(n_min, n_max)
-    if not (math.isfinite(length) and length > 0):
-        raise ValueError(f"length: got {length!r} m; allowed: finite and > 0")
-    if not (math.isfinite(dx) and 0 < dx <= 1.0 / (2.0 * n_max)):
-        raise ValueError(f"dx: got {dx!r} m; allowed: 0 < dx <= 1/(2 n_max) = "
-                         f"{1.0 / (2.0 * n_max):g} m")
-    if not (math.isfinite(taper) and taper >= 0):
-        raise ValueError(f"taper: got {taper!r} m; allowed: 0 <= taper <= half the road length")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed: got {seed!r}; allowed: an integer >= 0")
-    if isinstance(repeat, bool) or not isinstance(repeat, (int, np.integer)) or repeat < 1:
-        raise ValueError(f"repeat: got {repeat!r}; allowed: an integer >= 1")
+    check_number(length, "length", lo=0.0, unit="m")
+    check_number(dx, "dx", lo=0.0, hi=1.0 / (2.0 * n_max), unit="m",
+                 allowed=f"0 < dx <= 1/(2 n_max) = {1.0 / (2.0 * n_max):g} m")
+    check_number(taper, "taper", lo=0.0, lo_open=False, unit="m",
+                 allowed="0 <= taper <= half the road length")
+    check_int(seed, "seed", lo=0, integral_float=False)
+    check_int(repeat, "repeat", lo=1, integral_float=False)
     n_x = int(round(length / dx))
     # every harmonic whose cell [k - 1/2, k + 1/2] / length overlaps the band
     k = np.arange(int(math.floor(n_min * length + 0.5)), int(math.ceil(n_max * length - 0.5)) + 1)
@@ -272,8 +269,7 @@ def psd_estimate(profile: "RoadProfile | np.ndarray", dx: float | None = None,
         z = profile.z
     else:
         z = np.asarray(profile, float)
-        if dx is None or not (math.isfinite(dx) and dx > 0):
-            raise ValueError(f"dx: got {dx!r} m; allowed: finite and > 0 (required for an array)")
+        check_number(dx, "dx", lo=0.0, unit="m", allowed="finite and > 0 (required for an array)")
     if z.ndim != 1 or z.size < 8:
         raise ValueError("profile: expected a 1-D array of at least 8 heights")
     nper = int(round(segment_length / dx))
@@ -333,8 +329,7 @@ def classify(gd: float) -> str:
     str
         Class letter ``'A'`` to ``'H'``.
     """
-    if not (math.isfinite(gd) and gd > 0):
-        raise ValueError(f"gd: got {gd!r} m^3; allowed: finite and > 0")
+    check_number(gd, "gd", lo=0.0, unit="m^3")
     letters = list(ISO8608_CLASSES)
     i = int(math.floor(math.log(gd / 8e-6, 4.0)))   # A spans [8e-6, 32e-6)
     return letters[min(max(i, 0), len(letters) - 1)]
