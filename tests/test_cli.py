@@ -231,3 +231,38 @@ def test_bump_travel_not_positive_is_rejected(tmp_path):
     rc, out, _ = run("params", "--json")
     d = json.loads(out)
     assert d["bump_travel"] == [0.2] * 5 and d["bump_stiffness"] == [1.1e6] * 5
+
+
+# -- compare_models reuses the linear case a page has already run -----------------------------
+def test_compare_models_reuses_the_linear_case_unchanged(monkeypatch):
+    from trackmodel import pipeline
+    res = pipeline.run_case("hill", 25.0)
+    fresh = pipeline.run_case("hill", 25.0).metrics       # an independent run of the same case
+    calls = []
+    real = pipeline.run_case
+
+    def counting(*args, **kw):
+        calls.append(kw.get("contact"))
+        return real(*args, **kw)
+
+    monkeypatch.setattr(pipeline, "run_case", counting)
+    # the other variants are not what this test is about: skip their (slow) runs
+    monkeypatch.setattr(pipeline, "MODEL_VARIANTS", {"linear": {"contact": "linear"}})
+    out = pipeline.compare_models("hill", 25.0, linear=res)
+    assert calls == [] and out["linear"] == fresh
+    out["linear"]["hull_accel_max"] = 0.0                  # a copy: the case's metrics stay
+    assert res.metrics["hull_accel_max"] == fresh["hull_accel_max"]
+
+
+@pytest.mark.parametrize("case", [
+    lambda p: p.run_case("hill", 30.0),                                    # another speed
+    lambda p: p.run_case("hill", 25.0, hill_kw={"beta_deg": 45.0}),        # another road
+    lambda p: p.run_case("hill", 25.0, "identified"),                      # another set
+    lambda p: p.run_case("hill", 25.0, dt=2e-3),                           # another grid
+    lambda p: p.run_case("hill", 25.0, envelope=0.305),                    # another wheel path
+])
+def test_compare_models_refuses_a_case_that_is_not_its_linear_variant(case):
+    from trackmodel import pipeline
+    with pytest.raises(tm.InputError, match="linear: got a case") as e:
+        pipeline.compare_models("hill", 25.0, linear=case(pipeline))
+    assert "\n" not in str(e.value)
