@@ -16,8 +16,9 @@ pvlib-python ``tools`` pattern); the public modules re-export what users call:
   the two samples that bracket the first crossing, linear or log-log; re-exported as
   :func:`trackmodel.metrics.first_crossing_sampled`).
 * **Piecewise-linear evaluation** -- :func:`pwl_eval`, the right-continuous value and slope of a
-  piecewise-linear function with jumps (roads, station inputs; imported by
-  :mod:`trackmodel.inputs`, :mod:`trackmodel.solver`, :mod:`trackmodel.contact`).
+  piecewise-linear function with jumps (roads, station inputs; used by
+  :mod:`trackmodel.inputs`, and by :mod:`trackmodel.contact` under its old name
+  ``trackmodel.inputs._pwl_eval``).
 * **Files** -- :func:`atomic_write_text`, :func:`current_umask`.
 """
 from __future__ import annotations
@@ -241,7 +242,7 @@ def check_range(lo: Any, hi: Any, field: str, *, unit: str | None = None, positi
         ``(lo, hi)``.
     """
     names = [s.strip() for s in field.split(",")]
-    a, b = (names + names)[:2] if len(names) == 2 else ("lo", "hi")
+    a, b = names if len(names) == 2 else ("lo", "hi")
     words = f"0 < {a} < {b}" if positive else f"finite, {a} < {b}"
     try:
         x, y = float(lo), float(hi)

@@ -32,25 +32,22 @@ from typing import Sequence
 import numpy as np
 
 from . import __version__
-from . import uncertainty as uq
 from ._tools import atomic_write_text, check_int, check_number, field_error
 from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
-from .contact import critical_speed as critical_contact
-from .contact import sweep as contact_sweep
 from .inputs import InputError, wheel_path
-from .metrics import critical_speed
 from .parallel import run_chunks
 from .params import G, ParameterError, load_params
-from .pipeline import check_speed_kmh, format_frame, make_road, run_case, write_outputs
 from .solver import SolverError
-from .sweep import DEFAULT_CHUNK, sweep
 
 __all__ = ["main", "EXIT_USAGE"]
 
-# Two imports stay in the commands that use them, for a measured cost every other command
-# would pay at start (python -X importtime, after trackmodel.cli, on the 2-core build machine):
-# the article's AMCP model (trackmodel.amcp: scipy.integrate, about 0.2 s) and pandas (about
-# 0.6 s; the contact sweep's table).  dask is imported inside trackmodel.parallel.run_chunks,
+# Imports kept in the commands that use them, for a measured start-up cost that `trackmodel
+# params`, `--help`, `--version` and every usage error would otherwise pay (python -X
+# importtime and `python -c "import trackmodel.cli"`, 3 runs each, on the shared 2-core
+# machine under load): the pipeline, metrics, contact, sweep and uncertainty modules pull in
+# scipy.optimize and scipy.linalg, which took `import trackmodel.cli` from 1.8-2.8 s to
+# 8.8-9.4 s when imported here; the article's AMCP model adds scipy.integrate (about 0.2 s
+# unloaded) and pandas about 0.6 s.  dask is imported inside trackmodel.parallel.run_chunks,
 # only when a cluster is used.
 
 EXIT_USAGE = 2
@@ -188,6 +185,8 @@ def _cmd_params(a) -> int:
 
 
 def _cmd_run(a) -> int:
+    from .pipeline import run_case, write_outputs   # lazy: see the note at the imports
+
     if a.kind in ("hill", "terrain") and a.speed is None:
         raise InputError(f"--speed: required for {a.kind}; allowed: 0 < speed <= "
                          f"{MAX_SPEED_KMH:g} km/h")
@@ -227,6 +226,10 @@ def _cmd_run(a) -> int:
 
 
 def _cmd_critical(a) -> int:
+    from .contact import critical_speed as critical_contact   # lazy: see the note at the imports
+    from .metrics import critical_speed
+    from .pipeline import make_road
+
     check_number(a.limit_g, "--limit-g", lo=0.0, error=InputError)
     road = make_road(a.kind, terrain=a.terrain, **(_hill_kw(a) if a.kind == "hill" else {}))
     p = load_params(a.params)
@@ -251,6 +254,8 @@ def _cmd_critical(a) -> int:
 
 
 def _cmd_uncertainty(a) -> int:
+    from . import uncertainty as uq                  # lazy: see the note at the imports
+
     check_int(a.samples, "--samples", lo=1, hi=1_000_000, error=InputError)
     check_int(a.seed, "--seed", lo=0, error=InputError)
     check_int(a.workers, "--workers", lo=1, hi=64, error=InputError)
@@ -304,6 +309,7 @@ def _dispatch(args) -> int:
         return _cmd_params(args)
     if args.command == "run":
         if args.speed is not None:
+            from .pipeline import check_speed_kmh    # lazy: see the note at the imports
             check_speed_kmh(args.speed)
         return _cmd_run(args)
     if args.command == "uncertainty":
@@ -314,6 +320,10 @@ def _dispatch(args) -> int:
 
 
 def _cmd_sweep(a) -> int:
+    from .contact import sweep as contact_sweep      # lazy: see the note at the imports
+    from .pipeline import check_speed_kmh, format_frame, make_road
+    from .sweep import DEFAULT_CHUNK, sweep
+
     speeds = {}
     for opt, v in (("--speed-min", a.speed_min), ("--speed-max", a.speed_max)):
         try:
@@ -337,7 +347,6 @@ def _cmd_sweep(a) -> int:
     kmh = np.linspace(lo, hi, a.n)
     if a.contact == "unilateral":
         import pandas as pd                          # lazy: see the note at the imports
-
         r = contact_sweep(p, road, kmh / 3.6, refine=True)
         df = pd.DataFrame({"speed_kmh": kmh, "hull_accel_min": r["min"],
                            "hull_accel_max": r["max"], "n_switches": r["n_switches"],
