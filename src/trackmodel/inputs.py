@@ -19,6 +19,8 @@ from typing import Sequence
 
 import numpy as np
 
+from ._tools import check_number, field_error
+from ._tools import pwl_eval as _pwl_eval  # the old private name (solver, contact)
 from .params import N_STATIONS
 
 __all__ = [
@@ -102,21 +104,6 @@ class StationInputs:
     def corner_times(self) -> np.ndarray:
         """Sorted unique knot times of all stations [s]."""
         return np.unique(np.concatenate(self.t))
-
-
-def _pwl_eval(tk: np.ndarray, zk: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Right-continuous value and right slope of a piecewise-linear function with jumps."""
-    if tk.size == 1:
-        return np.full(t.shape, zk[0]), np.zeros(t.shape)
-    j = np.searchsorted(tk, t, side="right") - 1  # last knot <= t
-    inside = (j >= 0) & (j < tk.size - 1)
-    jj = np.clip(j, 0, tk.size - 2)
-    dt = tk[jj + 1] - tk[jj]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        slope = np.where(dt > 0, (zk[jj + 1] - zk[jj]) / np.where(dt > 0, dt, 1.0), 0.0)
-    slope = np.where(inside, slope, 0.0)
-    val = np.where(inside, zk[jj] + slope * (t - tk[jj]), np.where(j < 0, zk[0], zk[-1]))
-    return val, slope
 
 
 @dataclass(frozen=True)
@@ -213,8 +200,9 @@ class RoadProfile:
         """
         S = _check_positive(span_m, "bridging", "m")
         if max_span_m is not None and S > max_span_m:
-            raise InputError(f"bridging: got {S:g} m; allowed: 0 < span <= {max_span_m:g} m "
-                             "(the vehicle's first-to-last station length)")
+            raise field_error("bridging", S, f"0 < span <= {max_span_m:g} m (the vehicle's "
+                              "first-to-last station length)", unit="m", fmt="g",
+                              error=InputError)
         ds = _check_positive(spacing, "spacing", "m")
         u, z = self.x, self.z
         xs = np.arange(u[0] - S / 2, u[-1] + S / 2 + ds, ds)
@@ -244,9 +232,7 @@ class RoadProfile:
         Station 1 is at ``x = 0`` at ``t = t0``; station *i* trails it by ``L[0] - L[i]`` metres
         and meets every feature ``(L[0] - L[i]) / V`` seconds later (article eqs. 19-22).
         """
-        V = float(speed_mps)
-        if not (math.isfinite(V) and V > 0):
-            raise InputError(f"speed: got {speed_mps!r} m/s; allowed: finite and > 0")
+        V = check_number(speed_mps, "speed", lo=0.0, unit="m/s", error=InputError)
         L = np.asarray(L, float)
         ts = tuple(t0 + (self.x + (L[0] - L[i])) / V for i in range(N_STATIONS))
         return StationInputs(ts, tuple(self.z for _ in range(N_STATIONS)),
@@ -254,20 +240,32 @@ class RoadProfile:
 
 
 def _check_positive(value, name: str, unit: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name}: got {value!r}; allowed: finite and > 0 ({unit})") from None
-    if not (math.isfinite(v) and v > 0):
-        raise InputError(f"{name}: got {value!r}; allowed: finite and > 0 ({unit})")
-    return v
+    return check_number(value, name, lo=0.0, allowed=f"finite and > 0 ({unit})",
+                        error=InputError)
 
 
 def wheel_path(road: RoadProfile, envelope: float | None = None, bridging: float | None = None,
                max_span_m: float | None = None) -> RoadProfile:
-    """What the wheels roll on: ``road`` itself (point contact), its wheel envelope of radius
-    ``envelope`` [m] (:meth:`RoadProfile.envelope`), or its track-bridging average over
-    ``bridging`` [m] (:meth:`RoadProfile.bridged`, at most ``max_span_m``).  Give one at most."""
+    """What the wheels roll on: ``road`` itself (point contact), its wheel envelope, or its
+    track-bridging average.  Give one of ``envelope`` and ``bridging`` at most.
+
+    Parameters
+    ----------
+    road : RoadProfile
+        Road height over distance [m].
+    envelope : float, optional
+        Radius of the road wheel [m] whose envelope the wheels follow
+        (:meth:`RoadProfile.envelope`).
+    bridging : float, optional
+        Span of the moving average [m] (:meth:`RoadProfile.bridged`).
+    max_span_m : float, optional
+        Largest allowed ``bridging`` span [m] (the vehicle's first-to-last station length).
+
+    Returns
+    -------
+    RoadProfile
+        ``road`` itself when neither option is given, else the derived profile [m].
+    """
     if envelope is not None and bridging is not None:
         raise InputError("envelope, bridging: give one of them at most")
     if envelope is not None:
@@ -301,17 +299,14 @@ def hill(h: float = 0.15, x1: float = 0.15, x2: float = 0.15, x3: float | None =
     if x3 is not None and beta_deg is not None:
         raise InputError("hill: give x3 or beta_deg, not both")
     if beta_deg is not None:
-        if not (0 < beta_deg <= 90):
-            raise InputError(f"beta_deg: got {beta_deg!r}; allowed: 0 < beta_deg <= 90")
+        check_number(beta_deg, "beta_deg", lo=0.0, hi=90.0, error=InputError)
         x3 = h / math.tan(math.radians(beta_deg)) if beta_deg < 90 else 0.0
     if x3 is None:
         x3 = 0.375
     for nm, v in (("h", h), ("x1", x1), ("x2", x2), ("x3", x3), ("start", start)):
-        if not math.isfinite(v):
-            raise InputError(f"{nm}: got {v!r}; allowed: finite")
+        check_number(v, nm, error=InputError)
     for nm, v in (("x1", x1), ("x2", x2), ("x3", x3)):
-        if v < 0:
-            raise InputError(f"{nm}: got {v:g} m; allowed: >= 0")
+        check_number(v, nm, lo=0.0, lo_open=False, unit="m", fmt="g", error=InputError)
     x = start + np.array([0.0, x1, x1 + x2, x1 + x2 + x3])
     z = np.array([0.0, h, h, 0.0])
     return RoadProfile(x, z, name="hill",
@@ -347,8 +342,23 @@ def initial_state(y_o: float = 0.1, theta: float = 0.0, y_o_dot: float = 0.0,
                   theta_dot: float = 0.0) -> np.ndarray:
     """Initial state vector (14,) for the free response: hull displaced and released.
 
-    Parameters are the hull bounce [m], pitch [rad] and their rates [m/s, rad/s]; the wheels start
-    at rest at their equilibrium.  Default: the hull lifted 0.1 m and released.
+    The wheels start at rest at their equilibrium.  Default: the hull lifted 0.1 m and released.
+
+    Parameters
+    ----------
+    y_o : float
+        Hull bounce from static equilibrium [m], up positive.
+    theta : float
+        Hull pitch [rad], nose-up positive.
+    y_o_dot : float
+        Hull bounce rate [m/s].
+    theta_dot : float
+        Hull pitch rate [rad/s].
+
+    Returns
+    -------
+    ndarray (14,)
+        The state in the order of :data:`trackmodel.model.STATE_NAMES` [m, m/s, rad, rad/s].
     """
     x0 = np.zeros(2 * (2 + N_STATIONS))
     x0[0], x0[1], x0[2], x0[3] = y_o, y_o_dot, theta, theta_dot
@@ -364,14 +374,34 @@ def spline_profile(x, z, spacing: float = 0.01, name: str = "terrain",
     not-a-knot end conditions, as does :class:`scipy.interpolate.CubicSpline` by default.  The
     spline is sampled every ``spacing`` metres (default 1 cm) so that the exact piecewise-linear
     solver applies; the spline itself stays available in ``meta['spline']``.
+
+    Parameters
+    ----------
+    x : array_like (n,)
+        Sample distances [m], strictly increasing, at least 4.
+    z : array_like (n,)
+        Sample heights [m].
+    spacing : float
+        Spacing of the polyline [m], finite and > 0 (default 0.01).
+    name : str
+        Name of the profile (messages, outputs).
+    meta : dict, optional
+        Provenance kept in the profile's ``meta`` (the spline and the samples are added).
+
+    Returns
+    -------
+    RoadProfile
+        The spline sampled every ``spacing`` [m].
     """
+    # local import, measured: scipy.interpolate costs about 1 s and pandas (below) about 0.6 s
+    # at `import trackmodel` (python -X importtime; the package itself about 0.6 s); only the
+    # terrain profiles need them
     from scipy.interpolate import CubicSpline
 
     x = np.asarray(x, float)
     z = np.asarray(z, float)
     _validate_terrain(x, z, name)
-    if not (spacing > 0 and math.isfinite(spacing)):
-        raise InputError(f"spacing: got {spacing!r} m; allowed: finite and > 0")
+    check_number(spacing, "spacing", lo=0.0, unit="m", error=InputError)
     cs = CubicSpline(x, z)
     n = max(int(math.ceil((x[-1] - x[0]) / spacing)), 1) + 1
     xs = np.linspace(x[0], x[-1], n)
@@ -399,8 +429,20 @@ def terrain_from_csv(path: str | Path, spacing: float = 0.01) -> RoadProfile:
 
     Lines starting with ``#`` are comments.  At least 4 points, strictly increasing ``x_m``, no
     missing values; otherwise :class:`InputError` naming the file and the column.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file (columns ``x_m`` [m], ``z_m`` [m]).
+    spacing : float
+        Spacing of the spline's polyline [m] (see :func:`spline_profile`; default 0.01).
+
+    Returns
+    -------
+    RoadProfile
+        The cubic spline through the samples, as a polyline.
     """
-    import pandas as pd
+    import pandas as pd              # local import: measured cost, see spline_profile
 
     path = Path(path)
     try:
@@ -428,6 +470,16 @@ def reference_terrain(spacing: float = 0.01) -> RoadProfile:
     The article's profile (Fig. 11) is not published.  This one is synthetic and documented in
     the file's header: 15 m of ISO 8608 class-E-like roughness sampled every 0.25 m, tapered to
     zero height over the first and last metre, from a fixed seed.
+
+    Parameters
+    ----------
+    spacing : float
+        Spacing of the spline's polyline [m] (see :func:`spline_profile`; default 0.01).
+
+    Returns
+    -------
+    RoadProfile
+        The profile, named ``'terrain'``.
     """
     res = resources.files("trackmodel.data").joinpath(REFERENCE_TERRAIN)
     with resources.as_file(res) as p:

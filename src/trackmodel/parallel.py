@@ -16,15 +16,31 @@ Engines
 """
 from __future__ import annotations
 
+import logging
 import os
 import sys
 from typing import Callable, Sequence
+
+from tqdm import tqdm
+
+from ._tools import check_int, field_error
 
 __all__ = ["run_chunks", "scheduler_address"]
 
 
 def scheduler_address(scheduler: str | None = None) -> str | None:
-    """The scheduler to use: ``scheduler`` if given, else ``$DASK_SCHEDULER_ADDRESS`` or None."""
+    """The scheduler to use: ``scheduler`` if given, else ``$DASK_SCHEDULER_ADDRESS`` or None.
+
+    Parameters
+    ----------
+    scheduler : str, optional
+        Address ``tcp://HOST:PORT`` of a dask scheduler.
+
+    Returns
+    -------
+    str or None
+        The address, or None for no scheduler.
+    """
     if scheduler:
         return scheduler
     return os.environ.get("DASK_SCHEDULER_ADDRESS") or None
@@ -47,19 +63,22 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
         Address of an existing dask scheduler (default ``$DASK_SCHEDULER_ADDRESS``).
     progress : bool
         Show a tqdm bar on stderr (chunks done).
+    desc : str, optional
+        Label of the progress bar.
+    unit : str
+        Unit shown by the progress bar (default ``'chunk'``).
 
     Returns
     -------
     list
         The results in the order of ``chunks``.
     """
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers: got {workers!r}; allowed: an integer >= 1")
+    if not isinstance(workers, int):   # a numpy integer was refused before: still is
+        raise field_error("workers", workers, "an integer >= 1")
+    check_int(workers, "workers", lo=1, integral_float=False)
     chunks = list(chunks)
     bar = None
     if progress:
-        from tqdm import tqdm
-
         bar = tqdm(total=len(chunks), desc=desc, unit=unit, file=sys.stderr, mininterval=0.5)
     try:
         address = scheduler_address(scheduler)
@@ -70,8 +89,8 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
                 if bar is not None:
                     bar.update(1)
             return out
-        import logging
-
+        # local imports, measured: dask.distributed costs 0.5-3.5 s (python -X importtime, on
+        # the shared 2-core machine), which the in-process engine (the default) never needs
         from distributed import Client, LocalCluster, as_completed
 
         if address is not None:

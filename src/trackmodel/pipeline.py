@@ -18,10 +18,11 @@ from typing import Any
 
 import numpy as np
 
-from ._tools import atomic_write_text
+from ._tools import atomic_write_text, check_choice, check_number, field_error
 from .constants import MAX_SPEED_KMH
-from .inputs import (InputError, RoadProfile, hill, initial_state, reference_terrain,
-                     step_input, terrain_from_csv)
+from .contact import CONTACT_MODELS, contact_metrics, simulate_contact
+from .inputs import (ROAD_WHEEL_RADIUS_M, InputError, RoadProfile, hill, initial_state,
+                     reference_terrain, step_input, terrain_from_csv, wheel_path)
 from .metrics import SETTLING_BAND, settling_time
 from .params import G, VehicleParams, load_params
 from .solver import Response, simulate
@@ -34,22 +35,42 @@ KINDS = ("step", "initial", "hill", "terrain")
 
 
 def check_speed_kmh(speed_kmh: Any) -> float:
-    """Validate a speed in km/h: finite, > 0 and <= 150.  Returns it as float."""
-    try:
-        v = float(speed_kmh)
-    except (TypeError, ValueError):
-        raise InputError(f"speed: got {speed_kmh!r}; allowed: a number in (0, {MAX_SPEED_KMH:g}] "
-                         "km/h") from None
-    if not (math.isfinite(v) and 0 < v <= MAX_SPEED_KMH):
-        raise InputError(f"speed: got {speed_kmh!r} km/h; allowed: 0 < speed <= "
-                         f"{MAX_SPEED_KMH:g} km/h")
-    return v
+    """Validate a speed in km/h: finite, > 0 and <= 150 (:data:`MAX_SPEED_KMH`).
+
+    Parameters
+    ----------
+    speed_kmh : float or str
+        Vehicle speed [km/h] (anything :class:`float` accepts).
+
+    Returns
+    -------
+    float
+        The speed [km/h]; else :class:`InputError`, one line naming ``speed`` and the range.
+    """
+    return check_number(speed_kmh, "speed", lo=0.0, hi=MAX_SPEED_KMH, unit="km/h",
+                        allowed=f"0 < speed <= {MAX_SPEED_KMH:g} km/h", error=InputError)
 
 
 def make_road(kind: str, terrain: "str | Path | RoadProfile | None" = None,
               **hill_kw: Any) -> RoadProfile:
-    """The road of a study: ``'hill'`` (:func:`trackmodel.inputs.hill` with ``hill_kw``) or
-    ``'terrain'`` (the shipped profile, a CSV path, or a :class:`RoadProfile`)."""
+    """The road of a study: the Belgian-block hill or a terrain profile.
+
+    Parameters
+    ----------
+    kind : {'hill', 'terrain'}
+        Which road.
+    terrain : str, path or RoadProfile, optional
+        For ``'terrain'``: a CSV file (columns ``x_m``, ``z_m`` [m]) or a profile; default the
+        shipped profile (:func:`trackmodel.inputs.reference_terrain`).
+    **hill_kw
+        For ``'hill'``: keyword arguments of :func:`trackmodel.inputs.hill` (``h``, ``x1``,
+        ``x2``, ``x3`` [m], ``beta_deg`` [deg]).
+
+    Returns
+    -------
+    RoadProfile
+        Road height over distance [m].
+    """
     if kind == "hill":
         return hill(**hill_kw)
     if kind == "terrain":
@@ -58,7 +79,7 @@ def make_road(kind: str, terrain: "str | Path | RoadProfile | None" = None,
         if isinstance(terrain, RoadProfile):
             return terrain
         return terrain_from_csv(terrain)
-    raise InputError(f"kind: got {kind!r}; allowed: hill, terrain")
+    raise field_error("kind", kind, "hill, terrain", error=InputError)
 
 
 def prepare_case(kind: str, speed_kmh: float | None,
@@ -70,9 +91,27 @@ def prepare_case(kind: str, speed_kmh: float | None,
 
     The road is ``None`` for the standard inputs (``step``, ``initial``); the speed is required
     (0 < speed <= 150 km/h) for ``hill`` and ``terrain`` and optional otherwise.
+
+    Parameters
+    ----------
+    kind : {'step', 'initial', 'hill', 'terrain'}
+        The study case (see :func:`run_case`).
+    speed_kmh : float or None
+        Vehicle speed [km/h].
+    params : VehicleParams, shipped set name, file path or None
+        The parameter set (None: the reference set).
+    terrain : str, path or RoadProfile, optional
+        The terrain profile (``kind='terrain'``), see :func:`make_road`.
+    hill_kw : dict, optional
+        Keyword arguments of :func:`trackmodel.inputs.hill` (``kind='hill'``; lengths [m]).
+
+    Returns
+    -------
+    tuple
+        ``(params, speed_kmh, road)``: the validated set, the speed [km/h] (or None) and the
+        road [m] (or None); bad input raises :class:`InputError` or :class:`ParameterError`.
     """
-    if kind not in KINDS:
-        raise InputError(f"kind: got {kind!r}; allowed: {', '.join(KINDS)}")
+    check_choice(kind, "kind", KINDS, error=InputError)
     p = load_params(params)
     if kind in ("hill", "terrain"):
         if speed_kmh is None:
@@ -85,7 +124,29 @@ def prepare_case(kind: str, speed_kmh: float | None,
 
 def case_metrics(kind: str, speed_kmh: float | None, p: VehicleParams, resp, method: str,
                  settling_band: float = SETTLING_BAND) -> dict[str, Any]:
-    """The metrics of one case's response (see :func:`run_case` for the keys)."""
+    """The metrics of one case's response (see :func:`run_case` for the keys).
+
+    Parameters
+    ----------
+    kind : str
+        The study case (recorded).
+    speed_kmh : float or None
+        Vehicle speed [km/h] (recorded).
+    p : VehicleParams
+        The parameter set (its name is recorded).
+    resp : Response
+        A single-case response with the output ``y_o_ddot`` [m/s^2].
+    method : str
+        The solver method used (recorded).
+    settling_band : float
+        Relative band of :func:`trackmodel.metrics.settling_time` [-].
+
+    Returns
+    -------
+    dict
+        The metrics: extrema of the hull acceleration [m/s^2] and their times [s], the peak [g],
+        the settling time [s].
+    """
     ext = resp.extrema("y_o_ddot")
     a = resp["y_o_ddot"][0]
     peak = max(abs(float(ext["max"][0])), abs(float(ext["min"][0])))
@@ -138,10 +199,23 @@ def run_case(kind: str, speed_kmh: float | None = None,
         Vehicle speed [km/h], required for ``hill`` and ``terrain`` (0 < speed <= 150).
     params : VehicleParams, shipped set name or file path
         Default: the reference set.
-    terrain, hill_kw : see :func:`make_road`.
-    t_end, dt, method : see :func:`trackmodel.solver.simulate`.
+    terrain : str, path or RoadProfile, optional
+        The terrain profile (``kind='terrain'``), see :func:`make_road`.
+    hill_kw : dict, optional
+        Keyword arguments of :func:`trackmodel.inputs.hill` (``kind='hill'``; lengths [m]).
+    t_end : float, optional
+        Simulated time [s] (default: :func:`trackmodel.solver.default_t_end`).
+    dt : float
+        Output step [s] (default 1 ms).
+    method : str
+        Solver method of :func:`trackmodel.solver.simulate` (default ``'exact'``).
     settling_band : float
-        Relative band of :func:`trackmodel.metrics.settling_time`.
+        Relative band of :func:`trackmodel.metrics.settling_time` [-].
+    x0 : ndarray (14,), optional
+        Initial state of ``kind='initial'`` [m, m/s, rad, rad/s] (default
+        :func:`trackmodel.inputs.initial_state`: the hull lifted 0.1 m).
+    step_height : float
+        Height of the step of ``kind='step'`` [m] (default 1: the unit step).
     contact : {'linear', 'unilateral'}
         ``linear``: the article's model (every wheel held on the ground, default);
         ``unilateral``: the contact model of :mod:`trackmodel.contact` (wheels may leave the
@@ -161,18 +235,13 @@ def run_case(kind: str, speed_kmh: float | None = None,
         s), ``bump_stop_hits`` (per station) and ``n_switches``; ``wheel_path`` names the road
         option.
     """
-    from .contact import CONTACT_MODELS
-    from .inputs import wheel_path
-
-    if contact not in CONTACT_MODELS:
-        raise InputError(f"contact: got {contact!r}; allowed: {', '.join(CONTACT_MODELS)}")
+    check_choice(contact, "contact", CONTACT_MODELS, error=InputError)
     p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
     if (envelope is not None or bridging is not None or contact != "linear") and road is None:
         raise InputError(f"contact, envelope, bridging: apply to hill and terrain; got {kind!r}")
     if road is not None:
         road = wheel_path(road, envelope, bridging, max_span_m=p.L[0] - p.L[-1])
     if contact == "unilateral":
-        from .contact import contact_metrics, simulate_contact
         resp = simulate_contact(p, road, v / 3.6, t_end=t_end, dt=dt)
         metrics = case_metrics(kind, v, p, resp, "exact", settling_band)
         metrics.update(contact_metrics(resp))
@@ -196,7 +265,20 @@ def _atomic_write(path: Path, text: str) -> None:
 
 
 def format_frame(df, float_format: str = "%.9g") -> str:
-    """CSV text of a DataFrame with fixed float formatting (byte-reproducible)."""
+    """CSV text of a DataFrame with fixed float formatting (byte-reproducible).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The table (values in their units; not changed).
+    float_format : str
+        printf-style format of the floats (default ``'%.9g'``).
+
+    Returns
+    -------
+    str
+        CSV text, ``\\n`` line ends, no index.
+    """
     return df.to_csv(index=False, float_format=float_format, lineterminator="\n")
 
 
@@ -204,7 +286,19 @@ def write_outputs(result: CaseResult, out_dir: "str | Path") -> dict[str, Path]:
     """Write ``timeseries.csv`` and ``metrics.json`` into ``out_dir`` atomically.
 
     Each file is written to a temporary name in the same folder and moved into place, so a
-    failure never leaves a half-written file.  Returns the paths.
+    failure never leaves a half-written file.
+
+    Parameters
+    ----------
+    result : CaseResult
+        The case (its response's outputs in their units, its metrics).
+    out_dir : str or Path
+        Folder to write into (created if missing).
+
+    Returns
+    -------
+    dict of Path
+        ``'timeseries'`` and ``'metrics'``: the files written.
     """
     out = Path(out_dir)
     ts_text = format_frame(result.frame())
@@ -226,8 +320,25 @@ that lets wheels leave the ground (:mod:`trackmodel.contact`), each on the point
 on the envelope of a road wheel of radius :data:`trackmodel.inputs.ROAD_WHEEL_RADIUS_M`."""
 
 
+def _same_linear_case(case: CaseResult, kind: str, speed_kmh: float, p: VehicleParams,
+                      road: RoadProfile) -> None:
+    """Check that ``case`` is the ``'linear'`` variant of this comparison (else one line)."""
+    m = case.metrics
+    dt = float(case.response.t[1] - case.response.t[0]) if case.response.t.size > 1 else math.nan
+    same = (case.kind == kind and case.speed_kmh == speed_kmh and case.params == p
+            and m.get("method") == "exact" and "contact" not in m and "wheel_path" not in m
+            and m.get("settling_band") == SETTLING_BAND and math.isclose(dt, 1e-3, rel_tol=1e-9)
+            and case.road is not None and np.array_equal(case.road.x, road.x)
+            and np.array_equal(case.road.z, road.z))
+    if not same:
+        raise InputError("linear: got a case that is not this comparison's linear variant; "
+                         f"allowed: run_case({kind!r}, {speed_kmh:g}, params) with the same road "
+                         "and the defaults (method 'exact', dt 1 ms, point contact)")
+
+
 def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
-                   hill_kw: dict | None = None) -> dict[str, dict]:
+                   hill_kw: dict | None = None, linear: CaseResult | None = None
+                   ) -> dict[str, dict]:
     """The metrics of one case under each of :data:`MODEL_VARIANTS`.
 
     Parameters
@@ -238,8 +349,14 @@ def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
         Vehicle speed [km/h].
     params : VehicleParams, shipped set name or file path, optional
         Default: the reference set.
-    terrain, hill_kw : optional
-        See :func:`make_road`.
+    terrain : str, path or RoadProfile, optional
+        The terrain profile (``kind='terrain'``), see :func:`make_road`.
+    hill_kw : dict, optional
+        Keyword arguments of :func:`trackmodel.inputs.hill` (``kind='hill'``; lengths [m]).
+    linear : CaseResult, optional
+        The ``'linear'`` variant already run (``run_case(kind, speed_kmh, params)`` with its
+        defaults), used instead of running it again; checked to be that case (same road, speed
+        and set, method ``'exact'``, ``dt`` 1 ms, point contact), else :class:`InputError`.
 
     Returns
     -------
@@ -248,10 +365,14 @@ def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
         ``hull_accel_max`` [m/s^2], ``hull_accel_peak_g`` [g], ``settling_time`` [s]; the contact
         variants also ``lift_off``, ``airborne_s`` [s] per station and ``n_switches``).
     """
-    from .inputs import ROAD_WHEEL_RADIUS_M
-
+    if linear is not None:
+        p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
+        _same_linear_case(linear, kind, v, p, road)
     out = {}
     for name, kw in MODEL_VARIANTS.items():
+        if name == "linear" and linear is not None:
+            out[name] = dict(linear.metrics)
+            continue
         kw = dict(kw)
         if kw.get("envelope") == "default":
             kw["envelope"] = ROAD_WHEEL_RADIUS_M

@@ -28,15 +28,16 @@ chunk size only, so the table is identical, bit for bit, whatever engine runs th
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from .inputs import RoadProfile
+from ._tools import check_int, check_number
+from .inputs import InputError, RoadProfile
 from .model import static_equilibrium
 from .params import VehicleParams, load_params
 from .parallel import run_chunks
+from .pipeline import make_road
 from .solver import Reduction, simulate
 from .validity import FORCE_OUTPUTS
 
@@ -60,7 +61,18 @@ class SweepChunk:
 
 
 def sweep_chunk(ch: SweepChunk) -> dict:
-    """Evaluate one chunk: a dict of the :data:`COLUMNS` arrays (pure function of ``ch``)."""
+    """Evaluate one chunk: a dict of the :data:`COLUMNS` arrays (pure function of ``ch``).
+
+    Parameters
+    ----------
+    ch : SweepChunk
+        The parameter set, the road [m], the speeds [m/s] and the output step [s].
+
+    Returns
+    -------
+    dict of ndarray
+        One array per column of :data:`COLUMNS` (units in the module docstring).
+    """
     V = np.asarray(ch.speeds_mps, float)
     red = Reduction(extrema=("y_o_ddot",), minima=FORCE_OUTPUTS, rms=("y_o_ddot",))
     r = simulate(ch.params, ch.road, V, dt=ch.dt, reduce=red, chunk=max(V.size, 1))
@@ -85,25 +97,30 @@ def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | 
     Parameters
     ----------
     road : RoadProfile, 'hill' or 'terrain'
+        Road height over distance [m], or the name of a study road (:func:`make_road`).
     speeds_mps : array_like
         Speeds [m/s], each finite and > 0 (sorted ascending keeps chunks' run lengths alike).
-    params : VehicleParams, shipped set name or file; default the reference set.
+    params : VehicleParams, shipped set name or file, optional
+        The parameter set (default: the reference set).
     dt : float
         Output step [s] (default 1 ms, as ``trackmodel run``).
     chunk : int
         Speeds per chunk (memory and unit of work; results do not depend on the engine).
-    workers, scheduler : see :func:`trackmodel.parallel.run_chunks`.
+    workers : int
+        Local worker processes (see :func:`trackmodel.parallel.run_chunks`; default 1).
+    scheduler : str, optional
+        Address of an existing dask scheduler (see :func:`trackmodel.parallel.run_chunks`).
     progress : bool
         Progress bar on stderr.
 
     Returns
     -------
     pandas.DataFrame
+        One row per speed, the :data:`COLUMNS` (units in the module docstring).
     """
+    # local import, measured: pandas adds about 0.6 s to `import trackmodel.cli` (python -X
+    # importtime), which every command pays and only the sweep's table needs
     import pandas as pd
-
-    from .inputs import InputError
-    from .pipeline import make_road
 
     if isinstance(road, str):
         road = make_road(road)
@@ -111,10 +128,8 @@ def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | 
     V = np.atleast_1d(np.asarray(speeds_mps, float))
     if V.ndim != 1 or V.size == 0 or not np.all(np.isfinite(V) & (V > 0)):
         raise InputError("speeds: allowed: one or more finite speeds > 0")
-    if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
-        raise ValueError(f"chunk: got {chunk!r}; allowed: an integer >= 1")
-    if not (math.isfinite(dt) and dt > 0):
-        raise ValueError(f"dt: got {dt!r} s; allowed: finite and > 0")
+    check_int(chunk, "chunk", lo=1, integral_float=False)
+    check_number(dt, "dt", lo=0.0, unit="s")
     chunks = [SweepChunk(p, road, tuple(float(v) for v in V[s:s + chunk]), float(dt))
               for s in range(0, V.size, chunk)]
     parts = run_chunks(sweep_chunk, chunks, workers=workers, scheduler=scheduler,
