@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import json
 import sys
 import tomllib
 from pathlib import Path
@@ -33,7 +34,7 @@ import numpy as np
 from trackmodel.article import identify as idf
 from trackmodel.article import settling_study as sst
 from trackmodel.article.identify_checks import plausibility
-from trackmodel.params import params_from_dict, reference_params
+from trackmodel.params import UNITS, params_from_dict, reference_params
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "trackmodel" / "data"
 OUT = DATA / "params" / "identified.toml"
@@ -146,7 +147,21 @@ def identified_toml(fit: idf.FitResult, candidates=None, held_out=None, settling
               how("span", f"Station positions [m], equally spaced about the centroid, "
                           f"{idf.span(p):.4g} m first to last"),
               f"L = {_tlist(p.L)}", ""]
-    return "\n".join(lines)
+    # the same statements as data (trackmodel.params.sources reads them; comments are for people)
+    comments = {}
+    for i, line in enumerate(lines[:-1]):
+        key = lines[i + 1].split(" = ")[0] if " = " in lines[i + 1] else None
+        if key in UNITS and line.startswith("# "):
+            start = i
+            while start > 0 and lines[start - 1].startswith("# ") and lines[start - 1] != "#":
+                start -= 1
+            comments[key] = " ".join(x[2:] for x in lines[start:i + 1])
+    lines += ["# Unit of each value (SI; the model's units, checked on loading).", "[units]"]
+    lines += [f"{k} = {json.dumps(UNITS[k], ensure_ascii=False)}" for k in comments]
+    lines += ["", "# Where each value comes from (shown by trackmodel.params.parameter_sources).",
+              "[sources]"]
+    lines += [f"{k} = {json.dumps(v, ensure_ascii=False)}" for k, v in comments.items()]
+    return "\n".join(lines) + "\n"
 
 
 _DAMPER_TEXT = {"1+5": "stations 1 and 5 only, as eqs. 1-2 and 6-14 print",

@@ -36,7 +36,6 @@ from . import __version__
 from ._tools import atomic_write_text, check_int, check_number, field_error
 from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
 from .inputs import InputError, hill, wheel_path
-from .parallel import run_chunks
 from .params import G, ParameterError, load_params
 from .solver import SolverError
 
