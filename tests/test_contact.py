@@ -156,3 +156,54 @@ def test_wheel_path_bad_input(kw, fragment):
     with pytest.raises(InputError) as e:
         wheel_path(tm.hill(), **kw)
     assert fragment in str(e.value) and "\n" not in str(e.value)
+
+
+# -- the library entry: simulate(..., contact=, envelope=, bridging=) -------------------------
+def test_simulate_unilateral_is_the_contact_solver(ref):
+    V = [10 / 3.6, 25 / 3.6]
+    got = tm.simulate(ref, tm.hill(), V, contact="unilateral")
+    want = simulate_contact(ref, tm.hill(), V)
+    assert type(got) is type(want) and got.output_names == want.output_names
+    np.testing.assert_array_equal(got.y, want.y)
+    for a, b in zip(got.switches, want.switches):
+        np.testing.assert_array_equal(a, b)
+    # the same named-signal interface as the linear Response
+    assert got["y_o_ddot"].shape == (2, got.t.size)
+
+
+def test_simulate_wheel_path_options_are_road_properties(ref):
+    v = 25 / 3.6
+    R = 0.305
+    env = tm.hill().envelope(R)
+    got = tm.simulate(ref, tm.hill(), v, contact="unilateral", envelope=R, outputs=["y_o_ddot"])
+    want = simulate_contact(ref, env, v, outputs=["y_o_ddot"])
+    np.testing.assert_array_equal(got.y, want.y)
+    lin = tm.simulate(ref, tm.hill(), v, envelope=R)
+    np.testing.assert_array_equal(lin.y, tm.simulate(ref, env, v).y)
+    br = tm.simulate(ref, tm.hill(), v, bridging=0.6, outputs=["y_o_ddot"])
+    np.testing.assert_array_equal(br.y, tm.simulate(ref, tm.hill().bridged(0.6), v,
+                                                    outputs=["y_o_ddot"]).y)
+
+
+@pytest.mark.parametrize("kw, fragment", [
+    ({"contact": "rigid"}, "contact: got 'rigid'; allowed: 'linear', 'unilateral'"),
+    ({"contact": "unilateral", "envelope": -0.3}, "envelope: got -0.3; allowed: finite and > 0"),
+    ({"envelope": 0.0}, "envelope: got 0.0; allowed: finite and > 0"),
+    ({"bridging": 10.0}, "bridging: got 10 m; allowed: 0 < span <= "),
+    ({"contact": "unilateral", "bridging": 10.0}, "bridging: got 10 m; allowed: 0 < span <= "),
+    ({"envelope": 0.3, "bridging": 0.5}, "envelope, bridging: give one of them at most"),
+    ({"contact": "unilateral", "method": "zoh"}, "method: not supported with contact="),
+    ({"contact": "unilateral", "x0": np.zeros(14)}, "x0: not supported with contact="),
+])
+def test_simulate_contact_options_bad_input(ref, kw, fragment):
+    with pytest.raises(ValueError) as e:
+        tm.simulate(ref, tm.hill(), 10 / 3.6, **kw)
+    assert type(e.value).__name__ in ("SolverError", "InputError")
+    assert fragment in str(e.value) and "\n" not in str(e.value)
+
+
+def test_simulate_contact_needs_a_road_profile_and_one_set(ref):
+    with pytest.raises(ValueError, match=r"^road: contact='unilateral'"):
+        tm.simulate(ref, None, contact="unilateral")
+    with pytest.raises(ValueError, match=r"^params: contact='unilateral' takes one parameter set"):
+        tm.simulate([ref, ref], tm.hill(), 10 / 3.6, contact="unilateral")

@@ -34,6 +34,8 @@ MODULES = [
     "trackmodel.uncertainty",
     "trackmodel.identify_intervals",
     "trackmodel.numerics",
+    "trackmodel.contact",
+    "trackmodel.design",
 ]
 """Modules whose public functions (``__all__``) must pass :func:`docstring_problems`."""
 

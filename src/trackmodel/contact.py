@@ -76,18 +76,20 @@ from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
 import numpy as np
+import pandas as pd
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from .inputs import InputError, RoadProfile, _pwl_eval
+from .inputs import InputError, RoadProfile, _pwl_eval, wheel_path
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
+from .reporting import pct_diff
 from .solver import OutputTable, SolverError, default_t_end
 
 __all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "ContactResponse",
            "simulate_contact", "contact_metrics", "mode_matrices", "ALL_ON", "sweep",
-           "critical_speed"]
+           "critical_speed", "simulate_entry", "compare_phrase"]
 
 CONTACT_MODELS = ("linear", "unilateral")
 """``linear``: the article's model (:func:`trackmodel.solver.simulate`); ``unilateral``: this
@@ -128,8 +130,21 @@ def _base(p: VehicleParams):
 def mode_matrices(p: VehicleParams, mode: int) -> tuple[np.ndarray, np.ndarray]:
     """``(A, G)`` of one mode: ``x' = A x + G w``, ``w = [a_1..a_5, a_1'..a_5', 1]``.
 
-    Bit ``i`` (0-4) of ``mode`` set: station ``i+1`` on the ground; bit ``5+i``: its bump stop
-    engaged.  States in the order of :data:`trackmodel.model.STATE_NAMES`.
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set (its bump stops included).
+    mode : int
+        Mode, a 10-bit integer: bit ``i`` (0-4) set means station ``i+1`` on the ground, bit
+        ``5+i`` its bump stop engaged (:data:`ALL_ON`: every wheel down, no stop).
+
+    Returns
+    -------
+    A : ndarray (14, 14)
+        State matrix [1/s, 1/s^2] of the states of :data:`trackmodel.model.STATE_NAMES`.
+    G : ndarray (14, 11)
+        Input matrix of ``w``: road heights [m], their rates [m/s] and the constant 1 (the
+        off-ground static load and the stop's preload, as accelerations [m/s^2]).
     """
     M, C, K, E, Fs = _base(p)
     n = M.shape[0]
@@ -448,6 +463,87 @@ class ContactResponse(OutputTable):
                 np.add.at(out[c], sw[m, 1].astype(int) - 1, 1)
         return out
 
+    def switch_table(self, case: int = 0):
+        """Every switch of one case as a :class:`pandas.DataFrame`, in time order.
+
+        Parameters
+        ----------
+        case : int
+            Case index (0-based).
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``t_s`` the switching instant [s], ``station`` (1-5), ``kind`` (``'track
+            contact'`` or ``'bump stop'``), ``event`` (``'lands'``, ``'leaves the ground'``,
+            ``'stop engages'``, ``'stop releases'``) and ``road_position_m`` the distance of
+            that station from the road's start at that instant [m] (``V t - (L_1 - L_i)``).
+        """
+        sw = self.switches[case]
+        contact = sw[:, 2] == 0
+        on = sw[:, 3] == 1
+        df = pd.DataFrame({"t_s": sw[:, 0], "station": sw[:, 1].astype(int),
+                           "kind": np.where(contact, "track contact", "bump stop"),
+                           "event": np.where(contact,
+                                             np.where(on, "lands", "leaves the ground"),
+                                             np.where(on, "stop engages", "stop releases"))})
+        L = np.asarray(self.params.L)
+        df["road_position_m"] = self.speed_mps[case] * df.t_s - (L[0] - L[df.station - 1])
+        return df
+
+    def crossing_table(self, case: int = 0, linear=None, t_max: float | None = None):
+        """Road, wheel and track-force histories of one case (what the contact page plots).
+
+        Parameters
+        ----------
+        case : int
+            Case index (0-based).
+        linear : Response, optional
+            A linear-model response on the same time grid; adds its total track forces.
+        t_max : float, optional
+            Last time kept [s] (default: the whole record).
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``t`` [s] and per station ``i``: ``a_i`` road height [m], ``y_wi`` wheel height
+            [m], ``T_i`` total track force [N], ``P_tot_linear_i`` the linear model's [N]
+            (with ``linear``) and ``in_contact_i`` (1 on the ground, 0 off).
+        """
+        keep = self.t <= (self.t[-1] if t_max is None else t_max)
+        cols = {"t": self.t[keep]}
+        for i in range(1, NS + 1):
+            cols[f"a_{i}"] = self[f"a_{i}"][case][keep]
+            cols[f"y_w{i}"] = self[f"y_w{i}"][case][keep]
+            cols[f"T_{i}"] = self[f"P_tot_{i}"][case][keep]
+            if linear is not None:
+                cols[f"P_tot_linear_{i}"] = linear[f"P_tot_{i}"][case][keep]
+            cols[f"in_contact_{i}"] = self[f"in_contact_{i}"][case][keep]
+        return pd.DataFrame(cols)
+
+    def crossing_end_s(self, case: int = 0, factor: float = 1.3, settle_s: float = 0.6
+                       ) -> float:
+        """End of the plotted window of a crossing [s]: ``factor`` times the time the vehicle
+        takes to cross the road (its last knot plus the wheelbase ``L_1 - L_5``), plus
+        ``settle_s``, at most the end of the record.
+
+        Parameters
+        ----------
+        case : int
+            Case index (0-based).
+        factor : float
+            Multiple of the crossing time (dimensionless).
+        settle_s : float
+            Time added [s].
+
+        Returns
+        -------
+        float
+            Time [s].
+        """
+        span = float(self.road.x[-1]) + self.params.L[0] - self.params.L[-1]
+        return float(min(self.t[-1], factor * span / self.speed_mps[case] + settle_s))
+
     def extrema(self, name: str = "y_o_ddot", n_pts: int = 41) -> dict[str, np.ndarray]:
         """Min and max of an output per case, refined between grid points.
 
@@ -572,6 +668,8 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
         Output step [s] (1 ms).  Grid values are exact to round-off.
     outputs : sequence of str, optional
         Subset of :data:`ALL_OUTPUTS` (default all).
+    progress : bool
+        Print the progress of the time loop (every 10 %) on stdout.
 
     Returns
     -------
@@ -641,8 +739,21 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
 
 
 def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:
-    """The contact keys of one case: ``contact``, ``lift_off``, ``airborne_s`` (per station, s),
-    ``bump_stop_hits`` (per station), ``n_switches``."""
+    """The contact keys of one case, as ``trackmodel run --json`` prints them.
+
+    Parameters
+    ----------
+    resp : ContactResponse
+        A contact-model response.
+    case : int
+        Case index (0-based).
+
+    Returns
+    -------
+    dict
+        ``contact`` (the model's name), ``lift_off`` (bool), ``airborne_s`` (per station, time
+        off the ground [s]), ``bump_stop_hits`` (per station, count), ``n_switches`` (count).
+    """
     return {"contact": resp.contact, "lift_off": bool(resp.lift_off[case]),
             "airborne_s": [float(v) for v in resp.airborne_s[case]],
             "bump_stop_hits": [int(v) for v in resp.bump_stop_hits[case]],
@@ -658,6 +769,28 @@ def sweep(params: "VehicleParams | str | None", road: RoadProfile, speeds_mps, *
     Speeds are sorted and grouped so that within a group the slowest case's length
     ``(x_end + L_1 - L_5)/V + settle`` is at most ``max_ratio`` times the fastest one's (one
     :func:`simulate_contact` call per group).
+
+    Parameters
+    ----------
+    params : VehicleParams, name or path
+        Parameter set.
+    road : RoadProfile
+        What the wheels roll on (continuous).
+    speeds_mps : array_like
+        Speeds [m/s], any order.
+    settle : float
+        Time simulated after station 5 leaves the road's last knot [s].
+    dt : float
+        Output step [s].
+    max_ratio : float
+        Largest ratio of simulated lengths within one group (dimensionless, >= 1).
+    chunk : int
+        Largest number of speeds in one group.
+    refine : bool
+        Refine the extrema between grid points (:meth:`ContactResponse.extrema`).
+    output : str
+        Output whose extrema are taken (a name of :data:`ALL_OUTPUTS`; default the hull
+        acceleration [m/s^2]).
 
     Returns
     -------
@@ -717,6 +850,27 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
     :func:`trackmodel.metrics.critical_speed`.  Returns a
     :class:`trackmodel.metrics.CriticalSpeed`, or a list of them if ``limit_mps2`` is a
     sequence (one sweep shared by all limits).
+
+    Parameters
+    ----------
+    params : VehicleParams, name or path
+        Parameter set.
+    road : RoadProfile
+        What the wheels roll on (continuous).
+    limit_mps2 : float or sequence of float
+        Peak hull acceleration limit(s) [m/s^2] (> 0).
+    v_min, v_max : float
+        Speed range of the sweep [m/s] (0 < v_min < v_max).
+    n_sweep : int
+        Number of sweep speeds (evenly spaced).
+    xtol : float
+        Tolerance of Brent's method on the speed [m/s].
+    dt : float
+        Output step [s].
+
+    Returns
+    -------
+    CriticalSpeed or list of CriticalSpeed
     """
     p = load_params(params)
     lims = np.atleast_1d(np.asarray(limit_mps2, float))
@@ -746,3 +900,113 @@ def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt):
     v = brentq(f, Vs[i - 1], Vs[i], xtol=xtol)
     return CriticalSpeed(float(v), (float(Vs[i - 1]), float(Vs[i])), limit_mps2, True, True, Vs,
                          peaks)
+
+
+# -- the library entry: trackmodel.simulate(..., contact=, envelope=, bridging=) ---------------
+def simulate_entry(params, road, speed_mps, contact: str = "linear",
+                   envelope: float | None = None, bridging: float | None = None, *,
+                   t_end=None, dt: float = 1e-3, t0: float = 0.0, x0=None,
+                   method: str = "exact", outputs: Sequence[str] | None = None,
+                   reduce=None) -> "tuple[RoadProfile | None, ContactResponse | None]":
+    """The contact and wheel-path options of :func:`trackmodel.solver.simulate`.
+
+    Checks ``contact``, applies the wheel path (:func:`trackmodel.inputs.wheel_path`) and, for
+    ``contact='unilateral'``, runs :func:`simulate_contact`.
+
+    Parameters
+    ----------
+    params : VehicleParams, name, or sequence of them
+        Parameter set(s) as given to ``simulate``; ``'unilateral'`` takes one set.
+    road : RoadProfile, StationInputs or None
+        The road as given to ``simulate``; a wheel path and ``'unilateral'`` need a
+        :class:`~trackmodel.inputs.RoadProfile`.
+    speed_mps : float or sequence of float
+        Speed(s) [m/s].
+    contact : {'linear', 'unilateral'}
+        ``'linear'``: every wheel held on the ground (the article's model);
+        ``'unilateral'``: this module's model.
+    envelope : float, optional
+        Radius [m] (> 0) of the wheel whose envelope the wheels roll on.
+    bridging : float, optional
+        Track-bridging span [m], at most the vehicle's wheelbase ``L_1 - L_5`` (of the
+        shortest set given).
+    t_end : float, optional
+        Simulated time [s] (``'unilateral'``: one value).
+    dt : float
+        Output step [s].
+    t0 : float
+        Time station 1 reaches the road's start [s]; ``'unilateral'``: 0 only.
+    x0 : array, optional
+        Initial state; ``'unilateral'``: rest only (None).
+    method : {'exact', 'zoh'}
+        ``'unilateral'``: ``'exact'`` only.
+    outputs : sequence of str, optional
+        Outputs to compute (``'unilateral'``: names of :data:`ALL_OUTPUTS`).
+    reduce : Reduction, optional
+        ``'unilateral'``: None only.
+
+    Returns
+    -------
+    (RoadProfile or None, ContactResponse or None)
+        The road the wheels roll on, and the contact model's response (None for
+        ``'linear'``: the linear solver goes on with that road).
+
+    Raises
+    ------
+    SolverError, InputError
+        One line naming the option and what is allowed.
+    """
+    if not isinstance(contact, str) or contact not in CONTACT_MODELS:
+        raise SolverError(f"contact: got {contact!r}; allowed: "
+                          f"{', '.join(map(repr, CONTACT_MODELS))}")
+    plist = [load_params(q) for q in (params if isinstance(params, (list, tuple)) else [params])]
+    if envelope is not None or bridging is not None or contact != "linear":
+        if not isinstance(road, RoadProfile):
+            raise InputError(f"road: contact={contact!r}, envelope and bridging need a "
+                             f"RoadProfile; got {type(road).__name__}")
+        road = wheel_path(road, envelope, bridging,
+                          max_span_m=min(q.L[0] - q.L[-1] for q in plist))
+    if contact == "linear":
+        return road, None
+    if len(plist) != 1:
+        raise SolverError(f"params: contact='unilateral' takes one parameter set; got "
+                          f"{len(plist)} (one call per set)")
+    for name, bad, allowed in (("t0", t0 != 0.0, "0 s"), ("method", method != "exact", "'exact'"),
+                               ("x0", x0 is not None, "None (rest)"),
+                               ("reduce", reduce is not None, "None")):
+        if bad:
+            raise SolverError(f"{name}: not supported with contact='unilateral'; allowed: {allowed}")
+    if speed_mps is None:
+        raise InputError("speed: required for a road profile")
+    if t_end is not None and np.ndim(t_end) != 0:
+        raise SolverError("t_end: allowed with contact='unilateral': one value [s]")
+    return road, simulate_contact(plist[0], road, speed_mps,
+                                  t_end=None if t_end is None else float(t_end), dt=dt,
+                                  outputs=outputs)
+
+
+def compare_phrase(ours: float, theirs: float, equal_pct: float = 0.01) -> str:
+    """How one value compares with another, as the contact page says it.
+
+    ``'equal (to 0.01 %) to'`` when the relative difference
+    (:func:`trackmodel.reporting.pct_diff`) is below ``equal_pct`` in magnitude, else
+    ``'12 % above'`` or ``'3.4 % below'`` (two significant digits).
+
+    Parameters
+    ----------
+    ours : float
+        The value described, in any unit.
+    theirs : float
+        The value it is compared with, same unit.
+    equal_pct : float
+        Largest relative difference [%] called equal.
+
+    Returns
+    -------
+    str
+        The phrase, to be followed by the compared value (``'... the linear model's 2.1 g'``).
+    """
+    d = pct_diff(ours, theirs)
+    if abs(d) < equal_pct:
+        return f"equal (to {equal_pct:g} %) to"
+    return f"{abs(d):.2g} % {'above' if d > 0 else 'below'}"

@@ -74,7 +74,22 @@ CRITICAL_LIMIT_MPS2 = SAFE_ACCEL_G * G
 
 def grid_params(k: float, D: float, base: "VehicleParams | str | None" = None) -> VehicleParams:
     """The base set with stiffness ``k`` [N/m] at all five stations and damping ``D`` [N s/m]
-    at stations 1 and 5 (0 at stations 2-4), as in the article."""
+    at stations 1 and 5 (0 at stations 2-4), as in the article.
+
+    Parameters
+    ----------
+    k : float
+        Suspension stiffness of every station [N/m].
+    D : float
+        Suspension damping of stations 1 and 5 [N s/m].
+    base : VehicleParams, name or path, optional
+        The parameters not varied (default the reference set).
+
+    Returns
+    -------
+    VehicleParams
+        Named ``k=<kN/m>kN/m,D=<kN s/m>kNs/m``.
+    """
     b = load_params(base)
     return b.replace(k=[float(k)] * N_STATIONS, D=[float(D), 0.0, 0.0, 0.0, float(D)],
                      name=f"k={k / 1e3:g}kN/m,D={D / 1e3:g}kNs/m")
@@ -82,7 +97,22 @@ def grid_params(k: float, D: float, base: "VehicleParams | str | None" = None) -
 
 def default_grid(n_k: int = 40, n_D: int = 40) -> tuple[np.ndarray, np.ndarray]:
     """A grid around the design point: k from 40 to 300 kN/m and D from 4 to 60 kN s/m,
-    geometric (so that the design point sits mid-map on log axes) [N/m, N s/m]."""
+    geometric (so that the design point sits mid-map on log axes) [N/m, N s/m].
+
+    Parameters
+    ----------
+    n_k : int
+        Number of stiffness values (>= 2).
+    n_D : int
+        Number of damping values (>= 2).
+
+    Returns
+    -------
+    k : ndarray (n_k,)
+        Stiffnesses [N/m].
+    D : ndarray (n_D,)
+        Dampings [N s/m].
+    """
     for nm, v in (("n_k", n_k), ("n_D", n_D)):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 2:
             raise ValueError(f"{nm}: got {v!r}; allowed: an integer >= 2")
@@ -115,6 +145,30 @@ def peak_accel(params: Sequence[VehicleParams], road: RoadProfile, speeds, *, dt
     two neighbours; cheaper, and accurate only for smooth peaks: on the shipped terrain at
     ``dt`` = 2 ms it is within 0.2 % of the exact peak from 20 to 150 km/h, but on the hill,
     whose peaks sit on the corners of the ramp, it is off by up to 3 % (``tests/test_design.py``).
+
+    Parameters
+    ----------
+    params : sequence of VehicleParams
+        One parameter set per case.
+    road : RoadProfile
+        Road over distance.
+    speeds : array_like
+        One speed per case [m/s].
+    dt : float
+        Output step [s].
+    settle : float
+        Time simulated after station 5 leaves the road's last knot [s].
+    peak : {'exact', 'grid'}
+        How the peak is taken (above).
+    n_candidates : int
+        Grid local maxima refined per case (``peak='exact'``).
+    output : str
+        Output of :data:`trackmodel.model.OUTPUT_NAMES` (default the hull acceleration).
+
+    Returns
+    -------
+    ndarray (n,)
+        Peak ``|output|`` per case [m/s^2 for the hull acceleration].
     """
     if peak not in ("exact", "grid"):
         raise ValueError(f"peak: got {peak!r}; allowed: 'exact' or 'grid'")
@@ -162,6 +216,11 @@ class MapChunk:
 def evaluate_chunk(chunk: MapChunk) -> dict:
     """Evaluate one chunk of a design map (pure: the result depends on ``chunk`` only).
 
+    Parameters
+    ----------
+    chunk : MapChunk
+        Grid points and settings.
+
     Returns
     -------
     dict
@@ -200,7 +259,26 @@ def evaluate_chunk(chunk: MapChunk) -> dict:
 
 def make_chunks(k_values, D_values, quantity: str, chunk_size: int = 100, **settings
                 ) -> list[MapChunk]:
-    """Split the grid ``D_values x k_values`` (row-major: D rows, k columns) into chunks."""
+    """Split the grid ``D_values x k_values`` (row-major: D rows, k columns) into chunks.
+
+    Parameters
+    ----------
+    k_values : array_like
+        Stiffnesses [N/m].
+    D_values : array_like
+        Dampings [N s/m].
+    quantity : {'critical_speed', 'ride_limited_speed'}
+        What the chunks evaluate.
+    chunk_size : int
+        Grid points per chunk (>= 1).
+    **settings
+        The other fields of :class:`MapChunk` (``base``, ``road``, ``limit`` [m/s^2 or W],
+        speeds [m/s], ...).
+
+    Returns
+    -------
+    list of MapChunk
+    """
     K, Dm = np.meshgrid(np.asarray(k_values, float), np.asarray(D_values, float))
     kf, Df = K.ravel(), Dm.ravel()
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
@@ -266,6 +344,7 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
     k_values, D_values : array_like
         Stiffness [N/m] and damping [N s/m] values (default :func:`default_grid`, 40 x 40).
     quantity : {'critical_speed', 'ride_limited_speed'}
+        What the map shows (module docstring).
     base : VehicleParams or name
         Parameters not varied (default: the reference set).
     road : RoadProfile, 'hill' or 'terrain'

@@ -872,7 +872,9 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
              t_end: "float | Sequence[float] | None" = None, dt: float = 1e-3, t0: float = 0.0,
              x0: np.ndarray | None = None, method: str = "exact",
              outputs: Sequence[str] | None = None, chunk: int = 256,
-             reduce: "Reduction | None" = None) -> "Response | ReducedResponse":
+             reduce: "Reduction | None" = None, contact: str = "linear",
+             envelope: float | None = None, bridging: float | None = None
+             ) -> "Response | ReducedResponse | OutputTable":
     """Simulate the model for one or many cases.
 
     Parameters
@@ -912,10 +914,32 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         does not depend on the other cases of its chunk (give cases sorted by speed so that a
         chunk wastes little time).  ``method='exact'`` only.
 
+    contact : {'linear', 'unilateral'}
+        ``'linear'`` (default): every wheel held on the ground, the article's model (this
+        solver).  ``'unilateral'``: wheels may leave the ground and bump stops act
+        (:func:`trackmodel.contact.simulate_contact`, one parameter set; ``t0``, ``x0``,
+        ``method``, ``reduce`` at their defaults, ``chunk`` unused).
+    envelope : float, optional
+        Roll on the envelope of a wheel of this radius [m] (> 0) instead of the road itself
+        (:meth:`trackmodel.inputs.RoadProfile.envelope`); needs a RoadProfile.
+    bridging : float, optional
+        Roll on the track-bridging average of the road over this span [m] (0 < span <=
+        ``L_1 - L_5``, :meth:`trackmodel.inputs.RoadProfile.bridged`); not with ``envelope``.
+
     Returns
     -------
-    Response, or ReducedResponse with ``reduce``
+    Response, or ReducedResponse with ``reduce``, or
+    :class:`trackmodel.contact.ContactResponse` with ``contact='unilateral'`` (the same named
+    outputs, plus the contact ones)
     """
+    if contact != "linear" or envelope is not None or bridging is not None:
+        # imported here to break an import cycle: trackmodel.contact imports this module
+        from .contact import simulate_entry
+        road, resp = simulate_entry(params, road, speed_mps, contact, envelope, bridging,
+                                    t_end=t_end, dt=dt, t0=t0, x0=x0, method=method,
+                                    outputs=outputs, reduce=reduce)
+        if resp is not None:
+            return resp
     if method not in ("exact", "zoh"):
         raise SolverError(f"method: got {method!r}; allowed: 'exact' or 'zoh'")
     if reduce is not None and method != "exact":
