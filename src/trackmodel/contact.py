@@ -89,11 +89,15 @@ from .solver import OutputTable, SolverError, default_t_end
 
 __all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "ContactResponse",
            "simulate_contact", "contact_metrics", "mode_matrices", "ALL_ON", "sweep",
-           "critical_speed", "simulate_entry", "compare_phrase"]
+           "critical_speed", "simulate_entry", "compare_phrase", "model_of",
+           "MODEL_TEXT"]
 
 CONTACT_MODELS = ("linear", "unilateral")
 """``linear``: the article's model (:func:`trackmodel.solver.simulate`); ``unilateral``: this
 one."""
+MODEL_TEXT = {"linear": "the article's linear model (every wheel held on the ground)",
+              "unilateral": "the contact model (wheels may leave the ground, bump stops act)"}
+"""How the book names each model of :data:`CONTACT_MODELS`."""
 NS = N_STATIONS
 NX = 2 * (2 + NS)
 NW = 2 * NS + 1
@@ -212,13 +216,43 @@ def _phis(z):
     """``(e^z, phi1, phi2)`` with ``phi1 = (e^z - 1)/z``, ``phi2 = (e^z - 1 - z)/z^2`` (complex):
     from ``expm1`` where ``|z| >= 0.05``, a Taylor series (error < 1e-16) below."""
     small = np.abs(z) < 0.05
-    zs = np.where(small, 1.0, z)
     em1 = np.expm1(z)
-    p1 = np.where(small, 1 + z * (0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z / 720)))),
-                  em1 / zs)
-    p2 = np.where(small, 0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z * (
-        1 / 720 + z * (1 / 5040 + z / 40320))))), (em1 - z) / (zs * zs))
+    if not small.any():
+        return em1 + 1.0, em1 / z, (em1 - z) / (z * z)
+    zs = np.where(small, 1.0, z)
+    p1 = em1 / zs
+    p2 = (em1 - z) / (zs * zs)
+    zz = z[small]      # the same series, evaluated only where used
+    p1[small] = 1 + zz * (0.5 + zz * (1 / 6 + zz * (1 / 24 + zz * (1 / 120 + zz / 720))))
+    p2[small] = 0.5 + zz * (1 / 6 + zz * (1 / 24 + zz * (1 / 120 + zz * (
+        1 / 720 + zz * (1 / 5040 + zz / 40320)))))
     return em1 + 1.0, p1, p2
+
+
+def _propagator(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray):
+    """``tau -> state`` after ``tau`` [s] in one mode from ``x`` with the affine road ``w``:
+    :func:`_propagate` with its ``tau``-independent products computed once."""
+    md = _modal(p, mode)
+    if md is None:
+        Z = _aug(p, mode)
+
+        def prop(tau):
+            if tau == 0.0:
+                return x.copy()
+            E = expm(Z * tau)
+            return E[:NX, :NX] @ x + E[:NX, NX:] @ w
+        return prop
+    lam, V, Vinv, Gm = md
+    qx = Vinv @ x
+    g0 = Gm @ w
+    g1 = Gm[:, :NS] @ w[NS:2 * NS]
+
+    def prop(tau):
+        if tau == 0.0:
+            return x.copy()
+        e, p1, p2 = _phis(lam * tau)
+        return (V @ (e * qx + tau * p1 * g0 + tau * tau * p2 * g1)).real
+    return prop
 
 
 def _propagate(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray, tau: float
@@ -270,13 +304,18 @@ def _sigma_one(p: VehicleParams, x: np.ndarray, a: np.ndarray, s: np.ndarray, b:
     return x[4 + 2 * i] - x[0] - L[i] * x[2] - tr[i]
 
 
+_BITS = (np.arange(1 << (2 * NS))[:, None] >> np.arange(2 * NS)) & 1
+_BITS.setflags(write=False)
+_ON = _BITS.astype(bool)
+_ON.setflags(write=False)
+
+
 def _bits(mode) -> np.ndarray:
-    mode = np.asarray(mode)
-    return (mode[..., None] >> np.arange(2 * NS)) & 1
+    return _BITS[mode]
 
 
 def _inconsistent(sig: np.ndarray, mode) -> np.ndarray:
-    on = _bits(mode).astype(bool)
+    on = _ON[mode]
     return (on & (sig < -SIGMA_TOL)) | (~on & (sig > SIGMA_TOL))
 
 
@@ -306,11 +345,12 @@ class _Roads:
         x, z, m = self.road.x, self.road.z, self._m
         V = self.V[c]
         xs = V * t - self.off
-        j = np.clip(np.searchsorted(x, xs, side="right") - 1, 0, x.size - 1)
+        j = np.minimum(np.maximum(np.searchsorted(x, xs, side="right") - 1, 0), x.size - 1)
         a = np.where(xs <= x[0], z[0], np.where(xs >= x[-1], z[-1], z[j] + m[j] * (xs - x[j])))
         xm = V * t_slope - self.off
         k = np.searchsorted(x, xm, side="right") - 1
-        s = np.where((k >= 0) & (k < x.size - 1), m[np.clip(k, 0, x.size - 1)], 0.0) * V
+        s = np.where((k >= 0) & (k < x.size - 1), m[np.minimum(np.maximum(k, 0), x.size - 1)],
+                     0.0) * V
         return a, s
 
     def __post_init__(self):
@@ -355,7 +395,8 @@ def _advance(p, roads: _Roads, c: int, x, mode: int, ta: float, tb: float, log: 
         if h <= 0:
             return x, mode
         w = _wvec(a, s)
-        xe = _propagate(p, mode, x, w, h)
+        prop = _propagator(p, mode, x, w)
+        xe = prop(h)
         sig_e = _sigmas(p, xe, a + s * h, s)
         bad = _inconsistent(sig_e, mode)
         if not bad.any():
@@ -366,9 +407,8 @@ def _advance(p, roads: _Roads, c: int, x, mode: int, ta: float, tb: float, log: 
         for b in np.nonzero(bad)[0]:
             thr = -0.5 * SIGMA_TOL if on[b] else 0.5 * SIGMA_TOL
 
-            def fb(tau, b=b, thr=thr, mode=mode, x=x, w=w, a=a, s=s):
-                xt = _propagate(p, mode, x, w, tau)
-                return _sigma_one(p, xt, a + s * tau, s, b) - thr
+            def fb(tau, b=b, thr=thr, a=a, s=s):
+                return _sigma_one(p, prop(tau), a + s * tau, s, b) - thr
 
             f0 = fb(0.0)
             if (f0 > 0) != bool(on[b]):      # already across the threshold: switch now
@@ -377,7 +417,7 @@ def _advance(p, roads: _Roads, c: int, x, mode: int, ta: float, tb: float, log: 
             r = brentq(fb, 0.0, h, xtol=1e-15, rtol=4 * np.finfo(float).eps)
             if r < best or bbit < 0:
                 best, bbit = r, int(b)
-        x = _propagate(p, mode, x, w, best)
+        x = prop(best)
         t = t + best
         mode ^= 1 << bbit
         log.append((t, bbit, int(mode >> bbit & 1)))
@@ -838,7 +878,7 @@ def sweep(params: "VehicleParams | str | None", road: RoadProfile, speeds_mps, *
 
 def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limit_mps2,
                    v_min: float = 5.0 / 3.6, v_max: float = 100.0 / 3.6, n_sweep: int = 30,
-                   xtol: float = 1e-4, dt: float = 1e-3):
+                   xtol: float = 1e-4, dt: float = 1e-3, settle: float = 1.5):
     """Lowest speed at which the contact model's peak ``|hull acceleration|`` reaches a limit.
 
     As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then Brent's
@@ -867,6 +907,8 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
         Tolerance of Brent's method on the speed [m/s].
     dt : float
         Output step [s].
+    settle : float
+        Time simulated after station 5 leaves the road's last knot [s] (:func:`sweep`).
 
     Returns
     -------
@@ -879,12 +921,13 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
     if not (0 < v_min < v_max):
         raise InputError(f"speed range: got [{v_min!r}, {v_max!r}] m/s; allowed: 0 < v_min < v_max")
     Vs = np.linspace(v_min, v_max, int(n_sweep))
-    peaks = sweep(p, road, Vs, dt=dt, refine=True)["peak"]
-    out = [_critical_from_sweep(p, road, float(lim), Vs, peaks, xtol, dt) for lim in lims]
+    peaks = sweep(p, road, Vs, dt=dt, refine=True, settle=settle)["peak"]
+    out = [_critical_from_sweep(p, road, float(lim), Vs, peaks, xtol, dt, settle)
+           for lim in lims]
     return out if np.ndim(limit_mps2) else out[0]
 
 
-def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt):
+def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt, settle=1.5):
     from .metrics import CriticalSpeed
     over = np.nonzero(peaks >= limit_mps2)[0]
     if over.size == 0:
@@ -895,7 +938,8 @@ def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt):
         return CriticalSpeed(float(Vs[0]), (0.0, float(Vs[0])), limit_mps2, True, False, Vs, peaks)
 
     def f(v):
-        return float(sweep(p, road, [v], dt=dt, refine=True)["peak"][0]) - limit_mps2
+        return float(sweep(p, road, [v], dt=dt, refine=True, settle=settle)["peak"][0]) \
+            - limit_mps2
 
     v = brentq(f, Vs[i - 1], Vs[i], xtol=xtol)
     return CriticalSpeed(float(v), (float(Vs[i - 1]), float(Vs[i])), limit_mps2, True, True, Vs,
@@ -1010,3 +1054,26 @@ def compare_phrase(ours: float, theirs: float, equal_pct: float = 0.01) -> str:
     if abs(d) < equal_pct:
         return f"equal (to {equal_pct:g} %) to"
     return f"{abs(d):.2g} % {'above' if d > 0 else 'below'}"
+
+
+def model_of(resp) -> str:
+    """Which model produced a response: ``'unilateral'`` for a :class:`ContactResponse`,
+    ``'linear'`` for the linear solver's responses.
+
+    Parameters
+    ----------
+    resp : Response, ReducedResponse or ContactResponse
+        A response of :func:`trackmodel.solver.simulate` or :func:`simulate_contact`.
+
+    Returns
+    -------
+    str
+        A key of :data:`MODEL_TEXT`.
+    """
+    from_solver = ("Response", "ReducedResponse")
+    if isinstance(resp, ContactResponse):
+        return resp.contact
+    if type(resp).__name__ in from_solver and type(resp).__module__ == "trackmodel.solver":
+        return "linear"
+    raise TypeError(f"resp: got {type(resp).__name__}; allowed: a response of "
+                    "trackmodel.solver.simulate or trackmodel.contact.simulate_contact")

@@ -56,6 +56,7 @@ import numpy as np
 from .comfort import RIDE_LIMIT_W
 from .inputs import RoadProfile, hill, reference_terrain
 from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
+from .contact import critical_speed as contact_critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction
@@ -63,7 +64,8 @@ from .validity import first_crossing, simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "grid_params", "MapChunk",
            "evaluate_chunk", "DesignMap", "design_map", "default_grid", "make_chunks",
-           "peak_accel"]
+           "peak_accel", "ContactMapChunk", "evaluate_contact_chunk",
+           "contact_critical_speed_map", "map_model"]
 
 DESIGN_POINT = (110e3, 20e3)
 """The article's design point (k [N/m], D [N s/m]), section 4."""
@@ -469,3 +471,173 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
     return DesignMap(k_values, D_values, cat["speed_mps"], cat["found"].astype(bool),
                      cat["below_at_v_min"].astype(bool), quantity, sweep_v, sweep_value,
                      out_settings, design, elapsed)
+
+
+# -- the critical speed of the contact model (trackmodel.contact) over the grid ----------------
+@dataclass(frozen=True)
+class ContactMapChunk:
+    """One chunk of a contact-model critical-speed map (picklable): grid points ``k``, ``D``
+    [N/m, N s/m] and the settings of :func:`contact_critical_speed_map`."""
+
+    k: tuple
+    D: tuple
+    base: VehicleParams
+    road: RoadProfile
+    limit: float = CRITICAL_LIMIT_MPS2
+    v_min: float = 5.0 / 3.6
+    v_max: float = 100.0 / 3.6
+    n_sweep: int = 12
+    xtol: float = 0.1 / 3.6
+    dt: float = 1e-3
+    settle: float = 0.5
+
+
+def evaluate_contact_chunk(chunk: ContactMapChunk) -> dict:
+    """Contact-model critical speed of every grid point of a chunk (pure).
+
+    Each point is :func:`trackmodel.contact.critical_speed` of :func:`grid_params` with the
+    chunk's settings: a sweep of ``n_sweep`` evenly spaced speeds (exact peaks, refined between
+    grid points), then Brent's method inside the first sweep interval that reaches the limit.
+
+    Parameters
+    ----------
+    chunk : ContactMapChunk
+        Grid points and settings.
+
+    Returns
+    -------
+    dict
+        Arrays (m,) as :func:`evaluate_chunk`: ``speed_mps`` [m/s] (NaN: not reached by
+        ``v_max``), ``found``, ``below_at_v_min``, ``sweep_v`` (n_s,) [m/s], ``sweep_value``
+        (m, n_s) peak hull acceleration [m/s^2].
+    """
+    out = [contact_critical_speed(grid_params(k, D, chunk.base), chunk.road, chunk.limit,
+                                  v_min=chunk.v_min, v_max=chunk.v_max, n_sweep=chunk.n_sweep,
+                                  xtol=chunk.xtol, dt=chunk.dt, settle=chunk.settle)
+           for k, D in zip(chunk.k, chunk.D)]
+    return {"speed_mps": np.array([c.speed_mps for c in out]),
+            "found": np.array([c.found for c in out]),
+            "below_at_v_min": np.array([c.below_at_v_min for c in out]),
+            "sweep_v": np.asarray(out[0].sweep_speed_mps) if out else np.zeros(0),
+            "sweep_value": np.array([c.sweep_peak for c in out])}
+
+
+def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str | None" = None,
+                               road: "RoadProfile | str" = "hill", limit: float | None = None,
+                               v_min: float = 5.0 / 3.6, v_max: float = 100.0 / 3.6,
+                               n_sweep: int = 12, xtol: float = 0.1 / 3.6, dt: float = 1e-3,
+                               settle: float = 0.5, chunk_size: int = 1, workers: int = 1,
+                               scheduler: str | None = None, progress: bool = False,
+                               design_point: tuple | None = None) -> DesignMap:
+    """Critical speed over a grid of k and D computed with the contact model.
+
+    The model of :mod:`trackmodel.contact` (wheels may leave the ground, bump stops of the base
+    set), where :func:`design_map` uses the linear model.  Same grid convention
+    (:func:`grid_params`) and the same :class:`DesignMap`; the chunks run on
+    :func:`trackmodel.parallel.run_chunks` like :func:`design_map`'s.  A contact critical speed
+    costs seconds (the switching solve runs case by case), so maps are coarse.
+
+    Parameters
+    ----------
+    k_values : array_like
+        Stiffnesses [N/m] (all five stations).
+    D_values : array_like
+        Dampings [N s/m] (stations 1 and 5).
+    base : VehicleParams, name or path, optional
+        Parameters not varied (default the reference set), its bump stops included.
+    road : RoadProfile, 'hill' or 'terrain'
+        What the wheels roll on (continuous; default the article's hill).
+    limit : float, optional
+        Peak hull acceleration [m/s^2] (default 3.2 g).
+    v_min, v_max : float
+        Speed range of the sweep [m/s] (default 5 to 100 km/h).
+    n_sweep : int
+        Evenly spaced sweep speeds (default 12, a spacing of 8.6 km/h).
+    xtol : float
+        Tolerance of Brent's method on the speed [m/s] (default 0.1 km/h).
+    dt : float
+        Output step of the contact solver [s] (default 1 ms; switches are located exactly,
+        a switching function crossing zero twice within one step is not seen).
+    settle : float
+        Time simulated after station 5 leaves the road [s] (default 0.5 s).
+    chunk_size : int
+        Grid points per chunk (default 1).
+    workers : int
+        Local worker processes (1: this process).
+    scheduler : str, optional
+        Address of an existing dask scheduler.
+    progress : bool
+        Show a progress bar over chunks on stderr.
+    design_point : (k, D), optional
+        Also evaluate this point [N/m, N s/m] into ``DesignMap.design``.
+
+    Returns
+    -------
+    DesignMap
+        With ``settings['model'] = 'unilateral'``.
+    """
+    import time
+
+    k_values = np.atleast_1d(np.asarray(k_values, float))
+    D_values = np.atleast_1d(np.asarray(D_values, float))
+    if k_values.ndim != 1 or not np.all(np.isfinite(k_values) & (k_values > 0)):
+        raise ValueError("k_values: allowed: a 1-D array of finite stiffnesses > 0 N/m")
+    if D_values.ndim != 1 or not np.all(np.isfinite(D_values) & (D_values >= 0)):
+        raise ValueError("D_values: allowed: a 1-D array of finite dampings >= 0 N s/m")
+    if isinstance(road, str):
+        if road not in ("hill", "terrain"):
+            raise ValueError(f"road: got {road!r}; allowed: 'hill', 'terrain' or a RoadProfile")
+        road = hill() if road == "hill" else reference_terrain()
+    limit = CRITICAL_LIMIT_MPS2 if limit is None else float(limit)
+    if not (math.isfinite(limit) and limit > 0):
+        raise ValueError(f"limit: got {limit!r}; allowed: finite and > 0")
+    if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
+            or chunk_size < 1:
+        raise ValueError(f"chunk_size: got {chunk_size!r}; allowed: an integer >= 1")
+    settings = dict(base=load_params(base), road=road, limit=limit, v_min=float(v_min),
+                    v_max=float(v_max), n_sweep=int(n_sweep), xtol=float(xtol), dt=float(dt),
+                    settle=float(settle))
+    t0 = time.perf_counter()
+    K, Dm = np.meshgrid(k_values, D_values)
+    kf, Df = K.ravel(), Dm.ravel()
+    chunks = [ContactMapChunk(tuple(kf[s:s + chunk_size]), tuple(Df[s:s + chunk_size]),
+                              **settings) for s in range(0, kf.size, chunk_size)]
+    parts = run_chunks(evaluate_contact_chunk, chunks, workers=workers, scheduler=scheduler,
+                       progress=progress, desc=f"contact critical_speed {D_values.size}x"
+                                                f"{k_values.size}")
+    shape = (D_values.size, k_values.size)
+    cat = {key: np.concatenate([np.asarray(p[key]) for p in parts]).reshape(shape)
+           for key in ("speed_mps", "found", "below_at_v_min")}
+    sweep_value = np.concatenate([p["sweep_value"] for p in parts]).reshape(shape + (-1,))
+    design = {}
+    if design_point is not None:
+        dk, dD = design_point
+        r = evaluate_contact_chunk(ContactMapChunk((float(dk),), (float(dD),), **settings))
+        design = {"k": float(dk), "D": float(dD), "speed_mps": float(r["speed_mps"][0]),
+                  "found": bool(r["found"][0]), "below_at_v_min": bool(r["below_at_v_min"][0])}
+    elapsed = time.perf_counter() - t0
+    out_settings = {k: v for k, v in settings.items() if k not in ("base", "road")}
+    out_settings.update(base=settings["base"].name, road=road.name, model="unilateral")
+    return DesignMap(k_values, D_values, cat["speed_mps"], cat["found"].astype(bool),
+                     cat["below_at_v_min"].astype(bool), "critical_speed", parts[0]["sweep_v"],
+                     sweep_value, out_settings, design, elapsed)
+
+
+def map_model(m: DesignMap) -> str:
+    """Which model a map was computed with: ``'unilateral'`` for
+    :func:`contact_critical_speed_map` (recorded in its settings), ``'linear'`` for
+    :func:`design_map` (its critical speeds come from the linear solver through
+    :func:`trackmodel.validity.simulate_reduce`, its ride-limited speeds from the linear
+    model's frequency response).
+
+    Parameters
+    ----------
+    m : DesignMap
+        A map of :func:`design_map` or :func:`contact_critical_speed_map`.
+
+    Returns
+    -------
+    str
+        A key of :data:`trackmodel.contact.MODEL_TEXT`.
+    """
+    return m.settings.get("model", "linear")

@@ -913,7 +913,6 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         of the chunk; each case's reductions cover its own ``t_end`` only, so a case's result
         does not depend on the other cases of its chunk (give cases sorted by speed so that a
         chunk wastes little time).  ``method='exact'`` only.
-
     contact : {'linear', 'unilateral'}
         ``'linear'`` (default): every wheel held on the ground, the article's model (this
         solver).  ``'unilateral'``: wheels may leave the ground and bump stops act
