@@ -119,3 +119,49 @@ def test_bad_input_raises_value_error_naming_the_parameter(kw, match):
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         de.design_map(**args)
+
+
+# -- the contact-model map ---------------------------------------------------------------------
+def test_contact_map_critical_speed_reaches_the_limit_by_solve_ivp():
+    """Independent method: solve_ivp with event location (tests/contact_ivp.py), written force
+    by force from the equations, run at the map's critical speed: its peak hull acceleration
+    (on a 0.05 ms output grid) is the 3.2 g limit, within what the 0.05 km/h tolerance moves."""
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).parent))
+    from contact_ivp import reference
+
+    k, D = 110e3, 20e3
+    m = de.contact_critical_speed_map([k], [D], v_min=15 / 3.6, v_max=35 / 3.6, n_sweep=3,
+                                      xtol=0.05 / 3.6)
+    assert de.map_model(m) == "unilateral" and m.found[0, 0]
+    v = float(m.speed_mps[0, 0])
+    p = de.grid_params(k, D)
+    t = np.arange(0, (hill().x[-1] + p.L[0] - p.L[-1]) / v + 0.5, 5e-5)
+    Z, _ = reference(p, hill(), v, t)
+    L = np.asarray(p.L)
+    d = Z[:, 4::2] - Z[:, :1] - L * Z[:, 2:3]
+    dd = Z[:, 5::2] - Z[:, 1:2] - L * Z[:, 3:4]
+    F = np.asarray(p.k) * d + np.asarray(p.D) * dd + np.asarray(p.bump_stiffness) * np.maximum(
+        d - np.asarray(p.bump_travel), 0)
+    peak = np.abs(F.sum(axis=1) / p.M_o).max()
+    assert peak == pytest.approx(LIMIT, rel=1e-2)
+
+
+def test_map_model_names_the_model():
+    m = de.design_map([110e3], [20e3], "critical_speed", v_min=15 / 3.6, v_max=40 / 3.6,
+                      n_sweep=3, design_point=None, progress=False)
+    assert de.map_model(m) == "linear"
+
+
+@pytest.mark.parametrize("kw, match", [
+    ({"road": "moon"}, "^road: got 'moon'"),
+    ({"k_values": [-1.0]}, "^k_values: "),
+    ({"limit": 0.0}, "^limit: got 0.0"),
+    ({"chunk_size": 0}, "^chunk_size: got 0"),
+])
+def test_contact_map_bad_input(kw, match):
+    args = {"k_values": [110e3], "D_values": [20e3]}
+    args.update(kw)
+    with pytest.raises(ValueError, match=match):
+        de.contact_critical_speed_map(args.pop("k_values"), args.pop("D_values"), **args)
