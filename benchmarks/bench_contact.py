@@ -1,15 +1,23 @@
 """Benchmark: the contact model's hill sweep (200 speeds, 2-80 km/h) against solve_ivp.
 
 Times, in one run on the same machine, (1) :func:`trackmodel.contact.sweep` (exact, batched over
-speeds in groups of similar simulated length) and (2) a loop of ``scipy.integrate.solve_ivp``
-(DOP853, rtol 1e-10, steps of at most 1 ms like the contact solver's grid check, terminal
-events at every contact/stop switch, restarted at every road corner: ``tests/contact_ivp.py``;
-without the step bound solve_ivp steps over brief contacts, e.g. a 1.3 ms landing of station 3
-at 13 km/h), and checks that they agree: the number of switches per case,
-and the peak hull acceleration on the output grid.  solve_ivp costs seconds per case, so by
-default it runs on ``--ivp-speeds`` speeds spread over the range and its time is scaled to the
-full sweep (printed as such); ``--ivp-speeds 200`` runs all of them.  Target: ratio >= 50x.
-Not a test: timings depend on the machine; the ratio is what to read.
+speeds in groups of similar simulated length) and (2) loops of ``scipy.integrate.solve_ivp``
+(DOP853, rtol 1e-10, terminal events at every contact/stop switch, restarted at every road
+corner: ``tests/contact_ivp.py``), in two variants:
+
+* **uncapped** (solve_ivp's own step control): the plain reference the issue asks for; it may
+  step over a brief contact (two switches within one of its steps: e.g. a 1.3 ms landing of
+  station 3 at 13 km/h), so its switch counts can differ;
+* **capped** at 1 ms steps, like the contact solver's grid check: sees those brief contacts, and
+  costs more.
+
+Agreement is printed for both (the number of switches per case, and the peak hull acceleration
+on the 1 ms output grid), and the ratio of each loop to the sweep.  solve_ivp costs seconds per
+case, so by default it runs on ``--ivp-speeds`` speeds spread over the range and its time is
+scaled to the full sweep (printed as such); ``--ivp-speeds 200`` runs all of them.  Target:
+ratio >= 50x against the uncapped loop; "met" or "not met" is printed from the measured ratio.
+Not a test: timings depend on the machine (and on what else runs on it); the ratio is what to
+read.
 
 Usage: python benchmarks/bench_contact.py [--n-speeds 200] [--ivp-speeds 8]
 """
@@ -58,29 +66,36 @@ def main() -> None:
           f"({1e3 * t_sweep / V.size:.1f} ms per speed)", flush=True)
 
     pick = np.unique(np.linspace(0, V.size - 1, a.ivp_speeds).round().astype(int))
-    t_ivp, worst_peak, sw_ok = 0.0, 0.0, 0
-    for n, k in enumerate(pick):
-        t_eval = 1e-3 * np.arange(int(round(sw["t_end"][k] / 1e-3)) + 1)
-        t1 = time.perf_counter()
-        Z, switches = reference(p, road, V[k], t_eval, max_step=1e-3)
-        t_ivp += time.perf_counter() - t1
-        acc = hull_accel(p, Z)
-        peak_ivp = np.abs(acc).max()
-        rel = abs(sw["peak"][k] / peak_ivp - 1)
-        worst_peak = max(worst_peak, rel)
-        sw_ok += int(len(switches) == sw["n_switches"][k])
-        print(f"[bench] solve_ivp {n + 1}/{pick.size}: {V[k] * 3.6:5.1f} km/h, "
-              f"{len(switches)} switches (trackmodel {sw['n_switches'][k]}), grid peak "
-              f"{peak_ivp:.6f} vs {sw['peak'][k]:.6f} m/s^2 (rel. diff {rel:.1e}), "
-              f"{time.perf_counter() - t1:.1f} s", flush=True)
-    per_case = t_ivp / pick.size
-    scaled = per_case * V.size
     how = "measured" if pick.size == V.size else f"scaled from {pick.size} speeds"
-    print(f"[bench] agreement: switch counts equal in {sw_ok}/{pick.size} cases; largest relative "
-          f"difference of the grid peak {worst_peak:.1e}")
-    print(f"[bench] solve_ivp loop: {per_case:.2f} s per speed, {scaled:.0f} s for {V.size} "
-          f"speeds ({how})")
-    print(f"[bench] ratio solve_ivp loop / contact sweep: {scaled / t_sweep:.0f}x (target >= 50x)")
+    ratios = {}
+    for label, max_step in (("uncapped", np.inf), ("capped at 1 ms", 1e-3)):
+        t_ivp, worst_peak, sw_ok = 0.0, 0.0, 0
+        for n, k in enumerate(pick):
+            t_eval = 1e-3 * np.arange(int(round(sw["t_end"][k] / 1e-3)) + 1)
+            t1 = time.perf_counter()
+            Z, switches = reference(p, road, V[k], t_eval, max_step=max_step)
+            t_ivp += time.perf_counter() - t1
+            acc = hull_accel(p, Z)
+            peak_ivp = np.abs(acc).max()
+            rel = abs(sw["peak"][k] / peak_ivp - 1)
+            worst_peak = max(worst_peak, rel)
+            sw_ok += int(len(switches) == sw["n_switches"][k])
+            print(f"[bench] solve_ivp {label} {n + 1}/{pick.size}: {V[k] * 3.6:5.1f} km/h, "
+                  f"{len(switches)} switches (trackmodel {sw['n_switches'][k]}), grid peak "
+                  f"{peak_ivp:.6f} vs {sw['peak'][k]:.6f} m/s^2 (rel. diff {rel:.1e}), "
+                  f"{time.perf_counter() - t1:.1f} s", flush=True)
+        per_case = t_ivp / pick.size
+        scaled = per_case * V.size
+        ratios[label] = scaled / t_sweep
+        print(f"[bench] agreement, solve_ivp {label}: switch counts equal in {sw_ok}/{pick.size} "
+              f"cases; largest relative difference of the grid peak {worst_peak:.1e}")
+        print(f"[bench] solve_ivp {label} loop: {per_case:.2f} s per speed, {scaled:.0f} s for "
+              f"{V.size} speeds ({how}); ratio to the contact sweep {ratios[label]:.0f}x",
+              flush=True)
+    r = ratios["uncapped"]
+    print(f"[bench] ratio solve_ivp loop / contact sweep: {r:.0f}x uncapped, "
+          f"{ratios['capped at 1 ms']:.0f}x capped at 1 ms; target >= 50x against the uncapped "
+          f"loop: {'met' if r >= 50 else 'not met'}")
 
 
 if __name__ == "__main__":
