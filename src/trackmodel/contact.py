@@ -230,8 +230,10 @@ def _phis(z):
 
 
 def _propagator(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray):
-    """``tau -> state`` after ``tau`` [s] in one mode from ``x`` with the affine road ``w``:
-    :func:`_propagate` with its ``tau``-independent products computed once."""
+    """``tau -> state``: the exact state after ``tau`` [s] in one mode from ``x`` with the
+    affine road ``w`` (the modal formula of the module docstring, its ``tau``-independent
+    products computed once; ``expm`` of the augmented matrix where the mode has no
+    eigen-decomposition)."""
     md = _modal(p, mode)
     if md is None:
         Z = _aug(p, mode)
@@ -253,23 +255,6 @@ def _propagator(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray):
         e, p1, p2 = _phis(lam * tau)
         return (V @ (e * qx + tau * p1 * g0 + tau * tau * p2 * g1)).real
     return prop
-
-
-def _propagate(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray, tau: float
-               ) -> np.ndarray:
-    """Exact state after ``tau`` [s] in one mode from ``x`` with the affine road ``w``."""
-    if tau == 0.0:
-        return x.copy()
-    md = _modal(p, mode)
-    if md is None:
-        E = expm(_aug(p, mode) * tau)
-        return E[:NX, :NX] @ x + E[:NX, NX:] @ w
-    lam, V, Vinv, Gm = md
-    e, p1, p2 = _phis(lam * tau)
-    g0 = Gm @ w
-    g1 = Gm[:, :NS] @ w[NS:2 * NS]
-    q = e * (Vinv @ x) + tau * p1 * g0 + tau * tau * p2 * g1
-    return (V @ q).real
 
 
 # -- switching functions ---------------------------------------------------------------------
