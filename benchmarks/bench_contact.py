@@ -90,11 +90,11 @@ def main() -> None:
         print(f"[bench] agreement, solve_ivp {label}: switch counts equal in {sw_ok}/{pick.size} "
               f"cases; largest relative difference of the grid peak {worst_peak:.1e}")
         print(f"[bench] solve_ivp {label} loop: {per_case:.2f} s per speed, {scaled:.0f} s for "
-              f"{V.size} speeds ({how}); ratio to the contact sweep {ratios[label]:.0f}x",
+              f"{V.size} speeds ({how}); ratio to the contact sweep {ratios[label]:.1f}x",
               flush=True)
     r = ratios["uncapped"]
-    print(f"[bench] ratio solve_ivp loop / contact sweep: {r:.0f}x uncapped, "
-          f"{ratios['capped at 1 ms']:.0f}x capped at 1 ms; target >= 50x against the uncapped "
+    print(f"[bench] ratio solve_ivp loop / contact sweep: {r:.1f}x uncapped, "
+          f"{ratios['capped at 1 ms']:.1f}x capped at 1 ms; target >= 50x against the uncapped "
           f"loop: {'met' if r >= 50 else 'not met'}")
 
 
