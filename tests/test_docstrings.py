@@ -45,6 +45,8 @@ MODULES = [
     "trackmodel.parallel",
     "trackmodel.cli",
     "trackmodel._tools",
+    "trackmodel.contact",
+    "trackmodel.design",
 ]
 """Modules whose public functions (``__all__``) must pass :func:`docstring_problems`."""
 
