@@ -80,7 +80,8 @@ import pandas as pd
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from .inputs import InputError, RoadProfile, _pwl_eval, wheel_path
+from ._tools import pwl_eval
+from .inputs import InputError, RoadProfile, wheel_path
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
@@ -318,7 +319,7 @@ class _Roads:
         V = self.V if cases is None else self.V[np.asarray(cases)]
         tt = np.asarray(t, float)
         xs = V[:, None, None] * tt.reshape(1, -1, 1) - self.off[None, None, :]
-        z, sl = _pwl_eval(self.road.x, self.road.z, xs.ravel())
+        z, sl = pwl_eval(self.road.x, self.road.z, xs.ravel())
         z = z.reshape(xs.shape)
         sl = sl.reshape(xs.shape) * V[:, None, None]
         if tt.ndim == 0:

@@ -60,7 +60,8 @@ from .contact import critical_speed as contact_critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction
-from .validity import first_crossing, simulate_reduce
+from ._tools import first_crossing
+from .validity import simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "grid_params", "MapChunk",
            "evaluate_chunk", "DesignMap", "design_map", "default_grid", "make_chunks",

@@ -35,7 +35,7 @@ splits the samples into chunks and hands them to ``map_fn`` (default the built-i
    the article speeds, whose peaks are reused from step 1; a draw already over a limit at 10 km/h
    is reported at 10 km/h) for all sets at once, each set leaving
    the grid once it has crossed the higher limit; both limits share the grid; then a batched
-   Illinois refinement of each set's crossing (:func:`trackmodel.validity.first_crossing`), one
+   Illinois refinement of each set's crossing (:func:`trackmodel._tools.first_crossing`), one
    solver call per iteration for all unconverged sets.
 3. Lift-off speed: the same scheme on the track-force margin.
 4. Ride-limited speed: the spectral evaluator, batched over the chunk's sets.
@@ -73,7 +73,8 @@ from .model import static_equilibrium
 from .parallel import run_chunks
 from .params import (FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params,
                      params_from_dict)
-from .validity import FORCE_OUTPUTS, first_crossing, simulate_reduce
+from ._tools import first_crossing
+from .validity import FORCE_OUTPUTS, simulate_reduce
 
 __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "UQSettings",
            "SampleChunk",
@@ -655,7 +656,7 @@ class SampleChunk:
 
 
 def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
-    """Batched first crossing on a fixed grid [km/h] via validity.first_crossing (m/s)."""
+    """Batched first crossing on a fixed grid [km/h] via _tools.first_crossing (m/s)."""
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
                           xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, gtol=gtol)
