@@ -34,6 +34,7 @@ MODULES = [
     "trackmodel.uncertainty",
     "trackmodel.identify_intervals",
     "trackmodel.numerics",
+    "trackmodel.solver",
 ]
 """Modules whose public functions (``__all__``) must pass :func:`docstring_problems`."""
 

@@ -50,6 +50,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from . import _kernel
 from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -210,7 +211,20 @@ class OutputTable:
 
 
 def broadcast_cases(plist: list, speeds) -> tuple[list, np.ndarray]:
-    """Broadcast parameter sets against speeds pairwise (equal lengths or length 1)."""
+    """Broadcast parameter sets against speeds pairwise (equal lengths or length 1).
+
+    Parameters
+    ----------
+    plist : list of VehicleParams
+        Parameter sets (SI units), one per case or a single one for all.
+    speeds : float or array_like (n,)
+        Speeds [m/s] (or NaN for inputs not met at a speed), one per case or a single one.
+
+    Returns
+    -------
+    (list of VehicleParams, ndarray (n,))
+        One parameter set and one speed [m/s] per case.
+    """
     speeds = np.atleast_1d(np.asarray(speeds, float))
     n = max(len(plist), speeds.size)
     if len(plist) not in (1, n) or speeds.size not in (1, n):
@@ -479,6 +493,26 @@ def default_t_end(road: RoadProfile | None, speeds: np.ndarray, L: Sequence[floa
     """A simulation length [s] long enough for every station to cross the road and settle.
 
     ``max(minimum, t0 + (x_end + L_1 - L_5) / V_min + settle)``.
+
+    Parameters
+    ----------
+    road : RoadProfile or None
+        Road height over distance [m]; ``None`` (free response): ``minimum``.
+    speeds : array_like or None
+        Speeds [m/s]; the lowest sets the length.  ``None``: ``minimum``.
+    L : sequence of float
+        Station positions ahead of the centroid [m] (first and last used).
+    t0 : float
+        Time at which station 1 reaches ``x = 0`` of the road [s].
+    settle : float
+        Time simulated after station 5 leaves the road's last knot [s].
+    minimum : float
+        Shortest length returned [s].
+
+    Returns
+    -------
+    float
+        Simulation length [s].
     """
     if road is None or speeds is None:
         return minimum
@@ -655,6 +689,8 @@ def _shared_modal(plist: Sequence[VehicleParams]) -> bool:
     return all(p is p0 or p == p0 for p in plist[1:])
 
 
+_NO_INPUT = np.zeros((1, 1, N_STATIONS))
+
 _BLOCK_CASE_STEPS = 8192
 """Case-steps per block of the time loop (a block of modal states, 8192 x 9 x 16 bytes, stays
 in the core's cache while its outputs are formed)."""
@@ -688,6 +724,7 @@ class _Engine:
         if np.any(at0):   # a jump at t = 0: its rate impulse acts on x0
             np.add.at(q, cc[at0], BvE[cc[at0], :, ss[at0]] * jc[at0][:, None])
         h0, s0 = knots.at(np.arange(n), np.zeros(n, int))
+        self.compiled = method == "exact" and _kernel.backend() == "numba"
         if method == "exact":
             # x = x_p + x_h: x_p follows the local linear input (polynomial), x_h decays freely
             # between corners and is kicked at each corner so that x stays continuous.
@@ -699,6 +736,28 @@ class _Engine:
             # kick of a unit slope change and of a unit jump, per (case, mode, station)
             KS = BvE / lam[:, :, None] + md.Ba / (lam * lam)[:, :, None]
             KJ = BvE + md.Ba / lam[:, :, None]
+            # outputs: homogeneous part through the modal output matrix, particular part
+            # through real gains (static gain -C A^-1 B for the heights, its rate counterpart)
+            GA = (md.CV @ (-md.Ba / lam[:, :, None])).real                        # (n, ny, 5)
+            GR = (md.CV @ (-BvE / lam[:, :, None] - md.Ba / (lam * lam)[:, :, None])).real
+        if self.compiled:
+            # the kernel computes the kicks itself, corner by corner in (case, step) order
+            order = np.lexsort((step[inside], ci))
+            self.k_dest = np.zeros(0, int)
+            self.c_step = np.ascontiguousarray(step[inside][order], dtype=np.int64)
+            self.c_st = np.ascontiguousarray(si[order], dtype=np.int64)
+            self.c_ds = np.ascontiguousarray(dc[inside][order], dtype=float)
+            self.c_jump = np.ascontiguousarray(jc[inside][order], dtype=float)
+            self.c_t = np.ascontiguousarray(tc[inside][order], dtype=float)
+            cs_sorted = ci[order]
+            self.c_ptr = np.searchsorted(cs_sorted, np.arange(n)).astype(np.int64)
+            self.c_end = np.searchsorted(cs_sorted, np.arange(n), side="right").astype(np.int64)
+            self.KS = (np.ascontiguousarray(KS.real), np.ascontiguousarray(KS.imag))
+            self.KJ = (np.ascontiguousarray(KJ.real), np.ascontiguousarray(KJ.imag))
+            self.lam_ri = (np.ascontiguousarray(lam.real), np.ascontiguousarray(lam.imag))
+            self.phi_ri = (np.ascontiguousarray(self.phi.real),
+                           np.ascontiguousarray(self.phi.imag))
+        elif method == "exact":
             kick = (dc[inside][:, None] * KS[ci, :, si] + jc[inside][:, None] * KJ[ci, :, si])
             rel = (t[step[inside] + 1] - tc[inside])[:, None]
             kick = kick * np.exp(lam[ci] * rel)
@@ -711,10 +770,6 @@ class _Engine:
                 kick = np.add.reduceat(kick, first, axis=0)
                 key = key[first]
             self.k_dest, self.k_case, self.k_val = key // n, key % n, kick
-            # outputs: homogeneous part through the modal output matrix, particular part
-            # through real gains (static gain -C A^-1 B for the heights, its rate counterpart)
-            GA = (md.CV @ (-md.Ba / lam[:, :, None])).real                        # (n, ny, 5)
-            GR = (md.CV @ (-BvE / lam[:, :, None] - md.Ba / (lam * lam)[:, :, None])).real
         else:
             self.e1 = dt * _phi1(lam * dt)
             self.k_dest = np.zeros(0, int)
@@ -726,6 +781,13 @@ class _Engine:
         W = np.empty((n, 2 * nx, md.CV.shape[1]))
         W[:, 0::2, :] = np.swapaxes(md.CV.real, 1, 2)
         W[:, 1::2, :] = -np.swapaxes(md.CV.imag, 1, 2)
+        if self.compiled:
+            sh = slice(0, 1) if shared else slice(None)
+            self.kW = np.ascontiguousarray(W[sh])
+            self.kGA = np.ascontiguousarray(np.swapaxes(GA[sh], 1, 2))       # (nw, 5, ny)
+            self.kGR = np.ascontiguousarray(np.swapaxes(GR[sh], 1, 2))
+            self.koff = np.ascontiguousarray(md.offset[sh], dtype=float)
+            self.qcur = np.ascontiguousarray(q).view(np.float64).copy()     # (n, 2 nx)
         self.shared = shared
         if shared:
             self.W, self.GA, self.GR = W[0], GA[0].T.copy(), GR[0].T.copy()
@@ -769,6 +831,22 @@ class _Engine:
         for r in range(1, B):
             np.multiply(Q[r - 1], phi, out=tmp)
             np.add(Q[r], tmp, out=Q[r])
+
+    def run(self, Q: np.ndarray, Yc: np.ndarray, b0: int, H: np.ndarray, S: np.ndarray,
+            has_input: bool) -> None:
+        """Compiled path: fill ``Q`` (B, n, nx) with the states at grid indices b0..b0+B-1
+        and ``Yc`` (n, B, ny) with the outputs, continuing from the previous call's states
+        (blocks in order from b0 = 0)."""
+        if has_input:
+            H = np.ascontiguousarray(H, dtype=float)
+            S = np.ascontiguousarray(S, dtype=float)
+        else:
+            H = S = _NO_INPUT
+        _kernel.recur_outputs(Q.view(np.float64), Yc, self.qcur, self.phi_ri[0], self.phi_ri[1],
+                              self.c_ptr, self.c_end, self.c_step, self.c_st, self.c_ds,
+                              self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0],
+                              self.KJ[1], self.lam_ri[0], self.lam_ri[1], self.t, int(b0),
+                              self.kW, self.kGA, self.kGR, self.koff, H, S, bool(has_input))
 
     def outputs(self, Q: np.ndarray, H: np.ndarray, S: np.ndarray, has_input: bool):
         """Outputs (B, n, ny) of a block of states (step-major; may be a transposed view)."""
@@ -1007,7 +1085,10 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         Q = np.empty((n_t, len(pl), md_all.lam.shape[1]), complex)
         # blocks of the time loop small enough to stay in cache while their outputs are formed
         B = max(8, _BLOCK_CASE_STEPS // len(pl))
-        for b0 in range(0, n_t, B):
+        if eng.compiled:   # one call: the kernel goes case by case
+            eng.run(Q, Y[sl], 0, H, S, has)
+            B = n_t
+        for b0 in range(0, n_t if not eng.compiled else 0, B):
             b1 = min(b0 + B, n_t)
             eng.states(Q[b0:b1], b0, Q[b0 - 1] if b0 else None, H[b0:b1], S[b0:b1],
                        H[b0 - 1] if b0 else None, S[b0 - 1] if b0 else None)
@@ -1109,6 +1190,7 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         sumsq = {nm: np.zeros(nc_cases) for nm in red.rms}
         Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
         Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
+        Yc = np.empty((nc_cases, B, len(names))) if eng.compiled else None
         valid_prev = np.zeros((2, nc_cases), bool)
         nb_prev = 0
         for b0 in range(0, n_t, B):
@@ -1119,8 +1201,13 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                 Ybuf[:2] = Ybuf[nb_prev:nb_prev + 2]
             Qb = Qbuf[2:2 + nb]
             H, S, has = knots.fill(b0, b1)
-            eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
-            Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
+            if eng.compiled:
+                Ycb = Yc if nb == B else np.empty((nc_cases, nb, len(names)))
+                eng.run(Qb, Ycb, b0, H, S, has)
+                Ybuf[2:2 + nb] = np.swapaxes(Ycb, 0, 1)
+            else:
+                eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
+                Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
             valid = np.arange(b0, b1)[:, None] < ntc[None, :]           # (nb, n)
             vfull = np.concatenate([valid_prev, valid])
             final = b1 == n_t

@@ -1,0 +1,140 @@
+r"""Compiled kernel (numba) of the solver's modal recurrence, fused with its outputs.
+
+The same arithmetic as :class:`trackmodel.solver._Engine` (``states`` then ``outputs``), case by
+case instead of step by step, in real arithmetic (a complex mode as two reals):
+
+* ``q_j = e^{lambda dt} q_{j-1} + sum_c (ds_c K_S + jump_c K_J) e^{lambda (t_j - t_c)}`` over
+  the corners ``c`` of the step ``(t_{j-1}, t_j]`` (the kicks of the module docstring of
+  :mod:`trackmodel.solver`, computed here on the fly instead of as a (corners, modes) array);
+* ``y_j = W^T [Re q_j, Im q_j] + G_A^T h_j + G_R^T s_j + offset``.
+
+Results equal the numpy path's to round-off (the sums run in another order); the tests compare
+them (``tests/test_kernel.py``).
+
+Which path runs: ``TRACKMODEL_KERNEL=numpy`` (environment) forces the pure-numpy reference
+path; ``numba`` or ``auto`` (default) use this kernel when numba can be imported and silently
+fall back to numpy otherwise.  numba is imported lazily, on the first simulation, so importing
+trackmodel does not pay for it.
+
+Compilation is cached on disk (``cache=True``): numba writes next to this file when that
+directory is writable, otherwise into its user-wide cache (``NUMBA_CACHE_DIR`` if set); where
+no cache can be written it compiles in memory on each process's first call.
+"""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+__all__ = ["backend", "recur_outputs"]
+
+_STATE: dict = {}
+TILE = 16
+FLUSH = 1e-250
+"""A decayed modal state below this [state unit] is set to zero.  Without it a decaying mode
+sinks into subnormal numbers and stays at the smallest one (5e-324 times a factor above 1/2
+rounds back to itself), and every operation on it costs about a hundred cycles: 12 % of the
+states of the 200-speed hill sweep, and most of the kernel's time.  The change is below 1e-250
+absolute, far below round-off of any output."""
+"""Cases advanced together, step by step (a tile's rows of the state are 2.3 kB)."""
+
+
+def _build():
+    """Compile (or load from the cache) the kernel; ``None`` if numba is not importable."""
+    try:
+        import numba
+    except Exception:          # not installed or broken: the numpy path is the fallback
+        return None
+
+    def make(cache: bool):
+        @numba.njit(cache=cache, nogil=True, boundscheck=False)
+        def recur(Qf, Yc, qcur, phr, phi, ptr, cend, cstep, cst, cds, cjump, ctc,
+                  KSr, KSi, KJr, KJi, lamr, lami, t, b0, W, GA, GR, off, H, S, has_input):
+            B = Qf.shape[0]
+            n = Qf.shape[1]
+            nx = phr.shape[1]
+            ny = W.shape[2]
+            nw = W.shape[0]
+            ns = GA.shape[1]
+            yb = np.empty(ny)
+            # tiles of TILE cases, step by step inside a tile: the rows of the step-major
+            # arrays (Q, H, S) a tile touches are contiguous, so memory is read in order
+            for c0 in range(0, n, TILE):
+                c1 = min(c0 + TILE, n)
+                for r in range(B):
+                    j = b0 + r
+                    for c in range(c0, c1):
+                        w = c if nw > 1 else 0
+                        if j > 0:
+                            for m in range(nx):
+                                a = qcur[c, 2 * m]
+                                b = qcur[c, 2 * m + 1]
+                                qr = a * phr[c, m] - b * phi[c, m]
+                                qi = a * phi[c, m] + b * phr[c, m]
+                                if abs(qr) < FLUSH:
+                                    qr = 0.0
+                                if abs(qi) < FLUSH:
+                                    qi = 0.0
+                                qcur[c, 2 * m] = qr
+                                qcur[c, 2 * m + 1] = qi
+                        p = ptr[c]
+                        while p < cend[c] and cstep[p] + 1 == j:
+                            s = cst[p]
+                            rel = t[j] - ctc[p]
+                            ds = cds[p]
+                            jp = cjump[p]
+                            for m in range(nx):
+                                kr = ds * KSr[c, m, s] + jp * KJr[c, m, s]
+                                ki = ds * KSi[c, m, s] + jp * KJi[c, m, s]
+                                mag = np.exp(lamr[c, m] * rel)
+                                er = mag * np.cos(lami[c, m] * rel)
+                                ei = mag * np.sin(lami[c, m] * rel)
+                                qcur[c, 2 * m] += kr * er - ki * ei
+                                qcur[c, 2 * m + 1] += kr * ei + ki * er
+                            p += 1
+                        ptr[c] = p
+                        for k in range(ny):
+                            yb[k] = 0.0
+                        for m in range(2 * nx):
+                            qm = qcur[c, m]
+                            Qf[r, c, m] = qm
+                            for k in range(ny):
+                                yb[k] += qm * W[w, m, k]
+                        if has_input:
+                            for s in range(ns):
+                                hs = H[r, c, s]
+                                ss = S[r, c, s]
+                                for k in range(ny):
+                                    yb[k] += hs * GA[w, s, k] + ss * GR[w, s, k]
+                        for k in range(ny):
+                            Yc[c, r, k] = yb[k] + off[w, k]
+        return recur
+
+    try:
+        return make(True)
+    except Exception:          # no writable cache location: compile in memory
+        return make(False)
+
+
+def backend() -> str:
+    """``'numba'`` or ``'numpy'``: the path :func:`trackmodel.simulate` takes now.
+
+    Chosen by the environment variable ``TRACKMODEL_KERNEL`` (``auto``, the default, and
+    ``numba`` use numba when it can be imported; ``numpy`` forces the reference path).
+
+    Returns
+    -------
+    str
+    """
+    choice = os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower()
+    if choice == "numpy":
+        return "numpy"
+    if "recur" not in _STATE:
+        _STATE["recur"] = _build()
+    return "numpy" if _STATE["recur"] is None else "numba"
+
+
+def recur_outputs(*args) -> None:
+    """Run the compiled kernel (arguments as ``recur`` in :func:`_build`); needs
+    :func:`backend` to have returned ``'numba'``."""
+    _STATE["recur"](*args)

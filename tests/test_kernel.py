@@ -1,0 +1,108 @@
+"""The compiled kernel (numba) against the pure-numpy reference path of the solver.
+
+Both paths do the same arithmetic in another order, so they agree to round-off: the expected
+values here come from the numpy path (the reference, itself tested against solve_ivp in
+tests/test_solver.py), the tolerance is 1e-12 of each output's scale.  Extremum times agree to
+the resolution of the zoom (its last bracket is ``2 dt / 12^5``, 1.6e-8 s at dt = 2 ms: a smooth
+peak is flat to round-off over several zoom points, so the point picked may differ).
+"""
+import numpy as np
+import pytest
+
+import trackmodel as tm
+from trackmodel import _kernel
+from trackmodel.solver import Reduction
+
+numba = pytest.importorskip("numba")
+RTOL = 1e-12
+T_TOL = 2e-8
+
+
+def _both(monkeypatch, fn):
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "numpy")
+    assert _kernel.backend() == "numpy"
+    ref = fn()
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "numba")
+    assert _kernel.backend() == "numba"
+    return ref, fn()
+
+
+def _close_y(a, b):
+    scale = np.abs(a).max(axis=(0, 1)) + 1e-300
+    err = (np.abs(a - b).max(axis=(0, 1)) / scale).max()
+    assert err < RTOL, err
+
+
+def _close_ext(ea, eb):
+    for key in ea:
+        if key.startswith("t_"):
+            assert np.abs(ea[key] - eb[key]).max() < T_TOL, key
+        else:
+            scale = np.abs(ea[key]).max()
+            assert np.abs(ea[key] - eb[key]).max() <= RTOL * scale, key
+
+
+def test_hill_batch_full_response_and_extrema(monkeypatch, ref):
+    soft = ref.replace(k=[80e3] * 5)
+    V = np.array([3.0, 17.0, 40.0, 97.0]) / 3.6
+
+    def run():
+        r = tm.simulate([ref, soft, ref, soft], tm.hill(), V, t_end=3.0)
+        return r, r.extrema("y_o_ddot"), r.extrema("theta")
+
+    (ra, *ea), (rb, *eb) = _both(monkeypatch, run)
+    _close_y(ra.y, rb.y)
+    for a, b in zip(ea, eb):
+        _close_ext(a, b)
+
+
+def test_terrain_shared_params(monkeypatch, ref):
+    road = tm.reference_terrain(spacing=0.05)
+    V = np.array([20.0, 35.0, 60.0]) / 3.6
+
+    def run():
+        r = tm.simulate(ref, road, V, t_end=2.0, dt=2e-3)
+        return r, r.extrema("y_o_ddot")
+
+    (ra, ea), (rb, eb) = _both(monkeypatch, run)
+    _close_y(ra.y, rb.y)
+    _close_ext(ea, eb)
+
+
+def test_initial_condition_and_step(monkeypatch, ref):
+    x0 = tm.initial_state(y_o=0.1, theta=0.02)
+
+    def run():
+        r1 = tm.simulate(ref, None, t_end=3.0, x0=x0)
+        r2 = tm.simulate(ref, tm.step_input(0.05, t_step=0.2), t_end=2.0, x0=x0)
+        return r1, r1.extrema("y_o"), r2, r2.extrema("y_o_ddot")
+
+    a, b = _both(monkeypatch, run)
+    _close_y(a[0].y, b[0].y)
+    _close_ext(a[1], b[1])
+    _close_y(a[2].y, b[2].y)
+    _close_ext(a[3], b[3])
+
+
+def test_streaming_reduction(monkeypatch, ref):
+    V = np.linspace(4, 80, 13) / 3.6
+    red = Reduction(extrema=("y_o_ddot", "theta_ddot"), minima=("P_tot_1",), rms=("y_o_ddot",),
+                    block=37)
+
+    def run():
+        return tm.simulate(ref, tm.hill(), V, reduce=red, chunk=5)
+
+    a, b = _both(monkeypatch, run)
+    for nm in a.extrema:
+        _close_ext(a.extrema[nm], b.extrema[nm])
+    for nm in a.rms:
+        assert np.abs(a.rms[nm] - b.rms[nm]).max() <= RTOL * np.abs(a.rms[nm]).max()
+
+
+def test_fallback_without_numba(monkeypatch, ref):
+    # numba not importable: the numpy path runs, no error
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "auto")
+    monkeypatch.setitem(_kernel._STATE, "recur", None)
+    assert _kernel.backend() == "numpy"
+    r = tm.simulate(ref, tm.hill(), 20 / 3.6, t_end=1.0)
+    assert np.isfinite(r.y).all()
