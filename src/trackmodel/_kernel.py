@@ -49,7 +49,8 @@ def _build():
     def make(cache: bool):
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def recur(Qf, Yc, qcur, phr, phi, ptr, cend, cstep, cst, cds, cjump, ctc,
-                  KSr, KSi, KJr, KJi, lamr, lami, t, b0, W, GA, GR, off, H, S, has_input):
+                  KSr, KSi, KJr, KJi, lamr, lami, t, b0, W, GA, GR, off, H, S, has_input,
+                  TK, ZK, JK, J1, kp, write_hs):
             B = Qf.shape[0]
             n = Qf.shape[1]
             nx = phr.shape[1]
@@ -57,6 +58,10 @@ def _build():
             nw = W.shape[0]
             ns = GA.shape[1]
             yb = np.empty(ny)
+            hv = np.empty(ns)
+            sv = np.empty(ns)
+            nk = ZK.shape[1]
+            mk = TK.shape[0]
             # tiles of TILE cases, step by step inside a tile: the rows of the step-major
             # arrays (Q, H, S) a tile touches are contiguous, so memory is read in order
             for c0 in range(0, n, TILE):
@@ -87,8 +92,12 @@ def _build():
                                 kr = ds * KSr[c, m, s] + jp * KJr[c, m, s]
                                 ki = ds * KSi[c, m, s] + jp * KJi[c, m, s]
                                 mag = np.exp(lamr[c, m] * rel)
-                                er = mag * np.cos(lami[c, m] * rel)
-                                ei = mag * np.sin(lami[c, m] * rel)
+                                if lami[c, m] != 0.0:
+                                    er = mag * np.cos(lami[c, m] * rel)
+                                    ei = mag * np.sin(lami[c, m] * rel)
+                                else:      # a real mode
+                                    er = mag
+                                    ei = 0.0
                                 qcur[c, 2 * m] += kr * er - ki * ei
                                 qcur[c, 2 * m + 1] += kr * ei + ki * er
                             p += 1
@@ -101,11 +110,35 @@ def _build():
                             for k in range(ny):
                                 yb[k] += qm * W[w, m, k]
                         if has_input:
+                            # road height and right slope under each station, as
+                            # solver._Knots.fill (the same arithmetic as inputs._pwl_eval)
+                            cm = c if mk > 1 else 0
                             for s in range(ns):
-                                hs = H[r, c, s]
-                                ss = S[r, c, s]
-                                for k in range(ny):
-                                    yb[k] += hs * GA[w, s, k] + ss * GR[w, s, k]
+                                g = kp[c, s]
+                                while g + 1 < nk and JK[cm, s, g + 1] <= j:
+                                    g += 1
+                                kp[c, s] = g
+                                if g < 0:
+                                    hs = ZK[s, 0]
+                                    ss = 0.0
+                                elif j >= J1[cm, s] or g >= nk - 1:
+                                    hs = ZK[s, nk - 1]
+                                    ss = 0.0
+                                else:
+                                    tk0 = TK[cm, s, g]
+                                    dtk = TK[cm, s, g + 1] - tk0
+                                    z0 = ZK[s, g]
+                                    ss = (ZK[s, g + 1] - z0) / dtk if dtk > 0 else 0.0
+                                    hs = z0 + ss * (t[j] - tk0)
+                                hv[s] = hs
+                                sv[s] = ss
+                                if hs != 0.0 or ss != 0.0:
+                                    for k in range(ny):
+                                        yb[k] += hs * GA[w, s, k] + ss * GR[w, s, k]
+                            if write_hs:
+                                for s in range(ns):
+                                    H[r, c, s] = hv[s]
+                                    S[r, c, s] = sv[s]
                         for k in range(ny):
                             Yc[c, r, k] = yb[k] + off[w, k]
         return recur

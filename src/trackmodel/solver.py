@@ -690,6 +690,9 @@ def _shared_modal(plist: Sequence[VehicleParams]) -> bool:
 
 
 _NO_INPUT = np.zeros((1, 1, N_STATIONS))
+_NO_KNOTS = (np.zeros((1, N_STATIONS, 1)), np.zeros((N_STATIONS, 1)),
+             np.zeros((1, N_STATIONS, 1), np.int64), np.zeros((1, N_STATIONS), np.int64),
+             np.zeros((1, N_STATIONS), np.int64))
 
 _BLOCK_CASE_STEPS = 8192
 """Case-steps per block of the time loop (a block of modal states, 8192 x 9 x 16 bytes, stays
@@ -832,21 +835,33 @@ class _Engine:
             np.multiply(Q[r - 1], phi, out=tmp)
             np.add(Q[r], tmp, out=Q[r])
 
-    def run(self, Q: np.ndarray, Yc: np.ndarray, b0: int, H: np.ndarray, S: np.ndarray,
-            has_input: bool) -> None:
+    def run(self, Q: np.ndarray, Yc: np.ndarray, b0: int, H: np.ndarray | None = None,
+            S: np.ndarray | None = None) -> None:
         """Compiled path: fill ``Q`` (B, n, nx) with the states at grid indices b0..b0+B-1
         and ``Yc`` (n, B, ny) with the outputs, continuing from the previous call's states
-        (blocks in order from b0 = 0)."""
-        if has_input:
-            H = np.ascontiguousarray(H, dtype=float)
-            S = np.ascontiguousarray(S, dtype=float)
-        else:
+        (blocks in order from b0 = 0).  The road inputs are evaluated in the kernel from the
+        knots; given ``H``, ``S`` (B, n, 5), they are written there too."""
+        kn = self.knots
+        has_input = kn.TK is not None
+        write_hs = H is not None and has_input
+        if not write_hs:
             H = S = _NO_INPUT
+        if has_input:
+            if not hasattr(self, "kp"):
+                self.kp = np.full((self.n, N_STATIONS), -1, np.int64)
+                self.kTK = np.ascontiguousarray(kn.TK, dtype=float)
+                self.kZK = np.ascontiguousarray(kn.ZK, dtype=float)
+                self.kJK = np.ascontiguousarray(kn.jk, dtype=np.int64)
+                self.kJ1 = np.ascontiguousarray(kn.j1, dtype=np.int64)
+            TK, ZK, JK, J1, kp = self.kTK, self.kZK, self.kJK, self.kJ1, self.kp
+        else:
+            TK, ZK, JK, J1, kp = _NO_KNOTS
         _kernel.recur_outputs(Q.view(np.float64), Yc, self.qcur, self.phi_ri[0], self.phi_ri[1],
                               self.c_ptr, self.c_end, self.c_step, self.c_st, self.c_ds,
                               self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0],
                               self.KJ[1], self.lam_ri[0], self.lam_ri[1], self.t, int(b0),
-                              self.kW, self.kGA, self.kGR, self.koff, H, S, bool(has_input))
+                              self.kW, self.kGA, self.kGR, self.koff, H, S, bool(has_input),
+                              TK, ZK, JK, J1, kp, bool(write_hs))
 
     def outputs(self, Q: np.ndarray, H: np.ndarray, S: np.ndarray, has_input: bool):
         """Outputs (B, n, ny) of a block of states (step-major; may be a transposed view)."""
@@ -1081,13 +1096,16 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
         eng = _Engine(md_all.take(sl), knots, corners, include_rate[sl], t,
                       None if x0 is None else x0[sl], method, _shared_modal(pl))
-        H, S, has = knots.fill(0, n_t)
         Q = np.empty((n_t, len(pl), md_all.lam.shape[1]), complex)
         # blocks of the time loop small enough to stay in cache while their outputs are formed
         B = max(8, _BLOCK_CASE_STEPS // len(pl))
-        if eng.compiled:   # one call: the kernel goes case by case
-            eng.run(Q, Y[sl], 0, H, S, has)
+        if eng.compiled:   # one call: the kernel goes through the cases tile by tile
+            H = np.zeros((n_t, len(pl), N_STATIONS))
+            S = np.zeros((n_t, len(pl), N_STATIONS))
+            eng.run(Q, Y[sl], 0, H, S)
             B = n_t
+        else:
+            H, S, has = knots.fill(0, n_t)
         for b0 in range(0, n_t if not eng.compiled else 0, B):
             b1 = min(b0 + B, n_t)
             eng.states(Q[b0:b1], b0, Q[b0 - 1] if b0 else None, H[b0:b1], S[b0:b1],
@@ -1200,12 +1218,12 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                 Qbuf[:2] = Qbuf[nb_prev:nb_prev + 2]
                 Ybuf[:2] = Ybuf[nb_prev:nb_prev + 2]
             Qb = Qbuf[2:2 + nb]
-            H, S, has = knots.fill(b0, b1)
             if eng.compiled:
                 Ycb = Yc if nb == B else np.empty((nc_cases, nb, len(names)))
-                eng.run(Qb, Ycb, b0, H, S, has)
+                eng.run(Qb, Ycb, b0)
                 Ybuf[2:2 + nb] = np.swapaxes(Ycb, 0, 1)
             else:
+                H, S, has = knots.fill(b0, b1)
                 eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
                 Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
             valid = np.arange(b0, b1)[:, None] < ntc[None, :]           # (nb, n)
