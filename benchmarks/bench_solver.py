@@ -19,8 +19,14 @@ sides alike); the sweep (3) runs first, while this process is still small (see `
 4. The book's three 40 x 40 design maps (notebooks/design_maps.md settings, one process).
    Target: < 30 s.
 
+0. The compiled kernel (numba, :mod:`trackmodel._kernel`): its compile time on a cold cache and
+   its load time from the cache, each the first call in a fresh subprocess; both are excluded
+   from the best-of timings (which are taken after a warm-up call).  Part (1) is also timed with
+   the pure-numpy path (``TRACKMODEL_KERNEL=numpy``), side by side.
+
 The load average of the machine (``os.getloadavg``) is printed before and after: on a shared
-machine the times are upper bounds of what the code does alone.  Not a test: nothing is asserted.
+machine the times are upper bounds of what the code does alone.  Each target is printed with
+"met" or "not met" computed from this run.  Not a test: nothing is asserted.
 
 Usage: python benchmarks/bench_solver.py [--n-speeds 200] [--repeat 3] [--sweep-n 10000]
                                          [--workers 2] [--skip-sweep] [--skip-maps]
@@ -28,6 +34,7 @@ Usage: python benchmarks/bench_solver.py [--n-speeds 200] [--repeat 3] [--sweep-
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import subprocess
 import sys
@@ -58,6 +65,52 @@ except OSError:
     pass
 print(f"RESULT {rc} {wall:.3f} {own} {kids} {hwm}")
 """
+
+
+_FIRST_CALL = r"""
+import time
+t0 = time.perf_counter()
+import numpy as np
+import trackmodel as tm
+from trackmodel import _kernel
+t1 = time.perf_counter()
+b = _kernel.backend()
+t2 = time.perf_counter()
+tm.simulate(tm.reference_params(), tm.hill(), [5.0, 10.0], t_end=0.2)
+t3 = time.perf_counter()
+print(f"FIRST {b} {t1 - t0:.3f} {t2 - t1:.3f} {t3 - t2:.3f}")
+"""
+
+
+def first_call(cache_dir: str, kernel_name: str = "numba") -> tuple[str, float, float, float]:
+    """(backend, import trackmodel [s], import numba and load/compile [s], first simulate [s])
+    in a fresh subprocess whose numba cache is ``cache_dir``."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir, TRACKMODEL_KERNEL=kernel_name)
+    p = subprocess.run([sys.executable, "-c", _FIRST_CALL], capture_output=True, text=True,
+                       env=env)
+    line = [ln for ln in p.stdout.splitlines() if ln.startswith("FIRST")]
+    if p.returncode or not line:
+        raise RuntimeError(f"first call failed: {p.stderr[-2000:]}")
+    _, b, a, c, d = line[0].split()
+    return b, float(a), float(c), float(d)
+
+
+@contextlib.contextmanager
+def kernel(name: str):
+    """Run the block with ``TRACKMODEL_KERNEL=name``."""
+    old = os.environ.get("TRACKMODEL_KERNEL")
+    os.environ["TRACKMODEL_KERNEL"] = name
+    try:
+        yield
+    finally:
+        if old is None:
+            del os.environ["TRACKMODEL_KERNEL"]
+        else:
+            os.environ["TRACKMODEL_KERNEL"] = old
+
+
+def verdict(ok: bool) -> str:
+    return "met" if ok else "NOT MET"
 
 
 def best_of(fn, repeat: int):
@@ -106,6 +159,23 @@ def main() -> None:
     ap.add_argument("--skip-maps", action="store_true")
     a = ap.parse_args()
     print(f"[before] {load()}")
+    from trackmodel import _kernel
+    print(f"\nkernel: {_kernel.backend()} (TRACKMODEL_KERNEL="
+          f"{os.environ.get('TRACKMODEL_KERNEL', 'auto')})")
+    if _kernel.backend() == "numba":
+        import numba
+        with tempfile.TemporaryDirectory() as cdir:
+            b, t_imp, t_cold, s_cold = first_call(cdir)
+            _, _, t_warm, s_warm = first_call(cdir)
+            _, _, _, s_np = first_call(cdir, "numpy")
+        print(f"  first call in a fresh process (import trackmodel {t_imp:.2f} s), numba "
+              f"{numba.__version__}:")
+        print(f"    cold cache: import numba {t_cold:5.2f} s + first simulate (compiles) "
+              f"{s_cold:5.2f} s")
+        print(f"    cached:     import numba {t_warm:5.2f} s + first simulate (loads)    "
+              f"{s_warm:5.2f} s")
+        print(f"    numpy path:                       first simulate            {s_np:5.2f} s")
+        print("  (excluded from the timings below, taken after a warm-up call)")
     if not a.skip_sweep:
         print(f"\nstreaming sweep: trackmodel sweep hill --n {a.sweep_n} (2-80 km/h, exact "
               "extrema and contact margins), fresh subprocess")
@@ -114,8 +184,11 @@ def main() -> None:
               f"(VmHWM {hwm1:.0f} MiB)")
         wn, ownn, kidsn, hwmn = run_sweep(a.sweep_n, a.workers)
         print(f"  {a.workers} dask worker processes   {wn:8.2f} s   peak RSS client "
-              f"{ownn:5.0f} MiB (VmHWM {hwmn:.0f} MiB), largest worker/nanny {kidsn:5.0f} MiB"
-              f"   (target < 20 s, < 1536 MiB)")
+              f"{ownn:5.0f} MiB (VmHWM {hwmn:.0f} MiB), largest worker/nanny {kidsn:5.0f} MiB")
+        best = min(w1, wn)
+        peak = max(own1, ownn, kidsn)
+        print(f"  target < 20 s on 2 cores: best {best:.2f} s -> {verdict(best < 20)};  "
+              f"target peak < 1536 MiB: {peak:.0f} MiB -> {verdict(peak < 1536)}")
         print(f"[after the sweep] {load()}")
 
     p = tm.reference_params()
@@ -133,6 +206,12 @@ def main() -> None:
 
     tm.simulate(p, road, V[:2], t_end=0.1, dt=dt, outputs=OUTS)     # warm the modal cache
     t_batch, (resp, ext) = best_of(batched, a.repeat)
+    with kernel("numpy"):
+        t_batch_np, (resp_np, ext_np) = best_of(batched, a.repeat)
+        t_stream_np, _ = best_of(
+            lambda: tm.simulate(p, road, V, t_end=t_end, dt=dt,
+                                reduce=tm.solver.Reduction(extrema=("y_o_ddot",))), a.repeat)
+    d_np = np.abs(resp_np["y_o_ddot"] - resp["y_o_ddot"]).max() / np.abs(resp_np["y_o_ddot"]).max()
     y_batch = resp["y_o_ddot"]
     t = resp.t
     red = tm.solver.Reduction(extrema=("y_o_ddot",))
@@ -204,13 +283,16 @@ def main() -> None:
     err_lsim = np.abs(y_lsim - y_batch).max() / np.abs(y_batch).max()
     print(f"\nhill sweep: {V.size} speeds, {t_end:g} s each, dt = {dt * 1e3:g} ms, "
           f"{len(OUTS)} outputs; best of {a.repeat}")
-    print(f"  batched exact + exact extrema   {t_batch:8.3f} s")
+    print(f"  batched exact + exact extrema   {t_batch:8.3f} s   ({_kernel.backend()} kernel)")
     print(f"  streaming exact extrema only    {t_stream:8.3f} s   (reduce=; same extrema to "
           f"{d_stream:.0e})")
+    print(f"  the same, numpy reference path  {t_batch_np:8.3f} s   (streaming {t_stream_np:.3f} s;"
+          f" outputs agree to {d_np:.0e}); numpy / kernel {t_batch_np / t_batch:.1f} x")
     print(f"  lsim loop (FOH, grid values)    {t_lsim:8.3f} s   max rel. diff {err_lsim:.1e}")
     print(f"  solve_ivp loop (RK45)           {t_ivp:8.3f} s   max rel. diff {err_ivp:.1e}"
           f"   (timed once on {n_ivp} speeds, scaled)")
-    print(f"  ratio lsim / batched+extrema    {t_lsim / t_batch:8.1f} x   (target >= 100)")
+    print(f"  ratio lsim / batched+extrema    {t_lsim / t_batch:8.1f} x   (target >= 100: "
+          f"{verdict(t_lsim / t_batch >= 100)})")
     print(f"  ratio lsim / streaming          {t_lsim / t_stream:8.1f} x")
     print(f"  ratio solve_ivp / batched       {t_ivp / t_batch:8.1f} x")
     print(f"  arithmetic floor                {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "
@@ -225,7 +307,8 @@ def main() -> None:
         from trackmodel import design
 
         k, D = design.default_grid(40, 40)
-        print("\ndesign maps 40 x 40 (notebooks/design_maps.md settings, one process)")
+        print("\ndesign maps 40 x 40 (notebooks/design_maps.md settings, one process, once "
+              "each)")
         total = 0.0
         for name, kw in (("hill", dict(road="hill")),
                          ("terrain", dict(road=tm.reference_terrain(spacing=0.05), peak="grid",
@@ -237,7 +320,7 @@ def main() -> None:
             el = time.perf_counter() - t0
             total += el
             print(f"  {name:8s} {el:7.1f} s")
-        print(f"  total    {total:7.1f} s   (target < 30 s)")
+        print(f"  total    {total:7.1f} s   (target < 30 s: {verdict(total < 30)})")
         print(f"[after the maps] {load()}")
 
 

@@ -11,10 +11,11 @@ case instead of step by step, in real arithmetic (a complex mode as two reals):
 Results equal the numpy path's to round-off (the sums run in another order); the tests compare
 them (``tests/test_kernel.py``).
 
-Which path runs: ``TRACKMODEL_KERNEL=numpy`` (environment) forces the pure-numpy reference
-path; ``numba`` or ``auto`` (default) use this kernel when numba can be imported and silently
-fall back to numpy otherwise.  numba is imported lazily, on the first simulation, so importing
-trackmodel does not pay for it.
+Which path runs (:func:`backend`): ``TRACKMODEL_KERNEL=numpy`` (environment) forces the
+pure-numpy reference path; ``numba`` uses this kernel whenever numba can be imported; ``auto``
+(default) loads it once the process has simulated enough to pay for loading it
+(:data:`AUTO_MIN_WORK`), and uses it from then on.  Without numba, the numpy path runs,
+silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
 Compilation is cached on disk (``cache=True``): numba writes next to this file when that
 directory is writable, otherwise into its user-wide cache (``NUMBA_CACHE_DIR`` if set); where
@@ -149,11 +150,24 @@ def _build():
         return make(False)
 
 
-def backend() -> str:
-    """``'numba'`` or ``'numpy'``: the path :func:`trackmodel.simulate` takes now.
+AUTO_MIN_WORK = 2_000_000
+"""Case-steps simulated in this process from which ``auto`` loads numba: loading it (the import
+and the compiled code from the cache, about 0.5-1 s) costs about what the numpy path spends on
+this much work, so processes that simulate little (most pages of the book) stay on numpy."""
 
-    Chosen by the environment variable ``TRACKMODEL_KERNEL`` (``auto``, the default, and
-    ``numba`` use numba when it can be imported; ``numpy`` forces the reference path).
+
+def backend(work: float | None = None) -> str:
+    """``'numba'`` or ``'numpy'``: the path :func:`trackmodel.simulate` takes.
+
+    Chosen by the environment variable ``TRACKMODEL_KERNEL``: ``numpy`` forces the reference
+    path; ``numba`` uses the kernel whenever numba can be imported; ``auto`` (the default) uses
+    it once this process has asked for :data:`AUTO_MIN_WORK` case-steps in all (and from
+    then on).  Without numba, numpy, silently.
+
+    Parameters
+    ----------
+    work : float, optional
+        Case-steps (cases times grid points) of the chunk about to run; ``None``: as large.
 
     Returns
     -------
@@ -163,6 +177,10 @@ def backend() -> str:
     if choice == "numpy":
         return "numpy"
     if "recur" not in _STATE:
+        if choice != "numba" and work is not None:
+            _STATE["work"] = _STATE.get("work", 0.0) + float(work)
+            if _STATE["work"] < AUTO_MIN_WORK:
+                return "numpy"
         _STATE["recur"] = _build()
     return "numpy" if _STATE["recur"] is None else "numba"
 

@@ -727,7 +727,7 @@ class _Engine:
         if np.any(at0):   # a jump at t = 0: its rate impulse acts on x0
             np.add.at(q, cc[at0], BvE[cc[at0], :, ss[at0]] * jc[at0][:, None])
         h0, s0 = knots.at(np.arange(n), np.zeros(n, int))
-        self.compiled = method == "exact" and _kernel.backend() == "numba"
+        self.compiled = method == "exact" and _kernel.backend(n * t.size) == "numba"
         if method == "exact":
             # x = x_p + x_h: x_p follows the local linear input (polynomial), x_h decays freely
             # between corners and is kicked at each corner so that x stays continuous.
