@@ -106,3 +106,19 @@ def test_fallback_without_numba(monkeypatch, ref):
     assert _kernel.backend() == "numpy"
     r = tm.simulate(ref, tm.hill(), 20 / 3.6, t_end=1.0)
     assert np.isfinite(r.y).all()
+
+
+def test_spectral_ride_sum(monkeypatch, ref):
+    # SpectralRide.evaluate with cases: the compiled sum against the numpy phase table
+    from trackmodel.frequency import SpectralRide
+
+    soft = ref.replace(k=[80e3] * 5)
+    longer = ref.replace(L=[x * 1.1 for x in ref.L])
+    V = np.array([3.0, 11.0, 29.0, 41.0])
+
+    def run():
+        ev = SpectralRide([ref, soft, longer], "D", (1.0, 42.0))
+        return ev.evaluate(V, "absorbed", cases=np.array([0, 1, 2, 1]))
+
+    a, b = _both(monkeypatch, run)
+    assert np.abs(a - b).max() <= RTOL * np.abs(a).max()

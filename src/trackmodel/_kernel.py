@@ -27,7 +27,7 @@ import os
 
 import numpy as np
 
-__all__ = ["backend", "recur_outputs"]
+__all__ = ["backend", "recur_outputs", "ride_power"]
 
 _STATE: dict = {}
 TILE = 16
@@ -142,7 +142,33 @@ def _build():
                                     S[r, c, s] = sv[s]
                         for k in range(ny):
                             Yc[c, r, k] = yb[k] + off[w, k]
-        return recur
+        @numba.njit(cache=cache, nogil=True, boundscheck=False)
+        def ride(Hr, Hi, idx, delays, vv, w, SW, out):
+            # out[c] = sum_f SW[c, f] |sum_s H[idx[c], s, f] e^{-j w_f d_s / v_c}|^2
+            n = idx.size
+            ns = Hr.shape[1]
+            nf = w.size
+            for c in range(n):
+                ip = idx[c]
+                tot = 0.0
+                for f in range(nf):
+                    ar = 0.0
+                    ai = 0.0
+                    for s in range(ns):
+                        hr = Hr[ip, s, f]
+                        hi = Hi[ip, s, f]
+                        ph = w[f] * delays[ip, s] / vv[c]
+                        if ph == 0.0:
+                            ar += hr
+                            ai += hi
+                        else:
+                            cr = np.cos(ph)
+                            si = np.sin(ph)
+                            ar += hr * cr + hi * si
+                            ai += hi * cr - hr * si
+                    tot += (ar * ar + ai * ai) * SW[c, f]
+                out[c] = tot
+        return {"recur": recur, "ride": ride}
 
     try:
         return make(True)
@@ -185,7 +211,14 @@ def backend(work: float | None = None) -> str:
     return "numpy" if _STATE["recur"] is None else "numba"
 
 
+def ride_power(*args) -> None:
+    """Run the compiled spectral sum of :meth:`trackmodel.frequency.SpectralRide.evaluate`
+    (arguments as ``ride`` in :func:`_build`); needs :func:`backend` to have returned
+    ``'numba'``."""
+    _STATE["recur"]["ride"](*args)
+
+
 def recur_outputs(*args) -> None:
     """Run the compiled kernel (arguments as ``recur`` in :func:`_build`); needs
     :func:`backend` to have returned ``'numba'``."""
-    _STATE["recur"](*args)
+    _STATE["recur"]["recur"](*args)
