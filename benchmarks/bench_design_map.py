@@ -13,7 +13,14 @@ ratio ``time ratio / points ratio`` near 1; below 1 means the fixed costs are be
 ``--workers N`` (N > 1) runs the chunks on a dask ``LocalCluster`` of N worker processes
 (``design_map(..., workers=N)``, :func:`trackmodel.parallel.run_chunks`; the cluster's start-up
 is included in the time), ``--scheduler tcp://HOST:PORT`` on an existing cluster, to show the
-parallel speed-up without any change to the model code.  Not a test; nothing is asserted.
+parallel speed-up without any change to the model code.
+
+``--book`` instead times the book's three 40 x 40 maps with the settings of
+notebooks/design_maps.md (hill, terrain, ride; one process), each the best of ``--repeat``
+runs, against the target of issue 10 (all three in < 30 s), and prints "met" or "not met".  A
+warm-up map (3 x 3, each quantity) runs first so that the one-off cost of loading numba (the
+compiled kernel, :mod:`trackmodel._kernel`) is printed on its own and excluded.  The load
+average is printed before and after.  Not a test; nothing is asserted.
 """
 from __future__ import annotations
 
@@ -24,6 +31,42 @@ import time
 
 
 from trackmodel import design
+
+
+def book_maps(repeat: int) -> int:
+    """The three maps of notebooks/design_maps.md, best of ``repeat`` each, vs < 30 s."""
+    import trackmodel as tm
+    from trackmodel import _kernel
+
+    settings = (("hill", "critical_speed", dict(road="hill")),
+                ("terrain", "critical_speed",
+                 dict(road=tm.reference_terrain(spacing=0.05), peak="grid", dt=2e-3,
+                      v_min=20 / 3.6, n_sweep=5, max_step=None)),
+                ("ride", "ride_limited_speed", dict(road_class="D")))
+    print(f"[before] load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f} on "
+          f"{os.cpu_count()} cores; TRACKMODEL_KERNEL={os.environ.get('TRACKMODEL_KERNEL', 'auto')}")
+    k3, D3 = design.default_grid(3, 3)
+    t0 = time.perf_counter()
+    os.environ.setdefault("TRACKMODEL_KERNEL", "auto")
+    _kernel.backend()                      # load numba now (auto would load it in the maps)
+    for _, q, kw in settings:
+        design.design_map(k3, D3, q, progress=False, design_point=None, **kw)
+    print(f"warm-up (3 x 3 maps, loads the {_kernel.backend()} kernel): "
+          f"{time.perf_counter() - t0:.2f} s, excluded")
+    k, D = design.default_grid(40, 40)
+    total = 0.0
+    for name, q, kw in settings:
+        best = float("inf")
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            design.design_map(k, D, q, progress=False, design_point=None, **kw)
+            best = min(best, time.perf_counter() - t0)
+        total += best
+        print(f"  {name:8s} 40 x 40 {best:7.2f} s  (best of {repeat})")
+    print(f"  total            {total:7.2f} s  target < 30 s: "
+          f"{'met' if total < 30 else 'NOT MET'}")
+    print(f"[after] load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
+    return 0
 
 
 def time_map(quantity: str, n: int, workers: int, scheduler) -> tuple[float, object]:
@@ -43,7 +86,12 @@ def main(argv=None) -> int:
     ap.add_argument("--scheduler", default=None, help="address of an existing dask scheduler")
     ap.add_argument("--quantity", nargs="+", default=list(design.QUANTITIES),
                     choices=design.QUANTITIES)
+    ap.add_argument("--book", action="store_true",
+                    help="time the book's three 40 x 40 maps against the 30 s target")
+    ap.add_argument("--repeat", type=int, default=1, help="with --book: best of this many")
     a = ap.parse_args(argv)
+    if a.book:
+        return book_maps(max(1, a.repeat))
     if any(n < 2 for n in a.sizes) or a.workers < 1:
         print("bench_design_map: sizes must be >= 2 and workers >= 1", file=sys.stderr)
         return 2

@@ -51,7 +51,8 @@ def _build():
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def recur(Qf, Yc, qcur, phr, phi, ptr, cend, cstep, cst, cds, cjump, ctc,
                   KSr, KSi, KJr, KJi, lamr, lami, t, b0, W, GA, GR, off, H, S, has_input,
-                  TK, ZK, JK, J1, kp, write_hs):
+                  TK, ZK, JK, J1, kp, write_hs, red_k, red_sign, best_v, best_j, rms_k,
+                  sumsq, ntc):
             B = Qf.shape[0]
             n = Qf.shape[1]
             nx = phr.shape[1]
@@ -141,7 +142,18 @@ def _build():
                                     H[r, c, s] = hv[s]
                                     S[r, c, s] = sv[s]
                         for k in range(ny):
-                            Yc[c, r, k] = yb[k] + off[w, k]
+                            yb[k] += off[w, k]
+                            Yc[c, r, k] = yb[k]
+                        if j < ntc[c]:
+                            # streaming reductions: grid extremes (first occurrence) and sums
+                            # of squares over the case's own grid
+                            for i in range(red_k.size):
+                                v = red_sign[i] * yb[red_k[i]]
+                                if v > best_v[i, c]:
+                                    best_v[i, c] = v
+                                    best_j[i, c] = j
+                            for i in range(rms_k.size):
+                                sumsq[i, c] += yb[rms_k[i]] * yb[rms_k[i]]
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def ride(Hr, Hi, idx, delays, vv, w, SW, out):
             # out[c] = sum_f SW[c, f] |sum_s H[idx[c], s, f] e^{-j w_f d_s / v_c}|^2

@@ -690,6 +690,8 @@ def _shared_modal(plist: Sequence[VehicleParams]) -> bool:
 
 
 _NO_INPUT = np.zeros((1, 1, N_STATIONS))
+_NO_REDUCTION = (np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 1)),
+                 np.zeros((0, 1), np.int64), np.zeros(0, np.int64), np.zeros((0, 1)))
 _NO_KNOTS = (np.zeros((1, N_STATIONS, 1)), np.zeros((N_STATIONS, 1)),
              np.zeros((1, N_STATIONS, 1), np.int64), np.zeros((1, N_STATIONS), np.int64),
              np.zeros((1, N_STATIONS), np.int64))
@@ -836,11 +838,18 @@ class _Engine:
             np.add(Q[r], tmp, out=Q[r])
 
     def run(self, Q: np.ndarray, Yc: np.ndarray, b0: int, H: np.ndarray | None = None,
-            S: np.ndarray | None = None) -> None:
+            S: np.ndarray | None = None, red=None) -> None:
         """Compiled path: fill ``Q`` (B, n, nx) with the states at grid indices b0..b0+B-1
         and ``Yc`` (n, B, ny) with the outputs, continuing from the previous call's states
         (blocks in order from b0 = 0).  The road inputs are evaluated in the kernel from the
-        knots; given ``H``, ``S`` (B, n, 5), they are written there too."""
+        knots; given ``H``, ``S`` (B, n, 5), they are written there too.  ``red``: running
+        reductions updated in place, ``(k, sign, best_v, best_j, rms_k, sumsq, n_t_case)``
+        (output columns and signs of grid extremes, their best values and indices (m, n),
+        output columns of sums of squares and the sums (r, n), each case's grid length)."""
+        if red is None:
+            if not hasattr(self, "_ntc_all"):
+                self._ntc_all = np.full(self.n, np.iinfo(np.int64).max)
+            red = _NO_REDUCTION[:6] + (self._ntc_all,)
         kn = self.knots
         has_input = kn.TK is not None
         write_hs = H is not None and has_input
@@ -861,7 +870,7 @@ class _Engine:
                               self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0],
                               self.KJ[1], self.lam_ri[0], self.lam_ri[1], self.t, int(b0),
                               self.kW, self.kGA, self.kGR, self.koff, H, S, bool(has_input),
-                              TK, ZK, JK, J1, kp, bool(write_hs))
+                              TK, ZK, JK, J1, kp, bool(write_hs), *red)
 
     def outputs(self, Q: np.ndarray, H: np.ndarray, S: np.ndarray, has_input: bool):
         """Outputs (B, n, ny) of a block of states (step-major; may be a transposed view)."""
@@ -1211,6 +1220,17 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         Yc = np.empty((nc_cases, B, len(names))) if eng.compiled else None
         valid_prev = np.zeros((2, nc_cases), bool)
         nb_prev = 0
+        kred = None
+        if eng.compiled:   # grid extremes of the feed-through outputs and RMS in the kernel
+            simple = [(k, sign, e) for k, exact, trackers in trk.values() if not exact
+                      for sign, _, e in trackers]
+            kred = (np.array([k for k, _, _ in simple], np.int64),
+                    np.array([sg for _, sg, _ in simple], float),
+                    np.full((len(simple), nc_cases), -np.inf),
+                    np.zeros((len(simple), nc_cases), np.int64),
+                    np.array([names.index(nm) for nm in red.rms], np.int64),
+                    np.zeros((len(red.rms), nc_cases)),
+                    np.ascontiguousarray(ntc, dtype=np.int64))
         for b0 in range(0, n_t, B):
             b1 = min(b0 + B, n_t)
             nb = b1 - b0
@@ -1220,7 +1240,7 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
             Qb = Qbuf[2:2 + nb]
             if eng.compiled:
                 Ycb = Yc if nb == B else np.empty((nc_cases, nb, len(names)))
-                eng.run(Qb, Ycb, b0)
+                eng.run(Qb, Ycb, b0, red=kred)
                 Ybuf[2:2 + nb] = np.swapaxes(Ycb, 0, 1)
             else:
                 H, S, has = knots.fill(b0, b1)
@@ -1230,15 +1250,22 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
             vfull = np.concatenate([valid_prev, valid])
             final = b1 == n_t
             for nm, (k, exact, trackers) in trk.items():
+                if kred is not None and not exact:
+                    continue
                 y = Ybuf[:2 + nb, :, k]
                 for sign, _, e in trackers:
                     v = np.where(vfull, y if sign > 0 else -y, -np.inf)
                     e.update(v, b0, Qbuf[:2 + nb], final)
-            for nm in red.rms:
+            for nm in (red.rms if kred is None else ()):
                 y = Ybuf[2:2 + nb, :, names.index(nm)]
                 sumsq[nm] += np.where(valid, y * y, 0.0).sum(axis=0)
             valid_prev = vfull[-2:]
             nb_prev = nb
+        if kred is not None:
+            for i, (_, _, e) in enumerate(simple):
+                e.best_v, e.best_j = kred[2][i].copy(), kred[3][i].copy()
+            for i, nm in enumerate(red.rms):
+                sumsq[nm] = kred[5][i].copy()
         # refine the candidates exactly, as Response.extrema does
         for nm, (k, exact, trackers) in trk.items():
             for sign, label, e in trackers:
