@@ -30,6 +30,7 @@ machine the times are upper bounds of what the code does alone.  Each target is 
 
 Usage: python benchmarks/bench_solver.py [--n-speeds 200] [--repeat 3] [--sweep-n 10000]
                                          [--workers 2] [--skip-sweep] [--skip-maps]
+                                         [--sweep-numpy]
 """
 from __future__ import annotations
 
@@ -127,7 +128,8 @@ def load() -> str:
     return "load average %.2f %.2f %.2f" % os.getloadavg() + f" on {os.cpu_count()} cores"
 
 
-def run_sweep(n: int, workers: int) -> tuple[float, float, float, float]:
+def run_sweep(n: int, workers: int, kernel_name: str | None = None
+              ) -> tuple[float, float, float, float]:
     """Wall time [s], own peak RSS [MiB] (getrusage; on Linux it includes what the process
     inherited at exec from this one, hence run first, while this process is small), largest
     descendant's peak RSS [MiB] and own VmHWM [MiB] of ``trackmodel sweep hill --n n`` in a
@@ -137,7 +139,10 @@ def run_sweep(n: int, workers: int) -> tuple[float, float, float, float]:
         cmd = [sys.executable, "-c", _CHILD, "sweep", "hill", "--speed-min", "2",
                "--speed-max", "80", "--n", str(n), "--out", out, "--quiet",
                "--workers", str(workers)]
-        p = subprocess.run(cmd, capture_output=True, text=True)
+        env = dict(os.environ)
+        if kernel_name:
+            env["TRACKMODEL_KERNEL"] = kernel_name
+        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
         line = [ln for ln in p.stdout.splitlines() if ln.startswith("RESULT")]
         if p.returncode or not line:
             raise RuntimeError(f"sweep failed: {p.stderr[-2000:]}")
@@ -157,6 +162,8 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--skip-sweep", action="store_true")
     ap.add_argument("--skip-maps", action="store_true")
+    ap.add_argument("--sweep-numpy", action="store_true",
+                    help="also time the 1-process sweep on the numpy path (side by side)")
     a = ap.parse_args()
     print(f"[before] {load()}")
     from trackmodel import _kernel
@@ -182,6 +189,10 @@ def main() -> None:
         w1, own1, _, hwm1 = run_sweep(a.sweep_n, 1)
         print(f"  1 process                  {w1:8.2f} s   peak RSS {own1:5.0f} MiB "
               f"(VmHWM {hwm1:.0f} MiB)")
+        if a.sweep_numpy:
+            wnp, ownnp, _, _ = run_sweep(a.sweep_n, 1, "numpy")
+            print(f"  1 process, numpy path      {wnp:8.2f} s   peak RSS {ownnp:5.0f} MiB   "
+                  f"(numpy / kernel {wnp / w1:.2f} x)")
         wn, ownn, kidsn, hwmn = run_sweep(a.sweep_n, a.workers)
         print(f"  {a.workers} dask worker processes   {wn:8.2f} s   peak RSS client "
               f"{ownn:5.0f} MiB (VmHWM {hwmn:.0f} MiB), largest worker/nanny {kidsn:5.0f} MiB")
@@ -205,18 +216,24 @@ def main() -> None:
         return r, r.extrema("y_o_ddot")
 
     tm.simulate(p, road, V[:2], t_end=0.1, dt=dt, outputs=OUTS)     # warm the modal cache
-    t_batch, (resp, ext) = best_of(batched, a.repeat)
-    with kernel("numpy"):
-        t_batch_np, (resp_np, ext_np) = best_of(batched, a.repeat)
-        t_stream_np, _ = best_of(
-            lambda: tm.simulate(p, road, V, t_end=t_end, dt=dt,
-                                reduce=tm.solver.Reduction(extrema=("y_o_ddot",))), a.repeat)
+    red = tm.solver.Reduction(extrema=("y_o_ddot",))
+
+    def stream():
+        return tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red)
+
+    # the kernel and the numpy path alternate, so that a change of the machine's load hits both
+    t_batch = t_batch_np = t_stream = t_stream_np = np.inf
+    for _ in range(a.repeat):
+        tb, (resp, ext) = best_of(batched, 1)
+        ts, rr = best_of(stream, 1)
+        with kernel("numpy"):
+            tbn, (resp_np, ext_np) = best_of(batched, 1)
+            tsn, _ = best_of(stream, 1)
+        t_batch, t_stream = min(t_batch, tb), min(t_stream, ts)
+        t_batch_np, t_stream_np = min(t_batch_np, tbn), min(t_stream_np, tsn)
     d_np = np.abs(resp_np["y_o_ddot"] - resp["y_o_ddot"]).max() / np.abs(resp_np["y_o_ddot"]).max()
     y_batch = resp["y_o_ddot"]
     t = resp.t
-    red = tm.solver.Reduction(extrema=("y_o_ddot",))
-    t_stream, rr = best_of(lambda: tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red),
-                           a.repeat)
     d_stream = max(np.abs(rr.extrema["y_o_ddot"][k] - ext[k]).max() /
                    np.abs(ext[k]).max() for k in ("max", "min"))
 
@@ -287,7 +304,8 @@ def main() -> None:
     print(f"  streaming exact extrema only    {t_stream:8.3f} s   (reduce=; same extrema to "
           f"{d_stream:.0e})")
     print(f"  the same, numpy reference path  {t_batch_np:8.3f} s   (streaming {t_stream_np:.3f} s;"
-          f" outputs agree to {d_np:.0e}); numpy / kernel {t_batch_np / t_batch:.1f} x")
+          f" outputs agree to {d_np:.0e}); numpy / kernel {t_batch_np / t_batch:.2f} x, "
+          f"streaming {t_stream_np / t_stream:.2f} x")
     print(f"  lsim loop (FOH, grid values)    {t_lsim:8.3f} s   max rel. diff {err_lsim:.1e}")
     print(f"  solve_ivp loop (RK45)           {t_ivp:8.3f} s   max rel. diff {err_ivp:.1e}"
           f"   (timed once on {n_ivp} speeds, scaled)")

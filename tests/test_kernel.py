@@ -122,3 +122,14 @@ def test_spectral_ride_sum(monkeypatch, ref):
 
     a, b = _both(monkeypatch, run)
     assert np.abs(a - b).max() <= RTOL * np.abs(a).max()
+
+
+def test_response_inputs(monkeypatch, ref):
+    # Response.u: stored by the numpy path, evaluated from the knots by the compiled one
+    V = np.array([10.0, 30.0]) / 3.6
+
+    def run():
+        return tm.simulate(ref, tm.hill(), V, t_end=2.0).u
+
+    a, b = _both(monkeypatch, run)
+    assert np.array_equal(a, b)

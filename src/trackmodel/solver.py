@@ -279,7 +279,11 @@ class Response(OutputTable):
     def u(self) -> np.ndarray:
         u = np.empty((self.n_cases, self.t.size, 2 * N_STATIONS))
         for c, (h, s) in enumerate(zip(self._h, self._s)):
-            sl = slice(c * self._chunk, c * self._chunk + h.shape[1])
+            if isinstance(h, _Knots):   # compiled path: evaluated from the knots on demand
+                h, s, _ = h.fill(0, self.t.size)
+                h = np.broadcast_to(h, (self.t.size, s.shape[1], N_STATIONS)) \
+                    if s.shape[1] > h.shape[1] else h
+            sl = slice(c * self._chunk, c * self._chunk + max(h.shape[1], s.shape[1]))
             u[sl, :, 0::2] = np.swapaxes(h, 0, 1)
             u[sl, :, 1::2] = np.swapaxes(s, 0, 1) * self._include_rate[sl, None, None]
         return u
@@ -347,8 +351,11 @@ class Response(OutputTable):
         for b in np.unique(blk):
             m = blk == b
             q[m] = self._q[b][step[m], loc[m]]
-            h[m] = self._h[b][step[m], loc[m]]
-            s[m] = self._s[b][step[m], loc[m]]
+            if isinstance(self._h[b], _Knots):
+                h[m], s[m] = self._h[b].at(loc[m], step[m])
+            else:
+                h[m] = self._h[b][step[m], loc[m]]
+                s[m] = self._s[b][step[m], loc[m]]
         return q, h, s
 
 
@@ -1109,9 +1116,7 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         # blocks of the time loop small enough to stay in cache while their outputs are formed
         B = max(8, _BLOCK_CASE_STEPS // len(pl))
         if eng.compiled:   # one call: the kernel goes through the cases tile by tile
-            H = np.zeros((n_t, len(pl), N_STATIONS))
-            S = np.zeros((n_t, len(pl), N_STATIONS))
-            eng.run(Q, Y[sl], 0, H, S)
+            eng.run(Q, Y[sl], 0)
             B = n_t
         else:
             H, S, has = knots.fill(0, n_t)
@@ -1122,8 +1127,12 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
             Y[sl, b0:b1] = np.swapaxes(eng.outputs(Q[b0:b1], H[b0:b1], S[b0:b1], has), 0, 1)
         corners.case = corners.case + s
         Qs.append(Q)
-        Hs.append(np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))))
-        Ss.append(S)
+        if eng.compiled:   # the inputs are evaluated from the knots where needed
+            Hs.append(knots)
+            Ss.append(knots)
+        else:
+            Hs.append(np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))))
+            Ss.append(S)
         crs.append(corners)
     corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
                          for f in ("case", "station", "t", "ds", "jump", "step")))
