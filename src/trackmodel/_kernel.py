@@ -13,9 +13,9 @@ them (``tests/test_kernel.py``).
 
 Which path runs (:func:`backend`): ``TRACKMODEL_KERNEL=numpy`` (environment) forces the
 pure-numpy reference path; ``numba`` uses this kernel whenever numba can be imported; ``auto``
-(default) loads it once the process has simulated enough to pay for loading it
-(:data:`AUTO_MIN_WORK`), and uses it from then on.  Without numba, the numpy path runs,
-silently.  numba is imported lazily, so importing trackmodel does not pay for it.
+(default) uses it for calls large enough to pay for loading numba (:data:`AUTO_MIN_WORK`, a
+rule on the call alone, so results never depend on what a process ran before).  Without numba,
+the numpy path runs, silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
 Compilation is cached on disk (``cache=True``): numba writes next to this file when that
 directory is writable, otherwise into its user-wide cache (``NUMBA_CACHE_DIR`` if set); where
@@ -188,10 +188,13 @@ def _build():
         return make(False)
 
 
-AUTO_MIN_WORK = 2_000_000
-"""Case-steps simulated in this process from which ``auto`` loads numba: loading it (the import
-and the compiled code from the cache, about 0.5-1 s) costs about what the numpy path spends on
-this much work, so processes that simulate little (most pages of the book) stay on numpy."""
+AUTO_MIN_WORK = 100_000
+"""Work of one call (case-steps of a solver chunk; cases times frequencies of a spectral sum)
+from which ``auto`` takes the compiled path.  A rule on the call alone, never on the process's
+history, so that a chunk gives the same numbers (bit for bit) in any process, whatever ran
+before it (the dask runs are compared bit for bit with the single-process ones).  Below it
+(single-speed runs, most pages of the book) numba is not even imported: loading it and its
+compiled code from the cache costs about 1 s, more than such a run takes on the numpy path."""
 
 
 def backend(work: float | None = None) -> str:
@@ -199,13 +202,14 @@ def backend(work: float | None = None) -> str:
 
     Chosen by the environment variable ``TRACKMODEL_KERNEL``: ``numpy`` forces the reference
     path; ``numba`` uses the kernel whenever numba can be imported; ``auto`` (the default) uses
-    it once this process has asked for :data:`AUTO_MIN_WORK` case-steps in all (and from
-    then on).  Without numba, numpy, silently.
+    it for calls of at least :data:`AUTO_MIN_WORK` (a rule on the call only).  Without numba,
+    numpy, silently.
 
     Parameters
     ----------
     work : float, optional
-        Case-steps (cases times grid points) of the chunk about to run; ``None``: as large.
+        Work of the call about to run (case-steps, or cases times frequencies); ``None``:
+        large.
 
     Returns
     -------
@@ -214,11 +218,9 @@ def backend(work: float | None = None) -> str:
     choice = os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower()
     if choice == "numpy":
         return "numpy"
+    if choice != "numba" and work is not None and work < AUTO_MIN_WORK:
+        return "numpy"
     if "recur" not in _STATE:
-        if choice != "numba" and work is not None:
-            _STATE["work"] = _STATE.get("work", 0.0) + float(work)
-            if _STATE["work"] < AUTO_MIN_WORK:
-                return "numpy"
         _STATE["recur"] = _build()
     return "numpy" if _STATE["recur"] is None else "numba"
 
