@@ -17,9 +17,10 @@ pure-numpy reference path; ``numba`` uses this kernel whenever numba can be impo
 rule on the call alone, so results never depend on what a process ran before).  Without numba,
 the numpy path runs, silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
-Compilation is cached on disk (``cache=True``): numba writes next to this file when that
-directory is writable, otherwise into its user-wide cache (``NUMBA_CACHE_DIR`` if set); where
-no cache can be written it compiles in memory on each process's first call.
+Compilation is cached on disk (``cache=True``): in ``NUMBA_CACHE_DIR`` if set, else in
+``__pycache__`` next to this file when that directory is writable (an editable install), else
+in numba's user-wide cache (``~/.cache/numba`` for a read-only site-packages); where no cache
+can be written it compiles in memory on each process's first call (4-17 s measured).
 """
 from __future__ import annotations
 
