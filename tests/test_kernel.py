@@ -133,3 +133,24 @@ def test_response_inputs(monkeypatch, ref):
 
     a, b = _both(monkeypatch, run)
     assert np.array_equal(a, b)
+
+
+def test_fallback_when_numba_cannot_be_imported():
+    # a fresh process in which `import numba` fails: the numpy path, no error, same numbers
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; sys.modules['numba'] = None\n"
+        "import numpy as np, trackmodel as tm\n"
+        "from trackmodel import _kernel\n"
+        "r = tm.simulate(tm.reference_params(), tm.hill(), np.linspace(5, 20, 30), t_end=4.0)\n"
+        "print(_kernel.backend(), repr(float(np.abs(r['y_o_ddot']).max())))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "TRACKMODEL_KERNEL": "numba"})
+    assert out.returncode == 0, out.stderr
+    backend, peak = out.stdout.split()
+    assert backend == "numpy"
+    ref = tm.simulate(tm.reference_params(), tm.hill(), np.linspace(5, 20, 30), t_end=4.0)
+    assert abs(float(peak) - np.abs(ref["y_o_ddot"]).max()) <= RTOL * float(peak)
