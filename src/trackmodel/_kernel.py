@@ -72,6 +72,10 @@ def _build():
                 for r in range(B):
                     j = b0 + r
                     for c in range(c0, c1):
+                        if j >= ntc[c]:
+                            # past this case's own grid (streaming: a chunk's grid is its
+                            # longest case's): nothing of it is used, skip the work
+                            continue
                         w = c if nw > 1 else 0
                         if j > 0:
                             for m in range(nx):

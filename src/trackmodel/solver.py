@@ -1226,7 +1226,7 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         sumsq = {nm: np.zeros(nc_cases) for nm in red.rms}
         Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
         Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
-        Yc = np.empty((nc_cases, B, len(names))) if eng.compiled else None
+        Yc = np.zeros((nc_cases, B, len(names))) if eng.compiled else None
         valid_prev = np.zeros((2, nc_cases), bool)
         nb_prev = 0
         kred = None
@@ -1248,7 +1248,7 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                 Ybuf[:2] = Ybuf[nb_prev:nb_prev + 2]
             Qb = Qbuf[2:2 + nb]
             if eng.compiled:
-                Ycb = Yc if nb == B else np.empty((nc_cases, nb, len(names)))
+                Ycb = Yc if nb == B else np.zeros((nc_cases, nb, len(names)))
                 eng.run(Qb, Ycb, b0, red=kred)
                 Ybuf[2:2 + nb] = np.swapaxes(Ycb, 0, 1)
             else:
