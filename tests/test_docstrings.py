@@ -47,6 +47,7 @@ MODULES = [
     "trackmodel._tools",
     "trackmodel.contact",
     "trackmodel.design",
+    "trackmodel.solver",
 ]
 """Modules whose public functions (``__all__``) must pass :func:`docstring_problems`."""
 

@@ -50,6 +50,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from . import _kernel
 from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -210,7 +211,20 @@ class OutputTable:
 
 
 def broadcast_cases(plist: list, speeds) -> tuple[list, np.ndarray]:
-    """Broadcast parameter sets against speeds pairwise (equal lengths or length 1)."""
+    """Broadcast parameter sets against speeds pairwise (equal lengths or length 1).
+
+    Parameters
+    ----------
+    plist : list of VehicleParams
+        Parameter sets (SI units), one per case or a single one for all.
+    speeds : float or array_like (n,)
+        Speeds [m/s] (or NaN for inputs not met at a speed), one per case or a single one.
+
+    Returns
+    -------
+    (list of VehicleParams, ndarray (n,))
+        One parameter set and one speed [m/s] per case.
+    """
     speeds = np.atleast_1d(np.asarray(speeds, float))
     n = max(len(plist), speeds.size)
     if len(plist) not in (1, n) or speeds.size not in (1, n):
@@ -265,7 +279,11 @@ class Response(OutputTable):
     def u(self) -> np.ndarray:
         u = np.empty((self.n_cases, self.t.size, 2 * N_STATIONS))
         for c, (h, s) in enumerate(zip(self._h, self._s)):
-            sl = slice(c * self._chunk, c * self._chunk + h.shape[1])
+            if isinstance(h, _Knots):   # compiled path: evaluated from the knots on demand
+                h, s, _ = h.fill(0, self.t.size)
+                h = np.broadcast_to(h, (self.t.size, s.shape[1], N_STATIONS)) \
+                    if s.shape[1] > h.shape[1] else h
+            sl = slice(c * self._chunk, c * self._chunk + max(h.shape[1], s.shape[1]))
             u[sl, :, 0::2] = np.swapaxes(h, 0, 1)
             u[sl, :, 1::2] = np.swapaxes(s, 0, 1) * self._include_rate[sl, None, None]
         return u
@@ -333,8 +351,11 @@ class Response(OutputTable):
         for b in np.unique(blk):
             m = blk == b
             q[m] = self._q[b][step[m], loc[m]]
-            h[m] = self._h[b][step[m], loc[m]]
-            s[m] = self._s[b][step[m], loc[m]]
+            if isinstance(self._h[b], _Knots):
+                h[m], s[m] = self._h[b].at(loc[m], step[m])
+            else:
+                h[m] = self._h[b][step[m], loc[m]]
+                s[m] = self._s[b][step[m], loc[m]]
         return q, h, s
 
 
@@ -479,6 +500,26 @@ def default_t_end(road: RoadProfile | None, speeds: np.ndarray, L: Sequence[floa
     """A simulation length [s] long enough for every station to cross the road and settle.
 
     ``max(minimum, t0 + (x_end + L_1 - L_5) / V_min + settle)``.
+
+    Parameters
+    ----------
+    road : RoadProfile or None
+        Road height over distance [m]; ``None`` (free response): ``minimum``.
+    speeds : array_like or None
+        Speeds [m/s]; the lowest sets the length.  ``None``: ``minimum``.
+    L : sequence of float
+        Station positions ahead of the centroid [m] (first and last used).
+    t0 : float
+        Time at which station 1 reaches ``x = 0`` of the road [s].
+    settle : float
+        Time simulated after station 5 leaves the road's last knot [s].
+    minimum : float
+        Shortest length returned [s].
+
+    Returns
+    -------
+    float
+        Simulation length [s].
     """
     if road is None or speeds is None:
         return minimum
@@ -655,6 +696,13 @@ def _shared_modal(plist: Sequence[VehicleParams]) -> bool:
     return all(p is p0 or p == p0 for p in plist[1:])
 
 
+_NO_INPUT = np.zeros((1, 1, N_STATIONS))
+_NO_REDUCTION = (np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 1)),
+                 np.zeros((0, 1), np.int64), np.zeros(0, np.int64), np.zeros((0, 1)))
+_NO_KNOTS = (np.zeros((1, N_STATIONS, 1)), np.zeros((N_STATIONS, 1)),
+             np.zeros((1, N_STATIONS, 1), np.int64), np.zeros((1, N_STATIONS), np.int64),
+             np.zeros((1, N_STATIONS), np.int64))
+
 _BLOCK_CASE_STEPS = 8192
 """Case-steps per block of the time loop (a block of modal states, 8192 x 9 x 16 bytes, stays
 in the core's cache while its outputs are formed)."""
@@ -688,6 +736,7 @@ class _Engine:
         if np.any(at0):   # a jump at t = 0: its rate impulse acts on x0
             np.add.at(q, cc[at0], BvE[cc[at0], :, ss[at0]] * jc[at0][:, None])
         h0, s0 = knots.at(np.arange(n), np.zeros(n, int))
+        self.compiled = method == "exact" and _kernel.backend(n * t.size) == "numba"
         if method == "exact":
             # x = x_p + x_h: x_p follows the local linear input (polynomial), x_h decays freely
             # between corners and is kicked at each corner so that x stays continuous.
@@ -699,6 +748,28 @@ class _Engine:
             # kick of a unit slope change and of a unit jump, per (case, mode, station)
             KS = BvE / lam[:, :, None] + md.Ba / (lam * lam)[:, :, None]
             KJ = BvE + md.Ba / lam[:, :, None]
+            # outputs: homogeneous part through the modal output matrix, particular part
+            # through real gains (static gain -C A^-1 B for the heights, its rate counterpart)
+            GA = (md.CV @ (-md.Ba / lam[:, :, None])).real                        # (n, ny, 5)
+            GR = (md.CV @ (-BvE / lam[:, :, None] - md.Ba / (lam * lam)[:, :, None])).real
+        if self.compiled:
+            # the kernel computes the kicks itself, corner by corner in (case, step) order
+            order = np.lexsort((step[inside], ci))
+            self.k_dest = np.zeros(0, int)
+            self.c_step = np.ascontiguousarray(step[inside][order], dtype=np.int64)
+            self.c_st = np.ascontiguousarray(si[order], dtype=np.int64)
+            self.c_ds = np.ascontiguousarray(dc[inside][order], dtype=float)
+            self.c_jump = np.ascontiguousarray(jc[inside][order], dtype=float)
+            self.c_t = np.ascontiguousarray(tc[inside][order], dtype=float)
+            cs_sorted = ci[order]
+            self.c_ptr = np.searchsorted(cs_sorted, np.arange(n)).astype(np.int64)
+            self.c_end = np.searchsorted(cs_sorted, np.arange(n), side="right").astype(np.int64)
+            self.KS = (np.ascontiguousarray(KS.real), np.ascontiguousarray(KS.imag))
+            self.KJ = (np.ascontiguousarray(KJ.real), np.ascontiguousarray(KJ.imag))
+            self.lam_ri = (np.ascontiguousarray(lam.real), np.ascontiguousarray(lam.imag))
+            self.phi_ri = (np.ascontiguousarray(self.phi.real),
+                           np.ascontiguousarray(self.phi.imag))
+        elif method == "exact":
             kick = (dc[inside][:, None] * KS[ci, :, si] + jc[inside][:, None] * KJ[ci, :, si])
             rel = (t[step[inside] + 1] - tc[inside])[:, None]
             kick = kick * np.exp(lam[ci] * rel)
@@ -711,10 +782,6 @@ class _Engine:
                 kick = np.add.reduceat(kick, first, axis=0)
                 key = key[first]
             self.k_dest, self.k_case, self.k_val = key // n, key % n, kick
-            # outputs: homogeneous part through the modal output matrix, particular part
-            # through real gains (static gain -C A^-1 B for the heights, its rate counterpart)
-            GA = (md.CV @ (-md.Ba / lam[:, :, None])).real                        # (n, ny, 5)
-            GR = (md.CV @ (-BvE / lam[:, :, None] - md.Ba / (lam * lam)[:, :, None])).real
         else:
             self.e1 = dt * _phi1(lam * dt)
             self.k_dest = np.zeros(0, int)
@@ -726,6 +793,13 @@ class _Engine:
         W = np.empty((n, 2 * nx, md.CV.shape[1]))
         W[:, 0::2, :] = np.swapaxes(md.CV.real, 1, 2)
         W[:, 1::2, :] = -np.swapaxes(md.CV.imag, 1, 2)
+        if self.compiled:
+            sh = slice(0, 1) if shared else slice(None)
+            self.kW = np.ascontiguousarray(W[sh])
+            self.kGA = np.ascontiguousarray(np.swapaxes(GA[sh], 1, 2))       # (nw, 5, ny)
+            self.kGR = np.ascontiguousarray(np.swapaxes(GR[sh], 1, 2))
+            self.koff = np.ascontiguousarray(md.offset[sh], dtype=float)
+            self.qcur = np.ascontiguousarray(q).view(np.float64).copy()     # (n, 2 nx)
         self.shared = shared
         if shared:
             self.W, self.GA, self.GR = W[0], GA[0].T.copy(), GR[0].T.copy()
@@ -769,6 +843,41 @@ class _Engine:
         for r in range(1, B):
             np.multiply(Q[r - 1], phi, out=tmp)
             np.add(Q[r], tmp, out=Q[r])
+
+    def run(self, Q: np.ndarray, Yc: np.ndarray, b0: int, H: np.ndarray | None = None,
+            S: np.ndarray | None = None, red=None) -> None:
+        """Compiled path: fill ``Q`` (B, n, nx) with the states at grid indices b0..b0+B-1
+        and ``Yc`` (n, B, ny) with the outputs, continuing from the previous call's states
+        (blocks in order from b0 = 0).  The road inputs are evaluated in the kernel from the
+        knots; given ``H``, ``S`` (B, n, 5), they are written there too.  ``red``: running
+        reductions updated in place, ``(k, sign, best_v, best_j, rms_k, sumsq, n_t_case)``
+        (output columns and signs of grid extremes, their best values and indices (m, n),
+        output columns of sums of squares and the sums (r, n), each case's grid length)."""
+        if red is None:
+            if not hasattr(self, "_ntc_all"):
+                self._ntc_all = np.full(self.n, np.iinfo(np.int64).max)
+            red = _NO_REDUCTION[:6] + (self._ntc_all,)
+        kn = self.knots
+        has_input = kn.TK is not None
+        write_hs = H is not None and has_input
+        if not write_hs:
+            H = S = _NO_INPUT
+        if has_input:
+            if not hasattr(self, "kp"):
+                self.kp = np.full((self.n, N_STATIONS), -1, np.int64)
+                self.kTK = np.ascontiguousarray(kn.TK, dtype=float)
+                self.kZK = np.ascontiguousarray(kn.ZK, dtype=float)
+                self.kJK = np.ascontiguousarray(kn.jk, dtype=np.int64)
+                self.kJ1 = np.ascontiguousarray(kn.j1, dtype=np.int64)
+            TK, ZK, JK, J1, kp = self.kTK, self.kZK, self.kJK, self.kJ1, self.kp
+        else:
+            TK, ZK, JK, J1, kp = _NO_KNOTS
+        _kernel.recur_outputs(Q.view(np.float64), Yc, self.qcur, self.phi_ri[0], self.phi_ri[1],
+                              self.c_ptr, self.c_end, self.c_step, self.c_st, self.c_ds,
+                              self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0],
+                              self.KJ[1], self.lam_ri[0], self.lam_ri[1], self.t, int(b0),
+                              self.kW, self.kGA, self.kGR, self.koff, H, S, bool(has_input),
+                              TK, ZK, JK, J1, kp, bool(write_hs), *red)
 
     def outputs(self, Q: np.ndarray, H: np.ndarray, S: np.ndarray, has_input: bool):
         """Outputs (B, n, ny) of a block of states (step-major; may be a transposed view)."""
@@ -1026,19 +1135,27 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
         eng = _Engine(md_all.take(sl), knots, corners, include_rate[sl], t,
                       None if x0 is None else x0[sl], method, _shared_modal(pl))
-        H, S, has = knots.fill(0, n_t)
         Q = np.empty((n_t, len(pl), md_all.lam.shape[1]), complex)
         # blocks of the time loop small enough to stay in cache while their outputs are formed
         B = max(8, _BLOCK_CASE_STEPS // len(pl))
-        for b0 in range(0, n_t, B):
+        if eng.compiled:   # one call: the kernel goes through the cases tile by tile
+            eng.run(Q, Y[sl], 0)
+            B = n_t
+        else:
+            H, S, has = knots.fill(0, n_t)
+        for b0 in range(0, n_t if not eng.compiled else 0, B):
             b1 = min(b0 + B, n_t)
             eng.states(Q[b0:b1], b0, Q[b0 - 1] if b0 else None, H[b0:b1], S[b0:b1],
                        H[b0 - 1] if b0 else None, S[b0 - 1] if b0 else None)
             Y[sl, b0:b1] = np.swapaxes(eng.outputs(Q[b0:b1], H[b0:b1], S[b0:b1], has), 0, 1)
         corners.case = corners.case + s
         Qs.append(Q)
-        Hs.append(np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))))
-        Ss.append(S)
+        if eng.compiled:   # the inputs are evaluated from the knots where needed
+            Hs.append(knots)
+            Ss.append(knots)
+        else:
+            Hs.append(np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))))
+            Ss.append(S)
         crs.append(corners)
     corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
                          for f in ("case", "station", "t", "ds", "jump", "step")))
@@ -1132,8 +1249,20 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         sumsq = {nm: np.zeros(nc_cases) for nm in red.rms}
         Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
         Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
+        Yc = np.zeros((nc_cases, B, len(names))) if eng.compiled else None
         valid_prev = np.zeros((2, nc_cases), bool)
         nb_prev = 0
+        kred = None
+        if eng.compiled:   # grid extremes of the feed-through outputs and RMS in the kernel
+            simple = [(k, sign, e) for k, exact, trackers in trk.values() if not exact
+                      for sign, _, e in trackers]
+            kred = (np.array([k for k, _, _ in simple], np.int64),
+                    np.array([sg for _, sg, _ in simple], float),
+                    np.full((len(simple), nc_cases), -np.inf),
+                    np.zeros((len(simple), nc_cases), np.int64),
+                    np.array([names.index(nm) for nm in red.rms], np.int64),
+                    np.zeros((len(red.rms), nc_cases)),
+                    np.ascontiguousarray(ntc, dtype=np.int64))
         for b0 in range(0, n_t, B):
             b1 = min(b0 + B, n_t)
             nb = b1 - b0
@@ -1141,22 +1270,34 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                 Qbuf[:2] = Qbuf[nb_prev:nb_prev + 2]
                 Ybuf[:2] = Ybuf[nb_prev:nb_prev + 2]
             Qb = Qbuf[2:2 + nb]
-            H, S, has = knots.fill(b0, b1)
-            eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
-            Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
+            if eng.compiled:
+                Ycb = Yc if nb == B else np.zeros((nc_cases, nb, len(names)))
+                eng.run(Qb, Ycb, b0, red=kred)
+                Ybuf[2:2 + nb] = np.swapaxes(Ycb, 0, 1)
+            else:
+                H, S, has = knots.fill(b0, b1)
+                eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
+                Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
             valid = np.arange(b0, b1)[:, None] < ntc[None, :]           # (nb, n)
             vfull = np.concatenate([valid_prev, valid])
             final = b1 == n_t
             for nm, (k, exact, trackers) in trk.items():
+                if kred is not None and not exact:
+                    continue
                 y = Ybuf[:2 + nb, :, k]
                 for sign, _, e in trackers:
                     v = np.where(vfull, y if sign > 0 else -y, -np.inf)
                     e.update(v, b0, Qbuf[:2 + nb], final)
-            for nm in red.rms:
+            for nm in (red.rms if kred is None else ()):
                 y = Ybuf[2:2 + nb, :, names.index(nm)]
                 sumsq[nm] += np.where(valid, y * y, 0.0).sum(axis=0)
             valid_prev = vfull[-2:]
             nb_prev = nb
+        if kred is not None:
+            for i, (_, _, e) in enumerate(simple):
+                e.best_v, e.best_j = kred[2][i].copy(), kred[3][i].copy()
+            for i, nm in enumerate(red.rms):
+                sumsq[nm] = kred[5][i].copy()
         # refine the candidates exactly, as Response.extrema does
         for nm, (k, exact, trackers) in trk.items():
             for sign, label, e in trackers:
