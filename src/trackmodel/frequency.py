@@ -45,6 +45,7 @@ import numpy as np
 import pandas as pd
 
 from . import _kernel, comfort
+from ._tools import first_crossing
 from .constants import MAX_SPEED_MPS
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -524,7 +525,7 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
     Spectral route on an ISO 8608 road.  A geometric sweep of ``n_sweep`` speeds in
     ``[v_min, v_max]`` brackets the first crossing for every parameter set at once; a batched
     Illinois (safeguarded false position) iteration then refines each to ``xtol`` m/s
-    (:func:`trackmodel.validity.first_crossing`).
+    (:func:`trackmodel._tools.first_crossing`).
 
     Parameters
     ----------
@@ -559,8 +560,6 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
         ``speed_mps`` (NaN where not reached by ``v_max``), ``found``, ``below_at_v_min``
         (already over the limit at ``v_min``), ``bracket_lo``, ``bracket_hi`` [m/s].
     """
-    from .validity import first_crossing
-
     plist = _plist(params)
     if not (math.isfinite(limit_w) and limit_w > 0):
         raise ValueError(f"limit_w: got {limit_w!r} W; allowed: finite and > 0")
