@@ -26,8 +26,12 @@ REQUIRE = os.environ.get("CI", "").lower() not in ("", "0", "false", "no") or \
     os.environ.get("TRACKRIDE_REQUIRE_FIGURES") == "1"
 
 
-def check_data_file(dataframe_regression, rel: Path, generated: Path, reference: Path = REF):
-    """Compare one data file of a run tree with its reference (AssertionError on a change)."""
+def check_data_file(dataframe_regression, rel: Path, generated: Path, reference: Path = REF,
+                    regen: bool = False):
+    """Compare one data file of a run tree with its reference (AssertionError on a change).
+
+    With ``regen`` (``--force-regen``) a file whose columns changed is rewritten like any other.
+    """
     ref_path = figdata.reference_path(rel, reference)
     new = figdata.frame_of(generated / rel)
     tol = {}
@@ -35,7 +39,7 @@ def check_data_file(dataframe_regression, rel: Path, generated: Path, reference:
         ref = figdata.read_reference(ref_path)
         tol = figdata.tolerances(ref, Path(rel).name, Path(rel).suffix == ".json")
         have, want = list(new.reset_index().columns), list(ref.columns)
-        if have != want:
+        if have != want and not regen:
             raise AssertionError(f"{rel}: columns changed: {want} -> {have}\n"
                                  + figdata.PLATFORM_HINT)
     try:
@@ -81,7 +85,7 @@ def test_figure_data(rel, dataframe_regression, request):
             pytest.fail(f"{rel}: no longer generated; its reference {ref_path} was removed")
         pytest.fail(f"{rel}: the reference has it but the sweep no longer writes it "
                     "(make regen if intended)")
-    check_data_file(dataframe_regression, rel, GEN)
+    check_data_file(dataframe_regression, rel, GEN, regen=regen)
 
 
 # -- the guard can fail ---------------------------------------------------------------------------
