@@ -332,3 +332,20 @@ def test_figures_link_their_data():
             if "<img" in body and ".csv" not in body:
                 missing.append(f"{page}: a figure without a CSV link")
     assert not missing, "\n".join(missing)
+
+
+def test_no_page_shows_warnings_or_machine_paths():
+    """No rendered page shows a stderr stream (warnings belong to the build's terminal) or an
+    absolute path of the machine that built it (the guide: nothing in a page belongs to another
+    build)."""
+    if not (BOOK / "index.html").is_file():
+        _skip_or_fail(f"the book is not built ({BOOK / 'index.html'} missing): run `make book`")
+    root = str(ROOT)
+    bad = []
+    for page in book_pages():
+        html = (BOOK / page).read_text(encoding="utf-8")
+        if 'class="output stderr' in html:
+            bad.append(f"{page}: shows a stderr output (a warning or progress text)")
+        if root in html:
+            bad.append(f"{page}: shows the absolute path {root}")
+    assert not bad, "\n".join(bad)

@@ -4,6 +4,7 @@ Every expected value is worked by hand in the comment beside it (arithmetic on t
 test), never taken from the code under test.
 """
 import math
+import warnings
 
 import numpy as np
 import pandas as pd
@@ -145,4 +146,6 @@ def test_last_doubling_change():
                          "q5": [1.0, 1.2, 10.0, 10.0], "q95": [3.0, 3.2, 20.0, math.inf]})
     # a: moves 0.2 and 0.2 over a width 3.2 - 1.2 = 2 -> 0.1; b: q5 moves 0, q95 inf - 20 = inf
     # over an infinite width: inf / inf is NaN -> skipped; so the worst is 0.1
-    assert rp.last_doubling_change(conv) == pytest.approx(0.1)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")        # the skipped NaN is no warning in a page
+        assert rp.last_doubling_change(conv) == pytest.approx(0.1)

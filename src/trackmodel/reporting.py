@@ -572,11 +572,12 @@ def last_doubling_change(conv: pd.DataFrame) -> float:
     """
     out = []
     for _, d in conv.groupby("quantity", sort=False):
-        width = d.q95.iloc[-1] - d.q5.iloc[-1]
-        # a NaN change (an end beyond the grid at both sizes) is skipped, as pandas' max does
-        ch = pd.Series([abs(d.q5.iloc[-1] - d.q5.iloc[-2]),
-                        abs(d.q95.iloc[-1] - d.q95.iloc[-2])]).max()
-        with np.errstate(invalid="ignore"):         # inf / inf: an end beyond the grid
+        # an end beyond the grid is inf at both sizes: inf - inf and inf / inf are NaN, and a
+        # NaN change is skipped, as pandas' max does
+        with np.errstate(invalid="ignore"):
+            width = d.q95.iloc[-1] - d.q5.iloc[-1]
+            ch = pd.Series([abs(d.q5.iloc[-1] - d.q5.iloc[-2]),
+                            abs(d.q95.iloc[-1] - d.q95.iloc[-2])]).max()
             out.append(np.float64(ch) / width)
     a = np.asarray(out, float)
     a = a[np.isfinite(a)]
