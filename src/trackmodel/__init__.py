@@ -17,6 +17,8 @@ The solver
 
 - :mod:`trackmodel.solver`    - the exact, batched time response (:func:`simulate`; any
   state-space system: :func:`trackmodel.solver.simulate_ss`)
+- :mod:`trackmodel._kernel`   - the solver's inner loop compiled with numba (the numpy path in
+  :mod:`trackmodel.solver` is the reference; ``TRACKMODEL_KERNEL=numpy`` selects it)
 - :mod:`trackmodel.sweep`, :mod:`trackmodel.parallel` - speed sweeps in bounded memory, run in
   process or on a dask cluster
 
@@ -26,7 +28,9 @@ Metrics and the study pipeline
 - :mod:`trackmodel.pipeline`  - one study case in, response and metrics out
 - :mod:`trackmodel.reporting` - comparison words computed from numbers
 - :mod:`trackmodel.cli`       - the ``trackmodel`` command line
-- :mod:`trackmodel._tools`    - private helpers (atomic file writes)
+- :mod:`trackmodel._tools`    - private helpers shared by the modules: the field validator of the
+  one-line bad-input messages, the first-crossing finders, piecewise-linear evaluation, atomic
+  file writes
 
 Beyond the article
 
