@@ -109,7 +109,10 @@ FITS = resources.files("trackmodel.data").joinpath("fits")
 holds ``set``, ``geometry`` (a key of :data:`GEOMETRIES`), ``sign``, ``dampers`` (a key of
 :data:`DAMPER_LAYOUTS`), ``fitted`` (the quantities fitted) and a table ``[hill]``: the keyword
 arguments of :func:`trackmodel.inputs.hill` for the reading of section 6's hill the set was
-fitted on (the data of the fit, so that no page repeats it by hand)."""
+fitted on (the data of the fit, so that no page repeats it by hand).
+
+:meta hide-value:
+"""
 
 
 def span(p: VehicleParams) -> float:
