@@ -48,6 +48,7 @@ with the pure function :func:`evaluate_chunk`, and runs them with
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
@@ -330,6 +331,21 @@ class DesignMap:
                              "below_at_v_min": self.below_at_v_min.ravel()})
 
 
+
+def _grid_and_road(k_values, D_values, road) -> tuple[np.ndarray, np.ndarray, RoadProfile]:
+    """The checked grid axes [N/m], [N s/m] and the road of a map (a name or a profile)."""
+    k_values = np.atleast_1d(np.asarray(k_values, float))
+    D_values = np.atleast_1d(np.asarray(D_values, float))
+    if k_values.ndim != 1 or not np.all(np.isfinite(k_values) & (k_values > 0)):
+        raise ValueError("k_values: allowed: a 1-D array of finite stiffnesses > 0 N/m")
+    if D_values.ndim != 1 or not np.all(np.isfinite(D_values) & (D_values >= 0)):
+        raise ValueError("D_values: allowed: a 1-D array of finite dampings >= 0 N s/m")
+    if isinstance(road, str):
+        if road not in ("hill", "terrain"):
+            raise ValueError(f"road: got {road!r}; allowed: 'hill', 'terrain' or a RoadProfile")
+        road = hill() if road == "hill" else reference_terrain()
+    return k_values, D_values, road
+
 def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *,
                base: "VehicleParams | str | None" = None, road: "RoadProfile | str" = "hill",
                road_class: "str | float" = "D", limit: float | None = None,
@@ -402,24 +418,13 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
     -------
     DesignMap
     """
-    import time
-
     if quantity not in QUANTITIES:
         raise ValueError(f"quantity: got {quantity!r}; allowed: {', '.join(QUANTITIES)}")
     if k_values is None or D_values is None:
         dk, dD = default_grid()
         k_values = dk if k_values is None else k_values
         D_values = dD if D_values is None else D_values
-    k_values = np.atleast_1d(np.asarray(k_values, float))
-    D_values = np.atleast_1d(np.asarray(D_values, float))
-    if k_values.ndim != 1 or not np.all(np.isfinite(k_values) & (k_values > 0)):
-        raise ValueError("k_values: allowed: a 1-D array of finite stiffnesses > 0 N/m")
-    if D_values.ndim != 1 or not np.all(np.isfinite(D_values) & (D_values >= 0)):
-        raise ValueError("D_values: allowed: a 1-D array of finite dampings >= 0 N s/m")
-    if isinstance(road, str):
-        if road not in ("hill", "terrain"):
-            raise ValueError(f"road: got {road!r}; allowed: 'hill', 'terrain' or a RoadProfile")
-        road = hill() if road == "hill" else reference_terrain()
+    k_values, D_values, road = _grid_and_road(k_values, D_values, road)
     if limit is None:
         limit = CRITICAL_LIMIT_MPS2 if quantity == "critical_speed" else RIDE_LIMIT_W
     if not (math.isfinite(limit) and limit > 0):
@@ -577,18 +582,7 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
     DesignMap
         With ``settings['model'] = 'unilateral'``.
     """
-    import time
-
-    k_values = np.atleast_1d(np.asarray(k_values, float))
-    D_values = np.atleast_1d(np.asarray(D_values, float))
-    if k_values.ndim != 1 or not np.all(np.isfinite(k_values) & (k_values > 0)):
-        raise ValueError("k_values: allowed: a 1-D array of finite stiffnesses > 0 N/m")
-    if D_values.ndim != 1 or not np.all(np.isfinite(D_values) & (D_values >= 0)):
-        raise ValueError("D_values: allowed: a 1-D array of finite dampings >= 0 N s/m")
-    if isinstance(road, str):
-        if road not in ("hill", "terrain"):
-            raise ValueError(f"road: got {road!r}; allowed: 'hill', 'terrain' or a RoadProfile")
-        road = hill() if road == "hill" else reference_terrain()
+    k_values, D_values, road = _grid_and_road(k_values, D_values, road)
     limit = CRITICAL_LIMIT_MPS2 if limit is None else float(limit)
     if not (math.isfinite(limit) and limit > 0):
         raise ValueError(f"limit: got {limit!r}; allowed: finite and > 0")
