@@ -30,6 +30,9 @@ def test_pct_diff_and_words():
     assert math.isnan(rp.pct_diff(1.0, 0.0)) and math.isnan(rp.pct_diff(None, 1.0))
     assert rp.within_text([-5.2, 3.1]) == "within 6 %"             # 5.2 rounded up
     assert rp.pct_range([-5.2, 3.1]) == "-5.2 to +3.1 %"
+    # a difference that rounds to zero has no sign: "+0.0", never "-0.0"
+    assert rp.pct_range([-0.04, -0.01]) == "+0.0 %"
+    assert rp.pct_range([-0.04, 0.3]) == "+0.0 to +0.3 %"
     assert rp.holds_word(True) == "holds" and rp.holds_word(False) == "does **not** hold"
 
 

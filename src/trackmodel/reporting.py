@@ -99,8 +99,9 @@ def pct_range(values_pct: Iterable[float], digits: int = 1) -> str:
     a = _finite(values_pct)
     if not a.size:
         return "no comparable values"
-    lo, hi = a.min(), a.max()
-    if round(lo, digits) == round(hi, digits):
+    # rounded first, then + 0.0: a value that rounds to zero prints "+0.0", never "-0.0"
+    lo, hi = (round(float(x), digits) + 0.0 for x in (a.min(), a.max()))
+    if lo == hi:
         return f"{lo:+.{digits}f} %"
     return f"{lo:+.{digits}f} to {hi:+.{digits}f} %"
 
