@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from .._tools import first_crossing_sampled
+
 __all__ = [
     "PeakTable", "TABLE1", "TABLE2", "TABLE2_TEXT_SPEEDS_KMH", "TABLE3", "TABLE3_DIFF_PRINTED",
     "HILL_TEXT", "LIMITS_G", "CRITICAL_SPEED_CLAIMS", "SPEED_LABELS", "NAME_SPELLINGS", "MPH",
@@ -208,13 +210,7 @@ def table_critical_speed(limit_mps2: float, table: PeakTable = TABLE1,
     v = np.asarray(table.speeds_kmh, float)
     a = {"peak": table.peak_abs, "min": np.abs(table.accel_min),
          "max": np.abs(table.accel_max)}[column]
-    over = np.nonzero(a >= limit_mps2)[0]
-    if over.size == 0:
-        return math.nan
-    i = int(over[0])
-    if i == 0:
-        return float(v[0])
-    return float(v[i - 1] + (limit_mps2 - a[i - 1]) * (v[i] - v[i - 1]) / (a[i] - a[i - 1]))
+    return first_crossing_sampled(v, a, limit_mps2)
 
 
 def table3_differences(relative_to: str = "tosan") -> dict[tuple[str, str], float]:
