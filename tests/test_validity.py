@@ -89,6 +89,33 @@ def test_bump_stop_speed_for_a_travel_set_to_a_known_deflection():
     assert abs(m["travel_margin_m"][0]) < 1e-4
 
 
+def test_travel_comes_from_each_sets_own_bump_stop_per_station():
+    # a set whose station 3 has a travel equal to its own largest deflection at 30 km/h, the
+    # others 1 m: the bump-stop criterion must find station 3 just at its travel at 30 km/h
+    # (the margins by hand from the simulated deflections), and the lift-off margin must not
+    # depend on the travel at all
+    from dataclasses import replace
+    v0 = 30 / 3.6
+    r = simulate(P, hill(), v0, outputs=va.DEFL_OUTPUTS)
+    dmax = np.array([r[n].max() for n in va.DEFL_OUTPUTS])
+    trav = np.full(5, 1.0)
+    trav[2] = dmax[2]
+    q = replace(P, bump_travel=tuple(trav))
+    np.testing.assert_array_equal(va.station_travel(q), trav)
+    np.testing.assert_array_equal(va.station_travel(q, 0.3), np.full(5, 0.3))   # override
+    np.testing.assert_array_equal(va.station_travel(replace(P, bump_travel=None,
+                                                            bump_stiffness=None)),
+                                  np.full(5, va.BUMP_STOP_TRAVEL_M))            # no stop: default
+    m = va.validity_margins(q, hill(), v0)
+    np.testing.assert_allclose(m["travel_margin_m"], (trav - dmax).min(), atol=1e-12)
+    np.testing.assert_allclose(m["travel_margin_frac"], (1 - dmax / trav).min(), atol=1e-12)
+    assert abs(m["travel_margin_m"][0]) < 1e-12
+    m0 = va.validity_margins(P, hill(), v0)
+    np.testing.assert_array_equal(m["force_margin"], m0["force_margin"])
+    rep = va.check_response(simulate(q, hill(), v0, outputs=va.VALIDITY_OUTPUTS))
+    np.testing.assert_array_equal(rep.travel_m, trav[None, :])
+
+
 def test_a_gentle_road_stays_valid():
     lim = va.validity_limit_speed(P, hill(h=0.002), "either", n_sweep=8)
     assert not lim.found[0] and np.isnan(lim.speed_mps[0])

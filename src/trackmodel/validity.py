@@ -9,8 +9,9 @@ suspension stays linear.  Two checks on any response:
   ``P_tot_*`` outputs), must stay >= 0.  A negative value is a tensile contact force: the real
   wheel would leave the track/ground and the linear model no longer describes it.
 * **Bump stop.**  The suspension deflection ``defl_i`` (compression positive, measured from the
-  static position) must stay below the jounce travel to the bump stop,
-  :data:`BUMP_STOP_TRAVEL_M`; optionally its extension below a rebound travel.
+  static position) must stay below the jounce travel to the bump stop: the parameter set's own
+  ``bump_travel`` (per station; the contact model's bump stop), or :data:`BUMP_STOP_TRAVEL_M`
+  for a set that defines none; optionally its extension below a rebound travel.
 
 Choice of the bump-stop travel
 ------------------------------
@@ -18,7 +19,8 @@ Choice of the bump-stop travel
 article gives no travel and no published FV101/Tosan figure was found; 0.20 m is a round value
 of the order of the dynamic road-wheel travel of light tracked vehicles, and with the reference
 set's static sag (about 0.07 m) it puts the bump stop 0.27 m above the unloaded position.  It is
-a parameter of every function here (``travel_m``); the lift-off criterion does not depend on it.
+the reference set's ``bump_travel`` too.  Every function here takes the travel from the parameter
+set unless ``travel_m`` overrides it for all stations; the lift-off criterion does not depend on it.
 
 Speed limits of validity
 ------------------------
@@ -46,7 +48,7 @@ from .model import static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
 from .solver import broadcast_cases, simulate
 
-__all__ = ["BUMP_STOP_TRAVEL_M", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
+__all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
            "ValidityReport", "check_response", "first_crossing", "simulate_reduce",
            "validity_margins", "LimitSpeed", "validity_limit_speed", "CRITERIA"]
 
@@ -61,6 +63,29 @@ CRITERIA = ("lift_off", "bump_stop", "either")
 
 def _check_travel(travel_m: float, name: str = "travel_m") -> float:
     return check_number(travel_m, name, lo=0.0, unit="m")
+
+
+def station_travel(params: VehicleParams, travel_m: float | None = None) -> np.ndarray:
+    """Jounce travel to the bump stop per station [m], shape (5,).
+
+    Parameters
+    ----------
+    params : VehicleParams
+        Its ``bump_travel`` (the contact model's bump stop) is used where it is set.
+    travel_m : float, optional
+        One travel for every station [m] (> 0), overriding the set's; if None, the set's
+        ``bump_travel``, or :data:`BUMP_STOP_TRAVEL_M` for a set without a bump stop.
+
+    Returns
+    -------
+    ndarray (5,)
+        Travel of stations 1-5 [m].
+    """
+    if travel_m is not None:
+        return np.full(N_STATIONS, _check_travel(travel_m))
+    if params.has_bump_stop:
+        return np.asarray(params.bump_travel, float)
+    return np.full(N_STATIONS, BUMP_STOP_TRAVEL_M)
 
 
 @dataclass
@@ -79,6 +104,8 @@ class ValidityReport:
         Largest compression and largest extension (negative) of each suspension [m].
     bump_stop : (n_cases, 5) bool
         Compression beyond ``travel_m`` (or extension beyond ``rebound_m`` if given).
+    travel_m : (n_cases, 5)
+        The jounce travel checked, per case and station [m].
     t_bump_stop : (n_cases,)
         First time of a travel violation [s] (NaN if never).
     invalid : (n_cases, n_t) bool
@@ -97,7 +124,7 @@ class ValidityReport:
     bump_stop: np.ndarray
     t_bump_stop: np.ndarray
     invalid: np.ndarray = field(repr=False)
-    travel_m: float = BUMP_STOP_TRAVEL_M
+    travel_m: np.ndarray | None = None
     rebound_m: float | None = None
 
     @property
@@ -119,7 +146,7 @@ def _first_time(t: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return np.where(anym, t[first], np.nan)
 
 
-def check_response(resp, travel_m: float = BUMP_STOP_TRAVEL_M,
+def check_response(resp, travel_m: float | None = None,
                    rebound_m: float | None = None) -> ValidityReport:
     """Check lift-off and bump-stop travel on a :class:`~trackmodel.solver.Response`.
 
@@ -127,9 +154,9 @@ def check_response(resp, travel_m: float = BUMP_STOP_TRAVEL_M,
     ----------
     resp : Response
         Must hold the outputs :data:`VALIDITY_OUTPUTS` (``P_tot_i``, ``defl_i``).
-    travel_m : float
-        Jounce travel to the bump stop from the static position [m] (default
-        :data:`BUMP_STOP_TRAVEL_M`, an assumption).
+    travel_m : float, optional
+        Jounce travel to the bump stop from the static position [m], for every station; if
+        None (default) each case's parameter set gives it (:func:`station_travel`).
     rebound_m : float, optional
         Extension travel from the static position [m]; not checked if None.
 
@@ -137,7 +164,7 @@ def check_response(resp, travel_m: float = BUMP_STOP_TRAVEL_M,
     -------
     ValidityReport
     """
-    travel = _check_travel(travel_m)
+    travel = np.array([station_travel(p, travel_m) for p in resp.params])   # (n_cases, 5)
     rebound = None if rebound_m is None else _check_travel(rebound_m, "rebound_m")
     P = _stack(resp, FORCE_OUTPUTS)
     d = _stack(resp, DEFL_OUTPUTS)
@@ -145,7 +172,7 @@ def check_response(resp, travel_m: float = BUMP_STOP_TRAVEL_M,
     jmin = np.argmin(P, axis=-1)
     minP = np.take_along_axis(P, jmin[..., None], -1)[..., 0]
     tens = P < 0
-    over = d > travel
+    over = d > travel[:, :, None]
     if rebound is not None:
         over = over | (d < -rebound)
     return ValidityReport(
@@ -241,7 +268,7 @@ def _plist(params) -> list[VehicleParams]:
 
 
 def validity_margins(params, road: RoadProfile, speeds_mps,
-                     travel_m: float = BUMP_STOP_TRAVEL_M, rebound_m: float | None = None,
+                     travel_m: float | None = None, rebound_m: float | None = None,
                      dt: float = 1e-3, settle: float = 1.5) -> dict:
     """Lift-off and travel margins for pairs (params, speed), broadcast (equal lengths or 1).
 
@@ -253,8 +280,9 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
         Road height over distance [m].
     speeds_mps : float or array_like
         Speed(s) [m/s], finite and > 0.
-    travel_m : float
-        Jounce travel to the bump stop [m] (default :data:`BUMP_STOP_TRAVEL_M`).
+    travel_m : float, optional
+        Jounce travel to the bump stop [m] for every station; if None (default), each set's
+        own (:func:`station_travel`).
     rebound_m : float, optional
         Extension travel from the static position [m]; not checked if None.
     dt : float
@@ -267,31 +295,38 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
     dict of arrays (n,)
         ``force_margin`` = min over stations and time of ``P_tot_i / static load share_i``
         (< 0: lift-off; 1 would mean no dynamic unloading); ``min_force_N`` [N];
-        ``travel_margin_m`` = ``travel_m - max defl`` (and ``rebound_m + min defl`` if given;
-        the smaller) [m] (< 0: bump stop); ``max_defl_m`` [m].
+        ``travel_margin_m`` = min over stations of ``travel_i - max defl_i`` (and
+        ``rebound_m + min defl`` if given; the smaller) [m] (< 0: bump stop);
+        ``travel_margin_frac`` the same with each station's margin divided by its travel [-];
+        ``max_defl_m`` [m].
     """
-    travel = _check_travel(travel_m)
     rebound = None if rebound_m is None else _check_travel(rebound_m, "rebound_m")
     plist = _plist(params)
     plist, V = broadcast_cases(plist, speeds_mps)
     if not np.all(np.isfinite(V) & (V > 0)):
         raise ValueError("speeds_mps: allowed: finite speeds > 0 m/s")
+    travel = np.array([station_travel(p, travel_m) for p in plist])          # (n, 5)
+
     def reducer(resp):
         P = _stack(resp, FORCE_OUTPUTS)
         d = _stack(resp, DEFL_OUTPUTS)
         static = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
         return np.concatenate([P.min(axis=-1),                                   # 0:5
                                (P / static[:, :, None]).min(axis=(1, 2))[:, None],  # 5
-                               d.max(axis=(1, 2))[:, None], d.min(axis=(1, 2))[:, None]],
+                               d.max(axis=-1), d.min(axis=(1, 2))[:, None]],      # 6:11, 11
                               axis=1)
 
     r = simulate_reduce(plist, road, V, reducer, VALIDITY_OUTPUTS, settle=settle, dt=dt)
-    minF, fm, dmax, dmin = r[:, :N_STATIONS], r[:, 5], r[:, 6], r[:, 7]
-    tm = travel - dmax
+    ns = N_STATIONS
+    minF, fm, dmax_st, dmin = r[:, :ns], r[:, ns], r[:, ns + 1:2 * ns + 1], r[:, 2 * ns + 1]
+    tm = (travel - dmax_st).min(axis=1)
+    tf = (1.0 - dmax_st / travel).min(axis=1)
     if rebound is not None:
         tm = np.minimum(tm, rebound + dmin)
+        tf = np.minimum(tf, 1.0 + dmin / rebound)
     return {"force_margin": fm, "min_force_N": minF.min(axis=1), "min_force_station_N": minF,
-            "travel_margin_m": tm, "max_defl_m": dmax, "min_defl_m": dmin, "speed_mps": V}
+            "travel_margin_m": tm, "travel_margin_frac": tf, "max_defl_m": dmax_st.max(axis=1),
+            "min_defl_m": dmin, "speed_mps": V}
 
 
 @dataclass
@@ -312,7 +347,7 @@ class LimitSpeed:
     bracket_hi: np.ndarray
     sweep_v: np.ndarray
     sweep_margin: np.ndarray
-    travel_m: float
+    travel_m: np.ndarray
 
     @property
     def speed_kmh(self) -> np.ndarray:
@@ -320,7 +355,7 @@ class LimitSpeed:
 
 
 def validity_limit_speed(params, road: RoadProfile, criterion: str = "lift_off",
-                         travel_m: float = BUMP_STOP_TRAVEL_M, rebound_m: float | None = None,
+                         travel_m: float | None = None, rebound_m: float | None = None,
                          v_min: float = 0.5 / 3.6, v_max: float = 100.0 / 3.6,
                          n_sweep: int = 40, xtol: float = 1e-3, dt: float = 1e-3,
                          settle: float = 1.5) -> LimitSpeed:
@@ -354,14 +389,14 @@ def validity_limit_speed(params, road: RoadProfile, criterion: str = "lift_off",
     """
     check_choice(criterion, "criterion", CRITERIA)
     plist = _plist(params)
-    travel = _check_travel(travel_m)
+    travel = np.array([station_travel(p, travel_m) for p in plist])          # (n_sets, 5)
 
     def g(idx, v):
-        m = validity_margins([plist[i] for i in idx], road, v, travel, rebound_m, dt, settle)
+        m = validity_margins([plist[i] for i in idx], road, v, travel_m, rebound_m, dt, settle)
         # g >= 0 where the criterion fails; the force margin is normalised by the static load,
-        # the travel margin by the travel, so 'either' compares like with like
+        # each station's travel margin by its travel, so 'either' compares like with like
         fl = -m["force_margin"]
-        bs = -m["travel_margin_m"] / travel
+        bs = -m["travel_margin_frac"]
         return {"lift_off": fl, "bump_stop": bs, "either": np.maximum(fl, bs)}[criterion]
 
     r = first_crossing(g, len(plist), v_min, v_max, n_sweep=n_sweep, xtol=xtol)
