@@ -236,3 +236,123 @@ def test_cli_contact_model(tmp_path, capsys):
                          outputs=["y_o_ddot"]).y[0, :, 0]
     assert row["hull_accel_max_v25"] == pytest.approx(y.max(), rel=1e-9)
     assert row["hull_accel_min_v25"] == pytest.approx(y.min(), rel=1e-9)
+
+
+# -- the bracketed critical-speed search of a non-linear model ------------------------------
+class _Scaled:
+    """A stand-in model whose peaks are the linear model's times a factor (times ``low_boost``
+    below 12 km/h): its critical speeds are the linear model's at the limit divided by the
+    factor, a closed-form relation to check the bracketed search and its fallback."""
+
+    computes = ("peaks", "critical")
+
+    def __init__(self, factor, low_boost=1.0):
+        self.factor, self.low_boost = factor, low_boost
+
+    def hull_peaks(self, plist, road, speeds, s):
+        r = uq.LinearModel().hull_peaks(plist, road, speeds, s)
+        f = self.factor * np.where(np.asarray(speeds) < 12 / 3.6, self.low_boost, 1.0)
+        return r * f[:, None]
+
+
+@pytest.mark.parametrize("factor, bracketed", [(1.0005, True), (0.9, False), (1.3, False)])
+def test_bracketed_search_matches_the_full_search(priors, monkeypatch, factor, bracketed):
+    """A model 0.05 % above the linear one is found inside the bracket around the linear
+    speed (where the linear model reaches the limit on the grid); one 10 % below or 30 % above
+    it is not (its speeds are km/h away) and falls back to the full search (the whole grid
+    at once where the linear model never reaches the limit on it); all agree with the linear model's full search at the limit divided by
+    the factor (peak_model(v) = factor peak_linear(v) reaches L where peak_linear reaches
+    L / factor), to the search tolerance."""
+    monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(factor))
+    vals = priors.sample(3, np.random.default_rng(4))
+    s = uq.UQSettings(model="scaled", xtol_kmh=0.25, gtol=2e-3)
+    diag = {}
+    got = uq.evaluate(vals, priors, s, chunk_size=3, diagnostics=diag)
+    lin = uq.UQSettings(limits_g=tuple(g / factor for g in s.limits_g), xtol_kmh=0.01,
+                        gtol=1e-5)
+    want = uq.evaluate(vals, priors, lin, chunk_size=3)
+    want_keys = [k for k in want if k.startswith("critical_speed_")]   # in limit order
+    vlin = uq.linear_critical_speeds(priors.to_params(vals), s)
+    assert np.isfinite(vlin).sum() >= 4             # most draws reach both limits on the grid
+    for j, (lg, wk) in enumerate(zip(s.limits_g, want_keys)):
+        tag = f"{lg:g}".replace(".", "p")
+        # a draw whose linear speed is off the grid (NaN) has no bracket: full search
+        assert diag[f"critical_bracketed_{tag}g"].tolist() == (
+            np.isfinite(vlin[j]) & bracketed).tolist()
+        np.testing.assert_allclose(got[f"critical_speed_{tag}g_kmh"], want[wk], atol=0.25)
+
+
+def test_bracketed_search_keeps_the_first_crossing(priors, monkeypatch):
+    """A model whose 10 km/h peak is 5x the linear one reaches 3.2 g already at 10 km/h (the
+    grid's lowest speed), far below the bracket around the linear speed, which holds there:
+    the Table 1 speed below the bracket sends it to the full search, which reports 10 km/h."""
+    monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(1.0005, low_boost=5.0))
+    vals = priors.sample(2, np.random.default_rng(4))
+    s = uq.UQSettings(model="scaled", xtol_kmh=0.25, gtol=2e-3)
+    diag = {}
+    got = uq.evaluate(vals, priors, s, chunk_size=1, diagnostics=diag)
+    pk10 = np.maximum(np.abs(got["hull_accel_min_v10"]), got["hull_accel_max_v10"]) / 9.80665
+    assert np.all(pk10 > 4.0)                       # both limits reached at 10 km/h
+    np.testing.assert_array_equal(got["critical_speed_3p2g_kmh"], 10.0)
+    np.testing.assert_array_equal(got["critical_speed_4g_kmh"], 10.0)
+    assert not diag["critical_bracketed_3p2g"].any()
+
+
+def _cheap_contact_settings():
+    # two Table 1 speeds keep the test short (each contact case costs about a second)
+    return uq.UQSettings(model="unilateral", speeds_kmh=(10.0, 25.0), xtol_kmh=0.25,
+                         gtol=2e-3)
+
+
+@pytest.fixture(scope="module")
+def contact_mc(priors):
+    return uq.monte_carlo(2, 31, priors, _cheap_contact_settings(), chunk_size=1)
+
+
+def test_contact_monte_carlo_reproducible_any_chunking_and_workers(priors, contact_mc):
+    """Same seed, same numbers, bit for bit: in one chunk of two draws, and one draw per
+    chunk on a two-worker dask LocalCluster (each draw's contact runs and its linear bracket
+    depend on that draw only)."""
+    s = _cheap_contact_settings()
+    b = uq.monte_carlo(2, 31, priors, s, chunk_size=2)
+    c = uq.monte_carlo(2, 31, priors, s, chunk_size=1, map_fn=uq.chunk_map(2))
+    for other in (b, c):
+        np.testing.assert_array_equal(other.values, contact_mc.values)
+        assert other.results.keys() == contact_mc.results.keys()
+        for k in contact_mc.results:
+            np.testing.assert_array_equal(other.results[k], contact_mc.results[k], err_msg=k)
+        for k in contact_mc.diagnostics:
+            np.testing.assert_array_equal(other.diagnostics[k], contact_mc.diagnostics[k])
+
+
+def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
+    """Independent path: the draw's parameter set rebuilt from its samples row
+    (params_from_row), run alone through contact.simulate_contact.  Its 25 km/h extrema on
+    the 1 ms grid are the study's; its 3.2 g critical speed, found by Brent's method on the
+    grid peak of separate runs (to 1e-3 km/h), is the study's to the study's tolerance
+    (0.25 km/h), and the grid peak stays below 3.2 g at 10 km/h and 1 km/h below the
+    crossing (the crossing is the first one)."""
+    from scipy.optimize import brentq
+
+    from trackmodel.contact import simulate_contact
+
+    row = contact_mc.frame().iloc[1]
+    p = uq.params_from_row(row)
+    lim = 3.2 * 9.80665
+
+    def peak(v_kmh):
+        y = simulate_contact(p, hill(), [v_kmh / 3.6], outputs=["y_o_ddot"]).y[0, :, 0]
+        return y.min(), y.max()
+
+    lo, hi = peak(25.0)
+    assert row["hull_accel_min_v25"] == pytest.approx(lo, rel=1e-9)
+    assert row["hull_accel_max_v25"] == pytest.approx(hi, rel=1e-9)
+    got = row["critical_speed_3p2g_kmh"]
+    assert contact_mc.diagnostics["critical_bracketed_3p2g"][1]
+
+    def g(v):
+        return max(-peak(v)[0], peak(v)[1]) - lim
+
+    assert g(10.0) < 0 and g(got - 1.0) < 0 and g(got + 1.0) > 0
+    want = brentq(g, got - 1.0, got + 1.0, xtol=1e-3)
+    assert got == pytest.approx(want, abs=0.25)

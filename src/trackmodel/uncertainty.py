@@ -82,7 +82,7 @@ __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", 
            "sobol_indices", "quantile_table", "convergence", "reference_values",
            "param_columns", "params_from_row", "quantity_names", "QUANTITY_LABELS",
            "sample_frame", "MCResult", "SobolResult", "salib_problem", "chunk_map",
-           "paired_changes"]
+           "paired_changes", "linear_critical_speeds"]
 
 _DATA = "trackmodel.data.priors"
 DISTRIBUTIONS = ("uniform", "triangular", "loguniform")
@@ -451,7 +451,11 @@ class UQSettings:
     margin for lift-off: 2e-4 is a 0.02 % peak, within about 0.05 km/h of the scalar routines
     where the peak rises slowly with speed); ``ride_class``,
     ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`;
-    ``contact_dt`` [s]: the output step of the contact model's exact solution.
+    ``contact_dt`` [s]: the output step of the contact model's exact solution;
+    ``bracket_kmh`` [km/h]: for a model other than the linear one, each draw's critical speed
+    is first searched in ``[v_lin - bracket_kmh, v_lin + bracket_kmh]`` around the linear
+    model's critical speed ``v_lin`` of the same draw (None: the full grid search only; see
+    :func:`evaluate_chunk`).
     """
 
     road: RoadProfile = field(default_factory=hill)
@@ -472,6 +476,7 @@ class UQSettings:
     model: str = "linear"
     n_candidates: int = 2
     contact_dt: float = 1e-3
+    bracket_kmh: float | None = 0.125
 
     @property
     def names(self) -> list[str]:
@@ -655,15 +660,115 @@ class SampleChunk:
     settings: UQSettings
 
 
-def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
+def _crossings(g, n, grid_kmh, xtol_kmh, gtol, progressive=True):
     """Batched first crossing on a fixed grid [km/h] via _tools.first_crossing (m/s)."""
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
-                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, gtol=gtol)
+                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=progressive,
+                          gtol=gtol)
+
+
+def _vkey(i, v) -> tuple[int, float]:
+    return int(i), round(float(v), 12)
+
+
+class _Peaks:
+    """The extrema (min, max) of ``y_o_ddot`` [m/s^2] of one model per (set, speed) of a chunk,
+    computed on demand and kept: a (set, speed) pair is simulated once whatever asks for it."""
+
+    def __init__(self, model, plist, road, s: UQSettings):
+        self.model, self.plist, self.road, self.s = model, plist, road, s
+        self.rows: dict[tuple[int, float], np.ndarray] = {}
+
+    def fill(self, idx, v) -> None:
+        """Compute the missing pairs ``(plist[idx[j]], v[j] [m/s])`` in one model call."""
+        todo = [k for k in dict.fromkeys(_vkey(i, x) for i, x in zip(idx, v))
+                if k not in self.rows]
+        if todo:
+            r = self.model.hull_peaks([self.plist[i] for i, _ in todo], self.road,
+                                      np.array([x for _, x in todo]), self.s)
+            for k, row in zip(todo, r):
+                self.rows[k] = np.asarray(row, float)
+
+    def extrema(self, idx, v) -> np.ndarray:
+        """(n, 2) min and max [m/s^2] of the pairs (computed if missing)."""
+        self.fill(idx, v)
+        return np.array([self.rows[_vkey(i, x)] for i, x in zip(idx, v)]).reshape(-1, 2)
+
+    def peak(self, idx, v) -> np.ndarray:
+        """(n,) largest ``|y_o_ddot|`` [m/s^2] of the pairs (computed if missing)."""
+        return np.abs(self.extrema(idx, v)).max(axis=1)
+
+
+def _critical_search(pk: _Peaks, problems: np.ndarray, m: int, lims: np.ndarray,
+                     s: UQSettings, xtol_kmh: float, gtol: float,
+                     progressive: bool = True) -> np.ndarray:
+    """The full search (grid ``s.crit_v``, then Illinois) of the critical speeds [m/s] of
+    ``problems`` (problem ``j m + i``: set ``i``, limit ``lims[j]`` [m/s^2]); ``progressive``:
+    one solver call per grid speed, dropping the problems that have crossed (cheap when the
+    crossings are early), otherwise the whole grid in one call per set (when it is likely
+    to be needed)."""
+    problems = np.asarray(problems, int)
+    if problems.size == 0:
+        return np.empty(0)
+
+    def g(idx, v):
+        pr = problems[np.asarray(idx, int)]
+        return np.log(pk.peak(pr % m, v) / lims[pr // m])
+
+    return _crossings(g, problems.size, s.crit_v, xtol_kmh, gtol, progressive)["speed_mps"]
+
+
+def linear_critical_speeds(plist: Sequence[VehicleParams], s: UQSettings) -> np.ndarray:
+    """The linear model's critical speeds [m/s] of each set, one set at a time.
+
+    The starting point of the bracketed search of another model (:func:`evaluate_chunk`).
+    Each set is searched alone (its own solver calls), so its value does not depend on which
+    other sets share its chunk.
+
+    Parameters
+    ----------
+    plist : sequence of VehicleParams, length m
+        Parameter sets (SI units).
+    s : UQSettings
+        The settings; used: ``road``, ``limits_g`` [g], ``crit_v`` [km/h], ``dt``, ``settle``
+        [s], ``n_candidates``, and ``xtol_kmh``, ``gtol`` capped at 0.05 km/h and 2e-4 (the
+        linear search is cheap: its answer is a centre, so it is kept finer than the other
+        model's tolerance).
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(limits_g), m)
+        Row ``j``: the lowest speed at which the exact linear peak ``|hull acceleration|``
+        reaches ``limits_g[j]`` [m/s]; NaN where not reached on the grid, the grid's lowest
+        speed where already reached there.
+    """
+    lims = np.array([lg * G for lg in s.limits_g])
+    out = np.empty((lims.size, len(plist)))
+    lin = MODELS["linear"]
+    for i, p in enumerate(plist):
+        pk = _Peaks(lin, [p], s.road, s)
+        out[:, i] = _critical_search(pk, np.arange(lims.size), 1, lims, s,
+                                     min(s.xtol_kmh, 0.05), min(s.gtol, 2e-4))
+    return out
 
 
 def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     """Every quantity of :func:`quantity_names` for each sample of a chunk (pure function).
+
+    The critical speeds of a model other than the linear one (``settings.bracket_kmh`` not
+    None) are searched first in the bracket ``v_lin +- bracket_kmh`` around the linear model's
+    critical speed of the same draw (:func:`linear_critical_speeds`; the contact model moves
+    it by a few tenths of a per cent on the book's draws): the two bracket ends of each limit
+    go into the same solver call as the Table 1 speeds (one contact run of the set at all
+    those speeds), then false position inside the bracket to ``xtol_kmh`` (none when the
+    bracket is no wider).  The bracket is accepted only if the limit is not reached at its
+    lower end, is reached at its upper end, and is not reached at any Table 1 speed below it
+    (the evidence of the full search, which also evaluates a coarse grid only); a problem
+    whose bracket fails gets the full search (progressive grid ``crit_v``, then false
+    position) of the linear model's method; one whose linear model does not reach the limit
+    on the grid gets the same search with the whole grid in one call (the crossing, if any,
+    is then mostly near the top of the grid).
 
     Parameters
     ----------
@@ -676,7 +781,9 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     dict of arrays (m,)
         Hull acceleration extrema [m/s^2]; critical, lift-off and ride-limited speeds [km/h]
         (NaN where the limit is not reached on the grid; the grid's lowest speed where it is
-        already reached there).
+        already reached there).  With the bracketed search, also ``critical_bracketed_<limit>g``
+        (bool: found inside the bracket; False: by the full search), not a quantity (not in
+        :attr:`UQSettings.names`).
     """
     s = chunk.settings
     model = MODELS[s.model]
@@ -684,37 +791,66 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     m = len(plist)
     road = s.road
     out: dict[str, np.ndarray] = {}
-    # 1. Table 1 peaks: all sets at each article speed
+    pk = _Peaks(model, plist, road, s)
     V = np.asarray(s.speeds_kmh, float) / 3.6
-    pk = model.hull_peaks([p for _ in V for p in plist], road, np.repeat(V, m), s)
-    pk = pk.reshape(V.size, m, 2)
-    cache: dict[tuple[int, float], float] = {}
-    for j, v in enumerate(s.speeds_kmh):
-        out[f"hull_accel_min_v{_vtag(v)}"] = pk[j, :, 0]
-        out[f"hull_accel_max_v{_vtag(v)}"] = pk[j, :, 1]
-        for i in range(m):
-            cache[(i, round(float(v) / 3.6, 12))] = float(np.abs(pk[j, i]).max())
-
-    def peak(idx, v):
-        keys = [(int(i), round(float(x), 12)) for i, x in zip(idx, v)]
-        todo = [k for k in dict.fromkeys(keys) if k not in cache]
-        if todo:
-            r = model.hull_peaks([plist[i] for i, _ in todo], road,
-                                 np.array([x for _, x in todo]), s)
-            for k, row in zip(todo, r):
-                cache[k] = float(np.abs(row).max())
-        return np.array([cache[k] for k in keys])
-
-    # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
-    #    so each grid step and each refinement iteration is one solver batch for all limits;
-    #    the grid peaks are cached, so a speed is simulated once per sample whatever the limits
     lims = np.array([lg * G for lg in s.limits_g])
     n_l = lims.size
-    r = _crossings(lambda idx, v: np.log(peak(np.asarray(idx) % m, v)
-                                         / lims[np.asarray(idx) // m]),
-                   m * n_l, s.crit_v, s.xtol_kmh, s.gtol)
+    idx0 = np.tile(np.arange(m), V.size)
+    v0 = np.repeat(V, m)
+    bracketed = s.model != "linear" and s.bracket_kmh is not None
+    crit = np.full(n_l * m, np.nan)
+    if bracketed:
+        h = float(s.bracket_kmh) / 3.6
+        vlin = linear_critical_speeds(plist, s).ravel()          # problem j m + i
+        v_bot, v_top = s.crit_v[0] / 3.6, s.crit_v[-1] / 3.6
+        tr = np.nonzero(np.isfinite(vlin) & (vlin - h > v_bot) & (vlin + h <= v_top))[0]
+        lo = vlin[tr] - h
+        hi = lo + 2.0 * h
+        # the Table 1 speeds and both ends of every bracket in one call per set
+        pk.fill(np.concatenate([idx0, tr % m, tr % m]), np.concatenate([v0, lo, hi]))
+
+        def gb(idx, u):
+            idx = np.asarray(idx, int)
+            pr = tr[idx]
+            return np.log(pk.peak(pr % m, lo[idx] + (np.asarray(u) - 1.0) * (2.0 * h))
+                          / lims[pr // m])
+
+        held = np.zeros(tr.size, bool)
+        if tr.size:
+            r = first_crossing(gb, tr.size, 1.0, 2.0, n_sweep=2,
+                               xtol=s.xtol_kmh / (2.0 * s.bracket_kmh), spacing="linear",
+                               gtol=s.gtol)
+            held = r["found"] & r["below_at_v_min"]
+            # the limit must not be reached at a Table 1 speed below the bracket either
+            for j, v in enumerate(V):
+                below = v < lo
+                held &= ~(below & (pk.peak(tr % m, np.full(tr.size, v))
+                                   >= lims[tr // m]))
+            crit[tr[held]] = lo[held] + (r["speed_mps"][held] - 1.0) * (2.0 * h)
+        ok = np.zeros(n_l * m, bool)
+        ok[tr[held]] = True
+        # a draw whose linear model does not reach the limit on the grid: the whole grid in
+        # one contact run per set (the contact crossing, if any, is then mostly high up)
+        off = ~ok & ~np.isfinite(vlin)
+        crit[off] = _critical_search(pk, np.nonzero(off)[0], m, lims, s, s.xtol_kmh, s.gtol,
+                                     progressive=False)
+        rest = np.nonzero(~ok & ~off)[0]
+    else:
+        pk.fill(idx0, v0)
+        rest = np.arange(n_l * m)
+    # 1. Table 1 peaks: all sets at each article speed
+    ex = pk.extrema(idx0, v0).reshape(V.size, m, 2)
+    for j, v in enumerate(s.speeds_kmh):
+        out[f"hull_accel_min_v{_vtag(v)}"] = ex[j, :, 0]
+        out[f"hull_accel_max_v{_vtag(v)}"] = ex[j, :, 1]
+    # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
+    #    so each grid step and each refinement iteration is one solver batch for all limits;
+    #    the peaks are kept, so a speed is simulated once per sample whatever the limits
+    crit[rest] = _critical_search(pk, rest, m, lims, s, s.xtol_kmh, s.gtol)
     for j, lg in enumerate(s.limits_g):
-        out[f"critical_speed_{_gtag(lg)}g_kmh"] = r["speed_mps"][j * m:(j + 1) * m] * 3.6
+        out[f"critical_speed_{_gtag(lg)}g_kmh"] = crit[j * m:(j + 1) * m] * 3.6
+        if bracketed:
+            out[f"critical_bracketed_{_gtag(lg)}g"] = ok[j * m:(j + 1) * m]
     names = s.names
     # 3. lift-off speed
     if "lift_off_kmh" in names:
@@ -724,12 +860,13 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     # 4. ride-limited speed
     if "ride_limited_kmh" in names:
         out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6
-    return {k: out[k] for k in s.names}
+    keep = list(names) + [k for k in out if k.startswith("critical_bracketed_")]
+    return {k: out[k] for k in keep}
 
 
 def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = None,
-             chunk_size: int = 100, map_fn: Callable = map, progress: bool = False
-             ) -> dict[str, np.ndarray]:
+             chunk_size: int = 100, map_fn: Callable = map, progress: bool = False,
+             diagnostics: dict | None = None) -> dict[str, np.ndarray]:
     """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order).
 
     Parameters
@@ -749,6 +886,9 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
         ``chunks`` (default the built-in ``map``; e.g. ``ProcessPoolExecutor().map``).
     progress : bool
         Show a progress bar (tqdm, on stdout, one step per chunk; default False).
+    diagnostics : dict, optional
+        If given, filled with the chunks' outputs that are not quantities, in input order
+        (``critical_bracketed_<limit>g`` of :func:`evaluate_chunk`: bool (n,)).
 
     Returns
     -------
@@ -773,6 +913,9 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
         results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stdout,
                        desc=f"{values.shape[0]} samples", mininterval=1.0)
     parts = list(results)
+    if diagnostics is not None:
+        diagnostics.update({k: np.concatenate([p[k] for p in parts]) for k in parts[0]
+                            if k not in s.names})
     return {k: np.concatenate([p[k] for p in parts]) for k in s.names}
 
 
@@ -866,7 +1009,8 @@ def sample_frame(values: np.ndarray, priors: Priors, results: Mapping[str, np.nd
 # -- Monte Carlo and Sobol -----------------------------------------------------------------
 @dataclass
 class MCResult:
-    """A Monte Carlo run: ``values`` (n, d) factor draws, ``results`` quantity -> (n,)."""
+    """A Monte Carlo run: ``values`` (n, d) factor draws, ``results`` quantity -> (n,),
+    ``diagnostics`` how each was found (see :func:`evaluate`'s ``diagnostics``)."""
 
     priors: Priors
     settings: UQSettings
@@ -874,6 +1018,7 @@ class MCResult:
     values: np.ndarray
     results: dict
     elapsed_s: float = math.nan
+    diagnostics: dict = field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -927,8 +1072,9 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
     s = UQSettings() if settings is None else settings
     t0 = time.perf_counter()
     vals = pr.sample(n, np.random.default_rng(seed))
-    res = evaluate(vals, pr, s, **kw)
-    return MCResult(pr, s, int(seed), vals, res, time.perf_counter() - t0)
+    diag: dict = {}
+    res = evaluate(vals, pr, s, diagnostics=diag, **kw)
+    return MCResult(pr, s, int(seed), vals, res, time.perf_counter() - t0, diag)
 
 
 def _quantiles(v: np.ndarray, q) -> list[float]:
@@ -1033,7 +1179,7 @@ def reference_values(priors: Priors | None = None, settings: UQSettings | None =
     pr = load_priors() if priors is None else priors
     s = UQSettings() if settings is None else settings
     r = evaluate_chunk(SampleChunk(pr.reference_values()[None, :], pr, s))
-    return {k: float(v[0]) for k, v in r.items()}
+    return {k: float(r[k][0]) for k in s.names}
 
 
 def salib_problem(priors: Priors) -> dict:
