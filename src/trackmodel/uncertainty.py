@@ -660,12 +660,11 @@ class SampleChunk:
     settings: UQSettings
 
 
-def _crossings(g, n, grid_kmh, xtol_kmh, gtol, progressive=True):
+def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
     """Batched first crossing on a fixed grid [km/h] via _tools.first_crossing (m/s)."""
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
-                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=progressive,
-                          gtol=gtol)
+                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, gtol=gtol)
 
 
 def _vkey(i, v) -> tuple[int, float]:
@@ -701,13 +700,9 @@ class _Peaks:
 
 
 def _critical_search(pk: _Peaks, problems: np.ndarray, m: int, lims: np.ndarray,
-                     s: UQSettings, xtol_kmh: float, gtol: float,
-                     progressive: bool = True) -> np.ndarray:
-    """The full search (grid ``s.crit_v``, then Illinois) of the critical speeds [m/s] of
-    ``problems`` (problem ``j m + i``: set ``i``, limit ``lims[j]`` [m/s^2]); ``progressive``:
-    one solver call per grid speed, dropping the problems that have crossed (cheap when the
-    crossings are early), otherwise the whole grid in one call per set (when it is likely
-    to be needed)."""
+                     s: UQSettings, xtol_kmh: float, gtol: float) -> np.ndarray:
+    """The full search (progressive grid ``s.crit_v``, then Illinois) of the critical speeds
+    [m/s] of ``problems`` (problem ``j m + i``: set ``i``, limit ``lims[j]`` [m/s^2])."""
     problems = np.asarray(problems, int)
     if problems.size == 0:
         return np.empty(0)
@@ -716,7 +711,75 @@ def _critical_search(pk: _Peaks, problems: np.ndarray, m: int, lims: np.ndarray,
         pr = problems[np.asarray(idx, int)]
         return np.log(pk.peak(pr % m, v) / lims[pr // m])
 
-    return _crossings(g, problems.size, s.crit_v, xtol_kmh, gtol, progressive)["speed_mps"]
+    return _crossings(g, problems.size, s.crit_v, xtol_kmh, gtol)["speed_mps"]
+
+
+def _search_from_known(pk: _Peaks, m: int, lims: np.ndarray, grid: np.ndarray,
+                       extra: Mapping[int, Sequence[float]], s: UQSettings) -> np.ndarray:
+    """First crossings [m/s] of problems ``j m + i`` (set ``i``, limit ``lims[j]`` [m/s^2])
+    on the speed grid ``grid`` [m/s] merged with each problem's ``extra`` speeds [m/s], using
+    every peak already known (``pk``) before simulating anything.
+
+    Per problem: ``f`` is the lowest known speed where the limit is reached and ``a`` the
+    highest known speed below it (where it is not); the unknown grid speeds between ``a``
+    and ``f`` are evaluated upwards (one solver call per step for all problems, per set),
+    each replacing ``a`` or ``f``; unknown grid speeds below ``a`` are not evaluated (the
+    known speeds below the crossing are its evidence).  The bracket ``(a, f)`` is then
+    refined by false position (:func:`trackmodel._tools.first_crossing`) to ``s.xtol_kmh``
+    or ``|g| <= s.gtol``.  NaN: not reached on the grid; the grid's lowest speed: reached
+    there.
+    """
+    n = lims.size * m
+    cand = [np.unique(np.concatenate([grid, np.asarray(extra.get(p, ()), float)]))
+            for p in range(n)]
+
+    def g1(p, v):
+        return np.log(pk.peak(np.full(len(v), p % m), v) / lims[p // m])
+
+    a = np.full(n, -np.inf)
+    f = np.full(n, np.inf)
+    known = []
+    for p in range(n):
+        kn = np.array([_vkey(p % m, v) in pk.rows for v in cand[p]])
+        gk = np.full(cand[p].size, np.nan)
+        gk[kn] = g1(p, cand[p][kn])
+        known.append(gk)
+    while True:
+        nxt = np.full(n, np.nan)
+        for p in range(n):
+            c, gk = cand[p], known[p]
+            over = np.nonzero(gk >= 0)[0]
+            f[p] = c[over[0]] if over.size else np.inf
+            under = np.nonzero((gk < 0) & (c < f[p]))[0]
+            a[p] = c[under[-1]] if under.size else -np.inf
+            todo = np.nonzero(np.isnan(gk) & (c > a[p]) & (c < f[p]))[0]
+            if todo.size:
+                nxt[p] = c[todo[0]]
+        act = np.nonzero(np.isfinite(nxt))[0]
+        if act.size == 0:
+            break
+        pk.fill(act % m, nxt[act])                  # one call per set for this step
+        for p in act:
+            known[p][np.searchsorted(cand[p], nxt[p])] = g1(p, nxt[p:p + 1])[0]
+    out = np.full(n, np.nan)
+    bottom = np.isfinite(f) & ~np.isfinite(a)
+    out[bottom] = f[bottom]                          # reached at the lowest grid speed
+    br = np.nonzero(np.isfinite(a) & np.isfinite(f))[0]
+    if br.size:
+        w = f[br] - a[br]
+
+        def gu(idx, u):
+            idx = np.asarray(idx, int)
+            pr = br[idx]
+            v = a[br][idx] + (np.asarray(u) - 1.0) * w[idx]
+            v = np.where(u == 2.0, f[pr], v)        # the bracket's top exactly (its key)
+            return np.log(pk.peak(pr % m, v) / lims[pr // m])
+
+        r = first_crossing(gu, br.size, 1.0, 2.0, n_sweep=2,
+                           xtol=float(np.min(s.xtol_kmh / 3.6 / w)), spacing="linear",
+                           gtol=s.gtol)
+        out[br] = a[br] + (r["speed_mps"] - 1.0) * w
+    return out
 
 
 def linear_critical_speeds(plist: Sequence[VehicleParams], s: UQSettings) -> np.ndarray:
@@ -757,18 +820,20 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     """Every quantity of :func:`quantity_names` for each sample of a chunk (pure function).
 
     The critical speeds of a model other than the linear one (``settings.bracket_kmh`` not
-    None) are searched first in the bracket ``v_lin +- bracket_kmh`` around the linear model's
-    critical speed of the same draw (:func:`linear_critical_speeds`; the contact model moves
-    it by a few tenths of a per cent on the book's draws): the two bracket ends of each limit
-    go into the same solver call as the Table 1 speeds (one contact run of the set at all
-    those speeds), then false position inside the bracket to ``xtol_kmh`` (none when the
-    bracket is no wider).  The bracket is accepted only if the limit is not reached at its
-    lower end, is reached at its upper end, and is not reached at any Table 1 speed below it
-    (the evidence of the full search, which also evaluates a coarse grid only); a problem
-    whose bracket fails gets the full search (progressive grid ``crit_v``, then false
-    position) of the linear model's method; one whose linear model does not reach the limit
-    on the grid gets the same search with the whole grid in one call (the crossing, if any,
-    is then mostly near the top of the grid).
+    None) start from the linear model's critical speed ``v_lin`` of the same draw
+    (:func:`linear_critical_speeds`, milliseconds): the two ends of the bracket
+    ``v_lin +- bracket_kmh`` of each limit go into the same solver call as the Table 1 speeds
+    (one contact run of the set at all those speeds).  Then :func:`_search_from_known`: the
+    lowest known speed that reaches the limit and the highest known one below it that does not
+    bracket the crossing; unknown grid speeds (``crit_v``) between them are run upwards, one
+    call per step, and the bracket is refined by false position to ``xtol_kmh``.  Where the
+    contact model barely moves the linear speed (most draws), the bracket around it holds and
+    nothing more is run; where it moves it further, or the linear model never reaches the limit
+    on the grid, the grid speeds above the highest known speed below the crossing are run.
+    Unknown grid speeds below that speed are not run: the known speeds below the crossing (the
+    Table 1 speeds and the bracket's lower end) are the evidence that it is the first one, as
+    the grid's speeds are for the linear model's search (``crit_v``: a crossing and back between
+    two of them is missed either way).
 
     Parameters
     ----------
@@ -782,8 +847,8 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
         Hull acceleration extrema [m/s^2]; critical, lift-off and ride-limited speeds [km/h]
         (NaN where the limit is not reached on the grid; the grid's lowest speed where it is
         already reached there).  With the bracketed search, also ``critical_bracketed_<limit>g``
-        (bool: found inside the bracket; False: by the full search), not a quantity (not in
-        :attr:`UQSettings.names`).
+        (bool: the bracket around the linear speed held, so no other run was needed), not a
+        quantity (not in :attr:`UQSettings.names`).
     """
     s = chunk.settings
     model = MODELS[s.model]
@@ -805,36 +870,21 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
         v_bot, v_top = s.crit_v[0] / 3.6, s.crit_v[-1] / 3.6
         tr = np.nonzero(np.isfinite(vlin) & (vlin - h > v_bot) & (vlin + h <= v_top))[0]
         lo = vlin[tr] - h
-        hi = lo + 2.0 * h
+        hi = vlin[tr] + h
         # the Table 1 speeds and both ends of every bracket in one call per set
         pk.fill(np.concatenate([idx0, tr % m, tr % m]), np.concatenate([v0, lo, hi]))
-
-        def gb(idx, u):
-            idx = np.asarray(idx, int)
-            pr = tr[idx]
-            return np.log(pk.peak(pr % m, lo[idx] + (np.asarray(u) - 1.0) * (2.0 * h))
-                          / lims[pr // m])
-
-        held = np.zeros(tr.size, bool)
-        if tr.size:
-            r = first_crossing(gb, tr.size, 1.0, 2.0, n_sweep=2,
-                               xtol=s.xtol_kmh / (2.0 * s.bracket_kmh), spacing="linear",
-                               gtol=s.gtol)
-            held = r["found"] & r["below_at_v_min"]
-            # the limit must not be reached at a Table 1 speed below the bracket either
-            for j, v in enumerate(V):
-                below = v < lo
-                held &= ~(below & (pk.peak(tr % m, np.full(tr.size, v))
-                                   >= lims[tr // m]))
-            crit[tr[held]] = lo[held] + (r["speed_mps"][held] - 1.0) * (2.0 * h)
+        extra = {int(p): (float(x), float(y)) for p, x, y in zip(tr, lo, hi)}
+        grid = np.unique(np.concatenate([np.asarray(s.crit_v, float) / 3.6, V]))
+        # which brackets hold: the limit not reached at lo nor at any known speed below it,
+        # reached at hi (read from the peaks already computed, before any other run)
         ok = np.zeros(n_l * m, bool)
-        ok[tr[held]] = True
-        # a draw whose linear model does not reach the limit on the grid: the whole grid in
-        # one contact run per set (the contact crossing, if any, is then mostly high up)
-        off = ~ok & ~np.isfinite(vlin)
-        crit[off] = _critical_search(pk, np.nonzero(off)[0], m, lims, s, s.xtol_kmh, s.gtol,
-                                     progressive=False)
-        rest = np.nonzero(~ok & ~off)[0]
+        for p, x, y in zip(tr, lo, hi):
+            i, lim = p % m, lims[p // m]
+            below = [v for v in V if v < x] + [x]
+            ok[p] = (np.all(pk.peak(np.full(len(below), i), np.array(below)) < lim)
+                     and pk.peak([i], [y])[0] >= lim)
+        crit[:] = _search_from_known(pk, m, lims, grid, extra, s)
+        rest = np.empty(0, int)
     else:
         pk.fill(idx0, v0)
         rest = np.arange(n_l * m)
@@ -846,7 +896,8 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
     #    so each grid step and each refinement iteration is one solver batch for all limits;
     #    the peaks are kept, so a speed is simulated once per sample whatever the limits
-    crit[rest] = _critical_search(pk, rest, m, lims, s, s.xtol_kmh, s.gtol)
+    if rest.size:
+        crit[rest] = _critical_search(pk, rest, m, lims, s, s.xtol_kmh, s.gtol)
     for j, lg in enumerate(s.limits_g):
         out[f"critical_speed_{_gtag(lg)}g_kmh"] = crit[j * m:(j + 1) * m] * 3.6
         if bracketed:
