@@ -259,10 +259,10 @@ class _Scaled:
 def test_bracketed_search_matches_the_full_search(priors, monkeypatch, factor, bracketed):
     """A model 0.05 % above the linear one is found inside the bracket around the linear
     speed (where the linear model reaches the limit on the grid); one 10 % below or 30 % above
-    it is not (its speeds are km/h away) and falls back to the full search (the whole grid
-    at once where the linear model never reaches the limit on it); all agree with the linear model's full search at the limit divided by
-    the factor (peak_model(v) = factor peak_linear(v) reaches L where peak_linear reaches
-    L / factor), to the search tolerance."""
+    it is not (its speeds are km/h away) and gets the grid speeds above the highest known
+    miss; all agree with the linear model's full search at the limit divided by the factor
+    (peak_model(v) = factor peak_linear(v) reaches L where peak_linear reaches L / factor),
+    to the search tolerance."""
     monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(factor))
     vals = priors.sample(3, np.random.default_rng(4))
     s = uq.UQSettings(model="scaled", xtol_kmh=0.25, gtol=2e-3)
