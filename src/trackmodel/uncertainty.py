@@ -57,6 +57,7 @@ import math
 import sys
 import time
 import tomllib
+import dataclasses
 from dataclasses import dataclass, field
 from importlib import resources
 from typing import Callable, Mapping, Sequence
@@ -917,7 +918,8 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
 
 def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = None,
              chunk_size: int = 100, map_fn: Callable = map, progress: bool = False,
-             diagnostics: dict | None = None) -> dict[str, np.ndarray]:
+             diagnostics: dict | None = None, critical_on: int | None = None
+             ) -> dict[str, np.ndarray]:
     """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order).
 
     Parameters
@@ -939,13 +941,19 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
         Show a progress bar (tqdm, on stdout, one step per chunk; default False).
     diagnostics : dict, optional
         If given, filled with the chunks' outputs that are not quantities, in input order
-        (``critical_bracketed_<limit>g`` of :func:`evaluate_chunk`: bool (n,)).
+        (``critical_bracketed_<limit>g`` of :func:`evaluate_chunk`: bool, one per sample
+        that has critical speeds).
+    critical_on : int, optional
+        Compute the critical speeds on the first ``critical_on`` samples only (0 <= .. <= n;
+        default all): a chunk is split at that sample, and the later ones run with
+        ``limits_g=()`` (for a model whose critical speeds cost much more than its peaks).
 
     Returns
     -------
-    dict of str to numpy.ndarray, shape (n,)
+    dict of str to numpy.ndarray
         One entry per quantity of :attr:`UQSettings.names`, as :func:`evaluate_chunk`: hull
-        acceleration extrema [m/s^2], speeds [km/h] (NaN: not reached on the grid).
+        acceleration extrema [m/s^2], speeds [km/h] (NaN: not reached on the grid); shape
+        (n,), or (critical_on,) for the critical speeds.
 
     Raises
     ------
@@ -957,17 +965,26 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
             or chunk_size < 1:
         raise ValueError(f"chunk_size: got {chunk_size!r}; allowed: an integer >= 1")
-    chunks = [SampleChunk(values[a:a + chunk_size], priors, s)
-              for a in range(0, values.shape[0], chunk_size)]
+    n = values.shape[0]
+    cut = n if critical_on is None else int(critical_on)
+    if isinstance(critical_on, bool) or not 0 <= cut <= n:
+        raise ValueError(f"critical_on: got {critical_on!r}; allowed: an integer 0..{n}")
+    s_pk = dataclasses.replace(s, limits_g=())
+    chunks = []
+    for a in range(0, n, chunk_size):
+        b = min(a + chunk_size, n)
+        for lo, hi, st in ((a, min(b, cut), s), (max(a, cut), b, s_pk)):
+            if lo < hi:
+                chunks.append(SampleChunk(values[lo:hi], priors, st))
     results = map_fn(evaluate_chunk, chunks)
     if progress:
         results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stdout,
                        desc=f"{values.shape[0]} samples", mininterval=1.0)
     parts = list(results)
     if diagnostics is not None:
-        diagnostics.update({k: np.concatenate([p[k] for p in parts]) for k in parts[0]
-                            if k not in s.names})
-    return {k: np.concatenate([p[k] for p in parts]) for k in s.names}
+        diagnostics.update({k: np.concatenate([p[k] for p in parts if k in p])
+                            for k in parts[0] if k not in s.names})
+    return {k: np.concatenate([p[k] for p in parts if k in p]) for k in s.names}
 
 
 # -- parameter columns of a sample ---------------------------------------------------------
@@ -1104,13 +1121,14 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
     settings : UQSettings, optional
         What is computed and how (default ``UQSettings()``).
     **kw
-        Passed to :func:`evaluate`: ``chunk_size``, ``map_fn``, ``progress``.
+        Passed to :func:`evaluate`: ``chunk_size``, ``map_fn``, ``progress``,
+        ``critical_on``.
 
     Returns
     -------
     MCResult
-        The draws (n, d) [factor units], the quantities (n,) ([m/s^2], [km/h]), the seed and
-        the wall time [s].
+        The draws (n, d) [factor units], the quantities (n,) ([m/s^2], [km/h]; the critical
+        speeds (critical_on,) if given), the seed and the wall time [s].
 
     Raises
     ------
