@@ -356,3 +356,18 @@ def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
     assert g(10.0) < 0 and g(got - 1.0) < 0 and g(got + 1.0) > 0
     want = brentq(g, got - 1.0, got + 1.0, xtol=1e-3)
     assert got == pytest.approx(want, abs=0.25)
+
+
+def test_critical_on_a_prefix_of_the_draws(priors, monkeypatch):
+    """critical_on=2 of 3 draws: the critical speeds of the first two only, equal to those of
+    the run over all three; the peaks of all three (a draw's chunk is split where needed)."""
+    monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(1.0005))
+    vals = priors.sample(3, np.random.default_rng(4))
+    s = uq.UQSettings(model="scaled", xtol_kmh=0.25, gtol=2e-3)
+    full = uq.evaluate(vals, priors, s, chunk_size=2)
+    part = uq.evaluate(vals, priors, s, chunk_size=2, critical_on=2)
+    for k in full:
+        want = full[k][:2] if k.startswith("critical") else full[k]
+        np.testing.assert_allclose(part[k], want, rtol=1e-12, err_msg=k)
+    with pytest.raises(ValueError, match="critical_on"):
+        uq.evaluate(vals, priors, s, critical_on=4)

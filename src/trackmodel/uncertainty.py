@@ -48,8 +48,13 @@ The quantities are computed through a *model* object named by the ``model`` sett
 may leave the ground, bump stops), which computes the Table 1 peaks and the critical speeds only
 (its ``computes``; :attr:`UQSettings.names` leaves the others out) and costs seconds per draw
 instead of milliseconds (``benchmarks/bench_uncertainty.py`` prints the ratio), so the book runs
-it on the first draws of the same seeded sample (:func:`paired_changes`).  Another model plugs
-in by registering an object with :class:`LinearModel`'s methods.
+it on the first draws of the same seeded sample (:func:`paired_changes`), its critical speeds on
+fewer of them (``critical_on`` of :func:`evaluate`).  Its cost is per simulated case (the
+switches of each run), so a draw is one contact run of its set at the Table 1 speeds and at
+both ends of a bracket around the linear model's critical speeds of the same draw
+(``UQSettings.bracket_kmh``); further runs are needed only where the contact model moves a
+critical speed out of its bracket (:func:`evaluate_chunk`).  Another model plugs in by
+registering an object with :class:`LinearModel`'s methods.
 """
 from __future__ import annotations
 
