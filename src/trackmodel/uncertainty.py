@@ -839,7 +839,9 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     Unknown grid speeds below that speed are not run: the known speeds below the crossing (the
     Table 1 speeds and the bracket's lower end) are the evidence that it is the first one, as
     the grid's speeds are for the linear model's search (``crit_v``: a crossing and back between
-    two of them is missed either way).
+    two of them is missed either way; where the contact peak crosses a limit, falls back and
+    crosses again within a km/h, the two searches can return different crossings, measured:
+    24.8 against 24.1 km/h on one of six draws, ``benchmarks/bench_uncertainty.py``).
 
     Parameters
     ----------
