@@ -48,8 +48,13 @@ The quantities are computed through a *model* object named by the ``model`` sett
 may leave the ground, bump stops), which computes the Table 1 peaks and the critical speeds only
 (its ``computes``; :attr:`UQSettings.names` leaves the others out) and costs seconds per draw
 instead of milliseconds (``benchmarks/bench_uncertainty.py`` prints the ratio), so the book runs
-it on the first draws of the same seeded sample (:func:`paired_changes`).  Another model plugs
-in by registering an object with :class:`LinearModel`'s methods.
+it on the first draws of the same seeded sample (:func:`paired_changes`), its critical speeds on
+fewer of them (``critical_on`` of :func:`evaluate`).  Its cost is per simulated case (the
+switches of each run), so a draw is one contact run of its set at the Table 1 speeds and at
+both ends of a bracket around the linear model's critical speeds of the same draw
+(``UQSettings.bracket_kmh``); further runs are needed only where the contact model moves a
+critical speed out of its bracket (:func:`evaluate_chunk`).  Another model plugs in by
+registering an object with :class:`LinearModel`'s methods.
 """
 from __future__ import annotations
 
@@ -57,6 +62,7 @@ import math
 import sys
 import time
 import tomllib
+import dataclasses
 from dataclasses import dataclass, field
 from importlib import resources
 from typing import Callable, Mapping, Sequence
@@ -82,7 +88,7 @@ __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", 
            "sobol_indices", "quantile_table", "convergence", "reference_values",
            "param_columns", "params_from_row", "quantity_names", "QUANTITY_LABELS",
            "sample_frame", "MCResult", "SobolResult", "salib_problem", "chunk_map",
-           "paired_changes"]
+           "paired_changes", "linear_critical_speeds"]
 
 _DATA = "trackmodel.data.priors"
 DISTRIBUTIONS = ("uniform", "triangular", "loguniform")
@@ -451,7 +457,11 @@ class UQSettings:
     margin for lift-off: 2e-4 is a 0.02 % peak, within about 0.05 km/h of the scalar routines
     where the peak rises slowly with speed); ``ride_class``,
     ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`;
-    ``contact_dt`` [s]: the output step of the contact model's exact solution.
+    ``contact_dt`` [s]: the output step of the contact model's exact solution;
+    ``bracket_kmh`` [km/h]: for a model other than the linear one, each draw's critical speed
+    is first searched in ``[v_lin - bracket_kmh, v_lin + bracket_kmh]`` around the linear
+    model's critical speed ``v_lin`` of the same draw (None: the full grid search only; see
+    :func:`evaluate_chunk`).
     """
 
     road: RoadProfile = field(default_factory=hill)
@@ -472,6 +482,7 @@ class UQSettings:
     model: str = "linear"
     n_candidates: int = 2
     contact_dt: float = 1e-3
+    bracket_kmh: float | None = 0.125
 
     @property
     def names(self) -> list[str]:
@@ -662,8 +673,175 @@ def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
                           xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, gtol=gtol)
 
 
+def _vkey(i, v) -> tuple[int, float]:
+    return int(i), round(float(v), 12)
+
+
+class _Peaks:
+    """The extrema (min, max) of ``y_o_ddot`` [m/s^2] of one model per (set, speed) of a chunk,
+    computed on demand and kept: a (set, speed) pair is simulated once whatever asks for it."""
+
+    def __init__(self, model, plist, road, s: UQSettings):
+        self.model, self.plist, self.road, self.s = model, plist, road, s
+        self.rows: dict[tuple[int, float], np.ndarray] = {}
+
+    def fill(self, idx, v) -> None:
+        """Compute the missing pairs ``(plist[idx[j]], v[j] [m/s])`` in one model call."""
+        todo = [k for k in dict.fromkeys(_vkey(i, x) for i, x in zip(idx, v))
+                if k not in self.rows]
+        if todo:
+            r = self.model.hull_peaks([self.plist[i] for i, _ in todo], self.road,
+                                      np.array([x for _, x in todo]), self.s)
+            for k, row in zip(todo, r):
+                self.rows[k] = np.asarray(row, float)
+
+    def extrema(self, idx, v) -> np.ndarray:
+        """(n, 2) min and max [m/s^2] of the pairs (computed if missing)."""
+        self.fill(idx, v)
+        return np.array([self.rows[_vkey(i, x)] for i, x in zip(idx, v)]).reshape(-1, 2)
+
+    def peak(self, idx, v) -> np.ndarray:
+        """(n,) largest ``|y_o_ddot|`` [m/s^2] of the pairs (computed if missing)."""
+        return np.abs(self.extrema(idx, v)).max(axis=1)
+
+
+def _critical_search(pk: _Peaks, problems: np.ndarray, m: int, lims: np.ndarray,
+                     s: UQSettings, xtol_kmh: float, gtol: float) -> np.ndarray:
+    """The full search (progressive grid ``s.crit_v``, then Illinois) of the critical speeds
+    [m/s] of ``problems`` (problem ``j m + i``: set ``i``, limit ``lims[j]`` [m/s^2])."""
+    problems = np.asarray(problems, int)
+    if problems.size == 0:
+        return np.empty(0)
+
+    def g(idx, v):
+        pr = problems[np.asarray(idx, int)]
+        return np.log(pk.peak(pr % m, v) / lims[pr // m])
+
+    return _crossings(g, problems.size, s.crit_v, xtol_kmh, gtol)["speed_mps"]
+
+
+def _search_from_known(pk: _Peaks, m: int, lims: np.ndarray, grid: np.ndarray,
+                       extra: Mapping[int, Sequence[float]], s: UQSettings) -> np.ndarray:
+    """First crossings [m/s] of problems ``j m + i`` (set ``i``, limit ``lims[j]`` [m/s^2])
+    on the speed grid ``grid`` [m/s] merged with each problem's ``extra`` speeds [m/s], using
+    every peak already known (``pk``) before simulating anything.
+
+    Per problem: ``f`` is the lowest known speed where the limit is reached and ``a`` the
+    highest known speed below it (where it is not); the unknown grid speeds between ``a``
+    and ``f`` are evaluated upwards (one solver call per step for all problems, per set),
+    each replacing ``a`` or ``f``; unknown grid speeds below ``a`` are not evaluated (the
+    known speeds below the crossing are its evidence).  The bracket ``(a, f)`` is then
+    refined by false position (:func:`trackmodel._tools.first_crossing`) to ``s.xtol_kmh``
+    or ``|g| <= s.gtol``.  NaN: not reached on the grid; the grid's lowest speed: reached
+    there.
+    """
+    n = lims.size * m
+    cand = [np.unique(np.concatenate([grid, np.asarray(extra.get(p, ()), float)]))
+            for p in range(n)]
+
+    def g1(p, v):
+        return np.log(pk.peak(np.full(len(v), p % m), v) / lims[p // m])
+
+    a = np.full(n, -np.inf)
+    f = np.full(n, np.inf)
+    known = []
+    for p in range(n):
+        kn = np.array([_vkey(p % m, v) in pk.rows for v in cand[p]])
+        gk = np.full(cand[p].size, np.nan)
+        gk[kn] = g1(p, cand[p][kn])
+        known.append(gk)
+    while True:
+        nxt = np.full(n, np.nan)
+        for p in range(n):
+            c, gk = cand[p], known[p]
+            over = np.nonzero(gk >= 0)[0]
+            f[p] = c[over[0]] if over.size else np.inf
+            under = np.nonzero((gk < 0) & (c < f[p]))[0]
+            a[p] = c[under[-1]] if under.size else -np.inf
+            todo = np.nonzero(np.isnan(gk) & (c > a[p]) & (c < f[p]))[0]
+            if todo.size:
+                nxt[p] = c[todo[0]]
+        act = np.nonzero(np.isfinite(nxt))[0]
+        if act.size == 0:
+            break
+        pk.fill(act % m, nxt[act])                  # one call per set for this step
+        for p in act:
+            known[p][np.searchsorted(cand[p], nxt[p])] = g1(p, nxt[p:p + 1])[0]
+    out = np.full(n, np.nan)
+    bottom = np.isfinite(f) & ~np.isfinite(a)
+    out[bottom] = f[bottom]                          # reached at the lowest grid speed
+    br = np.nonzero(np.isfinite(a) & np.isfinite(f))[0]
+    if br.size:
+        w = f[br] - a[br]
+
+        def gu(idx, u):
+            idx = np.asarray(idx, int)
+            pr = br[idx]
+            v = a[br][idx] + (np.asarray(u) - 1.0) * w[idx]
+            v = np.where(u == 2.0, f[pr], v)        # the bracket's top exactly (its key)
+            return np.log(pk.peak(pr % m, v) / lims[pr // m])
+
+        r = first_crossing(gu, br.size, 1.0, 2.0, n_sweep=2,
+                           xtol=float(np.min(s.xtol_kmh / 3.6 / w)), spacing="linear",
+                           gtol=s.gtol)
+        out[br] = a[br] + (r["speed_mps"] - 1.0) * w
+    return out
+
+
+def linear_critical_speeds(plist: Sequence[VehicleParams], s: UQSettings) -> np.ndarray:
+    """The linear model's critical speeds [m/s] of each set, one set at a time.
+
+    The starting point of the bracketed search of another model (:func:`evaluate_chunk`).
+    Each set is searched alone (its own solver calls), so its value does not depend on which
+    other sets share its chunk.
+
+    Parameters
+    ----------
+    plist : sequence of VehicleParams, length m
+        Parameter sets (SI units).
+    s : UQSettings
+        The settings; used: ``road``, ``limits_g`` [g], ``crit_v`` [km/h], ``dt``, ``settle``
+        [s], ``n_candidates``, and ``xtol_kmh``, ``gtol`` capped at 0.05 km/h and 2e-4 (the
+        linear search is cheap: its answer is a centre, so it is kept finer than the other
+        model's tolerance).
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(limits_g), m)
+        Row ``j``: the lowest speed at which the exact linear peak ``|hull acceleration|``
+        reaches ``limits_g[j]`` [m/s]; NaN where not reached on the grid, the grid's lowest
+        speed where already reached there.
+    """
+    lims = np.array([lg * G for lg in s.limits_g])
+    out = np.empty((lims.size, len(plist)))
+    lin = MODELS["linear"]
+    for i, p in enumerate(plist):
+        pk = _Peaks(lin, [p], s.road, s)
+        out[:, i] = _critical_search(pk, np.arange(lims.size), 1, lims, s,
+                                     min(s.xtol_kmh, 0.05), min(s.gtol, 2e-4))
+    return out
+
+
 def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     """Every quantity of :func:`quantity_names` for each sample of a chunk (pure function).
+
+    The critical speeds of a model other than the linear one (``settings.bracket_kmh`` not
+    None) start from the linear model's critical speed ``v_lin`` of the same draw
+    (:func:`linear_critical_speeds`, milliseconds): the two ends of the bracket
+    ``v_lin +- bracket_kmh`` of each limit go into the same solver call as the Table 1 speeds
+    (one contact run of the set at all those speeds).  Then :func:`_search_from_known`: the
+    lowest known speed that reaches the limit and the highest known one below it that does not
+    bracket the crossing; unknown grid speeds (``crit_v``) between them are run upwards, one
+    call per step, and the bracket is refined by false position to ``xtol_kmh``.  Where the
+    contact model barely moves the linear speed (most draws), the bracket around it holds and
+    nothing more is run; where it moves it further, or the linear model never reaches the limit
+    on the grid, the grid speeds above the highest known speed below the crossing are run.
+    Unknown grid speeds below that speed are not run: the known speeds below the crossing (the
+    Table 1 speeds and the bracket's lower end) are the evidence that it is the first one, as
+    the grid's speeds are for the linear model's search (``crit_v``: a crossing and back between
+    two of them is missed either way; where the contact peak crosses a limit, falls back and
+    crosses again within a km/h, the two searches can return different crossings, measured:
+    24.8 against 24.1 km/h on one of six draws, ``benchmarks/bench_uncertainty.py``).
 
     Parameters
     ----------
@@ -676,7 +854,9 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     dict of arrays (m,)
         Hull acceleration extrema [m/s^2]; critical, lift-off and ride-limited speeds [km/h]
         (NaN where the limit is not reached on the grid; the grid's lowest speed where it is
-        already reached there).
+        already reached there).  With the bracketed search, also ``critical_bracketed_<limit>g``
+        (bool: the bracket around the linear speed held, so no other run was needed), not a
+        quantity (not in :attr:`UQSettings.names`).
     """
     s = chunk.settings
     model = MODELS[s.model]
@@ -684,37 +864,52 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     m = len(plist)
     road = s.road
     out: dict[str, np.ndarray] = {}
-    # 1. Table 1 peaks: all sets at each article speed
+    pk = _Peaks(model, plist, road, s)
     V = np.asarray(s.speeds_kmh, float) / 3.6
-    pk = model.hull_peaks([p for _ in V for p in plist], road, np.repeat(V, m), s)
-    pk = pk.reshape(V.size, m, 2)
-    cache: dict[tuple[int, float], float] = {}
-    for j, v in enumerate(s.speeds_kmh):
-        out[f"hull_accel_min_v{_vtag(v)}"] = pk[j, :, 0]
-        out[f"hull_accel_max_v{_vtag(v)}"] = pk[j, :, 1]
-        for i in range(m):
-            cache[(i, round(float(v) / 3.6, 12))] = float(np.abs(pk[j, i]).max())
-
-    def peak(idx, v):
-        keys = [(int(i), round(float(x), 12)) for i, x in zip(idx, v)]
-        todo = [k for k in dict.fromkeys(keys) if k not in cache]
-        if todo:
-            r = model.hull_peaks([plist[i] for i, _ in todo], road,
-                                 np.array([x for _, x in todo]), s)
-            for k, row in zip(todo, r):
-                cache[k] = float(np.abs(row).max())
-        return np.array([cache[k] for k in keys])
-
-    # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
-    #    so each grid step and each refinement iteration is one solver batch for all limits;
-    #    the grid peaks are cached, so a speed is simulated once per sample whatever the limits
     lims = np.array([lg * G for lg in s.limits_g])
     n_l = lims.size
-    r = _crossings(lambda idx, v: np.log(peak(np.asarray(idx) % m, v)
-                                         / lims[np.asarray(idx) // m]),
-                   m * n_l, s.crit_v, s.xtol_kmh, s.gtol)
+    idx0 = np.tile(np.arange(m), V.size)
+    v0 = np.repeat(V, m)
+    bracketed = s.model != "linear" and s.bracket_kmh is not None
+    crit = np.full(n_l * m, np.nan)
+    if bracketed:
+        h = float(s.bracket_kmh) / 3.6
+        vlin = linear_critical_speeds(plist, s).ravel()          # problem j m + i
+        v_bot, v_top = s.crit_v[0] / 3.6, s.crit_v[-1] / 3.6
+        tr = np.nonzero(np.isfinite(vlin) & (vlin - h > v_bot) & (vlin + h <= v_top))[0]
+        lo = vlin[tr] - h
+        hi = vlin[tr] + h
+        # the Table 1 speeds and both ends of every bracket in one call per set
+        pk.fill(np.concatenate([idx0, tr % m, tr % m]), np.concatenate([v0, lo, hi]))
+        extra = {int(p): (float(x), float(y)) for p, x, y in zip(tr, lo, hi)}
+        grid = np.unique(np.concatenate([np.asarray(s.crit_v, float) / 3.6, V]))
+        # which brackets hold: the limit not reached at lo nor at any known speed below it,
+        # reached at hi (read from the peaks already computed, before any other run)
+        ok = np.zeros(n_l * m, bool)
+        for p, x, y in zip(tr, lo, hi):
+            i, lim = p % m, lims[p // m]
+            below = [v for v in V if v < x] + [x]
+            ok[p] = (np.all(pk.peak(np.full(len(below), i), np.array(below)) < lim)
+                     and pk.peak([i], [y])[0] >= lim)
+        crit[:] = _search_from_known(pk, m, lims, grid, extra, s)
+        rest = np.empty(0, int)
+    else:
+        pk.fill(idx0, v0)
+        rest = np.arange(n_l * m)
+    # 1. Table 1 peaks: all sets at each article speed
+    ex = pk.extrema(idx0, v0).reshape(V.size, m, 2)
+    for j, v in enumerate(s.speeds_kmh):
+        out[f"hull_accel_min_v{_vtag(v)}"] = ex[j, :, 0]
+        out[f"hull_accel_max_v{_vtag(v)}"] = ex[j, :, 1]
+    # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
+    #    so each grid step and each refinement iteration is one solver batch for all limits;
+    #    the peaks are kept, so a speed is simulated once per sample whatever the limits
+    if rest.size:
+        crit[rest] = _critical_search(pk, rest, m, lims, s, s.xtol_kmh, s.gtol)
     for j, lg in enumerate(s.limits_g):
-        out[f"critical_speed_{_gtag(lg)}g_kmh"] = r["speed_mps"][j * m:(j + 1) * m] * 3.6
+        out[f"critical_speed_{_gtag(lg)}g_kmh"] = crit[j * m:(j + 1) * m] * 3.6
+        if bracketed:
+            out[f"critical_bracketed_{_gtag(lg)}g"] = ok[j * m:(j + 1) * m]
     names = s.names
     # 3. lift-off speed
     if "lift_off_kmh" in names:
@@ -724,11 +919,13 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     # 4. ride-limited speed
     if "ride_limited_kmh" in names:
         out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6
-    return {k: out[k] for k in s.names}
+    keep = list(names) + [k for k in out if k.startswith("critical_bracketed_")]
+    return {k: out[k] for k in keep}
 
 
 def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = None,
-             chunk_size: int = 100, map_fn: Callable = map, progress: bool = False
+             chunk_size: int = 100, map_fn: Callable = map, progress: bool = False,
+             diagnostics: dict | None = None, critical_on: int | None = None
              ) -> dict[str, np.ndarray]:
     """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order).
 
@@ -749,12 +946,21 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
         ``chunks`` (default the built-in ``map``; e.g. ``ProcessPoolExecutor().map``).
     progress : bool
         Show a progress bar (tqdm, on stdout, one step per chunk; default False).
+    diagnostics : dict, optional
+        If given, filled with the chunks' outputs that are not quantities, in input order
+        (``critical_bracketed_<limit>g`` of :func:`evaluate_chunk`: bool, one per sample
+        that has critical speeds).
+    critical_on : int, optional
+        Compute the critical speeds on the first ``critical_on`` samples only (0 <= .. <= n;
+        default all): a chunk is split at that sample, and the later ones run with
+        ``limits_g=()`` (for a model whose critical speeds cost much more than its peaks).
 
     Returns
     -------
-    dict of str to numpy.ndarray, shape (n,)
+    dict of str to numpy.ndarray
         One entry per quantity of :attr:`UQSettings.names`, as :func:`evaluate_chunk`: hull
-        acceleration extrema [m/s^2], speeds [km/h] (NaN: not reached on the grid).
+        acceleration extrema [m/s^2], speeds [km/h] (NaN: not reached on the grid); shape
+        (n,), or (critical_on,) for the critical speeds.
 
     Raises
     ------
@@ -766,14 +972,26 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
             or chunk_size < 1:
         raise ValueError(f"chunk_size: got {chunk_size!r}; allowed: an integer >= 1")
-    chunks = [SampleChunk(values[a:a + chunk_size], priors, s)
-              for a in range(0, values.shape[0], chunk_size)]
+    n = values.shape[0]
+    cut = n if critical_on is None else int(critical_on)
+    if isinstance(critical_on, bool) or not 0 <= cut <= n:
+        raise ValueError(f"critical_on: got {critical_on!r}; allowed: an integer 0..{n}")
+    s_pk = dataclasses.replace(s, limits_g=())
+    chunks = []
+    for a in range(0, n, chunk_size):
+        b = min(a + chunk_size, n)
+        for lo, hi, st in ((a, min(b, cut), s), (max(a, cut), b, s_pk)):
+            if lo < hi:
+                chunks.append(SampleChunk(values[lo:hi], priors, st))
     results = map_fn(evaluate_chunk, chunks)
     if progress:
         results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stdout,
                        desc=f"{values.shape[0]} samples", mininterval=1.0)
     parts = list(results)
-    return {k: np.concatenate([p[k] for p in parts]) for k in s.names}
+    if diagnostics is not None:
+        diagnostics.update({k: np.concatenate([p[k] for p in parts if k in p])
+                            for k in parts[0] if k not in s.names})
+    return {k: np.concatenate([p[k] for p in parts if k in p]) for k in s.names}
 
 
 # -- parameter columns of a sample ---------------------------------------------------------
@@ -866,7 +1084,8 @@ def sample_frame(values: np.ndarray, priors: Priors, results: Mapping[str, np.nd
 # -- Monte Carlo and Sobol -----------------------------------------------------------------
 @dataclass
 class MCResult:
-    """A Monte Carlo run: ``values`` (n, d) factor draws, ``results`` quantity -> (n,)."""
+    """A Monte Carlo run: ``values`` (n, d) factor draws, ``results`` quantity -> (n,),
+    ``diagnostics`` how each was found (see :func:`evaluate`'s ``diagnostics``)."""
 
     priors: Priors
     settings: UQSettings
@@ -874,6 +1093,7 @@ class MCResult:
     values: np.ndarray
     results: dict
     elapsed_s: float = math.nan
+    diagnostics: dict = field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -908,13 +1128,14 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
     settings : UQSettings, optional
         What is computed and how (default ``UQSettings()``).
     **kw
-        Passed to :func:`evaluate`: ``chunk_size``, ``map_fn``, ``progress``.
+        Passed to :func:`evaluate`: ``chunk_size``, ``map_fn``, ``progress``,
+        ``critical_on``.
 
     Returns
     -------
     MCResult
-        The draws (n, d) [factor units], the quantities (n,) ([m/s^2], [km/h]), the seed and
-        the wall time [s].
+        The draws (n, d) [factor units], the quantities (n,) ([m/s^2], [km/h]; the critical
+        speeds (critical_on,) if given), the seed and the wall time [s].
 
     Raises
     ------
@@ -927,8 +1148,9 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
     s = UQSettings() if settings is None else settings
     t0 = time.perf_counter()
     vals = pr.sample(n, np.random.default_rng(seed))
-    res = evaluate(vals, pr, s, **kw)
-    return MCResult(pr, s, int(seed), vals, res, time.perf_counter() - t0)
+    diag: dict = {}
+    res = evaluate(vals, pr, s, diagnostics=diag, **kw)
+    return MCResult(pr, s, int(seed), vals, res, time.perf_counter() - t0, diag)
 
 
 def _quantiles(v: np.ndarray, q) -> list[float]:
@@ -1033,7 +1255,7 @@ def reference_values(priors: Priors | None = None, settings: UQSettings | None =
     pr = load_priors() if priors is None else priors
     s = UQSettings() if settings is None else settings
     r = evaluate_chunk(SampleChunk(pr.reference_values()[None, :], pr, s))
-    return {k: float(v[0]) for k, v in r.items()}
+    return {k: float(r[k][0]) for k in s.names}
 
 
 def salib_problem(priors: Priors) -> dict:
