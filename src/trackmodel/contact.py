@@ -46,7 +46,9 @@ Within a mode the model is LTI, :math:`\dot x = A_m x + G_m w`, with the road ve
   :math:`q(\tau) = e^{\Lambda\tau}q_0 + \tau\varphi_1(\Lambda\tau)g_0
   + \tau^2\varphi_2(\Lambda\tau)g_1`,
   or, for a defective :math:`A_m` (one wheel or none on the ground: a rigid-body mode), by
-  ``expm`` of the augmented matrix.
+  the same formula on a basis that completes the eigenvectors with the Jordan chains of the
+  rigid-body modes (:func:`_modal_jordan`, closed form), ``expm`` of the augmented matrix only
+  where that basis fails its check.
 
 The switching functions are, per station,
 :math:`\sigma_i = \min(c_i, c_i + (D_{w,i}/K_{w,i})\dot c_i)` [m] (contact iff > 0) and
@@ -213,6 +215,57 @@ def _modal(p: VehicleParams, mode: int):
     return lam, V, Vinv, Vinv @ Gm
 
 
+@functools.lru_cache(maxsize=8192)
+def _modal_jordan(p: VehicleParams, mode: int):
+    """Modal data ``(lam, V, Vinv, Vinv G, pairs)`` of a mode's A, with the Jordan pairs of its
+    rigid-body modes, or None where that fails its check.
+
+    With one wheel or none on the ground, A has a zero eigenvalue of algebraic multiplicity
+    ``2 r`` and geometric ``r`` (``r`` = 1 or 2 rigid-body motions ``u`` of the hull and wheels
+    on the suspension springs, ``K u = 0``; then ``C u = 0`` too, since every damper is in
+    parallel with a spring).  In the states of :data:`trackmodel.model.STATE_NAMES`
+    (displacement, rate interleaved) ``x_a = [u; 0]`` has ``A x_a = 0`` and ``x_b = [0; u]``
+    has ``A x_b = x_a``: a Jordan chain.  ``V`` holds the eigenvectors of the ``14 - 2 r``
+    largest eigenvalues and the chains; ``A = V J Vinv`` with ``J`` diagonal except
+    ``J[a, b] = 1`` for each pair ``(a, b)``.  Then, with the modal inputs ``g0 + tau g1``,
+    coordinate ``a`` gains ``tau q_b + tau^2/2 g0_b + tau^3/6 g1_b`` over the diagonal formula
+    (integrate ``q_a' = q_b + g0_a + tau g1_a``).  Checked: ``|V J Vinv - A| < 1e-12 |A|`` and
+    ``cond(V) < 1e6``.
+    """
+    md = _modal(p, mode)
+    if md is not None:
+        return (*md, np.zeros((0, 2), np.int64))
+    A, Gm = mode_matrices(p, mode)
+    _, sv, Vt = np.linalg.svd(A)
+    r = int((sv < 1e-9 * sv.max()).sum())
+    if r == 0 or 2 * r > NX:
+        return None
+    lam, V = np.linalg.eig(A)
+    keep = np.argsort(-np.abs(lam), kind="stable")[:NX - 2 * r]
+    cols = [V[:, keep]]
+    pairs = []
+    for k in range(r):
+        xa = Vt[NX - 1 - k].copy()
+        xa[1::2] = 0.0
+        xb = np.zeros(NX)
+        xb[1::2] = xa[0::2]
+        cols += [xa[:, None], xb[:, None]]
+        pairs.append((NX - 2 * r + 2 * k, NX - 2 * r + 2 * k + 1))
+    VV = np.concatenate(cols, axis=1).astype(complex)
+    lam = np.concatenate([lam[keep], np.zeros(2 * r)])
+    J = np.diag(lam)
+    for ia, ib in pairs:
+        J[ia, ib] = 1.0
+    try:
+        Vinv = np.linalg.inv(VV)
+    except np.linalg.LinAlgError:
+        return None
+    err = np.abs(VV @ J @ Vinv - A).max() / np.abs(A).max()
+    if not (err < 1e-12 and np.linalg.cond(VV) < 1e6):
+        return None
+    return lam, VV, Vinv, Vinv @ Gm, np.array(pairs, np.int64)
+
+
 def _phis(z):
     """``(e^z, phi1, phi2)`` with ``phi1 = (e^z - 1)/z``, ``phi2 = (e^z - 1 - z)/z^2`` (complex):
     from ``expm1`` where ``|z| >= 0.05``, a Taylor series (error < 1e-16) below."""
@@ -235,7 +288,7 @@ def _propagator(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray):
     affine road ``w`` (the modal formula of the module docstring, its ``tau``-independent
     products computed once; ``expm`` of the augmented matrix where the mode has no
     eigen-decomposition)."""
-    md = _modal(p, mode)
+    md = _modal_jordan(p, mode)
     if md is None:
         Z = _aug(p, mode)
 
@@ -245,16 +298,20 @@ def _propagator(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray):
             E = expm(Z * tau)
             return E[:NX, :NX] @ x + E[:NX, NX:] @ w
         return prop
-    lam, V, Vinv, Gm = md
+    lam, V, Vinv, Gm, pairs = md
     qx = Vinv @ x
     g0 = Gm @ w
     g1 = Gm[:, :NS] @ w[NS:2 * NS]
+    ia, ib = pairs[:, 0], pairs[:, 1]
 
     def prop(tau):
         if tau == 0.0:
             return x.copy()
         e, p1, p2 = _phis(lam * tau)
-        return (V @ (e * qx + tau * p1 * g0 + tau * tau * p2 * g1)).real
+        q = e * qx + tau * p1 * g0 + tau * tau * p2 * g1
+        if ia.size:
+            q[ia] += tau * qx[ib] + 0.5 * tau * tau * g0[ib] + tau ** 3 / 6.0 * g1[ib]
+        return (V @ q).real
     return prop
 
 
@@ -612,7 +669,7 @@ def _refine(resp, roads, c, j, k, sign, n_pts):
     name = resp.output_names[k]
 
     def val(tt):
-        x, mode = _advance(p, roads, c, x0, m0, t[j - 1], tt, [])
+        x, mode = _advance_fast(p, roads, c, x0, m0, t[j - 1], tt, [], t[1] - t[0])
         a, s = roads.w(tt, [c])
         return float(_outputs(p, x[None], a, s, np.array([mode]), [name])[0, 0])
 
@@ -733,6 +790,26 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
     # resolve the initial mode (e.g. a road that starts above zero)
     for c in np.nonzero(_inconsistent(_sigmas(p, X, a, s), mode).any(axis=1))[0]:
         X[c], mode[c] = _advance(p, roads, c, X[c], int(mode[c]), 0.0, 0.0, logs[c])
+    Xg[:, 0], Mg[:, 0] = X, mode
+    kern = _kernel_for(n * n_t)
+    if kern is None or not _run_compiled(kern, p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs,
+                                         progress):
+        _run_numpy(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress)
+    Y = _outputs(p, Xg, Ag, Sg, Mg, names)
+    sw = []
+    for lg in logs:
+        arr = np.array([(tt, b % NS + 1, b // NS, new) for tt, b, new in lg], float)
+        sw.append(arr.reshape(-1, 4))
+    return ContactResponse(t=t, y=Y, output_names=names, params=p, speed_mps=V, road=road,
+                           switches=sw, mode=Mg, x_grid=Xg)
+
+
+def _run_numpy(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress):
+    """The time loop, batched over cases (the reference path): the grid step of every case by
+    its mode's cached ``expm`` blocks, then :func:`_advance` for the cases with a road corner
+    inside the step or a switching function that disagrees with the mode at its end."""
+    n_t = t.size
+    X, mode = Xg[:, 0].copy(), Mg[:, 0].copy()
     Phis = {}
     for j in range(n_t - 1):
         Xg[:, j], Mg[:, j] = X, mode
@@ -755,13 +832,139 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
         if progress and j % max(n_t // 10, 1) == 0:
             print(f"[contact] {100 * j / n_t:.0f} %", flush=True)
     Xg[:, -1], Mg[:, -1] = X, mode
-    Y = _outputs(p, Xg, Ag, Sg, Mg, names)
-    sw = []
-    for lg in logs:
-        arr = np.array([(tt, b % NS + 1, b // NS, new) for tt, b, new in lg], float)
-        sw.append(arr.reshape(-1, 4))
-    return ContactResponse(t=t, y=Y, output_names=names, params=p, speed_mps=V, road=road,
-                           switches=sw, mode=Mg, x_grid=Xg)
+
+
+CONTACT_MIN_WORK = 2000
+"""Case-steps of a :func:`simulate_contact` call from which the compiled kernel
+(:mod:`trackmodel._contact_kernel`) runs, when :func:`trackmodel._kernel.backend` allows numba
+(``TRACKMODEL_KERNEL=numpy`` forces the numpy path).  A rule on the call alone, as for the
+linear solver; every run of the book is above it."""
+
+
+def _kernel_for(work: int):
+    """The compiled contact kernel for a call of ``work`` case-steps, or None (numpy path)."""
+    import os
+
+    from . import _contact_kernel
+    from ._kernel import backend
+    if os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower() == "numpy":
+        return None
+    if work < CONTACT_MIN_WORK or backend(None) != "numba":
+        return None
+    return _contact_kernel.get()
+
+
+class _Tables:
+    """Per-mode rows the compiled kernel reads (step blocks for ``dt``, modal data), filled on
+    demand; ``ok`` turns False if a mode has no modal basis (then the numpy path runs)."""
+
+    def __init__(self, p: VehicleParams, dt: float):
+        nm = 1 << (2 * NS)
+        self.p, self.dt, self.ok = p, dt, True
+        self.ready = np.zeros(nm, np.bool_)
+        self.PHI = np.zeros((nm, NX, NX))
+        self.GAM = np.zeros((nm, NX, NW))
+        self.LAM = np.zeros((nm, NX), complex)
+        self.VV = np.zeros((nm, NX, NX), complex)
+        self.VI = np.zeros((nm, NX, NX), complex)
+        self.VG = np.zeros((nm, NX, NW), complex)
+        self.JP = np.zeros((nm, 2, 2), np.int64)
+        self.NJ = np.zeros(nm, np.int64)
+
+    def fill(self, m: int) -> bool:
+        md = _modal_jordan(self.p, m)
+        if md is None:
+            self.ok = False
+            return False
+        lam, V, Vinv, VG, pairs = md
+        self.PHI[m], self.GAM[m] = _step_mats(self.p, m, self.dt)
+        self.LAM[m], self.VV[m], self.VI[m], self.VG[m] = lam, V, Vinv, VG
+        self.NJ[m] = pairs.shape[0]
+        self.JP[m, :pairs.shape[0]] = pairs
+        self.ready[m] = True
+        return True
+
+    def args(self):
+        return (self.ready, self.PHI, self.GAM, self.LAM, self.VV, self.VI, self.VG, self.JP,
+                self.NJ)
+
+
+@functools.lru_cache(maxsize=16)
+def _tables(p: VehicleParams, dt: float) -> _Tables:
+    return _Tables(p, dt)
+
+
+def _run_compiled(kern, p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress) -> bool:
+    """The time loop by the compiled kernel; False (nothing to use) if some mode met has no
+    modal basis.  Switch logs are appended to ``logs``."""
+    from ._contact_kernel import CHATTER, NEED_LOG
+    tab = _tables(p, float(dt))
+    if not tab.ok:
+        return False
+    n, n_t = Mg.shape
+    kn_ptr = np.zeros(n + 1, np.int64)
+    kn_ptr[1:] = np.cumsum([k.size for k in roads.knots])
+    kn_all = np.concatenate(roads.knots) if n else np.zeros(0)
+    rd = roads.road
+    sd = _sigma_data(p)
+    size = 256
+    LT, LB, LN = np.zeros((n, size)), np.zeros((n, size), np.int64), np.zeros((n, size),
+                                                                              np.int64)
+    NLOG = np.zeros(n, np.int64)
+    jstart = np.zeros(n, np.int64)
+    groups = np.array_split(np.arange(n), min(n, 10)) if progress else [np.arange(n)]
+    for gi, grp in enumerate(groups):
+        while True:
+            st, c = kern["run"](int(grp[0]), int(grp[-1]) + 1, Xg, Mg, jstart, t, Ag, Sg, corner,
+                                kn_all, kn_ptr, roads.V, roads.off, rd.x, rd.z, roads._m, *sd,
+                                *tab.args(), LT, LB, LN, NLOG)
+            if st == 0:
+                break
+            if st == NEED_LOG:
+                size *= 4
+                LT, LB, LN = (np.concatenate([A, np.zeros((n, size - A.shape[1]), A.dtype)],
+                                             axis=1) for A in (LT, LB, LN))
+            elif st == CHATTER:
+                raise SolverError("contact: more than 10000 switches within one output step "
+                                  "(chattering); allowed: a well-posed contact problem")
+            elif not tab.fill(int(st) - 1):
+                return False
+        if progress:
+            print(f"[contact] {100 * (gi + 1) / len(groups):.0f} % of the cases", flush=True)
+    for c in range(n):
+        k = int(NLOG[c])
+        logs[c].extend(zip(LT[c, :k].tolist(), LB[c, :k].tolist(), LN[c, :k].tolist()))
+    return True
+
+
+def _advance_fast(p, roads, c, x, mode, ta, tb, log, dt):
+    """:func:`_advance` by the compiled kernel where it runs, else the numpy one."""
+    kern = _kernel_for(CONTACT_MIN_WORK)
+    tab = _tables(p, float(dt)) if kern is not None else None
+    if tab is None or not tab.ok:
+        return _advance(p, roads, c, x, mode, ta, tb, log)
+    from ._contact_kernel import CHATTER, NEED_LOG
+    rd = roads.road
+    size = 64
+    while True:
+        xx = np.array(x, float)
+        lt, lb, ln = np.zeros(size), np.zeros(size, np.int64), np.zeros(size, np.int64)
+        nl = np.zeros(1, np.int64)
+        m, st = kern["advance"](xx, int(mode), float(ta), float(tb), roads.knots[c],
+                                float(roads.V[c]), roads.off, rd.x, rd.z, roads._m,
+                                *_sigma_data(p), *tab.args()[:1], *tab.args()[3:], lt, lb, ln,
+                                nl)
+        if st == 0:
+            k = int(nl[0])
+            log.extend(zip(lt[:k].tolist(), lb[:k].tolist(), ln[:k].tolist()))
+            return xx, m
+        if st == NEED_LOG:
+            size *= 4
+        elif st == CHATTER:
+            raise SolverError("contact: more than 10000 switches within one output step "
+                              "(chattering); allowed: a well-posed contact problem")
+        elif not tab.fill(int(st) - 1):
+            return _advance(p, roads, c, x, mode, ta, tb, log)
 
 
 def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:

@@ -1,0 +1,359 @@
+r"""Compiled kernel (numba) of the contact model's time loop (:mod:`trackmodel.contact`).
+
+The same arithmetic as the numpy path of :func:`trackmodel.contact.simulate_contact` (the grid
+step by the cached ``expm`` blocks of each mode, then, where a road corner lies inside the step
+or a switching function disagrees with the mode at its end, the exact within-step propagation
+through corners and switches of :func:`trackmodel.contact._advance`), case by case instead of
+step by step.  The switching instants are located by the same algorithm as
+:func:`scipy.optimize.brentq` (Brent 1973, the ``brentq.c`` of scipy, ported line by line, with
+the same ``xtol``/``rtol``), so results equal the numpy path's to round-off; the tests compare
+the two (``tests/test_contact_kernel.py``).
+
+The mode tables (step blocks and modal decompositions, one row per mode) are filled lazily by
+the caller: when the kernel meets a mode whose row is not ready it returns that mode, with the
+case rolled back to the start of its step (the step is recomputed after the row is filled, so
+the result does not depend on the order in which modes were met).
+
+Compilation is cached on disk (``cache=True``) as for :mod:`trackmodel._kernel`.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+NEED_LOG = -1
+"""Status: the case's switch log is full (the caller enlarges it and calls again)."""
+CHATTER = -2
+"""Status: more than 10000 switches within one output step."""
+NS = 5
+NX = 14
+TOL = 1e-13
+"""``trackmodel.contact.SIGMA_TOL`` [m]."""
+EPS4 = 4 * np.finfo(np.float64).eps
+
+try:
+    import numba
+except Exception:          # not installed or broken: the numpy path is the fallback
+    numba = None
+
+
+def _jit(f):
+    """``numba.njit`` with an on-disk cache, in memory where no cache location is writable;
+    ``f`` itself without numba (then :func:`get` returns None and nothing calls it)."""
+    if numba is None:
+        return f
+    try:
+        return numba.njit(cache=True, nogil=True, boundscheck=False)(f)
+    except Exception:      # no writable cache location: compile in memory
+        return numba.njit(cache=False, nogil=True, boundscheck=False)(f)
+
+
+def get():
+    """The compiled functions (``{'run': ..., 'advance': ...}``), or ``None`` if numba cannot
+    be imported."""
+    return None if numba is None else {"run": run, "advance": advance}
+
+
+@_jit
+def road(rx, rz, rm, V, off, t, ts, a, s):
+    """Heights (5,) at ``t`` and slopes (5,) [m/s] at ``ts`` (``_Roads.w1``)."""
+    nx = rx.size
+    for i in range(NS):
+        xs = V * t - off[i]
+        j = np.searchsorted(rx, xs, side="right") - 1
+        j = min(max(j, 0), nx - 1)
+        if xs <= rx[0]:
+            a[i] = rz[0]
+        elif xs >= rx[nx - 1]:
+            a[i] = rz[nx - 1]
+        else:
+            a[i] = rz[j] + rm[j] * (xs - rx[j])
+        xm = V * ts - off[i]
+        k = np.searchsorted(rx, xm, side="right") - 1
+        if k >= 0 and k < nx - 1:
+            s[i] = rm[k] * V
+        else:
+            s[i] = 0.0
+
+@_jit
+def sigma(x, a, s, c0, r, L, tr, b):
+    """Switching function ``b`` (0-9) [m] (``_sigma_one``)."""
+    if b < NS:
+        c = c0[b] + a[b] - x[4 + 2 * b]
+        c2 = c + r[b] * (s[b] - x[5 + 2 * b])
+        return c if c < c2 else c2
+    i = b - NS
+    return x[4 + 2 * i] - x[0] - L[i] * x[2] - tr[i]
+
+@_jit
+def bad(x, a, s, c0, r, L, tr, mode, b):
+    sg = sigma(x, a, s, c0, r, L, tr, b)
+    if (mode >> b) & 1:
+        return sg < -TOL
+    return sg > TOL
+
+@_jit
+def any_bad(x, a, s, c0, r, L, tr, mode):
+    for b in range(2 * NS):
+        if bad(x, a, s, c0, r, L, tr, mode, b):
+            return True
+    return False
+
+@_jit
+def expm1c(z):
+    x = z.real
+    y = z.imag
+    sh = math.sin(0.5 * y)
+    return complex(math.expm1(x) * math.cos(y) - 2.0 * sh * sh, math.exp(x) * math.sin(y))
+
+@_jit
+def prep(VI, VG, x, a, s, qx, g0, g1):
+    """Modal coordinates of ``x`` and of the affine input (``_propagator``)."""
+    for k in range(NX):
+        acc = 0j
+        for m in range(NX):
+            acc += VI[k, m] * x[m]
+        qx[k] = acc
+        acc0 = VG[k, 2 * NS]
+        acc1 = 0j
+        for i in range(NS):
+            acc0 += VG[k, i] * a[i] + VG[k, NS + i] * s[i]
+            acc1 += VG[k, i] * s[i]
+        g0[k] = acc0
+        g1[k] = acc1
+
+@_jit
+def prop(lam, VV, JP, nj, x, qx, g0, g1, tau, q, out):
+    """The exact state after ``tau`` [s] (the modal formula; a Jordan pair ``(ia, ib)``
+    of a rigid-body mode adds ``tau qb + tau^2/2 gb0 + tau^3/6 gb1`` to ``qa``)."""
+    if tau == 0.0:
+        for k in range(NX):
+            out[k] = x[k]
+        return
+    for k in range(NX):
+        z = lam[k] * tau
+        if abs(z) < 0.05:
+            p1 = 1 + z * (0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z / 720))))
+            p2 = 0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z * (
+                1 / 720 + z * (1 / 5040 + z / 40320)))))
+            e = expm1c(z) + 1.0
+        else:
+            em1 = expm1c(z)
+            e = em1 + 1.0
+            p1 = em1 / z
+            p2 = (em1 - z) / (z * z)
+        q[k] = e * qx[k] + tau * p1 * g0[k] + tau * tau * p2 * g1[k]
+    for u in range(nj):
+        ia = JP[u, 0]
+        ib = JP[u, 1]
+        q[ia] += tau * qx[ib] + 0.5 * tau * tau * g0[ib] + tau * tau * tau / 6.0 * g1[ib]
+    for r_ in range(NX):
+        acc = 0.0
+        for k in range(NX):
+            acc += (VV[r_, k] * q[k]).real
+        out[r_] = acc
+
+@_jit
+def fb(tau, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, c0, r, L, tr, b, thr):
+    prop(lam, VV, JP, nj, x, qx, g0, g1, tau, q, xt)
+    for i in range(NS):
+        at[i] = a[i] + s[i] * tau
+    return sigma(xt, at, s, c0, r, L, tr, b) - thr
+
+@_jit
+def brent(xa, xb, xtol, rtol, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, c0, r, L,
+          tr, b, thr):
+    """scipy's brentq.c (iter 100) on ``fb``."""
+    xpre = xa
+    xcur = xb
+    xblk = 0.0
+    fblk = 0.0
+    spre = 0.0
+    scur = 0.0
+    fpre = fb(xpre, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, c0, r, L, tr, b, thr)
+    fcur = fb(xcur, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, c0, r, L, tr, b, thr)
+    if fpre == 0:
+        return xpre
+    if fcur == 0:
+        return xcur
+    if (fpre < 0) == (fcur < 0):
+        return -1.0
+    for _ in range(100):
+        if fpre != 0 and fcur != 0 and ((fpre < 0) != (fcur < 0)):
+            xblk = xpre
+            fblk = fpre
+            spre = xcur - xpre
+            scur = spre
+        if abs(fblk) < abs(fcur):
+            xpre = xcur
+            xcur = xblk
+            xblk = xpre
+            fpre = fcur
+            fcur = fblk
+            fblk = fpre
+        delta = (xtol + rtol * abs(xcur)) / 2
+        sbis = (xblk - xcur) / 2
+        if fcur == 0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2 * abs(stry) < min(abs(spre), 3 * abs(sbis) - delta):
+                spre = scur
+                scur = stry
+            else:
+                spre = sbis
+                scur = sbis
+        else:
+            spre = sbis
+            scur = sbis
+        xpre = xcur
+        fpre = fcur
+        if abs(scur) > delta:
+            xcur += scur
+        else:
+            xcur += delta if sbis > 0 else -delta
+        fcur = fb(xcur, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, c0, r, L, tr, b,
+                  thr)
+    return xcur
+
+@_jit
+def advance(x, mode, ta, tb, kn, V, off, rx, rz, rm, c0, r, L, tr, ready, LAM, VV, VI,
+            VG, JP, NJ, lt, lb, ln, nlog):
+    """``_advance`` of one case: ``x`` (14,) is updated in place; returns ``(mode,
+    status)``, status 0 done, ``m + 1 > 0`` for the mode ``m`` whose tables are needed,
+    :data:`NEED_LOG` or :data:`CHATTER`.  Switches go to ``lt, lb, ln[nlog[0]...]``."""
+    a = np.empty(NS)
+    s = np.empty(NS)
+    at = np.empty(NS)
+    qx = np.empty(NX, np.complex128)
+    g0 = np.empty(NX, np.complex128)
+    g1 = np.empty(NX, np.complex128)
+    q = np.empty(NX, np.complex128)
+    xe = np.empty(NX)
+    xt = np.empty(NX)
+    maxlog = lt.size
+    t = ta
+    guard = 0
+    while True:
+        j = np.searchsorted(kn, t, side="right")
+        te = min(tb, kn[j]) if j < kn.size else tb
+        h = te - t
+        road(rx, rz, rm, V, off, t, t + 0.5 * h if h > 0 else t, a, s)
+        m0 = mode
+        for b in range(2 * NS):
+            if bad(x, a, s, c0, r, L, tr, m0, b):
+                if nlog[0] >= maxlog:
+                    return mode, NEED_LOG
+                mode ^= 1 << b
+                lt[nlog[0]] = t
+                lb[nlog[0]] = b
+                ln[nlog[0]] = (mode >> b) & 1
+                nlog[0] += 1
+        if h <= 0:
+            return mode, 0
+        if not ready[mode]:
+            return mode, mode + 1
+        lam = LAM[mode]
+        VVm = VV[mode]
+        JPm = JP[mode]
+        nj = NJ[mode]
+        prep(VI[mode], VG[mode], x, a, s, qx, g0, g1)
+        prop(lam, VVm, JPm, nj, x, qx, g0, g1, h, q, xe)
+        for i in range(NS):
+            at[i] = a[i] + s[i] * h
+        if not any_bad(xe, at, s, c0, r, L, tr, mode):
+            for k in range(NX):
+                x[k] = xe[k]
+            t = te
+            continue
+        best = h
+        bbit = -1
+        for b in range(2 * NS):
+            if not bad(xe, at, s, c0, r, L, tr, mode, b):
+                continue
+            on = (mode >> b) & 1
+            thr = -0.5 * TOL if on else 0.5 * TOL
+            f0 = sigma(x, a, s, c0, r, L, tr, b) - thr
+            if (f0 > 0) != (on == 1):
+                best = 0.0
+                bbit = b
+                break
+            rt = brent(0.0, h, 1e-15, EPS4, lam, VVm, JPm, nj, x, qx, g0, g1, q, xt, a,
+                       s, at, c0, r, L, tr, b, thr)
+            if rt < 0:        # no sign change (not expected): switch at the step's end
+                rt = h
+            if rt < best or bbit < 0:
+                best = rt
+                bbit = b
+        if nlog[0] >= maxlog:
+            return mode, NEED_LOG
+        prop(lam, VVm, JPm, nj, x, qx, g0, g1, best, q, xt)
+        for k in range(NX):
+            x[k] = xt[k]
+        t = t + best
+        mode ^= 1 << bbit
+        lt[nlog[0]] = t
+        lb[nlog[0]] = bbit
+        ln[nlog[0]] = (mode >> bbit) & 1
+        nlog[0] += 1
+        guard += 1
+        if guard > 10000:
+            return mode, CHATTER
+
+@_jit
+def run(c_lo, c_hi, Xg, Mg, jstart, t, Ag, Sg, corner, kn_all, kn_ptr, Vs, off, rx, rz, rm,
+        c0, r, L, tr, ready, PHI, GAM, LAM, VV, VI, VG, JP, NJ, LT, LB, LN, NLOG):
+    """The time loop of cases ``c_lo <= c < c_hi`` from their ``jstart``; ``Xg[:, 0]``, ``Mg[:, 0]`` hold the
+    (resolved) initial states.  Returns ``(status, case)``: status 0 all done, else as
+    :func:`advance` for that case (whose ``jstart`` is the step to redo)."""
+    n_t = t.size
+    x = np.empty(NX)
+    xn = np.empty(NX)
+    an = np.empty(NS)
+    nl = np.empty(1, np.int64)
+    for c in range(c_lo, c_hi):
+        kn = kn_all[kn_ptr[c]:kn_ptr[c + 1]]
+        V = Vs[c]
+        for j in range(jstart[c], n_t - 1):
+            mode = Mg[c, j]
+            if not ready[mode]:
+                jstart[c] = j
+                return mode + 1, c
+            a = Ag[c, j]
+            s = Sg[c, j]
+            h = t[j + 1] - t[j]
+            Phi = PHI[mode]
+            Gam = GAM[mode]
+            for k in range(NX):
+                acc = Gam[k, 2 * NS]
+                for m in range(NX):
+                    acc += Phi[k, m] * Xg[c, j, m]
+                for i in range(NS):
+                    acc += Gam[k, i] * a[i] + Gam[k, NS + i] * s[i]
+                xn[k] = acc
+            for i in range(NS):
+                an[i] = a[i] + s[i] * h
+            if corner[c, j] or any_bad(xn, an, s, c0, r, L, tr, mode):
+                for k in range(NX):
+                    x[k] = Xg[c, j, k]
+                nl[0] = NLOG[c]
+                mode, st = advance(x, mode, t[j], t[j + 1], kn, V, off, rx, rz, rm, c0, r,
+                                   L, tr, ready, LAM, VV, VI, VG, JP, NJ, LT[c], LB[c],
+                                   LN[c], nl)
+                if st != 0:
+                    jstart[c] = j
+                    return st, c
+                NLOG[c] = nl[0]
+                for k in range(NX):
+                    xn[k] = x[k]
+            for k in range(NX):
+                Xg[c, j + 1, k] = xn[k]
+            Mg[c, j + 1] = mode
+        jstart[c] = n_t - 1
+    return 0, -1
