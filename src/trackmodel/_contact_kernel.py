@@ -52,7 +52,8 @@ def _jit(f):
 def get():
     """The compiled functions (``{'run': ..., 'advance': ...}``), or ``None`` if numba cannot
     be imported."""
-    return None if numba is None else {"run": run, "advance": advance}
+    return None if numba is None else {"run": run, "advance": advance,
+                                       "advance_many": advance_many}
 
 
 @_jit
@@ -357,3 +358,25 @@ def run(c_lo, c_hi, Xg, Mg, jstart, t, Ag, Sg, corner, kn_all, kn_ptr, Vs, off, 
             Mg[c, j + 1] = mode
         jstart[c] = n_t - 1
     return 0, -1
+
+
+@_jit
+def advance_many(x0, mode0, ta, taus, X, M, kn, V, off, rx, rz, rm, c0, r, L, tr, ready, LAM,
+                 VV, VI, VG, JP, NJ, lt, lb, ln, nlog):
+    """:func:`advance` of one case from ``(x0, mode0)`` at ``ta`` to each of ``taus``
+    (independently, the switch log restarted each time); states into ``X`` (k, 14), modes into
+    ``M`` (k,).  Returns ``(i, status)``: ``status`` 0 all done, else :func:`advance`'s status
+    for ``taus[i]``."""
+    x = np.empty(NX)
+    for i in range(taus.size):
+        for k in range(NX):
+            x[k] = x0[k]
+        nlog[0] = 0
+        m, st = advance(x, mode0, ta, taus[i], kn, V, off, rx, rz, rm, c0, r, L, tr, ready, LAM,
+                        VV, VI, VG, JP, NJ, lt, lb, ln, nlog)
+        if st != 0:
+            return i, st
+        for k in range(NX):
+            X[i, k] = x[k]
+        M[i] = m
+    return taus.size, 0

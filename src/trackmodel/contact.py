@@ -666,15 +666,15 @@ def _refine(resp, roads, c, j, k, sign, n_pts):
     t = resp.t
     x0 = resp.x_grid[c, j - 1].copy()
     m0 = int(resp.mode[c, j - 1])
-    name = resp.output_names[k]
+    out = _state_output(p, resp.output_names[k])
+    states = _advance_many_fn(p, roads, c, x0, m0, t[j - 1], t[1] - t[0])
 
     def val(tt):
-        x, mode = _advance_fast(p, roads, c, x0, m0, t[j - 1], tt, [], t[1] - t[0])
-        a, s = roads.w(tt, [c])
-        return float(_outputs(p, x[None], a, s, np.array([mode]), [name])[0, 0])
+        X, M = states(np.array([tt]))
+        return float(out(X, M)[0])
 
     taus = np.linspace(t[j - 1], t[j + 1], 2 * n_pts - 1)
-    vals = np.array([val(tt) for tt in taus])
+    vals = out(*states(taus))
     i = int(np.argmax(sign * vals))
     lo, hi = taus[max(i - 1, 0)], taus[min(i + 1, taus.size - 1)]
     r = minimize_scalar(lambda tt: -sign * val(tt), bounds=(lo, hi), method="bounded",
@@ -682,6 +682,66 @@ def _refine(resp, roads, c, j, k, sign, n_pts):
     if -r.fun > sign * vals[i]:
         return sign * -r.fun, float(r.x)
     return vals[i], taus[i]
+
+
+def _state_output(p: VehicleParams, name: str):
+    """``(X (k, 14), modes (k,)) -> (k,)``: one output of :data:`_STATE_OUTPUTS` (the same
+    arithmetic as :func:`_outputs`, for few states at a time)."""
+    col = {"y_o": 0, "y_o_dot": 1, "theta": 2, "theta_dot": 3}
+    if name in col:
+        return lambda X, M: X[:, col[name]]
+    L, k, D = np.asarray(p.L), np.asarray(p.k), np.asarray(p.D)
+    kb = np.asarray(p.bump_stiffness) if p.has_bump_stop else None
+    tr = np.asarray(p.bump_travel) if p.has_bump_stop else None
+    w, div = (np.ones(NS), p.M_o) if name == "y_o_ddot" else (L, p.J_o)
+
+    def f(X, M):
+        d = X[:, 4::2] - X[:, :1] - L * X[:, 2:3]
+        dd = X[:, 5::2] - X[:, 1:2] - L * X[:, 3:4]
+        F = k * d + D * dd
+        if kb is not None:
+            F = F + _BITS[M][:, NS:] * kb * (d - tr)
+        return (F * w).sum(-1) / div
+    return f
+
+
+def _advance_many_fn(p, roads, c, x0, m0, ta, dt):
+    """``taus -> (X, modes)``: case ``c`` advanced exactly from ``(x0, m0)`` at ``ta`` to each
+    time of ``taus`` (the compiled kernel where it runs, else :func:`_advance`)."""
+    kern = _kernel_for(CONTACT_MIN_WORK)
+    tab = _tables(p, float(dt)) if kern is not None else None
+
+    def slow(taus):
+        res = [_advance(p, roads, c, x0, m0, ta, float(tt), []) for tt in taus]
+        return np.array([r[0] for r in res]), np.array([r[1] for r in res], np.int64)
+
+    if tab is None or not tab.ok:
+        return slow
+    from ._contact_kernel import CHATTER, NEED_LOG
+    rd = roads.road
+    fixed = (roads.knots[c], float(roads.V[c]), roads.off, rd.x, rd.z, roads._m,
+             *_sigma_data(p), tab.ready, tab.LAM, tab.VV, tab.VI, tab.VG, tab.JP, tab.NJ)
+    logs = [np.zeros(64), np.zeros(64, np.int64), np.zeros(64, np.int64)]
+    x0 = np.array(x0, float)
+
+    def fast(taus):
+        taus = np.asarray(taus, float)
+        X = np.empty((taus.size, NX))
+        M = np.empty(taus.size, np.int64)
+        nl = np.zeros(1, np.int64)
+        while True:
+            i, st = kern["advance_many"](x0, int(m0), float(ta), taus, X, M, *fixed, *logs, nl)
+            if st == 0:
+                return X, M
+            if st == NEED_LOG:
+                size = 4 * logs[0].size
+                logs[:] = [np.zeros(size), np.zeros(size, np.int64), np.zeros(size, np.int64)]
+            elif st == CHATTER:
+                raise SolverError("contact: more than 10000 switches within one output step "
+                                  "(chattering); allowed: a well-posed contact problem")
+            elif not tab.fill(int(st) - 1):
+                return slow(taus)
+    return fast
 
 
 def _outputs(p: VehicleParams, X: np.ndarray, a: np.ndarray, s: np.ndarray, mode: np.ndarray,
@@ -834,11 +894,12 @@ def _run_numpy(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress):
     Xg[:, -1], Mg[:, -1] = X, mode
 
 
-CONTACT_MIN_WORK = 2000
+CONTACT_MIN_WORK = 500
 """Case-steps of a :func:`simulate_contact` call from which the compiled kernel
 (:mod:`trackmodel._contact_kernel`) runs, when :func:`trackmodel._kernel.backend` allows numba
 (``TRACKMODEL_KERNEL=numpy`` forces the numpy path).  A rule on the call alone, as for the
-linear solver; every run of the book is above it."""
+linear solver: loading numba and the cached kernel costs about 0.5 s, what the numpy path
+takes for some 500 case-steps."""
 
 
 def _kernel_for(work: int):
@@ -935,36 +996,6 @@ def _run_compiled(kern, p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress)
         k = int(NLOG[c])
         logs[c].extend(zip(LT[c, :k].tolist(), LB[c, :k].tolist(), LN[c, :k].tolist()))
     return True
-
-
-def _advance_fast(p, roads, c, x, mode, ta, tb, log, dt):
-    """:func:`_advance` by the compiled kernel where it runs, else the numpy one."""
-    kern = _kernel_for(CONTACT_MIN_WORK)
-    tab = _tables(p, float(dt)) if kern is not None else None
-    if tab is None or not tab.ok:
-        return _advance(p, roads, c, x, mode, ta, tb, log)
-    from ._contact_kernel import CHATTER, NEED_LOG
-    rd = roads.road
-    size = 64
-    while True:
-        xx = np.array(x, float)
-        lt, lb, ln = np.zeros(size), np.zeros(size, np.int64), np.zeros(size, np.int64)
-        nl = np.zeros(1, np.int64)
-        m, st = kern["advance"](xx, int(mode), float(ta), float(tb), roads.knots[c],
-                                float(roads.V[c]), roads.off, rd.x, rd.z, roads._m,
-                                *_sigma_data(p), *tab.args()[:1], *tab.args()[3:], lt, lb, ln,
-                                nl)
-        if st == 0:
-            k = int(nl[0])
-            log.extend(zip(lt[:k].tolist(), lb[:k].tolist(), ln[:k].tolist()))
-            return xx, m
-        if st == NEED_LOG:
-            size *= 4
-        elif st == CHATTER:
-            raise SolverError("contact: more than 10000 switches within one output step "
-                              "(chattering); allowed: a well-posed contact problem")
-        elif not tab.fill(int(st) - 1):
-            return _advance(p, roads, c, x, mode, ta, tb, log)
 
 
 def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:
