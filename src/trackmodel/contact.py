@@ -1161,9 +1161,58 @@ def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt, settle=1.5):
         return float(sweep(p, road, [v], dt=dt, refine=True, settle=settle)["peak"][0]) \
             - limit_mps2
 
-    v = brentq(f, Vs[i - 1], Vs[i], xtol=xtol)
+    # the sweep's peaks at the bracket's ends are f there (each case of a sweep is solved on
+    # its own; a group's longer record only adds settling time): Brent starts from them
+    v = _brentq_known(f, float(Vs[i - 1]), float(Vs[i]), float(peaks[i - 1]) - limit_mps2,
+                      float(peaks[i]) - limit_mps2, xtol=xtol)
     return CriticalSpeed(float(v), (float(Vs[i - 1]), float(Vs[i])), limit_mps2, True, True, Vs,
                          peaks)
+
+
+def _brentq_known(f, xa: float, xb: float, fa: float, fb: float, xtol: float,
+                  rtol: float = 4 * np.finfo(float).eps, maxiter: int = 100) -> float:
+    """Root of ``f`` in ``[xa, xb]`` by Brent's method, given ``f(xa)``, ``f(xb)``.
+
+    The algorithm of :func:`scipy.optimize.brentq` (scipy's ``brentq.c``, Brent 1973, same
+    ``xtol``, ``rtol`` and iteration limit), line by line, without its two evaluations at the
+    ends (known here from a sweep): the same iterates as ``brentq(f, xa, xb)``.
+    """
+    xpre, xcur, fpre, fcur = xa, xb, fa, fb
+    xblk = fblk = spre = scur = 0.0
+    if fpre == 0:
+        return xpre
+    if fcur == 0:
+        return xcur
+    if (fpre < 0) == (fcur < 0):
+        raise ValueError("f(a) and f(b) must have different signs")
+    for _ in range(maxiter):
+        if fpre != 0 and fcur != 0 and (fpre < 0) != (fcur < 0):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = (xtol + rtol * abs(xcur)) / 2
+        sbis = (xblk - xcur) / 2
+        if fcur == 0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2 * abs(stry) < min(abs(spre), 3 * abs(sbis) - delta):
+                spre, scur = scur, stry
+            else:
+                spre = scur = sbis
+        else:
+            spre = scur = sbis
+        xpre, fpre = xcur, fcur
+        xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
+        fcur = f(xcur)
+    raise RuntimeError(f"Brent's method: no convergence in {maxiter} iterations")
 
 
 # -- the library entry: trackmodel.simulate(..., contact=, envelope=, bridging=) ---------------
