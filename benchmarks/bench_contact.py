@@ -12,10 +12,17 @@ corner: ``tests/contact_ivp.py``), in two variants:
   costs more.
 
 Agreement is printed for both (the number of switches per case, and the peak hull acceleration
-on the 1 ms output grid), and the ratio of each loop to the sweep.  solve_ivp costs seconds per
-case, so by default it runs on ``--ivp-speeds`` speeds spread over the range and its time is
-scaled to the full sweep (printed as such); ``--ivp-speeds 200`` runs all of them.  Target:
-ratio >= 50x against the uncapped loop; "met" or "not met" is printed from the measured ratio.
+on the 1 ms output grid), and the ratio of each loop to the sweep.  The sweep is timed after a
+warm-up run that loads numba and the compiled kernel from its cache (that load, about 0.5 s
+once per process, is printed apart).  Also timed: one contact critical speed
+(:func:`trackmodel.contact.critical_speed`, 3.2 g, its defaults) and one point of the contact
+design map (:func:`trackmodel.design.contact_critical_speed_map` on a 1 x 1 grid, its
+defaults).  The load average of the machine (``os.getloadavg``) is printed at the start and
+the end (other work on the machine slows both sides of a ratio, not necessarily alike).
+solve_ivp costs seconds per case, so by default it runs on ``--ivp-speeds`` speeds spread over
+the range and its time is scaled to the full sweep (printed as such); ``--ivp-speeds 200`` runs
+all of them.  Target: ratio >= 50x against the uncapped loop; "met" or "NOT MET" is printed
+from the measured ratio.
 Not a test: timings depend on the machine (and on what else runs on it); the ratio is what to
 read.
 
@@ -24,6 +31,7 @@ Usage: python benchmarks/bench_contact.py [--n-speeds 200] [--ivp-speeds 8]
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -32,6 +40,7 @@ import numpy as np
 
 import trackmodel as tm
 from trackmodel import contact as ct
+from trackmodel.params import G
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from contact_ivp import reference  # noqa: E402
@@ -57,6 +66,12 @@ def main() -> None:
     p = tm.reference_params()
     road = tm.hill()
     V = np.linspace(2, 80, a.n_speeds) / 3.6
+    print("[bench] load average (1, 5, 15 min): "
+          + ", ".join(f"{x:.2f}" for x in os.getloadavg()), flush=True)
+    t0 = time.perf_counter()
+    ct.simulate_contact(p, road, 30 / 3.6, t_end=0.5)
+    print(f"[bench] warm-up (numba and the compiled kernel loaded, one short run): "
+          f"{time.perf_counter() - t0:.2f} s", flush=True)
     print(f"[bench] contact sweep: {a.n_speeds} speeds 2-80 km/h over the hill, dt = 1 ms",
           flush=True)
     t0 = time.perf_counter()
@@ -92,10 +107,23 @@ def main() -> None:
         print(f"[bench] solve_ivp {label} loop: {per_case:.2f} s per speed, {scaled:.0f} s for "
               f"{V.size} speeds ({how}); ratio to the contact sweep {ratios[label]:.1f}x",
               flush=True)
+    t0 = time.perf_counter()
+    cs = ct.critical_speed(p, road, 3.2 * G)
+    t_cs = time.perf_counter() - t0
+    print(f"[bench] one contact critical speed (3.2 g, hill, 30-speed sweep, xtol 1e-4 m/s): "
+          f"{cs.speed_mps * 3.6:.4f} km/h in {t_cs:.2f} s", flush=True)
+    from trackmodel import design
+    t0 = time.perf_counter()
+    m = design.contact_critical_speed_map([p.k[0]], [p.D[0]], road="hill", base=p)
+    t_pt = time.perf_counter() - t0
+    print(f"[bench] one contact design-map point (defaults: 12-speed sweep, xtol 0.1 km/h): "
+          f"{m.speed_kmh[0, 0]:.2f} km/h in {t_pt:.2f} s", flush=True)
     r = ratios["uncapped"]
     print(f"[bench] ratio solve_ivp loop / contact sweep: {r:.1f}x uncapped, "
           f"{ratios['capped at 1 ms']:.1f}x capped at 1 ms; target >= 50x against the uncapped "
-          f"loop: {'met' if r >= 50 else 'not met'}")
+          f"loop: {'met' if r >= 50 else 'NOT MET'}")
+    print("[bench] load average (1, 5, 15 min): "
+          + ", ".join(f"{x:.2f}" for x in os.getloadavg()))
 
 
 if __name__ == "__main__":
