@@ -492,7 +492,7 @@ class ContactMapChunk:
     limit: float = CRITICAL_LIMIT_MPS2
     v_min: float = 5.0 / 3.6
     v_max: float = 100.0 / 3.6
-    n_sweep: int = 12
+    n_sweep: int = 30
     xtol: float = 0.1 / 3.6
     dt: float = 1e-3
     settle: float = 0.5
@@ -531,7 +531,7 @@ def evaluate_contact_chunk(chunk: ContactMapChunk) -> dict:
 def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str | None" = None,
                                road: "RoadProfile | str" = "hill", limit: float | None = None,
                                v_min: float = 5.0 / 3.6, v_max: float = 100.0 / 3.6,
-                               n_sweep: int = 12, xtol: float = 0.1 / 3.6, dt: float = 1e-3,
+                               n_sweep: int = 30, xtol: float = 0.1 / 3.6, dt: float = 1e-3,
                                settle: float = 0.5, chunk_size: int = 1, workers: int = 1,
                                scheduler: str | None = None, progress: bool = False,
                                design_point: tuple | None = None) -> DesignMap:
@@ -541,7 +541,8 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
     set), where :func:`design_map` uses the linear model.  Same grid convention
     (:func:`grid_params`) and the same :class:`DesignMap`; the chunks run on
     :func:`trackmodel.parallel.run_chunks` like :func:`design_map`'s.  A contact critical speed
-    costs seconds (the switching solve runs case by case), so maps are coarse.
+    costs far more than a linear one (the switching solve runs case by case; about 0.5 s per
+    grid point with the defaults, ``benchmarks/bench_contact.py``), so maps are coarser.
 
     Parameters
     ----------
@@ -558,7 +559,10 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
     v_min, v_max : float
         Speed range of the sweep [m/s] (default 5 to 100 km/h).
     n_sweep : int
-        Evenly spaced sweep speeds (default 12, a spacing of 8.6 km/h).
+        Evenly spaced sweep speeds (default 30, a spacing of 3.3 km/h, as
+        :func:`trackmodel.contact.critical_speed`).  A window of speeds above the limit
+        narrower than the spacing is missed: where the peak over speed has such windows, a
+        finer sweep finds a lower first crossing.
     xtol : float
         Tolerance of Brent's method on the speed [m/s] (default 0.1 km/h).
     dt : float
