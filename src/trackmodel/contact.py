@@ -230,17 +230,32 @@ def _modal_jordan(p: VehicleParams, mode: int):
     ``J[a, b] = 1`` for each pair ``(a, b)``.  Then, with the modal inputs ``g0 + tau g1``,
     coordinate ``a`` gains ``tau q_b + tau^2/2 g0_b + tau^3/6 g1_b`` over the diagonal formula
     (integrate ``q_a' = q_b + g0_a + tau g1_a``).  Checked: ``|V J Vinv - A| < 1e-12 |A|`` and
-    ``cond(V) < 1e6``.
+    ``cond(V) < 1e6``.  A mode without rigid-body motion whose eigenvectors failed
+    :func:`_modal`'s check by round-off only is accepted here with a looser one (below).
     """
     md = _modal(p, mode)
+    no_pairs = np.zeros((0, 2), np.int64)
     if md is not None:
-        return (*md, np.zeros((0, 2), np.int64))
+        return (*md, no_pairs)
     A, Gm = mode_matrices(p, mode)
+    lam, V = np.linalg.eig(A)
     _, sv, Vt = np.linalg.svd(A)
     r = int((sv < 1e-9 * sv.max()).sum())
-    if r == 0 or 2 * r > NX:
+    if r == 0:
+        # no rigid-body mode: :func:`_modal`'s check (1e-13) failed by round-off only, e.g. a
+        # reconstruction error of 2e-13 with cond(V) 2e3 (two close real eigenvalues); a
+        # basis with cond(V) < 1e5 and error < 1e-11 is accurate to far below the outputs'
+        # tolerances
+        try:
+            Vinv = np.linalg.inv(V)
+        except np.linalg.LinAlgError:
+            return None
+        err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / np.abs(A).max()
+        if err < 1e-11 and np.linalg.cond(V) < 1e5:
+            return lam, V, Vinv, Vinv @ Gm, no_pairs
         return None
-    lam, V = np.linalg.eig(A)
+    if 2 * r > NX:
+        return None
     keep = np.argsort(-np.abs(lam), kind="stable")[:NX - 2 * r]
     cols = [V[:, keep]]
     pairs = []
@@ -933,12 +948,13 @@ class _Tables:
         self.NJ = np.zeros(nm, np.int64)
 
     def fill(self, m: int) -> bool:
-        md = _modal_jordan(self.p, m)
-        if md is None:
-            self.ok = False
-            return False
-        lam, V, Vinv, VG, pairs = md
-        self.PHI[m], self.GAM[m] = _step_mats(self.p, m, self.dt)
+        with _one_blas_thread():
+            md = _modal_jordan(self.p, m)
+            if md is None:
+                self.ok = False
+                return False
+            lam, V, Vinv, VG, pairs = md
+            self.PHI[m], self.GAM[m] = _step_mats(self.p, m, self.dt)
         self.LAM[m], self.VV[m], self.VI[m], self.VG[m] = lam, V, Vinv, VG
         self.NJ[m] = pairs.shape[0]
         self.JP[m, :pairs.shape[0]] = pairs
@@ -948,6 +964,23 @@ class _Tables:
     def args(self):
         return (self.ready, self.PHI, self.GAM, self.LAM, self.VV, self.VI, self.VG, self.JP,
                 self.NJ)
+
+
+_BLAS: dict = {}
+
+
+def _one_blas_thread():
+    """A context that limits BLAS/LAPACK to one thread (:mod:`threadpoolctl`).
+
+    A mode's decompositions are a few calls on 14 x 14 matrices: with two BLAS threads they ran
+    2.3 times slower on the 2-core machine (one contact critical speed of a new parameter set,
+    0.65 s against 1.5 s, ``OPENBLAS_NUM_THREADS`` 1 and 2), the threads' start and wait
+    costing more than the work.  The controller (which finds the loaded BLAS libraries) is
+    built once per process."""
+    if "c" not in _BLAS:
+        from threadpoolctl import ThreadpoolController
+        _BLAS["c"] = ThreadpoolController()
+    return _BLAS["c"].limit(limits=1, user_api="blas")
 
 
 @functools.lru_cache(maxsize=16)
