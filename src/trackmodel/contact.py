@@ -61,6 +61,13 @@ switch just made is not found again), which places each instant within about
 :math:`\epsilon/|\dot\sigma|` of the exact root, i.e. to round-off.  At a road corner the rate
 input jumps, so the contact function of a station can jump; the mode is re-checked there.
 
+Two paths run this same algorithm: a compiled kernel (:mod:`trackmodel._contact_kernel`,
+numba, case by case; scipy's ``brentq`` ported line by line), used for calls of at least
+:data:`CONTACT_MIN_WORK` case-steps where numba is importable, and the numpy reference path
+(batched over cases; ``TRACKMODEL_KERNEL=numpy`` forces it).  They agree to round-off
+(``tests/test_contact_kernel.py``).  The per-mode tables are built once per parameter set and
+output step, with BLAS limited to one thread (:func:`_one_blas_thread`).
+
 Like the grid check of :func:`trackmodel.metrics.critical_speed`, a switching function that
 crosses zero twice within one output step (1 ms by default) is not seen; the wheel-hop period of
 the reference set is about 30 ms.
