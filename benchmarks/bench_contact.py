@@ -110,14 +110,16 @@ def main() -> None:
     t0 = time.perf_counter()
     cs = ct.critical_speed(p, road, 3.2 * G)
     t_cs = time.perf_counter() - t0
-    print(f"[bench] one contact critical speed (3.2 g, hill, 30-speed sweep, xtol 1e-4 m/s): "
+    print(f"[bench] one contact critical speed (3.2 g, hill, its defaults: "
+          f"{cs.sweep_speed_mps.size}-speed sweep, xtol 1e-4 m/s): "
           f"{cs.speed_mps * 3.6:.4f} km/h in {t_cs:.2f} s", flush=True)
     from trackmodel import design
     t0 = time.perf_counter()
     m = design.contact_critical_speed_map([p.k[0]], [p.D[0]], road="hill", base=p)
     t_pt = time.perf_counter() - t0
-    print(f"[bench] one contact design-map point (defaults: 12-speed sweep, xtol 0.1 km/h): "
-          f"{m.speed_kmh[0, 0]:.2f} km/h in {t_pt:.2f} s", flush=True)
+    print(f"[bench] one contact design-map point (defaults: {m.settings['n_sweep']}-speed sweep, "
+          f"xtol {m.settings['xtol'] * 3.6:g} km/h): {m.speed_kmh[0, 0]:.2f} km/h in {t_pt:.2f} s",
+          flush=True)
     r = ratios["uncapped"]
     print(f"[bench] ratio solve_ivp loop / contact sweep: {r:.1f}x uncapped, "
           f"{ratios['capped at 1 ms']:.1f}x capped at 1 ms; target >= 50x against the uncapped "
