@@ -990,8 +990,10 @@ def _one_blas_thread():
     return _BLAS["c"].limit(limits=1, user_api="blas")
 
 
-@functools.lru_cache(maxsize=16)
+@functools.lru_cache(maxsize=4)
 def _tables(p: VehicleParams, dt: float) -> _Tables:
+    """The kernel's tables of one parameter set and output step (about 12 MB each, all 1024
+    modes' rows allocated; a few kept, so that a study over many sets stays small)."""
     return _Tables(p, dt)
 
 
