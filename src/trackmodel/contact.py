@@ -46,7 +46,9 @@ Within a mode the model is LTI, :math:`\dot x = A_m x + G_m w`, with the road ve
   :math:`q(\tau) = e^{\Lambda\tau}q_0 + \tau\varphi_1(\Lambda\tau)g_0
   + \tau^2\varphi_2(\Lambda\tau)g_1`,
   or, for a defective :math:`A_m` (one wheel or none on the ground: a rigid-body mode), by
-  ``expm`` of the augmented matrix.
+  the same formula on a basis that completes the eigenvectors with the Jordan chains of the
+  rigid-body modes (:func:`_modal_jordan`, closed form), ``expm`` of the augmented matrix only
+  where that basis fails its check.
 
 The switching functions are, per station,
 :math:`\sigma_i = \min(c_i, c_i + (D_{w,i}/K_{w,i})\dot c_i)` [m] (contact iff > 0) and
@@ -58,6 +60,13 @@ propagated to the earliest root, the mode switches and the step continues.  The 
 switch just made is not found again), which places each instant within about
 :math:`\epsilon/|\dot\sigma|` of the exact root, i.e. to round-off.  At a road corner the rate
 input jumps, so the contact function of a station can jump; the mode is re-checked there.
+
+Two paths run this same algorithm: a compiled kernel (:mod:`trackmodel._contact_kernel`,
+numba, case by case; scipy's ``brentq`` ported line by line), used for calls of at least
+:data:`CONTACT_MIN_WORK` case-steps where numba is importable, and the numpy reference path
+(batched over cases; ``TRACKMODEL_KERNEL=numpy`` forces it).  They agree to round-off
+(``tests/test_contact_kernel.py``).  The per-mode tables are built once per parameter set and
+output step, with BLAS limited to one thread (:func:`_one_blas_thread`).
 
 Like the grid check of :func:`trackmodel.metrics.critical_speed`, a switching function that
 crosses zero twice within one output step (1 ms by default) is not seen; the wheel-hop period of
@@ -213,6 +222,72 @@ def _modal(p: VehicleParams, mode: int):
     return lam, V, Vinv, Vinv @ Gm
 
 
+@functools.lru_cache(maxsize=8192)
+def _modal_jordan(p: VehicleParams, mode: int):
+    """Modal data ``(lam, V, Vinv, Vinv G, pairs)`` of a mode's A, with the Jordan pairs of its
+    rigid-body modes, or None where that fails its check.
+
+    With one wheel or none on the ground, A has a zero eigenvalue of algebraic multiplicity
+    ``2 r`` and geometric ``r`` (``r`` = 1 or 2 rigid-body motions ``u`` of the hull and wheels
+    on the suspension springs, ``K u = 0``; then ``C u = 0`` too, since every damper is in
+    parallel with a spring).  In the states of :data:`trackmodel.model.STATE_NAMES`
+    (displacement, rate interleaved) ``x_a = [u; 0]`` has ``A x_a = 0`` and ``x_b = [0; u]``
+    has ``A x_b = x_a``: a Jordan chain.  ``V`` holds the eigenvectors of the ``14 - 2 r``
+    largest eigenvalues and the chains; ``A = V J Vinv`` with ``J`` diagonal except
+    ``J[a, b] = 1`` for each pair ``(a, b)``.  Then, with the modal inputs ``g0 + tau g1``,
+    coordinate ``a`` gains ``tau q_b + tau^2/2 g0_b + tau^3/6 g1_b`` over the diagonal formula
+    (integrate ``q_a' = q_b + g0_a + tau g1_a``).  Checked: ``|V J Vinv - A| < 1e-12 |A|`` and
+    ``cond(V) < 1e6``.  A mode without rigid-body motion whose eigenvectors failed
+    :func:`_modal`'s check by round-off only is accepted here with a looser one (below).
+    """
+    md = _modal(p, mode)
+    no_pairs = np.zeros((0, 2), np.int64)
+    if md is not None:
+        return (*md, no_pairs)
+    A, Gm = mode_matrices(p, mode)
+    lam, V = np.linalg.eig(A)
+    _, sv, Vt = np.linalg.svd(A)
+    r = int((sv < 1e-9 * sv.max()).sum())
+    if r == 0:
+        # no rigid-body mode: :func:`_modal`'s check (1e-13) failed by round-off only, e.g. a
+        # reconstruction error of 2e-13 with cond(V) 2e3 (two close real eigenvalues); a
+        # basis with cond(V) < 1e5 and error < 1e-11 is accurate to far below the outputs'
+        # tolerances
+        try:
+            Vinv = np.linalg.inv(V)
+        except np.linalg.LinAlgError:
+            return None
+        err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / np.abs(A).max()
+        if err < 1e-11 and np.linalg.cond(V) < 1e5:
+            return lam, V, Vinv, Vinv @ Gm, no_pairs
+        return None
+    if 2 * r > NX:
+        return None
+    keep = np.argsort(-np.abs(lam), kind="stable")[:NX - 2 * r]
+    cols = [V[:, keep]]
+    pairs = []
+    for k in range(r):
+        xa = Vt[NX - 1 - k].copy()
+        xa[1::2] = 0.0
+        xb = np.zeros(NX)
+        xb[1::2] = xa[0::2]
+        cols += [xa[:, None], xb[:, None]]
+        pairs.append((NX - 2 * r + 2 * k, NX - 2 * r + 2 * k + 1))
+    VV = np.concatenate(cols, axis=1).astype(complex)
+    lam = np.concatenate([lam[keep], np.zeros(2 * r)])
+    J = np.diag(lam)
+    for ia, ib in pairs:
+        J[ia, ib] = 1.0
+    try:
+        Vinv = np.linalg.inv(VV)
+    except np.linalg.LinAlgError:
+        return None
+    err = np.abs(VV @ J @ Vinv - A).max() / np.abs(A).max()
+    if not (err < 1e-12 and np.linalg.cond(VV) < 1e6):
+        return None
+    return lam, VV, Vinv, Vinv @ Gm, np.array(pairs, np.int64)
+
+
 def _phis(z):
     """``(e^z, phi1, phi2)`` with ``phi1 = (e^z - 1)/z``, ``phi2 = (e^z - 1 - z)/z^2`` (complex):
     from ``expm1`` where ``|z| >= 0.05``, a Taylor series (error < 1e-16) below."""
@@ -235,7 +310,7 @@ def _propagator(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray):
     affine road ``w`` (the modal formula of the module docstring, its ``tau``-independent
     products computed once; ``expm`` of the augmented matrix where the mode has no
     eigen-decomposition)."""
-    md = _modal(p, mode)
+    md = _modal_jordan(p, mode)
     if md is None:
         Z = _aug(p, mode)
 
@@ -245,16 +320,20 @@ def _propagator(p: VehicleParams, mode: int, x: np.ndarray, w: np.ndarray):
             E = expm(Z * tau)
             return E[:NX, :NX] @ x + E[:NX, NX:] @ w
         return prop
-    lam, V, Vinv, Gm = md
+    lam, V, Vinv, Gm, pairs = md
     qx = Vinv @ x
     g0 = Gm @ w
     g1 = Gm[:, :NS] @ w[NS:2 * NS]
+    ia, ib = pairs[:, 0], pairs[:, 1]
 
     def prop(tau):
         if tau == 0.0:
             return x.copy()
         e, p1, p2 = _phis(lam * tau)
-        return (V @ (e * qx + tau * p1 * g0 + tau * tau * p2 * g1)).real
+        q = e * qx + tau * p1 * g0 + tau * tau * p2 * g1
+        if ia.size:
+            q[ia] += tau * qx[ib] + 0.5 * tau * tau * g0[ib] + tau ** 3 / 6.0 * g1[ib]
+        return (V @ q).real
     return prop
 
 
@@ -609,15 +688,15 @@ def _refine(resp, roads, c, j, k, sign, n_pts):
     t = resp.t
     x0 = resp.x_grid[c, j - 1].copy()
     m0 = int(resp.mode[c, j - 1])
-    name = resp.output_names[k]
+    out = _state_output(p, resp.output_names[k])
+    states = _advance_many_fn(p, roads, c, x0, m0, t[j - 1], t[1] - t[0])
 
     def val(tt):
-        x, mode = _advance(p, roads, c, x0, m0, t[j - 1], tt, [])
-        a, s = roads.w(tt, [c])
-        return float(_outputs(p, x[None], a, s, np.array([mode]), [name])[0, 0])
+        X, M = states(np.array([tt]))
+        return float(out(X, M)[0])
 
     taus = np.linspace(t[j - 1], t[j + 1], 2 * n_pts - 1)
-    vals = np.array([val(tt) for tt in taus])
+    vals = out(*states(taus))
     i = int(np.argmax(sign * vals))
     lo, hi = taus[max(i - 1, 0)], taus[min(i + 1, taus.size - 1)]
     r = minimize_scalar(lambda tt: -sign * val(tt), bounds=(lo, hi), method="bounded",
@@ -625,6 +704,66 @@ def _refine(resp, roads, c, j, k, sign, n_pts):
     if -r.fun > sign * vals[i]:
         return sign * -r.fun, float(r.x)
     return vals[i], taus[i]
+
+
+def _state_output(p: VehicleParams, name: str):
+    """``(X (k, 14), modes (k,)) -> (k,)``: one output of :data:`_STATE_OUTPUTS` (the same
+    arithmetic as :func:`_outputs`, for few states at a time)."""
+    col = {"y_o": 0, "y_o_dot": 1, "theta": 2, "theta_dot": 3}
+    if name in col:
+        return lambda X, M: X[:, col[name]]
+    L, k, D = np.asarray(p.L), np.asarray(p.k), np.asarray(p.D)
+    kb = np.asarray(p.bump_stiffness) if p.has_bump_stop else None
+    tr = np.asarray(p.bump_travel) if p.has_bump_stop else None
+    w, div = (np.ones(NS), p.M_o) if name == "y_o_ddot" else (L, p.J_o)
+
+    def f(X, M):
+        d = X[:, 4::2] - X[:, :1] - L * X[:, 2:3]
+        dd = X[:, 5::2] - X[:, 1:2] - L * X[:, 3:4]
+        F = k * d + D * dd
+        if kb is not None:
+            F = F + _BITS[M][:, NS:] * kb * (d - tr)
+        return (F * w).sum(-1) / div
+    return f
+
+
+def _advance_many_fn(p, roads, c, x0, m0, ta, dt):
+    """``taus -> (X, modes)``: case ``c`` advanced exactly from ``(x0, m0)`` at ``ta`` to each
+    time of ``taus`` (the compiled kernel where it runs, else :func:`_advance`)."""
+    kern = _kernel_for(CONTACT_MIN_WORK)
+    tab = _tables(p, float(dt)) if kern is not None else None
+
+    def slow(taus):
+        res = [_advance(p, roads, c, x0, m0, ta, float(tt), []) for tt in taus]
+        return np.array([r[0] for r in res]), np.array([r[1] for r in res], np.int64)
+
+    if tab is None or not tab.ok:
+        return slow
+    from ._contact_kernel import CHATTER, NEED_LOG
+    rd = roads.road
+    fixed = (roads.knots[c], float(roads.V[c]), roads.off, rd.x, rd.z, roads._m,
+             *_sigma_data(p), tab.ready, tab.LAM, tab.VV, tab.VI, tab.VG, tab.JP, tab.NJ)
+    logs = [np.zeros(64), np.zeros(64, np.int64), np.zeros(64, np.int64)]
+    x0 = np.array(x0, float)
+
+    def fast(taus):
+        taus = np.asarray(taus, float)
+        X = np.empty((taus.size, NX))
+        M = np.empty(taus.size, np.int64)
+        nl = np.zeros(1, np.int64)
+        while True:
+            i, st = kern["advance_many"](x0, int(m0), float(ta), taus, X, M, *fixed, *logs, nl)
+            if st == 0:
+                return X, M
+            if st == NEED_LOG:
+                size = 4 * logs[0].size
+                logs[:] = [np.zeros(size), np.zeros(size, np.int64), np.zeros(size, np.int64)]
+            elif st == CHATTER:
+                raise SolverError("contact: more than 10000 switches within one output step "
+                                  "(chattering); allowed: a well-posed contact problem")
+            elif not tab.fill(int(st) - 1):
+                return slow(taus)
+    return fast
 
 
 def _outputs(p: VehicleParams, X: np.ndarray, a: np.ndarray, s: np.ndarray, mode: np.ndarray,
@@ -733,6 +872,26 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
     # resolve the initial mode (e.g. a road that starts above zero)
     for c in np.nonzero(_inconsistent(_sigmas(p, X, a, s), mode).any(axis=1))[0]:
         X[c], mode[c] = _advance(p, roads, c, X[c], int(mode[c]), 0.0, 0.0, logs[c])
+    Xg[:, 0], Mg[:, 0] = X, mode
+    kern = _kernel_for(n * n_t)
+    if kern is None or not _run_compiled(kern, p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs,
+                                         progress):
+        _run_numpy(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress)
+    Y = _outputs(p, Xg, Ag, Sg, Mg, names)
+    sw = []
+    for lg in logs:
+        arr = np.array([(tt, b % NS + 1, b // NS, new) for tt, b, new in lg], float)
+        sw.append(arr.reshape(-1, 4))
+    return ContactResponse(t=t, y=Y, output_names=names, params=p, speed_mps=V, road=road,
+                           switches=sw, mode=Mg, x_grid=Xg)
+
+
+def _run_numpy(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress):
+    """The time loop, batched over cases (the reference path): the grid step of every case by
+    its mode's cached ``expm`` blocks, then :func:`_advance` for the cases with a road corner
+    inside the step or a switching function that disagrees with the mode at its end."""
+    n_t = t.size
+    X, mode = Xg[:, 0].copy(), Mg[:, 0].copy()
     Phis = {}
     for j in range(n_t - 1):
         Xg[:, j], Mg[:, j] = X, mode
@@ -755,13 +914,130 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
         if progress and j % max(n_t // 10, 1) == 0:
             print(f"[contact] {100 * j / n_t:.0f} %", flush=True)
     Xg[:, -1], Mg[:, -1] = X, mode
-    Y = _outputs(p, Xg, Ag, Sg, Mg, names)
-    sw = []
-    for lg in logs:
-        arr = np.array([(tt, b % NS + 1, b // NS, new) for tt, b, new in lg], float)
-        sw.append(arr.reshape(-1, 4))
-    return ContactResponse(t=t, y=Y, output_names=names, params=p, speed_mps=V, road=road,
-                           switches=sw, mode=Mg, x_grid=Xg)
+
+
+CONTACT_MIN_WORK = 500
+"""Case-steps of a :func:`simulate_contact` call from which the compiled kernel
+(:mod:`trackmodel._contact_kernel`) runs, when :func:`trackmodel._kernel.backend` allows numba
+(``TRACKMODEL_KERNEL=numpy`` forces the numpy path).  A rule on the call alone, as for the
+linear solver: loading numba and the cached kernel costs about 0.5 s, what the numpy path
+takes for some 500 case-steps."""
+
+
+def _kernel_for(work: int):
+    """The compiled contact kernel for a call of ``work`` case-steps, or None (numpy path)."""
+    import os
+
+    from . import _contact_kernel
+    from ._kernel import backend
+    if os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower() == "numpy":
+        return None
+    if work < CONTACT_MIN_WORK or backend(None) != "numba":
+        return None
+    return _contact_kernel.get()
+
+
+class _Tables:
+    """Per-mode rows the compiled kernel reads (step blocks for ``dt``, modal data), filled on
+    demand; ``ok`` turns False if a mode has no modal basis (then the numpy path runs)."""
+
+    def __init__(self, p: VehicleParams, dt: float):
+        nm = 1 << (2 * NS)
+        self.p, self.dt, self.ok = p, dt, True
+        self.ready = np.zeros(nm, np.bool_)
+        self.PHI = np.zeros((nm, NX, NX))
+        self.GAM = np.zeros((nm, NX, NW))
+        self.LAM = np.zeros((nm, NX), complex)
+        self.VV = np.zeros((nm, NX, NX), complex)
+        self.VI = np.zeros((nm, NX, NX), complex)
+        self.VG = np.zeros((nm, NX, NW), complex)
+        self.JP = np.zeros((nm, 2, 2), np.int64)
+        self.NJ = np.zeros(nm, np.int64)
+
+    def fill(self, m: int) -> bool:
+        with _one_blas_thread():
+            md = _modal_jordan(self.p, m)
+            if md is None:
+                self.ok = False
+                return False
+            lam, V, Vinv, VG, pairs = md
+            self.PHI[m], self.GAM[m] = _step_mats(self.p, m, self.dt)
+        self.LAM[m], self.VV[m], self.VI[m], self.VG[m] = lam, V, Vinv, VG
+        self.NJ[m] = pairs.shape[0]
+        self.JP[m, :pairs.shape[0]] = pairs
+        self.ready[m] = True
+        return True
+
+    def args(self):
+        return (self.ready, self.PHI, self.GAM, self.LAM, self.VV, self.VI, self.VG, self.JP,
+                self.NJ)
+
+
+_BLAS: dict = {}
+
+
+def _one_blas_thread():
+    """A context that limits BLAS/LAPACK to one thread (:mod:`threadpoolctl`).
+
+    A mode's decompositions are a few calls on 14 x 14 matrices: with two BLAS threads they ran
+    2.3 times slower on the 2-core machine (one contact critical speed of a new parameter set,
+    0.65 s against 1.5 s, ``OPENBLAS_NUM_THREADS`` 1 and 2), the threads' start and wait
+    costing more than the work.  The controller (which finds the loaded BLAS libraries) is
+    built once per process."""
+    if "c" not in _BLAS:
+        from threadpoolctl import ThreadpoolController
+        _BLAS["c"] = ThreadpoolController()
+    return _BLAS["c"].limit(limits=1, user_api="blas")
+
+
+@functools.lru_cache(maxsize=4)
+def _tables(p: VehicleParams, dt: float) -> _Tables:
+    """The kernel's tables of one parameter set and output step (about 12 MB each, all 1024
+    modes' rows allocated; a few kept, so that a study over many sets stays small)."""
+    return _Tables(p, dt)
+
+
+def _run_compiled(kern, p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress) -> bool:
+    """The time loop by the compiled kernel; False (nothing to use) if some mode met has no
+    modal basis.  Switch logs are appended to ``logs``."""
+    from ._contact_kernel import CHATTER, NEED_LOG
+    tab = _tables(p, float(dt))
+    if not tab.ok:
+        return False
+    n, n_t = Mg.shape
+    kn_ptr = np.zeros(n + 1, np.int64)
+    kn_ptr[1:] = np.cumsum([k.size for k in roads.knots])
+    kn_all = np.concatenate(roads.knots) if n else np.zeros(0)
+    rd = roads.road
+    sd = _sigma_data(p)
+    size = 256
+    LT, LB, LN = np.zeros((n, size)), np.zeros((n, size), np.int64), np.zeros((n, size),
+                                                                              np.int64)
+    NLOG = np.zeros(n, np.int64)
+    jstart = np.zeros(n, np.int64)
+    groups = np.array_split(np.arange(n), min(n, 10)) if progress else [np.arange(n)]
+    for gi, grp in enumerate(groups):
+        while True:
+            st, c = kern["run"](int(grp[0]), int(grp[-1]) + 1, Xg, Mg, jstart, t, Ag, Sg, corner,
+                                kn_all, kn_ptr, roads.V, roads.off, rd.x, rd.z, roads._m, *sd,
+                                *tab.args(), LT, LB, LN, NLOG)
+            if st == 0:
+                break
+            if st == NEED_LOG:
+                size *= 4
+                LT, LB, LN = (np.concatenate([A, np.zeros((n, size - A.shape[1]), A.dtype)],
+                                             axis=1) for A in (LT, LB, LN))
+            elif st == CHATTER:
+                raise SolverError("contact: more than 10000 switches within one output step "
+                                  "(chattering); allowed: a well-posed contact problem")
+            elif not tab.fill(int(st) - 1):
+                return False
+        if progress:
+            print(f"[contact] {100 * (gi + 1) / len(groups):.0f} % of the cases", flush=True)
+    for c in range(n):
+        k = int(NLOG[c])
+        logs[c].extend(zip(LT[c, :k].tolist(), LB[c, :k].tolist(), LN[c, :k].tolist()))
+    return True
 
 
 def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:
@@ -927,9 +1203,58 @@ def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt, settle=1.5):
         return float(sweep(p, road, [v], dt=dt, refine=True, settle=settle)["peak"][0]) \
             - limit_mps2
 
-    v = brentq(f, Vs[i - 1], Vs[i], xtol=xtol)
+    # the sweep's peaks at the bracket's ends are f there (each case of a sweep is solved on
+    # its own; a group's longer record only adds settling time): Brent starts from them
+    v = _brentq_known(f, float(Vs[i - 1]), float(Vs[i]), float(peaks[i - 1]) - limit_mps2,
+                      float(peaks[i]) - limit_mps2, xtol=xtol)
     return CriticalSpeed(float(v), (float(Vs[i - 1]), float(Vs[i])), limit_mps2, True, True, Vs,
                          peaks)
+
+
+def _brentq_known(f, xa: float, xb: float, fa: float, fb: float, xtol: float,
+                  rtol: float = 4 * np.finfo(float).eps, maxiter: int = 100) -> float:
+    """Root of ``f`` in ``[xa, xb]`` by Brent's method, given ``f(xa)``, ``f(xb)``.
+
+    The algorithm of :func:`scipy.optimize.brentq` (scipy's ``brentq.c``, Brent 1973, same
+    ``xtol``, ``rtol`` and iteration limit), line by line, without its two evaluations at the
+    ends (known here from a sweep): the same iterates as ``brentq(f, xa, xb)``.
+    """
+    xpre, xcur, fpre, fcur = xa, xb, fa, fb
+    xblk = fblk = spre = scur = 0.0
+    if fpre == 0:
+        return xpre
+    if fcur == 0:
+        return xcur
+    if (fpre < 0) == (fcur < 0):
+        raise ValueError("f(a) and f(b) must have different signs")
+    for _ in range(maxiter):
+        if fpre != 0 and fcur != 0 and (fpre < 0) != (fcur < 0):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = (xtol + rtol * abs(xcur)) / 2
+        sbis = (xblk - xcur) / 2
+        if fcur == 0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2 * abs(stry) < min(abs(spre), 3 * abs(sbis) - delta):
+                spre, scur = scur, stry
+            else:
+                spre = scur = sbis
+        else:
+            spre = scur = sbis
+        xpre, fpre = xcur, fcur
+        xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
+        fcur = f(xcur)
+    raise RuntimeError(f"Brent's method: no convergence in {maxiter} iterations")
 
 
 # -- the library entry: trackmodel.simulate(..., contact=, envelope=, bridging=) ---------------
