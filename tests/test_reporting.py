@@ -152,3 +152,16 @@ def test_last_doubling_change():
     with warnings.catch_warnings():
         warnings.simplefilter("error")        # the skipped NaN is no warning in a page
         assert rp.last_doubling_change(conv) == pytest.approx(0.1)
+
+
+def test_overlap_word_and_end_gap_fraction_by_hand():
+    a = {"q5": 1.0, "q95": 2.0}
+    assert rp.overlap_word(a, {"q5": 2.5, "q95": 3.0}) == "apart"
+    assert rp.overlap_word(a, {"q5": -1.0, "q95": 0.5}) == "apart"
+    assert rp.overlap_word(a, {"q5": 2.0, "q95": 3.0}) == "overlap"       # touching ends
+    # ends 1 and 2 against 0 and 4: gaps 1 and 2, reference width 4 -> 0.5
+    assert rp.end_gap_fraction(a, {"q5": 0.0, "q95": 4.0}) == pytest.approx(0.5)
+    # an end beyond the grid (inf) is left out: only |1 - 0| / ... remains, and no width -> NaN
+    assert math.isnan(rp.end_gap_fraction(a, {"q5": 0.0, "q95": math.inf}))
+    assert rp.end_gap_fraction({"q5": 1.0, "q95": math.nan}, {"q5": 0.0, "q95": 4.0}) == \
+        pytest.approx(0.25)

@@ -25,7 +25,8 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "diffs_of", "model_gap", "crit_text", "change_range", "steps_along", "holds_word",
            "reproduced_verdict", "safe_word", "interval_text", "claim_verdict", "position_word",
            "kmh_text", "quantity_text", "interval_brackets", "last_doubling_change", "claim_text",
-           "uq_key", "table_intervals", "interval_pct_range", "interval_pcts",
+           "uq_key", "table_intervals", "overlap_word", "end_gap_fraction", "interval_pct_range",
+           "interval_pcts",
            "interval_reproduced"]
 
 REPRODUCED_PCT = 10.0
@@ -744,3 +745,39 @@ def interval_reproduced(table: pd.DataFrame, quantiles: Mapping, prefix: str,
     if np.any((lo > tol_pct) | (hi < -tol_pct)):
         return "no"
     return "depends"
+
+
+def overlap_word(a: Mapping, b: Mapping) -> str:
+    """``'apart'`` where two 5-95 % intervals share no value, else ``'overlap'``.
+
+    Parameters
+    ----------
+    a, b : mapping
+        Intervals with keys ``'q5'`` and ``'q95'`` (the same unit).
+
+    Returns
+    -------
+    str
+        ``'apart'`` or ``'overlap'`` (touching ends overlap).
+    """
+    return "apart" if (a["q95"] < b["q5"] or a["q5"] > b["q95"]) else "overlap"
+
+
+def end_gap_fraction(a: Mapping, b: Mapping) -> float:
+    """Largest gap between the ends of interval ``a`` and those of ``b``, over ``b``'s width.
+
+    Parameters
+    ----------
+    a, b : mapping
+        Intervals with keys ``'q5'`` and ``'q95'`` (the same unit); ``b`` is the reference.
+
+    Returns
+    -------
+    float
+        ``max(|a.q5 - b.q5|, |a.q95 - b.q95|) / (b.q95 - b.q5)`` [-], over the ends finite in
+        both (an end beyond a search grid is NaN or infinite and left out); NaN if no end is
+        left or ``b`` has no finite width.
+    """
+    g = [abs(a[e] - b[e]) for e in ("q5", "q95") if np.isfinite(a[e]) and np.isfinite(b[e])]
+    w = b["q95"] - b["q5"]
+    return max(g) / w if g and np.isfinite(w) else float("nan")
