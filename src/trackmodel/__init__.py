@@ -19,6 +19,8 @@ The solver
   state-space system: :func:`trackmodel.solver.simulate_ss`)
 - :mod:`trackmodel._kernel`   - the solver's inner loop compiled with numba (the numpy path in
   :mod:`trackmodel.solver` is the reference; ``TRACKMODEL_KERNEL=numpy`` selects it)
+- :mod:`trackmodel._contact_kernel` - the contact model's time loop compiled with numba (the
+  numpy path in :mod:`trackmodel.contact` is the reference)
 - :mod:`trackmodel.sweep`, :mod:`trackmodel.parallel` - speed sweeps in bounded memory, run in
   process or on a dask cluster
 
