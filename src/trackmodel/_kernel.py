@@ -28,17 +28,15 @@ import os
 
 import numpy as np
 
-__all__ = ["backend", "recur_outputs", "ride_power"]
+__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power"]
 
 _STATE: dict = {}
-TILE = 16
 FLUSH = 1e-250
 """A decayed modal state below this [state unit] is set to zero.  Without it a decaying mode
 sinks into subnormal numbers and stays at the smallest one (5e-324 times a factor above 1/2
 rounds back to itself), and every operation on it costs about a hundred cycles: 12 % of the
 states of the 200-speed hill sweep, and most of the kernel's time.  The change is below 1e-250
 absolute, far below round-off of any output."""
-"""Cases advanced together, step by step (a tile's rows of the state are 2.3 kB)."""
 
 
 def _build():
@@ -50,115 +48,263 @@ def _build():
 
     def make(cache: bool):
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
-        def recur(Qf, Yc, qcur, phr, phi, ptr, cend, cstep, cst, cds, cjump, ctc,
-                  KSr, KSi, KJr, KJi, lamr, lami, t, b0, W, GA, GR, off, H, S, has_input,
-                  TK, ZK, JK, J1, kp, write_hs, red_k, red_sign, best_v, best_j, rms_k,
-                  sumsq, ntc):
-            B = Qf.shape[0]
-            n = Qf.shape[1]
-            nx = phr.shape[1]
-            ny = W.shape[2]
-            nw = W.shape[0]
-            ns = GA.shape[1]
-            yb = np.empty(ny)
-            hv = np.empty(ns)
-            sv = np.empty(ns)
+        def recur(Yc, Qout, qmode, Q, PR, PI, ptr, cend, cstep, cst, cds, cjump, ctc,
+                  KSr, KSi, KJr, KJi, lamr, lami, t, b0, nsteps, Wt, GAt, GRt, offt,
+                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, Hs, Y,
+                  red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc):
+            n = Q.shape[1]
+            nq = Q.shape[0]                # 2 nx: rows re, im of each mode
+            nx = nq // 2
+            ny = Y.shape[0]
+            nw = Wt.shape[2]
+            ns = GAt.shape[0]
+            nl = Z0.shape[1]               # lanes of the road state: n, or 1 (shared inputs)
             nk = ZK.shape[1]
-            mk = TK.shape[0]
-            # tiles of TILE cases, step by step inside a tile: the rows of the step-major
-            # arrays (Q, H, S) a tile touches are contiguous, so memory is read in order
-            for c0 in range(0, n, TILE):
-                c1 = min(c0 + TILE, n)
-                for r in range(B):
-                    j = b0 + r
-                    for c in range(c0, c1):
-                        if j >= ntc[c]:
-                            # past this case's own grid (streaming: a chunk's grid is its
-                            # longest case's): nothing of it is used, skip the work
-                            continue
-                        w = c if nw > 1 else 0
-                        if j > 0:
-                            for m in range(nx):
-                                a = qcur[c, 2 * m]
-                                b = qcur[c, 2 * m + 1]
-                                qr = a * phr[c, m] - b * phi[c, m]
-                                qi = a * phi[c, m] + b * phr[c, m]
-                                if abs(qr) < FLUSH:
-                                    qr = 0.0
-                                if abs(qi) < FLUSH:
-                                    qi = 0.0
-                                qcur[c, 2 * m] = qr
-                                qcur[c, 2 * m + 1] = qi
-                        p = ptr[c]
-                        while p < cend[c] and cstep[p] + 1 == j:
-                            s = cst[p]
-                            rel = t[j] - ctc[p]
-                            ds = cds[p]
-                            jp = cjump[p]
-                            for m in range(nx):
-                                kr = ds * KSr[c, m, s] + jp * KJr[c, m, s]
-                                ki = ds * KSi[c, m, s] + jp * KJi[c, m, s]
-                                mag = np.exp(lamr[c, m] * rel)
-                                if lami[c, m] != 0.0:
-                                    er = mag * np.cos(lami[c, m] * rel)
-                                    ei = mag * np.sin(lami[c, m] * rel)
-                                else:      # a real mode
-                                    er = mag
-                                    ei = 0.0
-                                qcur[c, 2 * m] += kr * er - ki * ei
-                                qcur[c, 2 * m + 1] += kr * ei + ki * er
-                            p += 1
-                        ptr[c] = p
-                        for k in range(ny):
-                            yb[k] = 0.0
-                        for m in range(2 * nx):
-                            qm = qcur[c, m]
-                            Qf[r, c, m] = qm
-                            for k in range(ny):
-                                yb[k] += qm * W[w, m, k]
-                        if has_input:
-                            # road height and right slope under each station, as
-                            # solver._Knots.fill (the same arithmetic as inputs._pwl_eval)
-                            cm = c if mk > 1 else 0
-                            for s in range(ns):
-                                g = kp[c, s]
-                                while g + 1 < nk and JK[cm, s, g + 1] <= j:
+            big = np.iinfo(np.int64).max
+            for r in range(nsteps):
+                j = b0 + r
+                # 1. free decay of every mode of every case (cases innermost: vectorised)
+                if j > 0:
+                    for m in range(nx):
+                        qr_ = Q[2 * m]
+                        qi_ = Q[2 * m + 1]
+                        pr = PR[m]
+                        pi = PI[m]
+                        for c in range(n):
+                            a = qr_[c]
+                            b = qi_[c]
+                            x = a * pr[c] - b * pi[c]
+                            y = a * pi[c] + b * pr[c]
+                            qr_[c] = 0.0 if abs(x) < FLUSH else x
+                            qi_[c] = 0.0 if abs(y) < FLUSH else y
+                # 2. corner kicks of the step (t_{j-1}, t_j]: a sparse pass, few per case
+                for c in range(n):
+                    p = ptr[c]
+                    while p < cend[c] and cstep[p] + 1 == j:
+                        s = cst[p]
+                        rel = t[j] - ctc[p]
+                        ds = cds[p]
+                        jp = cjump[p]
+                        for m in range(nx):
+                            kr = ds * KSr[c, m, s] + jp * KJr[c, m, s]
+                            ki = ds * KSi[c, m, s] + jp * KJi[c, m, s]
+                            mag = np.exp(lamr[c, m] * rel)
+                            if lami[c, m] != 0.0:
+                                er = mag * np.cos(lami[c, m] * rel)
+                                ei = mag * np.sin(lami[c, m] * rel)
+                            else:      # a real mode
+                                er = mag
+                                ei = 0.0
+                            Q[2 * m, c] += kr * er - ki * ei
+                            Q[2 * m + 1, c] += kr * ei + ki * er
+                        p += 1
+                    ptr[c] = p
+                # 3. the states kept: every step (streaming blocks) or every qmode-th
+                #    (checkpoints of a full response)
+                if qmode == 1:
+                    for c in range(n):
+                        for m in range(nq):
+                            Qout[r, c, m] = Q[m, c]
+                elif qmode > 1 and j % qmode == 0:
+                    row = j // qmode
+                    for c in range(n):
+                        for m in range(nq):
+                            Qout[row, c, m] = Q[m, c]
+                # 4. outputs: y = W^T q (the sum over m in order, as the numpy path's matmul
+                #    does per case), cases innermost
+                for k in range(ny):
+                    yk = Y[k]
+                    for c in range(n):
+                        yk[c] = 0.0
+                    for m in range(nq):
+                        qm = Q[m]
+                        if nw > 1:
+                            wv = Wt[m, k]
+                            for c in range(n):
+                                yk[c] += qm[c] * wv[c]
+                        else:
+                            w0 = Wt[m, k, 0]
+                            for c in range(n):
+                                yk[c] += qm[c] * w0
+                # 5. road height and right slope under each station (piecewise linear; the
+                #    segment of each (station, lane) changes only at its knots' grid indices,
+                #    the arithmetic of solver._Knots.fill)
+                if has_input:
+                    for s in range(ns):
+                        for l in range(nl):
+                            if j >= NX[s, l]:
+                                g = G[s, l]
+                                while g + 1 < nk and JK[l, s, g + 1] <= j:
                                     g += 1
-                                kp[c, s] = g
+                                G[s, l] = g
                                 if g < 0:
-                                    hs = ZK[s, 0]
-                                    ss = 0.0
-                                elif j >= J1[cm, s] or g >= nk - 1:
-                                    hs = ZK[s, nk - 1]
-                                    ss = 0.0
+                                    Z0[s, l] = ZK[s, 0]
+                                    SL[s, l] = 0.0
+                                    T0[s, l] = 0.0
+                                elif j >= J1[l, s] or g >= nk - 1:
+                                    Z0[s, l] = ZK[s, nk - 1]
+                                    SL[s, l] = 0.0
+                                    T0[s, l] = 0.0
                                 else:
-                                    tk0 = TK[cm, s, g]
-                                    dtk = TK[cm, s, g + 1] - tk0
+                                    tk0 = TK[l, s, g]
+                                    dtk = TK[l, s, g + 1] - tk0
                                     z0 = ZK[s, g]
-                                    ss = (ZK[s, g + 1] - z0) / dtk if dtk > 0 else 0.0
-                                    hs = z0 + ss * (t[j] - tk0)
-                                hv[s] = hs
-                                sv[s] = ss
-                                if hs != 0.0 or ss != 0.0:
-                                    for k in range(ny):
-                                        yb[k] += hs * GA[w, s, k] + ss * GR[w, s, k]
-                            if write_hs:
-                                for s in range(ns):
-                                    H[r, c, s] = hv[s]
-                                    S[r, c, s] = sv[s]
-                        for k in range(ny):
-                            yb[k] += off[w, k]
-                            Yc[c, r, k] = yb[k]
+                                    SL[s, l] = (ZK[s, g + 1] - z0) / dtk if dtk > 0 else 0.0
+                                    Z0[s, l] = z0
+                                    T0[s, l] = tk0
+                                nxt = big
+                                if g + 1 < nk:
+                                    nxt = JK[l, s, g + 1]
+                                if g < nk - 1 and J1[l, s] < nxt:
+                                    nxt = J1[l, s]
+                                NX[s, l] = nxt
+                        hz = Hs[s]
+                        z0v = Z0[s]
+                        slv = SL[s]
+                        t0v = T0[s]
+                        tj = t[j]
+                        for l in range(nl):
+                            hz[l] = z0v[l] + slv[l] * (tj - t0v[l])
+                    for k in range(ny):
+                        yk = Y[k]
+                        for s in range(ns):
+                            hz = Hs[s]
+                            slv = SL[s]
+                            if nw > 1:
+                                ga = GAt[s, k]
+                                gr = GRt[s, k]
+                                if nl > 1:
+                                    for c in range(n):
+                                        yk[c] += hz[c] * ga[c] + slv[c] * gr[c]
+                                else:
+                                    h0 = hz[0]
+                                    s0 = slv[0]
+                                    for c in range(n):
+                                        yk[c] += h0 * ga[c] + s0 * gr[c]
+                            else:
+                                ga0 = GAt[s, k, 0]
+                                gr0 = GRt[s, k, 0]
+                                if nl > 1:
+                                    for c in range(n):
+                                        yk[c] += hz[c] * ga0 + slv[c] * gr0
+                                else:
+                                    add = hz[0] * ga0 + slv[0] * gr0
+                                    for c in range(n):
+                                        yk[c] += add
+                for k in range(ny):
+                    yk = Y[k]
+                    if nw > 1:
+                        ov = offt[k]
+                        for c in range(n):
+                            yk[c] += ov[c]
+                    else:
+                        o0 = offt[k, 0]
+                        for c in range(n):
+                            yk[c] += o0
+                    for c in range(n):
+                        Yc[c, r, k] = yk[c]
+                # 6. streaming reductions over each case's own grid: grid extremes (first
+                #    occurrence) and sums of squares
+                for i in range(red_k.size):
+                    yk = Y[red_k[i]]
+                    sg = red_sign[i]
+                    bv = best_v[i]
+                    bj = best_j[i]
+                    for c in range(n):
+                        v = sg * yk[c]
+                        if v > bv[c] and j < ntc[c]:
+                            bv[c] = v
+                            bj[c] = j
+                for i in range(rms_k.size):
+                    yk = Y[rms_k[i]]
+                    sq = sumsq[i]
+                    for c in range(n):
                         if j < ntc[c]:
-                            # streaming reductions: grid extremes (first occurrence) and sums
-                            # of squares over the case's own grid
-                            for i in range(red_k.size):
-                                v = red_sign[i] * yb[red_k[i]]
-                                if v > best_v[i, c]:
-                                    best_v[i, c] = v
-                                    best_j[i, c] = j
-                            for i in range(rms_k.size):
-                                sumsq[i, c] += yb[rms_k[i]] * yb[rms_k[i]]
+                            sq[c] += yk[c] * yk[c]
+        @numba.njit(cache=cache, nogil=True, boundscheck=False)
+        def restate(Qck, K, cs, st, PR, PI, cstart, cend, cstep, cst, cds, cjump, ctc,
+                    KSr, KSi, KJr, KJi, lamr, lami, t, out):
+            # the state at (case cs[i], grid index st[i]): from the checkpoint at or before
+            # it, the same operations as recur (decay, flush, kicks in the same order), so the
+            # same numbers, bit for bit, as recur had there
+            nq = Qck.shape[2]
+            nx = nq // 2
+            for i in range(cs.size):
+                c = cs[i]
+                j1 = st[i]
+                j0 = (j1 // K) * K
+                for m in range(nq):
+                    out[i, m] = Qck[j1 // K, c, m]
+                p = cstart[c]
+                while p < cend[c] and cstep[p] + 1 <= j0:
+                    p += 1
+                for j in range(j0 + 1, j1 + 1):
+                    for m in range(nx):
+                        a = out[i, 2 * m]
+                        b = out[i, 2 * m + 1]
+                        x = a * PR[m, c] - b * PI[m, c]
+                        y = a * PI[m, c] + b * PR[m, c]
+                        out[i, 2 * m] = 0.0 if abs(x) < FLUSH else x
+                        out[i, 2 * m + 1] = 0.0 if abs(y) < FLUSH else y
+                    while p < cend[c] and cstep[p] + 1 == j:
+                        s = cst[p]
+                        rel = t[j] - ctc[p]
+                        ds = cds[p]
+                        jp = cjump[p]
+                        for m in range(nx):
+                            kr = ds * KSr[c, m, s] + jp * KJr[c, m, s]
+                            ki = ds * KSi[c, m, s] + jp * KJi[c, m, s]
+                            mag = np.exp(lamr[c, m] * rel)
+                            if lami[c, m] != 0.0:
+                                er = mag * np.cos(lami[c, m] * rel)
+                                ei = mag * np.sin(lami[c, m] * rel)
+                            else:
+                                er = mag
+                                ei = 0.0
+                            out[i, 2 * m] += kr * er - ki * ei
+                            out[i, 2 * m + 1] += kr * ei + ki * er
+                        p += 1
+        @numba.njit(cache=cache, nogil=True, boundscheck=False)
+        def peaks(y, k, ntc, signs, best_v, best_j, cand_v, cand_j):
+            # per case c and sign: the grid maximum of sign * y[c, :ntc[c], k] (first
+            # occurrence) and the nc largest grid local maxima (ends included; ties: the
+            # earlier one), as solver._top_local_maxima
+            n = y.shape[0]
+            nc = cand_v.shape[2]
+            for i in range(signs.size):
+                sg = signs[i]
+                for c in range(n):
+                    nt = ntc[c]
+                    cv = cand_v[i, c]
+                    cj = cand_j[i, c]
+                    for q in range(nc):
+                        cv[q] = -np.inf
+                        cj[q] = -1
+                    bv = -np.inf
+                    bj = 0
+                    prev = -np.inf
+                    cur = sg * y[c, 0, k]
+                    for j in range(nt):
+                        nxt = sg * y[c, j + 1, k] if j + 1 < nt else -np.inf
+                        if cur > bv:
+                            bv = cur
+                            bj = j
+                        if cur >= prev and cur >= nxt and cur > cv[nc - 1]:
+                            q = nc - 1
+                            while q > 0 and cur > cv[q - 1]:
+                                cv[q] = cv[q - 1]
+                                cj[q] = cj[q - 1]
+                                q -= 1
+                            cv[q] = cur
+                            cj[q] = j
+                        prev = cur
+                        cur = nxt
+                    best_v[i, c] = bv
+                    best_j[i, c] = bj
+                    for q in range(nc):      # fewer than nc local maxima: repeat the best
+                        if cj[q] < 0:
+                            cj[q] = cj[0] if cj[0] >= 0 else bj
+                            cv[q] = cv[0] if cj[0] >= 0 else bv
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def ride(Hr, Hi, idx, delays, vv, w, SW, out):
             # out[c] = sum_f SW[c, f] |sum_s H[idx[c], s, f] e^{-j w_f d_s / v_c}|^2
@@ -185,7 +331,7 @@ def _build():
                             ai += hi * cr - hr * si
                     tot += (ar * ar + ai * ai) * SW[c, f]
                 out[c] = tot
-        return {"recur": recur, "ride": ride}
+        return {"recur": recur, "ride": ride, "restate": restate, "peaks": peaks}
 
     try:
         return make(True)
@@ -235,6 +381,19 @@ def ride_power(*args) -> None:
     (arguments as ``ride`` in :func:`_build`); needs :func:`backend` to have returned
     ``'numba'``."""
     _STATE["recur"]["ride"](*args)
+
+
+def peaks(*args) -> None:
+    """Run the compiled scan for grid extremes and the largest grid local maxima (arguments
+    as ``peaks`` in :func:`_build`); needs :func:`backend` to have returned ``'numba'``."""
+    _STATE["recur"]["peaks"](*args)
+
+
+def restate(*args) -> None:
+    """Run the compiled re-propagation of stored checkpoints to given grid indices
+    (arguments as ``restate`` in :func:`_build`); needs :func:`backend` to have returned
+    ``'numba'``."""
+    _STATE["recur"]["restate"](*args)
 
 
 def recur_outputs(*args) -> None:

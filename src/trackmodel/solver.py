@@ -266,7 +266,7 @@ class Response(OutputTable):
     inputs: list
     _modal: _Modal = field(repr=False)
     # per chunk of cases (step-major, contiguous): modal states (n_t, n_c, nx) (homogeneous
-    # part for 'exact', full state for 'zoh'), road heights and right slopes (n_t, n_c, 5)
+    # part for 'exact', full state for 'zoh'; on the compiled path, _Checkpoints), road heights and right slopes (n_t, n_c, 5)
     _q: list = field(repr=False)
     _h: list = field(repr=False)
     _s: list = field(repr=False)
@@ -321,14 +321,30 @@ class Response(OutputTable):
         out = {}
         exact = self.method == "exact" and not np.any(self._modal.D[:, k, :])
         rows = np.arange(self.n_cases)
-        for sign, label in ((1.0, "max"), (-1.0, "min")):
-            v = sign * yk
-            j = np.argmax(v, axis=1)
-            best_v = v[rows, j]
+        n_t = self.t.size
+        compiled = _kernel.backend(self.n_cases * n_t) == "numba"
+        if compiled:   # one compiled pass over the grid for both signs
+            nc = min(int(n_candidates), n_t)
+            g_v = np.empty((2, self.n_cases))
+            g_j = np.empty((2, self.n_cases), np.int64)
+            c_v = np.empty((2, self.n_cases, nc))
+            c_j = np.empty((2, self.n_cases, nc), np.int64)
+            _kernel.peaks(self.y, int(k), np.full(self.n_cases, n_t, np.int64),
+                          np.array([1.0, -1.0]), g_v, g_j, c_v, c_j)
+        for i, (sign, label) in enumerate(((1.0, "max"), (-1.0, "min"))):
+            if compiled:
+                best_v, j = g_v[i].copy(), g_j[i]
+            else:
+                v = sign * yk
+                j = np.argmax(v, axis=1)
+                best_v = v[rows, j]
             best_t = self.t[j].copy()
-            if exact and self.t.size > 2:
-                cand = _top_local_maxima(v, n_candidates)          # (n, nc)
-                cval = np.take_along_axis(v, cand, 1)
+            if exact and n_t > 2:
+                if compiled:
+                    cand, cval = c_j[i], c_v[i]
+                else:
+                    cand = _top_local_maxima(v, n_candidates)          # (n, nc)
+                    cval = np.take_along_axis(v, cand, 1)
                 cs, st, _, _ = _refine_steps(cand, cval, best_v, margin,
                                              np.full(self.n_cases, self.t.size))
                 if cs.size:
@@ -350,7 +366,10 @@ class Response(OutputTable):
         blk, loc = np.divmod(cs, self._chunk)
         for b in np.unique(blk):
             m = blk == b
-            q[m] = self._q[b][step[m], loc[m]]
+            if isinstance(self._q[b], _Checkpoints):
+                q[m] = self._q[b].at(loc[m], step[m])
+            else:
+                q[m] = self._q[b][step[m], loc[m]]
             if isinstance(self._h[b], _Knots):
                 h[m], s[m] = self._h[b].at(loc[m], step[m])
             else:
@@ -699,13 +718,52 @@ def _shared_modal(plist: Sequence[VehicleParams]) -> bool:
 _NO_INPUT = np.zeros((1, 1, N_STATIONS))
 _NO_REDUCTION = (np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 1)),
                  np.zeros((0, 1), np.int64), np.zeros(0, np.int64), np.zeros((0, 1)))
+_NO_STATES = np.zeros((1, 1, 1))
 _NO_KNOTS = (np.zeros((1, N_STATIONS, 1)), np.zeros((N_STATIONS, 1)),
-             np.zeros((1, N_STATIONS, 1), np.int64), np.zeros((1, N_STATIONS), np.int64),
-             np.zeros((1, N_STATIONS), np.int64))
+             np.zeros((1, N_STATIONS, 1), np.int64), np.zeros((1, N_STATIONS), np.int64))
 
 _BLOCK_CASE_STEPS = 8192
 """Case-steps per block of the time loop (a block of modal states, 8192 x 9 x 16 bytes, stays
 in the core's cache while its outputs are formed)."""
+
+
+CHECKPOINT_EVERY = 64
+"""Grid indices between the modal states a full response keeps on the compiled path (the
+states in between are rebuilt on demand by :class:`_Checkpoints`, bit for bit)."""
+
+
+@dataclass
+class _Checkpoints:
+    """Modal states of a chunk kept every ``every`` grid indices (compiled path), and what it
+    takes to rebuild the state at any grid index from them: the same decay, flush and corner
+    kicks as the kernel, in the same order (:func:`trackmodel._kernel.restate`), so the same
+    numbers, bit for bit, as a state stored at every grid index (which for the 200-speed, 6 s,
+    1 ms sweep would be 173 MB written per call; these are 2.7 MB)."""
+
+    Q: np.ndarray            # (n_t // every + 1, n, 2 nx) float: re, im of each mode
+    every: int
+    phi: tuple               # (re, im) of e^{lambda dt}, (nx, n) each
+    c_start: np.ndarray
+    c_end: np.ndarray
+    c_step: np.ndarray
+    c_st: np.ndarray
+    c_ds: np.ndarray
+    c_jump: np.ndarray
+    c_t: np.ndarray
+    KS: tuple
+    KJ: tuple
+    lam: tuple
+    t: np.ndarray
+
+    def at(self, cs: np.ndarray, step: np.ndarray) -> np.ndarray:
+        """Modal states (m, nx) complex at (cases ``cs`` of the chunk, grid indices ``step``)."""
+        out = np.empty((cs.size, self.Q.shape[2]))
+        _kernel.restate(self.Q, int(self.every), np.ascontiguousarray(cs, dtype=np.int64),
+                        np.ascontiguousarray(step, dtype=np.int64), self.phi[0], self.phi[1],
+                        self.c_start, self.c_end, self.c_step, self.c_st, self.c_ds,
+                        self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0], self.KJ[1],
+                        self.lam[0], self.lam[1], self.t, out)
+        return out.view(complex)
 
 
 class _Engine:
@@ -762,13 +820,15 @@ class _Engine:
             self.c_jump = np.ascontiguousarray(jc[inside][order], dtype=float)
             self.c_t = np.ascontiguousarray(tc[inside][order], dtype=float)
             cs_sorted = ci[order]
-            self.c_ptr = np.searchsorted(cs_sorted, np.arange(n)).astype(np.int64)
+            self.c_start = np.searchsorted(cs_sorted, np.arange(n)).astype(np.int64)
+            self.c_ptr = self.c_start.copy()       # advanced by the kernel as it goes
             self.c_end = np.searchsorted(cs_sorted, np.arange(n), side="right").astype(np.int64)
             self.KS = (np.ascontiguousarray(KS.real), np.ascontiguousarray(KS.imag))
             self.KJ = (np.ascontiguousarray(KJ.real), np.ascontiguousarray(KJ.imag))
             self.lam_ri = (np.ascontiguousarray(lam.real), np.ascontiguousarray(lam.imag))
-            self.phi_ri = (np.ascontiguousarray(self.phi.real),
-                           np.ascontiguousarray(self.phi.imag))
+            # the kernel's layout: cases innermost, (modes, cases)
+            self.phi_T = (np.ascontiguousarray(self.phi.real.T),
+                          np.ascontiguousarray(self.phi.imag.T))
         elif method == "exact":
             kick = (dc[inside][:, None] * KS[ci, :, si] + jc[inside][:, None] * KJ[ci, :, si])
             rel = (t[step[inside] + 1] - tc[inside])[:, None]
@@ -794,12 +854,16 @@ class _Engine:
         W[:, 0::2, :] = np.swapaxes(md.CV.real, 1, 2)
         W[:, 1::2, :] = -np.swapaxes(md.CV.imag, 1, 2)
         if self.compiled:
+            # cases last (innermost in the kernel's loops): (2 nx, ny, nw), (5, ny, nw),
+            # (ny, nw), with nw = 1 for parameters shared by all cases
             sh = slice(0, 1) if shared else slice(None)
-            self.kW = np.ascontiguousarray(W[sh])
-            self.kGA = np.ascontiguousarray(np.swapaxes(GA[sh], 1, 2))       # (nw, 5, ny)
-            self.kGR = np.ascontiguousarray(np.swapaxes(GR[sh], 1, 2))
-            self.koff = np.ascontiguousarray(md.offset[sh], dtype=float)
-            self.qcur = np.ascontiguousarray(q).view(np.float64).copy()     # (n, 2 nx)
+            self.kW = np.ascontiguousarray(np.transpose(W[sh], (1, 2, 0)))
+            self.kGA = np.ascontiguousarray(np.transpose(GA[sh], (2, 1, 0)))
+            self.kGR = np.ascontiguousarray(np.transpose(GR[sh], (2, 1, 0)))
+            self.koff = np.ascontiguousarray(np.asarray(md.offset[sh], dtype=float).T)
+            # the running state, (2 nx, n): rows re, im of each mode, cases innermost
+            self.qcur = np.ascontiguousarray(np.ascontiguousarray(q).view(np.float64).T)
+            self.ybuf = np.empty((md.CV.shape[1], n))
         self.shared = shared
         if shared:
             self.W, self.GA, self.GR = W[0], GA[0].T.copy(), GR[0].T.copy()
@@ -844,40 +908,56 @@ class _Engine:
             np.multiply(Q[r - 1], phi, out=tmp)
             np.add(Q[r], tmp, out=Q[r])
 
-    def run(self, Q: np.ndarray, Yc: np.ndarray, b0: int, H: np.ndarray | None = None,
-            S: np.ndarray | None = None, red=None) -> None:
-        """Compiled path: fill ``Q`` (B, n, nx) with the states at grid indices b0..b0+B-1
-        and ``Yc`` (n, B, ny) with the outputs, continuing from the previous call's states
-        (blocks in order from b0 = 0).  The road inputs are evaluated in the kernel from the
-        knots; given ``H``, ``S`` (B, n, 5), they are written there too.  ``red``: running
-        reductions updated in place, ``(k, sign, best_v, best_j, rms_k, sumsq, n_t_case)``
-        (output columns and signs of grid extremes, their best values and indices (m, n),
-        output columns of sums of squares and the sums (r, n), each case's grid length)."""
+    def run(self, Yc: np.ndarray, b0: int, Q: np.ndarray | None = None, every: int = 1,
+            red=None) -> None:
+        """Compiled path: advance the grid indices b0..b0+B-1 (B = ``Yc.shape[1]``), writing
+        ``Yc`` (n, B, ny) with the outputs, continuing from the previous call's states (blocks
+        in order from b0 = 0).  The road inputs are evaluated in the kernel from the knots.
+        ``Q`` receives states: with ``every = 1``, (B, n, nx) complex, the states of the block;
+        with ``every = K > 1``, (n_t // K + 1, n, nx), the states at the grid indices that are
+        multiples of K (checkpoints, :class:`_Checkpoints`); ``None``: no states kept.
+        ``red``: running reductions updated in place, ``(k, sign, best_v, best_j, rms_k,
+        sumsq, n_t_case)`` (output columns and signs of grid extremes, their best values and
+        indices (m, n), output columns of sums of squares and the sums (r, n), each case's
+        grid length)."""
         if red is None:
             if not hasattr(self, "_ntc_all"):
                 self._ntc_all = np.full(self.n, np.iinfo(np.int64).max)
             red = _NO_REDUCTION[:6] + (self._ntc_all,)
         kn = self.knots
         has_input = kn.TK is not None
-        write_hs = H is not None and has_input
-        if not write_hs:
-            H = S = _NO_INPUT
-        if has_input:
-            if not hasattr(self, "kp"):
-                self.kp = np.full((self.n, N_STATIONS), -1, np.int64)
-                self.kTK = np.ascontiguousarray(kn.TK, dtype=float)
-                self.kZK = np.ascontiguousarray(kn.ZK, dtype=float)
-                self.kJK = np.ascontiguousarray(kn.jk, dtype=np.int64)
-                self.kJ1 = np.ascontiguousarray(kn.j1, dtype=np.int64)
-            TK, ZK, JK, J1, kp = self.kTK, self.kZK, self.kJK, self.kJ1, self.kp
-        else:
-            TK, ZK, JK, J1, kp = _NO_KNOTS
-        _kernel.recur_outputs(Q.view(np.float64), Yc, self.qcur, self.phi_ri[0], self.phi_ri[1],
+        if not hasattr(self, "kroad"):
+            if has_input:
+                nl = kn.TK.shape[0]
+                self.kroad = (np.ascontiguousarray(kn.TK, dtype=float),
+                              np.ascontiguousarray(kn.ZK, dtype=float),
+                              np.ascontiguousarray(kn.jk, dtype=np.int64),
+                              np.ascontiguousarray(kn.j1, dtype=np.int64),
+                              np.full((N_STATIONS, nl), -1, np.int64),     # knot index
+                              np.zeros((N_STATIONS, nl)), np.zeros((N_STATIONS, nl)),
+                              np.zeros((N_STATIONS, nl)),                  # z0, slope, t0
+                              np.zeros((N_STATIONS, nl), np.int64),        # next change
+                              np.zeros((N_STATIONS, nl)))                  # heights
+            else:
+                self.kroad = _NO_KNOTS + (np.full((N_STATIONS, 1), -1, np.int64),
+                                          *np.zeros((3, N_STATIONS, 1)),
+                                          np.zeros((N_STATIONS, 1), np.int64),
+                                          np.zeros((N_STATIONS, 1)))
+        qmode = 0 if Q is None else int(every)
+        Qv = _NO_STATES if Q is None else Q.view(np.float64)
+        _kernel.recur_outputs(Yc, Qv, qmode, self.qcur, self.phi_T[0], self.phi_T[1],
                               self.c_ptr, self.c_end, self.c_step, self.c_st, self.c_ds,
                               self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0],
                               self.KJ[1], self.lam_ri[0], self.lam_ri[1], self.t, int(b0),
-                              self.kW, self.kGA, self.kGR, self.koff, H, S, bool(has_input),
-                              TK, ZK, JK, J1, kp, bool(write_hs), *red)
+                              int(Yc.shape[1]), self.kW, self.kGA, self.kGR, self.koff,
+                              bool(has_input), *self.kroad, self.ybuf, *red)
+
+    def checkpoints(self, Qck: np.ndarray, every: int) -> "_Checkpoints":
+        """What :meth:`Response.extrema` needs to rebuild the states from the checkpoints
+        ``Qck`` (every ``every`` grid indices) written by :meth:`run`."""
+        return _Checkpoints(Qck.view(np.float64), every, self.phi_T, self.c_start, self.c_end,
+                            self.c_step, self.c_st, self.c_ds, self.c_jump, self.c_t, self.KS,
+                            self.KJ, self.lam_ri, self.t)
 
     def outputs(self, Q: np.ndarray, H: np.ndarray, S: np.ndarray, has_input: bool):
         """Outputs (B, n, ny) of a block of states (step-major; may be a transposed view)."""
@@ -1135,13 +1215,15 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
         eng = _Engine(md_all.take(sl), knots, corners, include_rate[sl], t,
                       None if x0 is None else x0[sl], method, _shared_modal(pl))
-        Q = np.empty((n_t, len(pl), md_all.lam.shape[1]), complex)
         # blocks of the time loop small enough to stay in cache while their outputs are formed
         B = max(8, _BLOCK_CASE_STEPS // len(pl))
-        if eng.compiled:   # one call: the kernel goes through the cases tile by tile
-            eng.run(Q, Y[sl], 0)
-            B = n_t
+        if eng.compiled:   # one call, all grid points; states kept as checkpoints only
+            K = CHECKPOINT_EVERY
+            Q = np.empty(((n_t - 1) // K + 1, len(pl), md_all.lam.shape[1]), complex)
+            eng.run(Y[sl], 0, Q, K)
+            Q = eng.checkpoints(Q, K)
         else:
+            Q = np.empty((n_t, len(pl), md_all.lam.shape[1]), complex)
             H, S, has = knots.fill(0, n_t)
         for b0 in range(0, n_t if not eng.compiled else 0, B):
             b1 = min(b0 + B, n_t)
@@ -1272,7 +1354,7 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
             Qb = Qbuf[2:2 + nb]
             if eng.compiled:
                 Ycb = Yc if nb == B else np.zeros((nc_cases, nb, len(names)))
-                eng.run(Qb, Ycb, b0, red=kred)
+                eng.run(Ycb, b0, Qb, 1, red=kred)
                 Ybuf[2:2 + nb] = np.swapaxes(Ycb, 0, 1)
             else:
                 H, S, has = knots.fill(b0, b1)
