@@ -154,3 +154,40 @@ def test_fallback_when_numba_cannot_be_imported():
     assert backend == "numpy"
     ref = tm.simulate(tm.reference_params(), tm.hill(), np.linspace(5, 20, 30), t_end=4.0)
     assert abs(float(peak) - np.abs(ref["y_o_ddot"]).max()) <= RTOL * float(peak)
+
+
+def test_checkpoint_states_rebuilt(monkeypatch, ref):
+    # the compiled path keeps the modal states every CHECKPOINT_EVERY grid indices and rebuilds
+    # the others on demand; they equal the states the numpy path stores at every index
+    from trackmodel.solver import CHECKPOINT_EVERY as K
+
+    soft = ref.replace(k=[80e3] * 5)
+    V = np.array([5.0, 23.0, 61.0]) / 3.6
+
+    def run():
+        return tm.simulate([ref, soft, ref], tm.hill(), V, t_end=2.0, chunk=2)
+
+    a, b = _both(monkeypatch, run)
+    n_t = a.t.size
+    steps = np.array([0, 1, K - 1, K, K + 1, 3 * K + 17, n_t - 2, n_t - 1])
+    cs = np.repeat(np.arange(3), steps.size)
+    st = np.tile(steps, 3)
+    qa, ha, sa = a._stored_state(cs, st)
+    qb, hb, sb = b._stored_state(cs, st)
+    scale = np.abs(qa).max(axis=0) + 1e-300
+    assert (np.abs(qa - qb) / scale).max() < RTOL
+    assert np.array_equal(ha, hb) and np.array_equal(sa, sb)
+
+
+def test_streaming_equals_full_response(monkeypatch, ref):
+    # on the compiled path the streaming reduction (candidates tracked in the kernel, states
+    # rebuilt from checkpoints) gives the extrema of the full response's extrema()
+    soft = ref.replace(k=[80e3] * 5, D=[30e3, 0, 0, 0, 30e3])
+    V = np.linspace(5, 70, 9) / 3.6
+    plist = [ref, soft, soft, ref, ref, soft, ref, soft, ref]
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "numba")
+    full = tm.simulate(plist, tm.hill(), V, t_end=5.0, outputs=["y_o_ddot", "theta"])
+    red = tm.simulate(plist, tm.hill(), V, t_end=5.0, chunk=4,
+                      reduce=Reduction(extrema=("y_o_ddot", "theta")))
+    for nm in ("y_o_ddot", "theta"):
+        _close_ext(full.extrema(nm), red.extrema[nm])

@@ -28,7 +28,7 @@ import os
 
 import numpy as np
 
-__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power"]
+__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power", "zoom"]
 
 _STATE: dict = {}
 FLUSH = 1e-250
@@ -50,19 +50,22 @@ def _build():
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def recur(Yc, Qout, qmode, Q, PR, PI, ptr, cend, cstep, cst, cds, cjump, ctc,
                   KSr, KSi, KJr, KJi, lamr, lami, t, b0, nsteps, Wt, GAt, GRt, offt,
-                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, Hs, Y,
-                  red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc):
+                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL, Hs, Ys,
+                  red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc,
+                  write_y, trk_k, trk_sign, P1, P2, CV, CJ, n_grid):
             n = Q.shape[1]
             nq = Q.shape[0]                # 2 nx: rows re, im of each mode
             nx = nq // 2
-            ny = Y.shape[0]
+            ny = Ys.shape[1]
+            RB = Ys.shape[0]               # steps of outputs staged before written to Yc
             nw = Wt.shape[2]
             ns = GAt.shape[0]
             nl = Z0.shape[1]               # lanes of the road state: n, or 1 (shared inputs)
             nk = ZK.shape[1]
-            big = np.iinfo(np.int64).max
             for r in range(nsteps):
                 j = b0 + r
+                rr = r % RB
+                Y = Ys[rr]
                 # 1. free decay of every mode of every case (cases innermost: vectorised)
                 if j > 0:
                     for m in range(nx):
@@ -130,34 +133,35 @@ def _build():
                 #    segment of each (station, lane) changes only at its knots' grid indices,
                 #    the arithmetic of solver._Knots.fill)
                 if has_input:
+                    # the (station, lane) pairs whose segment may change at j: events at their
+                    # knots' grid indices (and past the last knot), sorted by index; NX[0, 0]
+                    # is the next event
+                    e = NX[0, 0]
+                    while e < EVJ.size and EVJ[e] <= j:
+                        s = EVS[e]
+                        l = EVL[e]
+                        g = G[s, l]
+                        while g + 1 < nk and JK[l, s, g + 1] <= j:
+                            g += 1
+                        G[s, l] = g
+                        if g < 0:
+                            Z0[s, l] = ZK[s, 0]
+                            SL[s, l] = 0.0
+                            T0[s, l] = 0.0
+                        elif j >= J1[l, s] or g >= nk - 1:
+                            Z0[s, l] = ZK[s, nk - 1]
+                            SL[s, l] = 0.0
+                            T0[s, l] = 0.0
+                        else:
+                            tk0 = TK[l, s, g]
+                            dtk = TK[l, s, g + 1] - tk0
+                            z0 = ZK[s, g]
+                            SL[s, l] = (ZK[s, g + 1] - z0) / dtk if dtk > 0 else 0.0
+                            Z0[s, l] = z0
+                            T0[s, l] = tk0
+                        e += 1
+                    NX[0, 0] = e
                     for s in range(ns):
-                        for l in range(nl):
-                            if j >= NX[s, l]:
-                                g = G[s, l]
-                                while g + 1 < nk and JK[l, s, g + 1] <= j:
-                                    g += 1
-                                G[s, l] = g
-                                if g < 0:
-                                    Z0[s, l] = ZK[s, 0]
-                                    SL[s, l] = 0.0
-                                    T0[s, l] = 0.0
-                                elif j >= J1[l, s] or g >= nk - 1:
-                                    Z0[s, l] = ZK[s, nk - 1]
-                                    SL[s, l] = 0.0
-                                    T0[s, l] = 0.0
-                                else:
-                                    tk0 = TK[l, s, g]
-                                    dtk = TK[l, s, g + 1] - tk0
-                                    z0 = ZK[s, g]
-                                    SL[s, l] = (ZK[s, g + 1] - z0) / dtk if dtk > 0 else 0.0
-                                    Z0[s, l] = z0
-                                    T0[s, l] = tk0
-                                nxt = big
-                                if g + 1 < nk:
-                                    nxt = JK[l, s, g + 1]
-                                if g < nk - 1 and J1[l, s] < nxt:
-                                    nxt = J1[l, s]
-                                NX[s, l] = nxt
                         hz = Hs[s]
                         z0v = Z0[s]
                         slv = SL[s]
@@ -201,8 +205,15 @@ def _build():
                         o0 = offt[k, 0]
                         for c in range(n):
                             yk[c] += o0
+                if write_y and (rr == RB - 1 or r == nsteps - 1):
+                    # the staged steps, case by case: contiguous runs of Yc (writing each
+                    # step's (case, output) values straight into Yc, whose rows are n_t * ny
+                    # apart, thrashes the caches)
+                    r0 = r - rr
                     for c in range(n):
-                        Yc[c, r, k] = yk[c]
+                        for q in range(rr + 1):
+                            for k in range(ny):
+                                Yc[c, r0 + q, k] = Ys[q, k, c]
                 # 6. streaming reductions over each case's own grid: grid extremes (first
                 #    occurrence) and sums of squares
                 for i in range(red_k.size):
@@ -221,6 +232,30 @@ def _build():
                     for c in range(n):
                         if j < ntc[c]:
                             sq[c] += yk[c] * yk[c]
+                # 7. the nc largest grid local maxima of sign * y_k per case (ends included,
+                #    ties: the earlier one, as peaks): the value at j - 1 is a local maximum
+                #    once the value at j is known (-inf past the case's grid)
+                nc = CV.shape[1]
+                for i in range(trk_k.size):
+                    yk = Y[trk_k[i]]
+                    sg = trk_sign[i]
+                    p1 = P1[i]
+                    p2 = P2[i]
+                    worst = CV[i, nc - 1]
+                    for pas in range(2 if j == n_grid - 1 else 1):
+                        for c in range(n):
+                            v = sg * yk[c] if (j < ntc[c] and pas == 0) else -np.inf
+                            pm = p1[c]
+                            if pm > worst[c] and pm >= p2[c] and pm >= v:
+                                q = nc - 1
+                                while q > 0 and pm > CV[i, q - 1, c]:
+                                    CV[i, q, c] = CV[i, q - 1, c]
+                                    CJ[i, q, c] = CJ[i, q - 1, c]
+                                    q -= 1
+                                CV[i, q, c] = pm
+                                CJ[i, q, c] = j - 1 + pas
+                            p2[c] = pm
+                            p1[c] = v
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def restate(Qck, K, cs, st, PR, PI, cstart, cend, cstep, cst, cds, cjump, ctc,
                     KSr, KSi, KJr, KJi, lamr, lami, t, out):
@@ -306,6 +341,62 @@ def _build():
                             cj[q] = cj[0] if cj[0] >= 0 else bj
                             cv[q] = cv[0] if cj[0] >= 0 else bv
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
+        def zoom(lam, w, ya, yr, dt, sign, frac, n_iter, hs, he, tau_c, ga, gr, ds, jump, u,
+                 out_tau, out_val):
+            # solver._zoom with solver._StepEvaluator, virtual case by virtual case: the
+            # same formulas (e^{lambda tau_p} as e^{lambda lo} (e^{lambda h})^p)
+            m, nx = lam.shape
+            P = frac.size
+            E = np.empty(nx, np.complex128)
+            Eh = np.empty(nx, np.complex128)
+            vals = np.empty(P)
+            taus = np.empty(P)
+            for i in range(m):
+                lo = 0.0
+                hi = dt[i]
+                for it in range(n_iter + 1):
+                    last = it == n_iter
+                    npt = 3 if last else P
+                    if last:
+                        taus[0] = lo
+                        taus[1] = (lo + hi) / 2
+                        taus[2] = hi
+                    else:
+                        for p in range(P):
+                            taus[p] = lo + (hi - lo) * frac[p]
+                    hstep = (hi - lo) / (npt - 1)
+                    for q in range(nx):
+                        E[q] = np.exp(lam[i, q] * lo)
+                        Eh[q] = np.exp(lam[i, q] * hstep)
+                    for p in range(npt):
+                        if p > 0:
+                            for q in range(nx):
+                                E[q] = E[q] * Eh[q]
+                        acc = 0.0 + 0.0j
+                        for q in range(nx):
+                            acc += E[q] * w[i, q]
+                        v = acc.real + ya[i] + yr[i] * taus[p]
+                        for h in range(hs[i], he[i]):
+                            rel = taus[p] - tau_c[h]
+                            if rel > 0:
+                                a2 = 0.0 + 0.0j
+                                for q in range(nx):
+                                    a2 += E[q] * u[h, q]
+                                v += a2.real + ga[h] * (ds[h] * rel + jump[h]) + gr[h] * ds[h]
+                        vals[p] = sign * v
+                    b = 0
+                    for p in range(1, npt):
+                        if vals[p] > vals[b]:
+                            b = p
+                    if last:
+                        out_tau[i] = taus[b]
+                        out_val[i] = vals[b]
+                    else:
+                        wd = (hi - lo) / (P - 1)
+                        centre = taus[b]
+                        lo = max(centre - wd, 0.0)
+                        hi = min(centre + wd, dt[i])
+        @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def ride(Hr, Hi, idx, delays, vv, w, SW, out):
             # out[c] = sum_f SW[c, f] |sum_s H[idx[c], s, f] e^{-j w_f d_s / v_c}|^2
             n = idx.size
@@ -331,7 +422,8 @@ def _build():
                             ai += hi * cr - hr * si
                     tot += (ar * ar + ai * ai) * SW[c, f]
                 out[c] = tot
-        return {"recur": recur, "ride": ride, "restate": restate, "peaks": peaks}
+        return {"recur": recur, "ride": ride, "restate": restate, "peaks": peaks,
+                "zoom": zoom}
 
     try:
         return make(True)
@@ -387,6 +479,12 @@ def peaks(*args) -> None:
     """Run the compiled scan for grid extremes and the largest grid local maxima (arguments
     as ``peaks`` in :func:`_build`); needs :func:`backend` to have returned ``'numba'``."""
     _STATE["recur"]["peaks"](*args)
+
+
+def zoom(*args) -> None:
+    """Run the compiled refinement of extrema inside steps (arguments as ``zoom`` in
+    :func:`_build`); needs :func:`backend` to have returned ``'numba'``."""
+    _STATE["recur"]["zoom"](*args)
 
 
 def restate(*args) -> None:

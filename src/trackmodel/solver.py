@@ -146,6 +146,15 @@ def _modal_one(p: VehicleParams, rows: tuple[int, ...]) -> tuple:
 
 def _modal(params: Sequence[VehicleParams], rows: np.ndarray) -> _Modal:
     key = tuple(int(r) for r in rows)
+    # one decomposition per distinct object (a sweep passes one set many times), then taken
+    # per case
+    first: dict = {}
+    which = np.array([first.setdefault(id(p), len(first)) for p in params], dtype=np.intp)
+    uniq = list({id(p): p for p in params}.values())
+    if len(uniq) < len(params):
+        md = _modal(uniq, rows)
+        return _Modal(*(getattr(md, f)[which] for f in
+                        ("lam", "Vinv", "Ba", "Bv", "CV", "D", "offset")))
     lam_l = []
     for p in params:
         lam_l.append(_modal_one(p, key))
@@ -350,7 +359,7 @@ class Response(OutputTable):
                 if cs.size:
                     qh, h, s = self._stored_state(cs, st)
                     tv, vv = _zoom(self._modal, self._corners, self._include_rate, self.t,
-                                   self.method, k, cs, st, sign, qh, h, s)
+                                   self.method, k, cs, st, sign, qh, h, s, compiled=compiled)
                     _keep_best(cs, tv, vv, best_v, best_t)
             out[label] = sign * best_v
             out["t_" + label] = best_t
@@ -404,11 +413,12 @@ def _keep_best(cs, tv, vv, best_v, best_t):
 
 
 def _zoom(md, cr, include_rate, t, method, k, cs, step, sign, qh, h, s, n_pts: int = 25,
-          n_iter: int = 5):
+          n_iter: int = 5, compiled: bool = False):
     """Maximise sign*output k inside steps (virtual cases ``cs``, ``step``) by zooming.
 
     ``qh``, ``h``, ``s`` are the stored homogeneous modal state, heights and slopes at the
-    steps' starts.
+    steps' starts.  ``compiled``: the same iterations in the compiled kernel
+    (:func:`trackmodel._kernel.zoom`; equal to round-off).
     """
     dt = t[step + 1] - t[step]
     m = cs.size
@@ -417,6 +427,22 @@ def _zoom(md, cr, include_rate, t, method, k, cs, step, sign, qh, h, s, n_pts: i
     frac = np.linspace(0.0, 1.0, n_pts)[None, :]
     r = np.arange(m)
     ev = _StepEvaluator(md, cr, include_rate, t, k, cs, step, qh, h, s)
+    if compiled:
+        if ev.hits is None:
+            hs = he = np.zeros(m, np.int64)
+            e0, e1 = np.zeros(0), np.zeros((0, ev.lam.shape[1]), complex)
+            hit = (e0, e0, e0, e0, e0, e1)
+        else:
+            vi, tau_c, ga, gr, ds, jump = ev.hits
+            o = np.argsort(vi, kind="stable")          # the order np.add.at adds them in
+            hs = np.searchsorted(vi[o], np.arange(m)).astype(np.int64)
+            he = np.searchsorted(vi[o], np.arange(m), side="right").astype(np.int64)
+            hit = tuple(np.ascontiguousarray(a[o]) for a in (tau_c, ga, gr, ds, jump, ev.u))
+        tau_out, val_out = np.empty(m), np.empty(m)
+        _kernel.zoom(np.ascontiguousarray(ev.lam), np.ascontiguousarray(ev.w), ev.ya, ev.yr,
+                     np.ascontiguousarray(dt, dtype=float), float(sign), frac[0],
+                     int(n_iter), hs, he, *hit, tau_out, val_out)
+        return t[step] + tau_out, val_out
     for _ in range(n_iter):
         tau = lo[:, None] + (hi - lo)[:, None] * frac
         vals = sign * ev(lo, hi, n_pts, tau)
@@ -719,6 +745,8 @@ _NO_INPUT = np.zeros((1, 1, N_STATIONS))
 _NO_REDUCTION = (np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 1)),
                  np.zeros((0, 1), np.int64), np.zeros(0, np.int64), np.zeros((0, 1)))
 _NO_STATES = np.zeros((1, 1, 1))
+_NO_TRACK = (np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 1)), np.zeros((0, 1)),
+             np.zeros((0, 1, 1)), np.zeros((0, 1, 1), np.int64))
 _NO_KNOTS = (np.zeros((1, N_STATIONS, 1)), np.zeros((N_STATIONS, 1)),
              np.zeros((1, N_STATIONS, 1), np.int64), np.zeros((1, N_STATIONS), np.int64))
 
@@ -776,7 +804,7 @@ class _Engine:
     """
 
     def __init__(self, md: _Modal, knots: _Knots, corners: _Corners, include_rate, t, x0,
-                 method: str, shared: bool):
+                 method: str, shared: bool, compiled_ok: bool = True):
         n, nx = md.lam.shape
         self.md, self.knots, self.corners = md, knots, corners
         self.t, self.method, self.n, self.nx = t, method, n, nx
@@ -794,7 +822,8 @@ class _Engine:
         if np.any(at0):   # a jump at t = 0: its rate impulse acts on x0
             np.add.at(q, cc[at0], BvE[cc[at0], :, ss[at0]] * jc[at0][:, None])
         h0, s0 = knots.at(np.arange(n), np.zeros(n, int))
-        self.compiled = method == "exact" and _kernel.backend(n * t.size) == "numba"
+        self.compiled = (compiled_ok and method == "exact"
+                         and _kernel.backend(n * t.size) == "numba")
         if method == "exact":
             # x = x_p + x_h: x_p follows the local linear input (polynomial), x_h decays freely
             # between corners and is kicked at each corner so that x stays continuous.
@@ -863,7 +892,8 @@ class _Engine:
             self.koff = np.ascontiguousarray(np.asarray(md.offset[sh], dtype=float).T)
             # the running state, (2 nx, n): rows re, im of each mode, cases innermost
             self.qcur = np.ascontiguousarray(np.ascontiguousarray(q).view(np.float64).T)
-            self.ybuf = np.empty((md.CV.shape[1], n))
+            ny = md.CV.shape[1]
+            self.ybuf = np.empty((max(1, min(32, 32768 // max(ny * n, 1))), ny, n))
         self.shared = shared
         if shared:
             self.W, self.GA, self.GR = W[0], GA[0].T.copy(), GR[0].T.copy()
@@ -908,8 +938,8 @@ class _Engine:
             np.multiply(Q[r - 1], phi, out=tmp)
             np.add(Q[r], tmp, out=Q[r])
 
-    def run(self, Yc: np.ndarray, b0: int, Q: np.ndarray | None = None, every: int = 1,
-            red=None) -> None:
+    def run(self, Yc: np.ndarray | None, b0: int, Q: np.ndarray | None = None, every: int = 1,
+            red=None, nsteps: int | None = None, track=None) -> None:
         """Compiled path: advance the grid indices b0..b0+B-1 (B = ``Yc.shape[1]``), writing
         ``Yc`` (n, B, ny) with the outputs, continuing from the previous call's states (blocks
         in order from b0 = 0).  The road inputs are evaluated in the kernel from the knots.
@@ -919,7 +949,10 @@ class _Engine:
         ``red``: running reductions updated in place, ``(k, sign, best_v, best_j, rms_k,
         sumsq, n_t_case)`` (output columns and signs of grid extremes, their best values and
         indices (m, n), output columns of sums of squares and the sums (r, n), each case's
-        grid length)."""
+        grid length).  ``Yc`` ``None``: no outputs written (``nsteps`` grid indices advanced).
+        ``track``: ``(k, sign, P1, P2, CV, CJ)``, output columns and signs (p,) whose ``nc``
+        largest grid local maxima per case are kept in ``CV``, ``CJ`` (p, nc, n) (values,
+        grid indices; ``P1``, ``P2`` (p, n) the last two values, ``-inf`` at the start)."""
         if red is None:
             if not hasattr(self, "_ntc_all"):
                 self._ntc_all = np.full(self.n, np.iinfo(np.int64).max)
@@ -928,29 +961,44 @@ class _Engine:
         has_input = kn.TK is not None
         if not hasattr(self, "kroad"):
             if has_input:
-                nl = kn.TK.shape[0]
-                self.kroad = (np.ascontiguousarray(kn.TK, dtype=float),
-                              np.ascontiguousarray(kn.ZK, dtype=float),
+                nl, _, K = kn.TK.shape
+                ZK = np.ascontiguousarray(kn.ZK, dtype=float)
+                # events: each (station, lane) at its knots' grid indices and past its last
+                # knot, sorted by grid index (the segment can change only there)
+                evj = np.concatenate([kn.jk, kn.j1[:, :, None]], axis=2)   # (nl, 5, K + 1)
+                evl, evs, _ = np.indices(evj.shape)
+                o = np.argsort(evj.reshape(-1), kind="stable")
+                self.kroad = (np.ascontiguousarray(kn.TK, dtype=float), ZK,
                               np.ascontiguousarray(kn.jk, dtype=np.int64),
                               np.ascontiguousarray(kn.j1, dtype=np.int64),
                               np.full((N_STATIONS, nl), -1, np.int64),     # knot index
-                              np.zeros((N_STATIONS, nl)), np.zeros((N_STATIONS, nl)),
-                              np.zeros((N_STATIONS, nl)),                  # z0, slope, t0
-                              np.zeros((N_STATIONS, nl), np.int64),        # next change
+                              np.repeat(ZK[:, :1], nl, axis=1),            # z0 (before knots)
+                              np.zeros((N_STATIONS, nl)), np.zeros((N_STATIONS, nl)),  # slope, t0
+                              np.zeros((N_STATIONS, nl), np.int64),        # [0, 0]: next event
+                              np.ascontiguousarray(evj.reshape(-1)[o], dtype=np.int64),
+                              np.ascontiguousarray(evs.reshape(-1)[o], dtype=np.int64),
+                              np.ascontiguousarray(evl.reshape(-1)[o], dtype=np.int64),
                               np.zeros((N_STATIONS, nl)))                  # heights
             else:
+                ev = np.zeros(0, np.int64)
                 self.kroad = _NO_KNOTS + (np.full((N_STATIONS, 1), -1, np.int64),
                                           *np.zeros((3, N_STATIONS, 1)),
-                                          np.zeros((N_STATIONS, 1), np.int64),
+                                          np.zeros((N_STATIONS, 1), np.int64), ev, ev, ev,
                                           np.zeros((N_STATIONS, 1)))
         qmode = 0 if Q is None else int(every)
         Qv = _NO_STATES if Q is None else Q.view(np.float64)
-        _kernel.recur_outputs(Yc, Qv, qmode, self.qcur, self.phi_T[0], self.phi_T[1],
+        if nsteps is None:
+            nsteps = Yc.shape[1]
+        if track is None:
+            track = _NO_TRACK
+        _kernel.recur_outputs(_NO_STATES if Yc is None else Yc, Qv, qmode, self.qcur,
+                              self.phi_T[0], self.phi_T[1],
                               self.c_ptr, self.c_end, self.c_step, self.c_st, self.c_ds,
                               self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0],
                               self.KJ[1], self.lam_ri[0], self.lam_ri[1], self.t, int(b0),
-                              int(Yc.shape[1]), self.kW, self.kGA, self.kGR, self.koff,
-                              bool(has_input), *self.kroad, self.ybuf, *red)
+                              int(nsteps), self.kW, self.kGA, self.kGR, self.koff,
+                              bool(has_input), *self.kroad, self.ybuf, *red, Yc is not None,
+                              *track, int(self.t.size))
 
     def checkpoints(self, Qck: np.ndarray, every: int) -> "_Checkpoints":
         """What :meth:`Response.extrema` needs to rebuild the states from the checkpoints
@@ -1329,57 +1377,64 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
             trk[nm] = (k, exact, [(sign, label, _Extremum(nc_cases, nx, nc, exact))
                                   for sign, label in sg])
         sumsq = {nm: np.zeros(nc_cases) for nm in red.rms}
-        Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
-        Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
-        Yc = np.zeros((nc_cases, B, len(names))) if eng.compiled else None
-        valid_prev = np.zeros((2, nc_cases), bool)
-        nb_prev = 0
-        kred = None
-        if eng.compiled:   # grid extremes of the feed-through outputs and RMS in the kernel
-            simple = [(k, sign, e) for k, exact, trackers in trk.values() if not exact
-                      for sign, _, e in trackers]
-            kred = (np.array([k for k, _, _ in simple], np.int64),
-                    np.array([sg for _, sg, _ in simple], float),
-                    np.full((len(simple), nc_cases), -np.inf),
-                    np.zeros((len(simple), nc_cases), np.int64),
+        ck = None
+        if eng.compiled:
+            # one kernel call over the chunk's grid: grid extremes of every (output, sign), the
+            # nc largest grid local maxima of the exact ones and the sums of squares, tracked
+            # in the kernel; states kept as checkpoints only (rebuilt where refined)
+            pairs = [(k, exact, sign, e) for k, exact, trackers in trk.values()
+                     for sign, _, e in trackers]
+            ex = [pr for pr in pairs if pr[1]]
+            kred = (np.array([pr[0] for pr in pairs], np.int64),
+                    np.array([pr[2] for pr in pairs], float),
+                    np.full((len(pairs), nc_cases), -np.inf),
+                    np.zeros((len(pairs), nc_cases), np.int64),
                     np.array([names.index(nm) for nm in red.rms], np.int64),
                     np.zeros((len(red.rms), nc_cases)),
                     np.ascontiguousarray(ntc, dtype=np.int64))
-        for b0 in range(0, n_t, B):
+            track = (np.array([pr[0] for pr in ex], np.int64),
+                     np.array([pr[2] for pr in ex], float),
+                     np.full((len(ex), nc_cases), -np.inf), np.full((len(ex), nc_cases), -np.inf),
+                     np.full((len(ex), nc, nc_cases), -np.inf),
+                     np.zeros((len(ex), nc, nc_cases), np.int64))
+            K = CHECKPOINT_EVERY
+            Qck = np.empty(((n_t - 1) // K + 1, nc_cases, nx), complex)
+            eng.run(None, 0, Qck, K, red=kred, nsteps=n_t, track=track)
+            ck = eng.checkpoints(Qck, K)
+            for i, (_, _, _, e) in enumerate(pairs):
+                e.best_v, e.best_j = kred[2][i].copy(), kred[3][i].copy()
+            for i, (_, _, _, e) in enumerate(ex):
+                e.cv, e.cj = track[4][i], track[5][i]
+            for i, nm in enumerate(red.rms):
+                sumsq[nm] = kred[5][i].copy()
+        if ck is None:   # numpy path: block by block, states of a block kept
+            Qbuf = np.zeros((B + 2, nc_cases, nx), complex)
+            Ybuf = np.full((B + 2, nc_cases, len(names)), np.nan)
+            valid_prev = np.zeros((2, nc_cases), bool)
+            nb_prev = 0
+        for b0 in range(0, n_t if ck is None else 0, B):
             b1 = min(b0 + B, n_t)
             nb = b1 - b0
             if b0 > 0:   # carry the last two grid points of the previous block
                 Qbuf[:2] = Qbuf[nb_prev:nb_prev + 2]
                 Ybuf[:2] = Ybuf[nb_prev:nb_prev + 2]
             Qb = Qbuf[2:2 + nb]
-            if eng.compiled:
-                Ycb = Yc if nb == B else np.zeros((nc_cases, nb, len(names)))
-                eng.run(Ycb, b0, Qb, 1, red=kred)
-                Ybuf[2:2 + nb] = np.swapaxes(Ycb, 0, 1)
-            else:
-                H, S, has = knots.fill(b0, b1)
-                eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
-                Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
+            H, S, has = knots.fill(b0, b1)
+            eng.states(Qb, b0, Qbuf[1] if b0 > 0 else None)
+            Ybuf[2:2 + nb] = eng.outputs(Qb, H, S, has)
             valid = np.arange(b0, b1)[:, None] < ntc[None, :]           # (nb, n)
             vfull = np.concatenate([valid_prev, valid])
             final = b1 == n_t
             for nm, (k, exact, trackers) in trk.items():
-                if kred is not None and not exact:
-                    continue
                 y = Ybuf[:2 + nb, :, k]
                 for sign, _, e in trackers:
                     v = np.where(vfull, y if sign > 0 else -y, -np.inf)
                     e.update(v, b0, Qbuf[:2 + nb], final)
-            for nm in (red.rms if kred is None else ()):
+            for nm in red.rms:
                 y = Ybuf[2:2 + nb, :, names.index(nm)]
                 sumsq[nm] += np.where(valid, y * y, 0.0).sum(axis=0)
             valid_prev = vfull[-2:]
             nb_prev = nb
-        if kred is not None:
-            for i, (_, _, e) in enumerate(simple):
-                e.best_v, e.best_j = kred[2][i].copy(), kred[3][i].copy()
-            for i, nm in enumerate(red.rms):
-                sumsq[nm] = kred[5][i].copy()
         # refine the candidates exactly, as Response.extrema does
         for nm, (k, exact, trackers) in trk.items():
             for sign, label, e in trackers:
@@ -1392,16 +1447,21 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                     rows = np.arange(nc_cases)
                     fin = np.isfinite(cval)
                     cand = np.where(fin, cand, cand[rows, bi][:, None])
-                    q0 = np.where(fin[:, :, None], np.swapaxes(e.cq0, 0, 1),
-                                  np.swapaxes(e.cq0, 0, 1)[rows, bi][:, None])
-                    q1 = np.where(fin[:, :, None], np.swapaxes(e.cq1, 0, 1),
-                                  np.swapaxes(e.cq1, 0, 1)[rows, bi][:, None])
+                    if ck is None:
+                        q0 = np.where(fin[:, :, None], np.swapaxes(e.cq0, 0, 1),
+                                      np.swapaxes(e.cq0, 0, 1)[rows, bi][:, None])
+                        q1 = np.where(fin[:, :, None], np.swapaxes(e.cq1, 0, 1),
+                                      np.swapaxes(e.cq1, 0, 1)[rows, bi][:, None])
                     cval = np.where(fin, cval, cval[rows, bi][:, None])
                     cs, st, col, side = _refine_steps(cand, cval, best_v, red.margin, ntc)
                     if cs.size:
-                        qh = np.where(side[:, None] == 0, q0[cs, col], q1[cs, col])
+                        if ck is not None:    # the state at st, rebuilt from a checkpoint
+                            qh = ck.at(cs, st)
+                        else:
+                            qh = np.where(side[:, None] == 0, q0[cs, col], q1[cs, col])
                         h, sl_ = knots.at(cs, st)
-                        tv, vv = _zoom(md, corners, ir, t, "exact", k, cs, st, sign, qh, h, sl_)
+                        tv, vv = _zoom(md, corners, ir, t, "exact", k, cs, st, sign, qh, h, sl_,
+                                       compiled=eng.compiled)
                         _keep_best(cs, tv, vv, best_v, best_t)
                 ext_out[nm][label][sl] = sign * best_v
                 ext_out[nm]["t_" + label][sl] = best_t
@@ -1529,7 +1589,8 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
     md = _modal_system(A, B, C[rows], D[rows], off[rows])
     include_rate = np.array([float(road.include_rate) if road is not None else 1.0])
     knots, corners = _chunk_knots(road, [None], np.array([speed]), t, t0)
-    eng = _Engine(md, knots, corners, include_rate, t, x0, "exact", True)
+    # the numpy path (states, outputs) whatever the length: this function drives it itself
+    eng = _Engine(md, knots, corners, include_rate, t, x0, "exact", True, compiled_ok=False)
     H, S, has = knots.fill(0, n_t)
     Q = np.empty((n_t, 1, md.lam.shape[1]), complex)
     eng.states(Q, 0, None, H, S, None, None)
