@@ -24,7 +24,9 @@ can be written it compiles in memory on each process's first call (4-17 s measur
 """
 from __future__ import annotations
 
+import contextlib
 import os
+import threading
 
 import numpy as np
 
@@ -440,6 +442,24 @@ before it (the dask runs are compared bit for bit with the single-process ones).
 compiled code from the cache costs about 1 s, more than such a run takes on the numpy path."""
 
 
+_UNIT = threading.local()
+
+
+@contextlib.contextmanager
+def unit_of_work(work: float):
+    """Within the block, ``auto`` decides once for the whole unit of work (e.g. a chunk of a
+    design map, many small solver calls) instead of call by call: every call takes the
+    compiled path if ``work`` (the unit's estimated case-steps) reaches :data:`AUTO_MIN_WORK`.
+    Still a rule on the unit alone (its own content, never the process's history), so the
+    unit's numbers are the same, bit for bit, in any process."""
+    old = getattr(_UNIT, "large", None)
+    _UNIT.large = work >= AUTO_MIN_WORK
+    try:
+        yield
+    finally:
+        _UNIT.large = old
+
+
 def backend(work: float | None = None) -> str:
     """``'numba'`` or ``'numpy'``: the path :func:`trackmodel.simulate` takes.
 
@@ -461,7 +481,11 @@ def backend(work: float | None = None) -> str:
     choice = os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower()
     if choice == "numpy":
         return "numpy"
-    if choice != "numba" and work is not None and work < AUTO_MIN_WORK:
+    unit = getattr(_UNIT, "large", None)
+    if unit is not None and choice != "numba":
+        if not unit:
+            return "numpy"
+    elif choice != "numba" and work is not None and work < AUTO_MIN_WORK:
         return "numpy"
     if "recur" not in _STATE:
         _STATE["recur"] = _build()
