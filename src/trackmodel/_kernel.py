@@ -223,17 +223,16 @@ def _build():
                     sg = red_sign[i]
                     bv = best_v[i]
                     bj = best_j[i]
-                    for c in range(n):
+                    for c in range(n):      # branch-free (selects), so it vectorises
                         v = sg * yk[c]
-                        if v > bv[c] and j < ntc[c]:
-                            bv[c] = v
-                            bj[c] = j
+                        better = (v > bv[c]) & (j < ntc[c])
+                        bv[c] = v if better else bv[c]
+                        bj[c] = j if better else bj[c]
                 for i in range(rms_k.size):
                     yk = Y[rms_k[i]]
                     sq = sumsq[i]
                     for c in range(n):
-                        if j < ntc[c]:
-                            sq[c] += yk[c] * yk[c]
+                        sq[c] += yk[c] * yk[c] if j < ntc[c] else 0.0
                 # 7. the nc largest grid local maxima of sign * y_k per case (ends included,
                 #    ties: the earlier one, as peaks): the value at j - 1 is a local maximum
                 #    once the value at j is known (-inf past the case's grid)
@@ -246,9 +245,9 @@ def _build():
                     worst = CV[i, nc - 1]
                     for pas in range(2 if j == n_grid - 1 else 1):
                         for c in range(n):
-                            v = sg * yk[c] if (j < ntc[c] and pas == 0) else -np.inf
+                            v = sg * yk[c] if (j < ntc[c]) & (pas == 0) else -np.inf
                             pm = p1[c]
-                            if pm > worst[c] and pm >= p2[c] and pm >= v:
+                            if (pm > worst[c]) & (pm >= p2[c]) & (pm >= v):   # rare
                                 q = nc - 1
                                 while q > 0 and pm > CV[i, q - 1, c]:
                                     CV[i, q, c] = CV[i, q - 1, c]
