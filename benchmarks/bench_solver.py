@@ -9,9 +9,9 @@ sides alike); the sweep (3) runs first, while this process is still small (see `
    against a loop of ``scipy.signal.lsim`` (first-order hold, one call per speed, which gives
    grid values only); a ``solve_ivp`` loop (RK45, broken at the corners) on a subset, scaled.
    Checks that they agree; prints the ratios (target: lsim loop / batched >= 100).
-2. The arithmetic floor of (1): the same number of complex multiply-adds (the modal recurrence)
-   and real flops (the outputs) done as a few large vectorised calls, no Python loop; the
-   batched solver's distance from it.
+2. The numpy arithmetic floor of (1): the same number of complex multiply-adds (the modal
+   recurrence) and real flops (the outputs) done as a few large numpy calls, no Python loop;
+   the batched solver's distance from it (the compiled kernel, which fuses them, is below it).
 3. A 10,000-speed streaming hill sweep (``trackmodel sweep``, exact extrema and contact margins)
    in a subprocess: wall time on one process and on ``--workers`` dask worker processes, and
    the peak resident memory (``resource.getrusage``: the process itself for the single-process
@@ -313,9 +313,10 @@ def main() -> None:
           f"{verdict(t_lsim / t_batch >= 100)})")
     print(f"  ratio lsim / streaming          {t_lsim / t_stream:8.1f} x")
     print(f"  ratio solve_ivp / batched       {t_ivp / t_batch:8.1f} x")
-    print(f"  arithmetic floor                {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "
+    print(f"  numpy arithmetic floor          {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "
           f"multiply-adds + {V.size * t.size * 2 * nx * len(OUTS) * 2 / 1e6:.0f} M flops as "
-          f"vectorised calls); batched / floor {t_batch / t_floor:.1f} x")
+          f"a few large numpy calls); batched / numpy floor {t_batch / t_floor:.2f} x "
+          "(below 1: the fused kernel does more work in less time than numpy's bare arithmetic)")
     gap = np.abs(np.maximum(np.abs(ext["max"]), np.abs(ext["min"]))
                  - np.abs(y_batch).max(axis=1)) / np.abs(y_batch).max(axis=1)
     print(f"  exact peak vs 1 ms grid peak: up to {gap.max() * 100:.2f} % higher")
