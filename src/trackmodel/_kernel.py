@@ -1,12 +1,25 @@
 r"""Compiled kernel (numba) of the solver's modal recurrence, fused with its outputs.
 
-The same arithmetic as :class:`trackmodel.solver._Engine` (``states`` then ``outputs``), case by
-case instead of step by step, in real arithmetic (a complex mode as two reals):
+The same arithmetic as :class:`trackmodel.solver._Engine` (``states`` then ``outputs``), in real
+arithmetic (a complex mode as two reals):
 
 * ``q_j = e^{lambda dt} q_{j-1} + sum_c (ds_c K_S + jump_c K_J) e^{lambda (t_j - t_c)}`` over
   the corners ``c`` of the step ``(t_{j-1}, t_j]`` (the kicks of the module docstring of
   :mod:`trackmodel.solver`, computed here on the fly instead of as a (corners, modes) array);
 * ``y_j = W^T [Re q_j, Im q_j] + G_A^T h_j + G_R^T s_j + offset``.
+
+Layout (``recur``): the step loop outside, the cases innermost and contiguous (the state is
+``[re/im of mode, case]``), so that the decay, the outputs ``W^T q`` (summed over the modes in
+order, per case), the road terms and the reductions are plain loops over cases that LLVM
+vectorises (no ``fastmath``: no contraction into FMA, no reassociation, so the numbers do not
+depend on the vector width).  The corner kicks, a few per station and case, are a sparse pass
+per step; the road segment of each (station, case) is updated only at its knots' grid indices
+(a sorted list of events).  Outputs are staged for 32 steps and written case by case.
+States are kept every step (``qmode = 1``), every ``qmode`` steps (checkpoints, rebuilt on
+demand, bit for bit, by ``restate``) or not at all.  Streaming: grid extremes, sums of squares
+and the ``nc`` largest grid local maxima per case are tracked in the same loop.
+``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
+refinement of :func:`trackmodel.solver._zoom`) are compiled as well.
 
 Results equal the numpy path's to round-off (the sums run in another order); the tests compare
 them (``tests/test_kernel.py``).
@@ -14,7 +27,8 @@ them (``tests/test_kernel.py``).
 Which path runs (:func:`backend`): ``TRACKMODEL_KERNEL=numpy`` (environment) forces the
 pure-numpy reference path; ``numba`` uses this kernel whenever numba can be imported; ``auto``
 (default) uses it for calls large enough to pay for loading numba (:data:`AUTO_MIN_WORK`, a
-rule on the call alone, so results never depend on what a process ran before).  Without numba,
+rule on the call alone, so results never depend on what a process ran before; or once for a
+unit of many small calls, :func:`unit_of_work`).  Without numba,
 the numpy path runs, silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
 Compilation is cached on disk (``cache=True``): in ``NUMBA_CACHE_DIR`` if set, else in

@@ -36,7 +36,11 @@ each station's window of knots.
 Streaming: with ``reduce=Reduction(...)`` the blocks are reduced as they go (running exact
 extrema with the states around the best grid local maxima, minima, sums of squares) and
 discarded, so a sweep of any number of cases needs the memory of one block; the candidates are
-refined exactly at the end, as :meth:`Response.extrema` does (the same values).
+refined exactly at the end, as :meth:`Response.extrema` does (the same values).  On the compiled
+path (:mod:`trackmodel._kernel`) the whole chunk is one kernel call that tracks the reductions
+itself and keeps the modal states only every :data:`CHECKPOINT_EVERY` grid indices; the states
+at the candidates are rebuilt from them (bit for bit).  A full response on that path keeps the
+same checkpoints instead of the state at every grid point.
 
 The article's "rectangular pulse series" (section 7: the input held constant over each step, a
 zero-order hold) is ``method="zoh"``; it is not exact and is offered for comparison.
