@@ -114,13 +114,23 @@ def verdict(ok: bool) -> str:
     return "met" if ok else "NOT MET"
 
 
+CPU = {}
+"""Best CPU time [s] (``time.process_time``) of each function timed by :func:`best_of`, by name:
+on a shared machine whose load exceeds its cores, wall time also counts the time spent
+waiting for a core, CPU time does not (both are printed)."""
+
+
 def best_of(fn, repeat: int):
-    """(best wall time [s], last result) of ``repeat`` calls."""
+    """(best wall time [s], last result) of ``repeat`` calls; the best CPU time goes to
+    ``CPU[fn.__name__]``."""
     best, out = np.inf, None
+    cpu = CPU.get(fn.__name__, np.inf)
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
         best = min(best, time.perf_counter() - t0)
+        cpu = min(cpu, time.process_time() - c0)
+    CPU[fn.__name__] = cpu
     return best, out
 
 
@@ -222,13 +232,19 @@ def main() -> None:
         return tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red)
 
     # the kernel and the numpy path alternate, so that a change of the machine's load hits both
+    def batched_numpy():
+        return batched()
+
+    def stream_numpy():
+        return stream()
+
     t_batch = t_batch_np = t_stream = t_stream_np = np.inf
     for _ in range(a.repeat):
         tb, (resp, ext) = best_of(batched, 1)
         ts, rr = best_of(stream, 1)
         with kernel("numpy"):
-            tbn, (resp_np, ext_np) = best_of(batched, 1)
-            tsn, _ = best_of(stream, 1)
+            tbn, (resp_np, ext_np) = best_of(batched_numpy, 1)
+            tsn, _ = best_of(stream_numpy, 1)
         t_batch, t_stream = min(t_batch, tb), min(t_stream, ts)
         t_batch_np, t_stream_np = min(t_batch_np, tbn), min(t_stream_np, tsn)
     d_np = np.abs(resp_np["y_o_ddot"] - resp["y_o_ddot"]).max() / np.abs(resp_np["y_o_ddot"]).max()
@@ -311,6 +327,9 @@ def main() -> None:
           f"   (timed once on {n_ivp} speeds, scaled)")
     print(f"  ratio lsim / batched+extrema    {t_lsim / t_batch:8.1f} x   (target >= 100: "
           f"{verdict(t_lsim / t_batch >= 100)})")
+    c_ratio = CPU["lsim_loop"] / CPU["batched"]
+    print(f"  the same in CPU time            {c_ratio:8.1f} x   (lsim {CPU['lsim_loop']:.3f} s, "
+          f"batched {CPU['batched']:.3f} s; target >= 100: {verdict(c_ratio >= 100)})")
     print(f"  ratio lsim / streaming          {t_lsim / t_stream:8.1f} x")
     print(f"  ratio solve_ivp / batched       {t_ivp / t_batch:8.1f} x")
     print(f"  numpy arithmetic floor          {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "

@@ -191,3 +191,19 @@ def test_streaming_equals_full_response(monkeypatch, ref):
                       reduce=Reduction(extrema=("y_o_ddot", "theta")))
     for nm in ("y_o_ddot", "theta"):
         _close_ext(full.extrema(nm), red.extrema[nm])
+
+
+def test_unit_of_work_decides_once(monkeypatch):
+    # auto: a unit of work large enough takes the compiled path for all its calls, however
+    # small; a small unit stays on numpy for all, however large a call; outside, call by call
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "auto")
+    small, large = 10, 10 * _kernel.AUTO_MIN_WORK
+    assert _kernel.backend(small) == "numpy" and _kernel.backend(large) == "numba"
+    with _kernel.unit_of_work(large):
+        assert _kernel.backend(small) == "numba"
+    with _kernel.unit_of_work(small):
+        assert _kernel.backend(large) == "numpy"
+    assert _kernel.backend(small) == "numpy"
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "numpy")
+    with _kernel.unit_of_work(large):
+        assert _kernel.backend(small) == "numpy"

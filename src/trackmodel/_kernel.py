@@ -135,7 +135,21 @@ def _build():
                     yk = Y[k]
                     for c in range(n):
                         yk[c] = 0.0
-                    for m in range(nq):
+                    m = 0
+                    if nw == 1:
+                        # three modes' rows per pass (the same additions in the same order,
+                        # a third of the loads and stores of yk)
+                        while m + 3 <= nq:
+                            q0 = Q[m]
+                            q1 = Q[m + 1]
+                            q2 = Q[m + 2]
+                            w0 = Wt[m, k, 0]
+                            w1 = Wt[m + 1, k, 0]
+                            w2 = Wt[m + 2, k, 0]
+                            for c in range(n):
+                                yk[c] = ((yk[c] + q0[c] * w0) + q1[c] * w1) + q2[c] * w2
+                            m += 3
+                    while m < nq:
                         qm = Q[m]
                         if nw > 1:
                             wv = Wt[m, k]
@@ -145,6 +159,7 @@ def _build():
                             w0 = Wt[m, k, 0]
                             for c in range(n):
                                 yk[c] += qm[c] * w0
+                        m += 1
                 # 5. road height and right slope under each station (piecewise linear; the
                 #    segment of each (station, lane) changes only at its knots' grid indices,
                 #    the arithmetic of solver._Knots.fill)
