@@ -54,16 +54,20 @@ def book_maps(repeat: int) -> int:
     print(f"warm-up (3 x 3 maps, loads the {_kernel.backend()} kernel): "
           f"{time.perf_counter() - t0:.2f} s, excluded")
     k, D = design.default_grid(40, 40)
-    total = 0.0
+    total = total_cpu = 0.0
     for name, q, kw in settings:
-        best = float("inf")
+        best = best_cpu = float("inf")
         for _ in range(repeat):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             design.design_map(k, D, q, progress=False, design_point=None, **kw)
             best = min(best, time.perf_counter() - t0)
+            best_cpu = min(best_cpu, time.process_time() - c0)
         total += best
-        print(f"  {name:8s} 40 x 40 {best:7.2f} s  (best of {repeat})")
-    print(f"  total            {total:7.2f} s  target < 30 s: "
+        total_cpu += best_cpu
+        print(f"  {name:8s} 40 x 40 {best:7.2f} s  (CPU {best_cpu:6.2f} s; best of {repeat})")
+    # wall time is the target; CPU time (time.process_time) is printed beside it because on a
+    # machine loaded beyond its cores the wall time also counts the wait for a core
+    print(f"  total            {total:7.2f} s  (CPU {total_cpu:6.2f} s)  target < 30 s: "
           f"{'met' if total < 30 else 'NOT MET'}")
     print(f"[after] load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
     return 0

@@ -347,18 +347,20 @@ def main() -> None:
         k, D = design.default_grid(40, 40)
         print("\ndesign maps 40 x 40 (notebooks/design_maps.md settings, one process, once "
               "each)")
-        total = 0.0
+        total = total_cpu = 0.0
         for name, kw in (("hill", dict(road="hill")),
                          ("terrain", dict(road=tm.reference_terrain(spacing=0.05), peak="grid",
                                           dt=2e-3, v_min=20 / 3.6, n_sweep=5, max_step=None)),
                          ("ride", dict(quantity="ride_limited_speed", road_class="D"))):
             q = kw.pop("quantity", "critical_speed")
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             design.design_map(k, D, q, progress=False, **kw)
             el = time.perf_counter() - t0
             total += el
-            print(f"  {name:8s} {el:7.1f} s")
-        print(f"  total    {total:7.1f} s   (target < 30 s: {verdict(total < 30)})")
+            total_cpu += time.process_time() - c0
+            print(f"  {name:8s} {el:7.1f} s   (CPU {time.process_time() - c0:5.1f} s)")
+        print(f"  total    {total:7.1f} s   (CPU {total_cpu:5.1f} s; target < 30 s wall: "
+              f"{verdict(total < 30)})")
         print(f"[after the maps] {load()}")
 
 
