@@ -328,8 +328,11 @@ def main() -> None:
     print(f"  ratio lsim / batched+extrema    {t_lsim / t_batch:8.1f} x   (target >= 100: "
           f"{verdict(t_lsim / t_batch >= 100)})")
     c_ratio = CPU["lsim_loop"] / CPU["batched"]
+    note = ("; lsim's CPU time exceeds its wall time: its BLAS calls ran on more than one "
+            "thread, so this ratio flatters the batched solver" if CPU["lsim_loop"] > t_lsim
+            else "")
     print(f"  the same in CPU time            {c_ratio:8.1f} x   (lsim {CPU['lsim_loop']:.3f} s, "
-          f"batched {CPU['batched']:.3f} s; target >= 100: {verdict(c_ratio >= 100)})")
+          f"batched {CPU['batched']:.3f} s; for information, the target is on wall time{note})")
     print(f"  ratio lsim / streaming          {t_lsim / t_stream:8.1f} x")
     print(f"  ratio solve_ivp / batched       {t_ivp / t_batch:8.1f} x")
     print(f"  numpy arithmetic floor          {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "
