@@ -279,7 +279,8 @@ class Response(OutputTable):
     inputs: list
     _modal: _Modal = field(repr=False)
     # per chunk of cases (step-major, contiguous): modal states (n_t, n_c, nx) (homogeneous
-    # part for 'exact', full state for 'zoh'; on the compiled path, _Checkpoints), road heights and right slopes (n_t, n_c, 5)
+    # part for 'exact', full state for 'zoh'; on the compiled path, _Checkpoints), road
+    # heights and right slopes (n_t, n_c, 5)
     _q: list = field(repr=False)
     _h: list = field(repr=False)
     _s: list = field(repr=False)
