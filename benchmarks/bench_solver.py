@@ -9,9 +9,9 @@ sides alike); the sweep (3) runs first, while this process is still small (see `
    against a loop of ``scipy.signal.lsim`` (first-order hold, one call per speed, which gives
    grid values only); a ``solve_ivp`` loop (RK45, broken at the corners) on a subset, scaled.
    Checks that they agree; prints the ratios (target: lsim loop / batched >= 100).
-2. The arithmetic floor of (1): the same number of complex multiply-adds (the modal recurrence)
-   and real flops (the outputs) done as a few large vectorised calls, no Python loop; the
-   batched solver's distance from it.
+2. The numpy arithmetic floor of (1): the same number of complex multiply-adds (the modal
+   recurrence) and real flops (the outputs) done as a few large numpy calls, no Python loop;
+   the batched solver's distance from it (the compiled kernel, which fuses them, is below it).
 3. A 10,000-speed streaming hill sweep (``trackmodel sweep``, exact extrema and contact margins)
    in a subprocess: wall time on one process and on ``--workers`` dask worker processes, and
    the peak resident memory (``resource.getrusage``: the process itself for the single-process
@@ -114,13 +114,23 @@ def verdict(ok: bool) -> str:
     return "met" if ok else "NOT MET"
 
 
+CPU = {}
+"""Best CPU time [s] (``time.process_time``) of each function timed by :func:`best_of`, by name:
+on a shared machine whose load exceeds its cores, wall time also counts the time spent
+waiting for a core, CPU time does not (both are printed)."""
+
+
 def best_of(fn, repeat: int):
-    """(best wall time [s], last result) of ``repeat`` calls."""
+    """(best wall time [s], last result) of ``repeat`` calls; the best CPU time goes to
+    ``CPU[fn.__name__]``."""
     best, out = np.inf, None
+    cpu = CPU.get(fn.__name__, np.inf)
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
         best = min(best, time.perf_counter() - t0)
+        cpu = min(cpu, time.process_time() - c0)
+    CPU[fn.__name__] = cpu
     return best, out
 
 
@@ -222,13 +232,19 @@ def main() -> None:
         return tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red)
 
     # the kernel and the numpy path alternate, so that a change of the machine's load hits both
+    def batched_numpy():
+        return batched()
+
+    def stream_numpy():
+        return stream()
+
     t_batch = t_batch_np = t_stream = t_stream_np = np.inf
     for _ in range(a.repeat):
         tb, (resp, ext) = best_of(batched, 1)
         ts, rr = best_of(stream, 1)
         with kernel("numpy"):
-            tbn, (resp_np, ext_np) = best_of(batched, 1)
-            tsn, _ = best_of(stream, 1)
+            tbn, (resp_np, ext_np) = best_of(batched_numpy, 1)
+            tsn, _ = best_of(stream_numpy, 1)
         t_batch, t_stream = min(t_batch, tb), min(t_stream, ts)
         t_batch_np, t_stream_np = min(t_batch_np, tbn), min(t_stream_np, tsn)
     d_np = np.abs(resp_np["y_o_ddot"] - resp["y_o_ddot"]).max() / np.abs(resp_np["y_o_ddot"]).max()
@@ -311,11 +327,18 @@ def main() -> None:
           f"   (timed once on {n_ivp} speeds, scaled)")
     print(f"  ratio lsim / batched+extrema    {t_lsim / t_batch:8.1f} x   (target >= 100: "
           f"{verdict(t_lsim / t_batch >= 100)})")
+    c_ratio = CPU["lsim_loop"] / CPU["batched"]
+    note = ("; lsim's CPU time exceeds its wall time: its BLAS calls ran on more than one "
+            "thread, so this ratio flatters the batched solver" if CPU["lsim_loop"] > t_lsim
+            else "")
+    print(f"  the same in CPU time            {c_ratio:8.1f} x   (lsim {CPU['lsim_loop']:.3f} s, "
+          f"batched {CPU['batched']:.3f} s; for information, the target is on wall time{note})")
     print(f"  ratio lsim / streaming          {t_lsim / t_stream:8.1f} x")
     print(f"  ratio solve_ivp / batched       {t_ivp / t_batch:8.1f} x")
-    print(f"  arithmetic floor                {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "
+    print(f"  numpy arithmetic floor          {t_floor:8.3f} s   ({n_cm / 1e6:.1f} M complex "
           f"multiply-adds + {V.size * t.size * 2 * nx * len(OUTS) * 2 / 1e6:.0f} M flops as "
-          f"vectorised calls); batched / floor {t_batch / t_floor:.1f} x")
+          f"a few large numpy calls); batched / numpy floor {t_batch / t_floor:.2f} x "
+          "(below 1: the fused kernel does more work in less time than numpy's bare arithmetic)")
     gap = np.abs(np.maximum(np.abs(ext["max"]), np.abs(ext["min"]))
                  - np.abs(y_batch).max(axis=1)) / np.abs(y_batch).max(axis=1)
     print(f"  exact peak vs 1 ms grid peak: up to {gap.max() * 100:.2f} % higher")
@@ -327,18 +350,20 @@ def main() -> None:
         k, D = design.default_grid(40, 40)
         print("\ndesign maps 40 x 40 (notebooks/design_maps.md settings, one process, once "
               "each)")
-        total = 0.0
+        total = total_cpu = 0.0
         for name, kw in (("hill", dict(road="hill")),
                          ("terrain", dict(road=tm.reference_terrain(spacing=0.05), peak="grid",
                                           dt=2e-3, v_min=20 / 3.6, n_sweep=5, max_step=None)),
                          ("ride", dict(quantity="ride_limited_speed", road_class="D"))):
             q = kw.pop("quantity", "critical_speed")
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             design.design_map(k, D, q, progress=False, **kw)
             el = time.perf_counter() - t0
             total += el
-            print(f"  {name:8s} {el:7.1f} s")
-        print(f"  total    {total:7.1f} s   (target < 30 s: {verdict(total < 30)})")
+            total_cpu += time.process_time() - c0
+            print(f"  {name:8s} {el:7.1f} s   (CPU {time.process_time() - c0:5.1f} s)")
+        print(f"  total    {total:7.1f} s   (CPU {total_cpu:5.1f} s; target < 30 s wall: "
+              f"{verdict(total < 30)})")
         print(f"[after the maps] {load()}")
 
 
