@@ -17,7 +17,9 @@ parallel speed-up without any change to the model code.
 
 ``--book`` instead times the book's three 40 x 40 maps with the settings of
 notebooks/design_maps.md (hill, terrain, ride; one process), each the best of ``--repeat``
-runs, against the target of issue 10 (all three in < 30 s), and prints "met" or "not met".  A
+runs, against the target of issue 10 (all three in < 30 s), and prints "met" or "not met";
+with ``--workers N`` the same three maps run on one dask ``LocalCluster`` of N worker processes,
+whose start-up is timed and added to the total (the maps are identical, bit for bit).  A
 warm-up map (3 x 3, each quantity) runs first so that the one-off cost of loading numba (the
 compiled kernel, :mod:`trackmodel._kernel`) is printed on its own and excluded.  The load
 average is printed before and after.  Not a test; nothing is asserted.
@@ -33,7 +35,7 @@ import time
 from trackmodel import design
 
 
-def book_maps(repeat: int) -> int:
+def book_maps(repeat: int, workers: int = 1) -> int:
     """The three maps of notebooks/design_maps.md, best of ``repeat`` each, vs < 30 s."""
     import trackmodel as tm
     from trackmodel import _kernel
@@ -55,11 +57,21 @@ def book_maps(repeat: int) -> int:
           f"{time.perf_counter() - t0:.2f} s, excluded")
     k, D = design.default_grid(40, 40)
     total = total_cpu = 0.0
+    cluster, address = None, None
+    if workers > 1:
+        from distributed import LocalCluster
+        t0 = time.perf_counter()
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               host="127.0.0.1", dashboard_address=None)
+        address = cluster.scheduler_address
+        total = time.perf_counter() - t0
+        print(f"  dask LocalCluster of {workers} workers started in {total:.2f} s (counted)")
     for name, q, kw in settings:
         best = best_cpu = float("inf")
         for _ in range(repeat):
             t0, c0 = time.perf_counter(), time.process_time()
-            design.design_map(k, D, q, progress=False, design_point=None, **kw)
+            design.design_map(k, D, q, progress=False, design_point=None, scheduler=address,
+                              **kw)
             best = min(best, time.perf_counter() - t0)
             best_cpu = min(best_cpu, time.process_time() - c0)
         total += best
@@ -69,6 +81,9 @@ def book_maps(repeat: int) -> int:
     # machine loaded beyond its cores the wall time also counts the wait for a core
     print(f"  total            {total:7.2f} s  (CPU {total_cpu:6.2f} s)  target < 30 s: "
           f"{'met' if total < 30 else 'NOT MET'}")
+    if cluster is not None:
+        print("  (CPU: this process only; the work ran in the workers)")
+        cluster.close()
     print(f"[after] load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
     return 0
 
@@ -95,7 +110,7 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=1, help="with --book: best of this many")
     a = ap.parse_args(argv)
     if a.book:
-        return book_maps(max(1, a.repeat))
+        return book_maps(max(1, a.repeat), max(1, a.workers))
     if any(n < 2 for n in a.sizes) or a.workers < 1:
         print("bench_design_map: sizes must be >= 2 and workers >= 1", file=sys.stderr)
         return 2
