@@ -22,8 +22,8 @@ side: with the critical speeds searched from the linear draw's answer (``bracket
 default) and with the full grid search (``bracket_kmh=None``, the search before it); prints
 each one's time, draws per second, the ratio between them, their largest difference, how many
 brackets held, the ratio of the time per draw to the linear study's, and how much the peaks of
-the first draw move when refined between the 1 ms grid points (``ContactResponse.extrema``),
-the step the study keeps.  ``--contact-full 0`` skips the full search.  Not a test; nothing is
+the first draw (refined between grid points, ``ContactResponse.extrema``, as the study takes
+them) exceed the 1 ms grid values.  ``--contact-full 0`` skips the full search.  Not a test; nothing is
 asserted.
 """
 from __future__ import annotations
@@ -171,8 +171,8 @@ def contact_part(pr, a, t_linear_per_draw: float) -> None:
     e = r.extrema("y_o_ddot")
     ex = np.stack([e["min"], e["max"]], axis=1)
     rel = np.abs(ex - grid) / np.abs(ex)
-    print(f"contact peaks of draw 0 on the {1e3 * cs.contact_dt:g} ms grid vs refined between "
-          f"grid points: largest relative difference {rel.max():.2e}")
+    print(f"contact peaks of draw 0 refined between grid points (the study's) vs the "
+          f"{1e3 * cs.contact_dt:g} ms grid values: largest relative difference {rel.max():.2e}")
 
 
 if __name__ == "__main__":

@@ -188,8 +188,9 @@ def test_contact_model_computes_peaks_and_critical_speeds_only():
 
 def test_contact_model_peaks_are_the_contact_solvers(priors):
     """Two draws at two speeds in one batch: each case's peaks are those of a separate
-    contact.simulate_contact run of that set and speed alone (the exact solution on the grid
-    does not depend on the batch), over the hill pages' default length."""
+    contact.simulate_contact run of that set and speed alone, refined between grid points (the
+    exact solution does not depend on the batch), over the hill pages' default length; and the
+    refined peaks are at least the grid ones in magnitude."""
     from trackmodel.contact import simulate_contact
 
     ps = priors.to_params(priors.sample(2, np.random.default_rng(3)))
@@ -197,8 +198,10 @@ def test_contact_model_peaks_are_the_contact_solvers(priors):
     got = uq.ContactModel().hull_peaks([ps[0], ps[1], ps[0]], hill(), V[[0, 0, 1]],
                                        uq.UQSettings(model="unilateral"))
     for (p, v), row in zip(((ps[0], V[0]), (ps[1], V[0]), (ps[0], V[1])), got):
-        y = simulate_contact(p, hill(), [v], outputs=["y_o_ddot"]).y[0, :, 0]
-        np.testing.assert_allclose(row, [y.min(), y.max()], rtol=1e-9)
+        r = simulate_contact(p, hill(), [v], outputs=["y_o_ddot"])
+        e, y = r.extrema("y_o_ddot"), r.y[0, :, 0]
+        np.testing.assert_allclose(row, [e["min"][0], e["max"][0]], rtol=1e-9)
+        assert row[0] <= y.min() and row[1] >= y.max()
 
 
 def test_paired_changes_by_hand():
@@ -232,10 +235,10 @@ def test_cli_contact_model(tmp_path, capsys):
     assert d["contact"] == "unilateral" and d["wheel_path"] == "point"
     assert "lift_off_kmh" not in d["quantiles"] and "ride_limited_kmh" not in d["quantiles"]
     row = pd.read_csv(out).iloc[0]
-    y = simulate_contact(uq.params_from_row(row), hill(), [25 / 3.6],
-                         outputs=["y_o_ddot"]).y[0, :, 0]
-    assert row["hull_accel_max_v25"] == pytest.approx(y.max(), rel=1e-9)
-    assert row["hull_accel_min_v25"] == pytest.approx(y.min(), rel=1e-9)
+    e = simulate_contact(uq.params_from_row(row), hill(), [25 / 3.6],
+                         outputs=["y_o_ddot"]).extrema("y_o_ddot")
+    assert row["hull_accel_max_v25"] == pytest.approx(e["max"][0], rel=1e-9)
+    assert row["hull_accel_min_v25"] == pytest.approx(e["min"][0], rel=1e-9)
 
 
 # -- the bracketed critical-speed search of a non-linear model ------------------------------
@@ -327,10 +330,10 @@ def test_contact_monte_carlo_reproducible_any_chunking_and_workers(priors, conta
 
 def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
     """Independent path: the draw's parameter set rebuilt from its samples row
-    (params_from_row), run alone through contact.simulate_contact.  Its 25 km/h extrema on
-    the 1 ms grid are the study's; its 3.2 g critical speed, found by Brent's method on the
-    grid peak of separate runs (to 1e-3 km/h), is the study's to the study's tolerance
-    (0.25 km/h), and the grid peak stays below 3.2 g at 10 km/h and 1 km/h below the
+    (params_from_row), run alone through contact.simulate_contact.  Its 25 km/h extrema
+    (refined between grid points) are the study's; its 3.2 g critical speed, found by Brent's
+    method on the peak of separate runs (to 1e-3 km/h), is the study's to the study's
+    tolerance (0.25 km/h), and the peak stays below 3.2 g at 10 km/h and 1 km/h below the
     crossing (the crossing is the first one)."""
     from scipy.optimize import brentq
 
@@ -341,8 +344,8 @@ def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
     lim = 3.2 * 9.80665
 
     def peak(v_kmh):
-        y = simulate_contact(p, hill(), [v_kmh / 3.6], outputs=["y_o_ddot"]).y[0, :, 0]
-        return y.min(), y.max()
+        e = simulate_contact(p, hill(), [v_kmh / 3.6], outputs=["y_o_ddot"]).extrema("y_o_ddot")
+        return e["min"][0], e["max"][0]
 
     lo, hi = peak(25.0)
     assert row["hull_accel_min_v25"] == pytest.approx(lo, rel=1e-9)

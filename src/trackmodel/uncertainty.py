@@ -625,13 +625,11 @@ class ContactModel:
         Returns
         -------
         numpy.ndarray, shape (n, 2)
-            Column 0 the minimum, column 1 the maximum of ``y_o_ddot`` on the output grid
-            (step ``contact_dt``) [m/s^2]; the grid values are exact to round-off, the extremum
-            between grid points is not searched (:meth:`~trackmodel.contact.ContactResponse.extrema`
-            would double the cost), so a peak can be smaller in magnitude than the exact one:
-            ``benchmarks/bench_uncertainty.py`` prints by how much (measured: up to 2 % at 1 ms
-            on its first draw, against linear 5-95 % intervals 23-68 % of the sourced value
-            wide on the book's 256 draws).
+            Column 0 the minimum, column 1 the maximum of ``y_o_ddot`` [m/s^2], refined
+            between the output grid points (step ``contact_dt``) on the exact solution
+            (:meth:`~trackmodel.contact.ContactResponse.extrema`; the compiled refinement adds
+            about half the cost of the run; measured on 8 speeds of the reference set: the
+            1 ms grid values are up to 0.6 % smaller in magnitude).
         """
         speeds = np.asarray(speeds, float)
         out = np.empty((len(plist), 2))
@@ -645,8 +643,8 @@ class ContactModel:
             # block (measured: a draw's 40 km/h maximum 0.7 s, its minimum 1.9 s after it)
             r = contact.simulate_contact(plist[idx[0]], road, speeds[idx], dt=s.contact_dt,
                                          outputs=["y_o_ddot"])
-            y = r.y[:, :, 0]
-            out[idx, 0], out[idx, 1] = y.min(axis=1), y.max(axis=1)
+            e = r.extrema("y_o_ddot")
+            out[idx, 0], out[idx, 1] = e["min"], e["max"]
         return out
 
 
