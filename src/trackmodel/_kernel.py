@@ -436,6 +436,10 @@ def _build():
                 ip = idx[c]
                 tot = 0.0
                 for f in range(nf):
+                    if SW[c, f] == 0.0:
+                        # outside the speed's band (hat weights zero): its term is exactly
+                        # +0.0, and tot + 0.0 == tot, so skipping it changes no bit
+                        continue
                     ar = 0.0
                     ai = 0.0
                     for s in range(ns):
