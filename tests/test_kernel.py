@@ -84,6 +84,34 @@ def test_initial_condition_and_step(monkeypatch, ref):
     _close_ext(a[3], b[3])
 
 
+def test_road_terms_every_layout(monkeypatch, ref):
+    # the kernel carries the road terms (G_A h + G_R s, and the offset) between knot events as
+    # value + rate * (t - t_event); every layout of lanes and gains against the numpy path:
+    # a road per case with case-wise gains, shared station inputs with case-wise gains, and
+    # shared inputs with shared gains; outputs with large road terms (the track forces) and
+    # the blocks of a streaming run
+    soft = ref.replace(k=[80e3] * 5, D=[30e3, 0, 0, 0, 30e3])
+    outs = ["y_o_ddot", "P_dyn_1", "P_tot_3", "defl_5"]   # (not theta: 0 under the step)
+    V = np.array([4.0, 19.0, 55.0]) / 3.6
+    step = tm.step_input(0.05, t_step=0.2)
+
+    def run():
+        return (tm.simulate([ref, soft, ref], tm.hill(), V, t_end=3.0, outputs=outs),
+                tm.simulate([ref, soft, soft], step, t_end=2.0, outputs=outs),
+                tm.simulate(ref, step, t_end=2.0, outputs=outs),
+                tm.simulate([soft, ref, soft], tm.hill(), V, t_end=3.0, chunk=2,
+                            reduce=Reduction(minima=("P_tot_1",), rms=("P_dyn_1",), block=41)))
+
+    a, b = _both(monkeypatch, run)
+    for ra, rb in zip(a[:3], b[:3]):
+        assert ra.y.shape == rb.y.shape
+        _close_y(ra.y, rb.y)
+    ma, mb = a[3].extrema["P_tot_1"]["min"], b[3].extrema["P_tot_1"]["min"]
+    assert np.abs(ma - mb).max() <= RTOL * np.abs(ma).max()
+    assert np.abs(a[3].rms["P_dyn_1"] - b[3].rms["P_dyn_1"]).max() \
+        <= RTOL * np.abs(a[3].rms["P_dyn_1"]).max()
+
+
 def test_streaming_reduction(monkeypatch, ref):
     V = np.linspace(4, 80, 13) / 3.6
     red = Reduction(extrema=("y_o_ddot", "theta_ddot"), minima=("P_tot_1",), rms=("y_o_ddot",),

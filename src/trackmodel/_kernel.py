@@ -14,9 +14,12 @@ order, per case), the road terms and the reductions are plain loops over cases t
 vectorises (no ``fastmath``: no contraction into FMA, no reassociation, so the numbers do not
 depend on the vector width).  The corner kicks, a few per station and case, are a sparse pass
 per step; the road segment of each (station, case) is updated only at its knots' grid indices
-(a sorted list of events).  Outputs are staged for 32 steps and written case by case.
-States are kept every step (``qmode = 1``), every ``qmode`` steps (checkpoints, rebuilt on
-demand, bit for bit, by ``restate``) or not at all.  Streaming: grid extremes, sums of squares
+(a sorted list of events), and so are the road terms ``G_A^T h + G_R^T s + offset``, which are
+linear in time between two events: each step adds their value at the last event plus their rate
+times the time since (two operations per output and case instead of four per station).
+Outputs are staged for 32 steps and written case by case.  States are kept every step
+(``qmode = 1``), every ``qmode`` steps (checkpoints, rebuilt on demand, bit for bit, by
+``restate``) or not at all.  Streaming: grid extremes, sums of squares
 and the ``nc`` largest grid local maxima per case are tracked in the same loop.
 ``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
 refinement of :func:`trackmodel.solver._zoom`) are compiled as well.
@@ -66,7 +69,7 @@ def _build():
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def recur(Yc, Qout, qmode, Q, PR, PI, ptr, cend, cstep, cst, cds, cjump, ctc,
                   KSr, KSi, KJr, KJi, lamr, lami, t, b0, nsteps, Wt, GAt, GRt, offt,
-                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL, Hs, Ys,
+                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL, RA, RS, TR, Ys,
                   red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc,
                   write_y, trk_k, trk_sign, P1, P2, CV, CJ, n_grid):
             n = Q.shape[1]
@@ -78,6 +81,7 @@ def _build():
             ns = GAt.shape[0]
             nl = Z0.shape[1]               # lanes of the road state: n, or 1 (shared inputs)
             nk = ZK.shape[1]
+            na = TR.shape[0]               # slots of the road terms: n, or 1 (shared)
             for r in range(nsteps):
                 j = b0 + r
                 rr = r % RB
@@ -160,14 +164,17 @@ def _build():
                             for c in range(n):
                                 yk[c] += qm[c] * w0
                         m += 1
-                # 5. road height and right slope under each station (piecewise linear; the
-                #    segment of each (station, lane) changes only at its knots' grid indices,
-                #    the arithmetic of solver._Knots.fill)
+                # 5. road terms: sum_s G_A h_s + G_R s_s, with the road height h_s piecewise
+                #    linear and its right slope s_s constant between the knots' grid indices,
+                #    so the whole term (and the offset) is linear in time between two events
+                #    of a lane: RA + RS (t_j - TR), RA, RS and TR updated at the events only
+                #    (the arithmetic of solver._Knots.fill for h_s and s_s at t = TR)
                 if has_input:
                     # the (station, lane) pairs whose segment may change at j: events at their
                     # knots' grid indices (and past the last knot), sorted by index; NX[0, 0]
                     # is the next event
-                    e = NX[0, 0]
+                    e0 = NX[0, 0]
+                    e = e0
                     while e < EVJ.size and EVJ[e] <= j:
                         s = EVS[e]
                         l = EVL[e]
@@ -192,50 +199,50 @@ def _build():
                             T0[s, l] = tk0
                         e += 1
                     NX[0, 0] = e
-                    for s in range(ns):
-                        hz = Hs[s]
-                        z0v = Z0[s]
-                        slv = SL[s]
-                        t0v = T0[s]
-                        tj = t[j]
-                        for l in range(nl):
-                            hz[l] = z0v[l] + slv[l] * (tj - t0v[l])
+                    tj = t[j]
+                    # the lanes to update: all at the first step, else those with events
+                    nupd = nl if j == 0 else e - e0
+                    for u in range(nupd):
+                        l = u if j == 0 else EVL[e0 + u]
+                        # the slots of the lane: its case (lanes per case), or every case
+                        # (shared inputs, case-wise gains), or the one slot
+                        a0 = l if nl > 1 else 0
+                        a1 = l + 1 if nl > 1 else na
+                        for a_ in range(a0, a1):
+                            wi = a_ if nw > 1 else 0
+                            TR[a_] = tj
+                            for k in range(ny):
+                                acc = 0.0
+                                acs = 0.0
+                                for s in range(ns):
+                                    sl = SL[s, l]
+                                    hh = Z0[s, l] + sl * (tj - T0[s, l])
+                                    acc = acc + (hh * GAt[s, k, wi] + sl * GRt[s, k, wi])
+                                    acs = acs + sl * GAt[s, k, wi]
+                                RA[k, a_] = acc + offt[k, wi]
+                                RS[k, a_] = acs
                     for k in range(ny):
                         yk = Y[k]
-                        for s in range(ns):
-                            hz = Hs[s]
-                            slv = SL[s]
-                            if nw > 1:
-                                ga = GAt[s, k]
-                                gr = GRt[s, k]
-                                if nl > 1:
-                                    for c in range(n):
-                                        yk[c] += hz[c] * ga[c] + slv[c] * gr[c]
-                                else:
-                                    h0 = hz[0]
-                                    s0 = slv[0]
-                                    for c in range(n):
-                                        yk[c] += h0 * ga[c] + s0 * gr[c]
-                            else:
-                                ga0 = GAt[s, k, 0]
-                                gr0 = GRt[s, k, 0]
-                                if nl > 1:
-                                    for c in range(n):
-                                        yk[c] += hz[c] * ga0 + slv[c] * gr0
-                                else:
-                                    add = hz[0] * ga0 + slv[0] * gr0
-                                    for c in range(n):
-                                        yk[c] += add
-                for k in range(ny):
-                    yk = Y[k]
-                    if nw > 1:
-                        ov = offt[k]
-                        for c in range(n):
-                            yk[c] += ov[c]
-                    else:
-                        o0 = offt[k, 0]
-                        for c in range(n):
-                            yk[c] += o0
+                        ra = RA[k]
+                        rs = RS[k]
+                        if na > 1:
+                            for c in range(n):
+                                yk[c] += ra[c] + rs[c] * (tj - TR[c])
+                        else:
+                            add = ra[0] + rs[0] * (tj - TR[0])
+                            for c in range(n):
+                                yk[c] += add
+                else:
+                    for k in range(ny):
+                        yk = Y[k]
+                        if nw > 1:
+                            ov = offt[k]
+                            for c in range(n):
+                                yk[c] += ov[c]
+                        else:
+                            o0 = offt[k, 0]
+                            for c in range(n):
+                                yk[c] += o0
                 if write_y and (rr == RB - 1 or r == nsteps - 1):
                     # the staged steps, case by case: contiguous runs of Yc (writing each
                     # step's (case, output) values straight into Yc, whose rows are n_t * ny

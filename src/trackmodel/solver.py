@@ -983,13 +983,13 @@ class _Engine:
                               np.ascontiguousarray(evj.reshape(-1)[o], dtype=np.int64),
                               np.ascontiguousarray(evs.reshape(-1)[o], dtype=np.int64),
                               np.ascontiguousarray(evl.reshape(-1)[o], dtype=np.int64),
-                              np.zeros((N_STATIONS, nl)))                  # heights
+                              *self._road_terms(max(nl, self.kW.shape[2])))
             else:
                 ev = np.zeros(0, np.int64)
                 self.kroad = _NO_KNOTS + (np.full((N_STATIONS, 1), -1, np.int64),
                                           *np.zeros((3, N_STATIONS, 1)),
                                           np.zeros((N_STATIONS, 1), np.int64), ev, ev, ev,
-                                          np.zeros((N_STATIONS, 1)))
+                                          *self._road_terms(1))
         qmode = 0 if Q is None else int(every)
         Qv = _NO_STATES if Q is None else Q.view(np.float64)
         if nsteps is None:
@@ -1004,6 +1004,14 @@ class _Engine:
                               int(nsteps), self.kW, self.kGA, self.kGR, self.koff,
                               bool(has_input), *self.kroad, self.ybuf, *red, Yc is not None,
                               *track, int(self.t.size))
+
+    def _road_terms(self, na: int) -> tuple:
+        """The kernel's road terms between events (:func:`trackmodel._kernel.recur_outputs`,
+        step 5), per output and slot (a case, or one slot shared by all cases): their value at
+        the slot's last event ``RA`` (road terms and offset), their rate ``RS`` and the
+        event's time ``TR`` [s]."""
+        ny = self.kW.shape[1]
+        return np.zeros((ny, na)), np.zeros((ny, na)), np.zeros(na)
 
     def checkpoints(self, Qck: np.ndarray, every: int) -> "_Checkpoints":
         """What :meth:`Response.extrema` needs to rebuild the states from the checkpoints
