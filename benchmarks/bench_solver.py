@@ -16,6 +16,8 @@ sides alike); the sweep (3) runs first, while this process is still small (see `
    in a subprocess: wall time on one process and on ``--workers`` dask worker processes, and
    the peak resident memory (``resource.getrusage``: the process itself for the single-process
    run, the largest descendant for the dask run).  Targets: < 20 s on 2 cores, < 1.5 GiB.
+   A short sweep in a fresh process runs first, untimed, so that numba's on-disk cache is
+   filled (after a code change the first process would otherwise compile, seconds).
 4. The book's three 40 x 40 design maps (notebooks/design_maps.md settings, one process).
    Target: < 30 s.
 
@@ -196,6 +198,13 @@ def main() -> None:
     if not a.skip_sweep:
         print(f"\nstreaming sweep: trackmodel sweep hill --n {a.sweep_n} (2-80 km/h, exact "
               "extrema and contact margins), fresh subprocess")
+        # the timed sweeps load the compiled kernels from numba's on-disk cache; after a change
+        # of the code that cache is stale and the first process would compile (seconds):
+        # a short sweep in a fresh process first fills it, untimed
+        t0 = time.perf_counter()
+        run_sweep(200, 1)
+        print(f"  (warm-up: a 200-speed sweep in a fresh process, {time.perf_counter() - t0:.2f} s, "
+              "fills numba's cache; excluded)")
         w1, own1, _, hwm1 = run_sweep(a.sweep_n, 1)
         print(f"  1 process                  {w1:8.2f} s   peak RSS {own1:5.0f} MiB "
               f"(VmHWM {hwm1:.0f} MiB)")
