@@ -87,9 +87,10 @@ def test_initial_condition_and_step(monkeypatch, ref):
 def test_road_terms_every_layout(monkeypatch, ref):
     # the kernel carries the road terms (G_A h + G_R s, and the offset) between knot events as
     # value + rate * (t - t_event); every layout of lanes and gains against the numpy path:
-    # a road per case with case-wise gains, shared station inputs with case-wise gains, and
-    # shared inputs with shared gains; outputs with large road terms (the track forces) and
-    # the blocks of a streaming run
+    # a road per case with case-wise gains (the hill: few events, slot by slot; the terrain:
+    # knots at most steps, the vectorised refresh), shared station inputs with case-wise
+    # gains, and shared inputs with shared gains; outputs with large road terms (the track
+    # forces) and the blocks of a streaming run
     soft = ref.replace(k=[80e3] * 5, D=[30e3, 0, 0, 0, 30e3])
     outs = ["y_o_ddot", "P_dyn_1", "P_tot_3", "defl_5"]   # (not theta: 0 under the step)
     V = np.array([4.0, 19.0, 55.0]) / 3.6
@@ -99,17 +100,36 @@ def test_road_terms_every_layout(monkeypatch, ref):
         return (tm.simulate([ref, soft, ref], tm.hill(), V, t_end=3.0, outputs=outs),
                 tm.simulate([ref, soft, soft], step, t_end=2.0, outputs=outs),
                 tm.simulate(ref, step, t_end=2.0, outputs=outs),
+                tm.simulate([soft, ref, soft], tm.reference_terrain(spacing=0.05), V * 3,
+                            t_end=1.5, dt=2e-3, outputs=outs),
                 tm.simulate([soft, ref, soft], tm.hill(), V, t_end=3.0, chunk=2,
                             reduce=Reduction(minima=("P_tot_1",), rms=("P_dyn_1",), block=41)))
 
     a, b = _both(monkeypatch, run)
-    for ra, rb in zip(a[:3], b[:3]):
+    for ra, rb in zip(a[:4], b[:4]):
         assert ra.y.shape == rb.y.shape
         _close_y(ra.y, rb.y)
-    ma, mb = a[3].extrema["P_tot_1"]["min"], b[3].extrema["P_tot_1"]["min"]
+    ma, mb = a[4].extrema["P_tot_1"]["min"], b[4].extrema["P_tot_1"]["min"]
     assert np.abs(ma - mb).max() <= RTOL * np.abs(ma).max()
-    assert np.abs(a[3].rms["P_dyn_1"] - b[3].rms["P_dyn_1"]).max() \
-        <= RTOL * np.abs(a[3].rms["P_dyn_1"]).max()
+    assert np.abs(a[4].rms["P_dyn_1"] - b[4].rms["P_dyn_1"]).max() \
+        <= RTOL * np.abs(a[4].rms["P_dyn_1"]).max()
+
+
+def test_case_independent_of_its_chunk(monkeypatch, ref):
+    # the compiled path gives each case the same numbers, bit for bit, whatever other cases
+    # share its chunk (the dask runs rely on it): a road slot is refreshed at its own events
+    # only, whichever of the kernel's two refresh loops runs (it depends on how many cases
+    # have events in a step)
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "numba")
+    soft = ref.replace(k=[80e3] * 5, D=[30e3, 0, 0, 0, 30e3])
+    plist = [ref, soft, soft, ref, soft, ref]
+    V = np.array([5.0, 12.0, 30.0, 47.0, 66.0, 90.0]) / 3.6
+    for road, dt in ((tm.hill(), 1e-3), (tm.reference_terrain(spacing=0.05), 2e-3)):
+        batch = tm.simulate(plist, road, V, t_end=1.5, dt=dt, outputs=["y_o_ddot", "P_dyn_2"])
+        for c in range(len(plist)):
+            one = tm.simulate(plist[c], road, V[c], t_end=1.5, dt=dt,
+                              outputs=["y_o_ddot", "P_dyn_2"])
+            assert np.array_equal(one.y[0], batch.y[c]), (road.name, c)
 
 
 def test_streaming_reduction(monkeypatch, ref):

@@ -69,9 +69,10 @@ def _build():
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def recur(Yc, Qout, qmode, Q, PR, PI, ptr, cend, cstep, cst, cds, cjump, ctc,
                   KSr, KSi, KJr, KJi, lamr, lami, t, b0, nsteps, Wt, GAt, GRt, offt,
-                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL, RA, RS, TR, Ys,
+                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL, RA, RS, TR,
+                  ACC, ACS, FL, Ys,
                   red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc,
-                  write_y, trk_k, trk_sign, P1, P2, CV, CJ, n_grid):
+                  write_y, trk_k, trk_sign, P1, P2, CV, CJ, n_grid, rows, cplx):
             n = Q.shape[1]
             nq = Q.shape[0]                # 2 nx: rows re, im of each mode
             nx = nq // 2
@@ -93,13 +94,21 @@ def _build():
                         qi_ = Q[2 * m + 1]
                         pr = PR[m]
                         pi = PI[m]
-                        for c in range(n):
-                            a = qr_[c]
-                            b = qi_[c]
-                            x = a * pr[c] - b * pi[c]
-                            y = a * pi[c] + b * pr[c]
-                            qr_[c] = 0.0 if abs(x) < FLUSH else x
-                            qi_[c] = 0.0 if abs(y) < FLUSH else y
+                        if cplx[m]:
+                            for c in range(n):
+                                a = qr_[c]
+                                b = qi_[c]
+                                x = a * pr[c] - b * pi[c]
+                                y = a * pi[c] + b * pr[c]
+                                qr_[c] = 0.0 if abs(x) < FLUSH else x
+                                qi_[c] = 0.0 if abs(y) < FLUSH else y
+                        else:
+                            # a real mode in every case whose imaginary part no output reads
+                            # (``cplx`` False): that part is kept at 0, and the real part is
+                            # the same as with it (it enters only times pi = 0)
+                            for c in range(n):
+                                x = qr_[c] * pr[c] - qi_[c] * pi[c]
+                                qr_[c] = 0.0 if abs(x) < FLUSH else x
                 # 2. corner kicks of the step (t_{j-1}, t_j]: a sparse pass, few per case
                 for c in range(n):
                     p = ptr[c]
@@ -119,7 +128,8 @@ def _build():
                                 er = mag
                                 ei = 0.0
                             Q[2 * m, c] += kr * er - ki * ei
-                            Q[2 * m + 1, c] += kr * ei + ki * er
+                            if cplx[m]:
+                                Q[2 * m + 1, c] += kr * ei + ki * er
                         p += 1
                     ptr[c] = p
                 # 3. the states kept: every step (streaming blocks) or every qmode-th
@@ -134,26 +144,33 @@ def _build():
                         for m in range(nq):
                             Qout[row, c, m] = Q[m, c]
                 # 4. outputs: y = W^T q (the sum over m in order, as the numpy path's matmul
-                #    does per case), cases innermost
+                #    does per case), cases innermost, over the rows of W that are not zero
+                #    for every output and case (``rows``: the imaginary parts of real modes
+                #    are skipped; adding their exact zeros changes no value)
+                nr = rows.size
                 for k in range(ny):
                     yk = Y[k]
                     for c in range(n):
                         yk[c] = 0.0
-                    m = 0
+                    i = 0
                     if nw == 1:
-                        # three modes' rows per pass (the same additions in the same order,
-                        # a third of the loads and stores of yk)
-                        while m + 3 <= nq:
-                            q0 = Q[m]
-                            q1 = Q[m + 1]
-                            q2 = Q[m + 2]
-                            w0 = Wt[m, k, 0]
-                            w1 = Wt[m + 1, k, 0]
-                            w2 = Wt[m + 2, k, 0]
+                        # three rows per pass (the same additions in the same order, a third
+                        # of the loads and stores of yk)
+                        while i + 3 <= nr:
+                            m0 = rows[i]
+                            m1 = rows[i + 1]
+                            m2 = rows[i + 2]
+                            q0 = Q[m0]
+                            q1 = Q[m1]
+                            q2 = Q[m2]
+                            w0 = Wt[m0, k, 0]
+                            w1 = Wt[m1, k, 0]
+                            w2 = Wt[m2, k, 0]
                             for c in range(n):
                                 yk[c] = ((yk[c] + q0[c] * w0) + q1[c] * w1) + q2[c] * w2
-                            m += 3
-                    while m < nq:
+                            i += 3
+                    while i < nr:
+                        m = rows[i]
                         qm = Q[m]
                         if nw > 1:
                             wv = Wt[m, k]
@@ -163,7 +180,7 @@ def _build():
                             w0 = Wt[m, k, 0]
                             for c in range(n):
                                 yk[c] += qm[c] * w0
-                        m += 1
+                        i += 1
                 # 5. road terms: sum_s G_A h_s + G_R s_s, with the road height h_s piecewise
                 #    linear and its right slope s_s constant between the knots' grid indices,
                 #    so the whole term (and the offset) is linear in time between two events
@@ -200,17 +217,76 @@ def _build():
                         e += 1
                     NX[0, 0] = e
                     tj = t[j]
-                    # the lanes to update: all at the first step, else those with events
-                    nupd = nl if j == 0 else e - e0
-                    for u in range(nupd):
-                        l = u if j == 0 else EVL[e0 + u]
-                        # the slots of the lane: its case (lanes per case), or every case
-                        # (shared inputs, case-wise gains), or the one slot
-                        a0 = l if nl > 1 else 0
-                        a1 = l + 1 if nl > 1 else na
-                        for a_ in range(a0, a1):
-                            wi = a_ if nw > 1 else 0
-                            TR[a_] = tj
+                    nev = e - e0
+                    # the slots to update: those of the lanes with events (a slot is a case,
+                    # or the one slot of inputs and gains shared by all cases), one by one
+                    # when they are few, else in vectorised loops over all slots that keep the
+                    # others (the first step, inputs shared by all cases, roads with knots at
+                    # most steps); the same numbers either way: a slot is refreshed at its
+                    # own lane's events only, with the same additions in the same order
+                    if j == 0 or (nev > 0 and (nl == 1 or 8 * nev >= nl)):
+                        if j == 0 or nl == 1:
+                            for a_ in range(na):
+                                FL[a_] = True
+                        else:
+                            for u in range(nev):
+                                FL[EVL[e0 + u]] = True
+                        for a_ in range(na):
+                            TR[a_] = tj if FL[a_] else TR[a_]
+                        for k in range(ny):
+                            for a_ in range(na):
+                                ACC[a_] = 0.0
+                                ACS[a_] = 0.0
+                            for s in range(ns):
+                                z0v = Z0[s]
+                                slv = SL[s]
+                                t0v = T0[s]
+                                if nl > 1 and nw > 1:
+                                    ga = GAt[s, k]
+                                    gr = GRt[s, k]
+                                    for a_ in range(na):
+                                        sl = slv[a_]
+                                        hh = z0v[a_] + sl * (tj - t0v[a_])
+                                        ACC[a_] = ACC[a_] + (hh * ga[a_] + sl * gr[a_])
+                                        ACS[a_] = ACS[a_] + sl * ga[a_]
+                                elif nl > 1:
+                                    ga0 = GAt[s, k, 0]
+                                    gr0 = GRt[s, k, 0]
+                                    for a_ in range(na):
+                                        sl = slv[a_]
+                                        hh = z0v[a_] + sl * (tj - t0v[a_])
+                                        ACC[a_] = ACC[a_] + (hh * ga0 + sl * gr0)
+                                        ACS[a_] = ACS[a_] + sl * ga0
+                                else:
+                                    sl = slv[0]
+                                    hh = z0v[0] + sl * (tj - t0v[0])
+                                    for a_ in range(na):
+                                        wi = a_ if nw > 1 else 0
+                                        ACC[a_] = ACC[a_] + (hh * GAt[s, k, wi]
+                                                             + sl * GRt[s, k, wi])
+                                        ACS[a_] = ACS[a_] + sl * GAt[s, k, wi]
+                            ra = RA[k]
+                            rs = RS[k]
+                            if nw > 1:
+                                ov = offt[k]
+                                for a_ in range(na):
+                                    ra[a_] = ACC[a_] + ov[a_] if FL[a_] else ra[a_]
+                                    rs[a_] = ACS[a_] if FL[a_] else rs[a_]
+                            else:
+                                o0 = offt[k, 0]
+                                for a_ in range(na):
+                                    ra[a_] = ACC[a_] + o0 if FL[a_] else ra[a_]
+                                    rs[a_] = ACS[a_] if FL[a_] else rs[a_]
+                        for a_ in range(na):
+                            FL[a_] = False
+                    else:
+                        for u in range(nev):
+                            # the slot of a lane with an event: its case (lanes per case)
+                            l = EVL[e0 + u]
+                            if u > 0 and EVL[e0 + u - 1] == l:
+                                continue        # this lane's other stations (sorted by lane)
+                            wi = l if nw > 1 else 0
+                            TR[l] = tj
                             for k in range(ny):
                                 acc = 0.0
                                 acs = 0.0
@@ -219,8 +295,8 @@ def _build():
                                     hh = Z0[s, l] + sl * (tj - T0[s, l])
                                     acc = acc + (hh * GAt[s, k, wi] + sl * GRt[s, k, wi])
                                     acs = acs + sl * GAt[s, k, wi]
-                                RA[k, a_] = acc + offt[k, wi]
-                                RS[k, a_] = acs
+                                RA[k, l] = acc + offt[k, wi]
+                                RS[k, l] = acs
                     for k in range(ny):
                         yk = Y[k]
                         ra = RA[k]
@@ -295,7 +371,7 @@ def _build():
                             p1[c] = v
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def restate(Qck, K, cs, st, PR, PI, cstart, cend, cstep, cst, cds, cjump, ctc,
-                    KSr, KSi, KJr, KJi, lamr, lami, t, out):
+                    KSr, KSi, KJr, KJi, lamr, lami, t, cplx, out):
             # the state at (case cs[i], grid index st[i]): from the checkpoint at or before
             # it, the same operations as recur (decay, flush, kicks in the same order), so the
             # same numbers, bit for bit, as recur had there
@@ -315,9 +391,10 @@ def _build():
                         a = out[i, 2 * m]
                         b = out[i, 2 * m + 1]
                         x = a * PR[m, c] - b * PI[m, c]
-                        y = a * PI[m, c] + b * PR[m, c]
                         out[i, 2 * m] = 0.0 if abs(x) < FLUSH else x
-                        out[i, 2 * m + 1] = 0.0 if abs(y) < FLUSH else y
+                        if cplx[m]:
+                            y = a * PI[m, c] + b * PR[m, c]
+                            out[i, 2 * m + 1] = 0.0 if abs(y) < FLUSH else y
                     while p < cend[c] and cstep[p] + 1 == j:
                         s = cst[p]
                         rel = t[j] - ctc[p]
@@ -330,11 +407,12 @@ def _build():
                             if lami[c, m] != 0.0:
                                 er = mag * np.cos(lami[c, m] * rel)
                                 ei = mag * np.sin(lami[c, m] * rel)
-                            else:
+                            else:      # a real mode
                                 er = mag
                                 ei = 0.0
                             out[i, 2 * m] += kr * er - ki * ei
-                            out[i, 2 * m + 1] += kr * ei + ki * er
+                            if cplx[m]:
+                                out[i, 2 * m + 1] += kr * ei + ki * er
                         p += 1
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def peaks(y, k, ntc, signs, best_v, best_j, cand_v, cand_j):

@@ -787,6 +787,7 @@ class _Checkpoints:
     KJ: tuple
     lam: tuple
     t: np.ndarray
+    cplx: np.ndarray         # (nx,) bool: the modes whose imaginary part the kernel keeps
 
     def at(self, cs: np.ndarray, step: np.ndarray) -> np.ndarray:
         """Modal states (m, nx) complex at (cases ``cs`` of the chunk, grid indices ``step``)."""
@@ -795,7 +796,7 @@ class _Checkpoints:
                         np.ascontiguousarray(step, dtype=np.int64), self.phi[0], self.phi[1],
                         self.c_start, self.c_end, self.c_step, self.c_st, self.c_ds,
                         self.c_jump, self.c_t, self.KS[0], self.KS[1], self.KJ[0], self.KJ[1],
-                        self.lam[0], self.lam[1], self.t, out)
+                        self.lam[0], self.lam[1], self.t, self.cplx, out)
         return out.view(complex)
 
 
@@ -895,8 +896,17 @@ class _Engine:
             self.kGA = np.ascontiguousarray(np.transpose(GA[sh], (2, 1, 0)))
             self.kGR = np.ascontiguousarray(np.transpose(GR[sh], (2, 1, 0)))
             self.koff = np.ascontiguousarray(np.asarray(md.offset[sh], dtype=float).T)
+            # the rows of W that are not zero for some output and case, and the modes that are
+            # complex in some case or whose imaginary part some output reads: the kernel keeps
+            # the imaginary part of the others at 0 (for a real mode it is round-off of the
+            # complex eigenvectors, read by no output and, as the zoom's e^{lambda tau} is
+            # real, by no extremum) and skips the exact zeros of W
+            self.k_rows = np.flatnonzero(np.any(self.kW != 0.0, axis=(1, 2))).astype(np.int64)
+            self.k_cplx = np.ascontiguousarray(np.any(self.phi_T[1] != 0.0, axis=1)
+                                               | np.any(self.kW[1::2] != 0.0, axis=(1, 2)))
             # the running state, (2 nx, n): rows re, im of each mode, cases innermost
             self.qcur = np.ascontiguousarray(np.ascontiguousarray(q).view(np.float64).T)
+            self.qcur[1::2][~self.k_cplx] = 0.0
             ny = md.CV.shape[1]
             self.ybuf = np.empty((max(1, min(32, 32768 // max(ny * n, 1))), ny, n))
         self.shared = shared
@@ -1003,22 +1013,23 @@ class _Engine:
                               self.KJ[1], self.lam_ri[0], self.lam_ri[1], self.t, int(b0),
                               int(nsteps), self.kW, self.kGA, self.kGR, self.koff,
                               bool(has_input), *self.kroad, self.ybuf, *red, Yc is not None,
-                              *track, int(self.t.size))
+                              *track, int(self.t.size), self.k_rows, self.k_cplx)
 
     def _road_terms(self, na: int) -> tuple:
         """The kernel's road terms between events (:func:`trackmodel._kernel.recur_outputs`,
         step 5), per output and slot (a case, or one slot shared by all cases): their value at
         the slot's last event ``RA`` (road terms and offset), their rate ``RS`` and the
-        event's time ``TR`` [s]."""
+        event's time ``TR`` [s]; then the kernel's scratch (two sums and a flag per slot)."""
         ny = self.kW.shape[1]
-        return np.zeros((ny, na)), np.zeros((ny, na)), np.zeros(na)
+        return (np.zeros((ny, na)), np.zeros((ny, na)), np.zeros(na), np.zeros(na),
+                np.zeros(na), np.zeros(na, bool))
 
     def checkpoints(self, Qck: np.ndarray, every: int) -> "_Checkpoints":
         """What :meth:`Response.extrema` needs to rebuild the states from the checkpoints
         ``Qck`` (every ``every`` grid indices) written by :meth:`run`."""
         return _Checkpoints(Qck.view(np.float64), every, self.phi_T, self.c_start, self.c_end,
                             self.c_step, self.c_st, self.c_ds, self.c_jump, self.c_t, self.KS,
-                            self.KJ, self.lam_ri, self.t)
+                            self.KJ, self.lam_ri, self.t, self.k_cplx)
 
     def outputs(self, Q: np.ndarray, H: np.ndarray, S: np.ndarray, has_input: bool):
         """Outputs (B, n, ny) of a block of states (step-major; may be a transposed view)."""
