@@ -28,6 +28,13 @@ from ._tools import check_int, field_error
 __all__ = ["run_chunks", "scheduler_address"]
 
 
+HTTP_ADDRESS = "127.0.0.1:0"
+"""Where a LocalCluster's scheduler serves HTTP (its health and metrics routes, and the
+dashboard when bokeh is installed): the loopback interface on a port the system picks.  With
+``dashboard_address=None`` the dashboard is off but the HTTP server still takes port 8787, and
+warns ("Port 8787 is already in use") when another cluster holds it."""
+
+
 def scheduler_address(scheduler: str | None = None) -> str | None:
     """The scheduler to use: ``scheduler`` if given, else ``$DASK_SCHEDULER_ADDRESS`` or None.
 
@@ -109,7 +116,7 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
         with dask.config.set({"distributed.worker.profile.enabled": False,
                               "distributed.nanny.pre-spawn-environ": env}), \
                 LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                             host="127.0.0.1", dashboard_address=None,
+                             host="127.0.0.1", dashboard_address=HTTP_ADDRESS,
                              silence_logs=logging.ERROR) as cluster, \
                 Client(cluster, set_as_default=False) as client:
             return _gather(client, func, chunks, bar, as_completed)
