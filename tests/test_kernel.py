@@ -241,6 +241,26 @@ def test_streaming_equals_full_response(monkeypatch, ref):
         _close_ext(full.extrema(nm), red.extrema[nm])
 
 
+def test_results_do_not_depend_on_the_chunk_size(monkeypatch, ref):
+    # auto decides once per simulate call, from the call's work: a small last chunk takes the
+    # same path as the others (it used to take numpy on its own and differ by round-off)
+    monkeypatch.setenv("TRACKMODEL_KERNEL", "auto")
+    V = np.linspace(3, 80, 37) / 3.6
+    n_t = 3001
+    assert 37 * n_t >= _kernel.AUTO_MIN_WORK > 5 * n_t     # a last chunk of 5 is below
+    red = Reduction(extrema=("y_o_ddot",), rms=("y_o_ddot",))
+    a = tm.simulate(ref, tm.hill(), V, t_end=3.0, outputs=["y_o_ddot"])
+    b = tm.simulate(ref, tm.hill(), V, t_end=3.0, outputs=["y_o_ddot"], chunk=8)
+    assert np.array_equal(a.y, b.y)
+    for key in ("max", "min"):
+        assert np.array_equal(a.extrema("y_o_ddot")[key], b.extrema("y_o_ddot")[key])
+    ra = tm.simulate(ref, tm.hill(), V, reduce=red)
+    rb = tm.simulate(ref, tm.hill(), V, reduce=red, chunk=8)
+    for key in ("max", "t_max", "min", "t_min"):
+        assert np.array_equal(ra.extrema["y_o_ddot"][key], rb.extrema["y_o_ddot"][key])
+    assert np.array_equal(ra.rms["y_o_ddot"], rb.rms["y_o_ddot"])
+
+
 def test_unit_of_work_decides_once(monkeypatch):
     # auto: a unit of work large enough takes the compiled path for all its calls, however
     # small; a small unit stays on numpy for all, however large a call; outside, call by call

@@ -47,7 +47,8 @@ import threading
 
 import numpy as np
 
-__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power", "zoom"]
+__all__ = ["backend", "call_unit", "peaks", "recur_outputs", "restate", "ride_power",
+           "unit_of_work", "zoom"]
 
 _STATE: dict = {}
 FLUSH = 1e-250
@@ -575,6 +576,18 @@ def unit_of_work(work: float):
         yield
     finally:
         _UNIT.large = old
+
+
+@contextlib.contextmanager
+def call_unit(work: float):
+    """:func:`unit_of_work` for one call of many chunks (:func:`trackmodel.simulate`), unless
+    a unit of work is already active around it (a design-map chunk decides for all its calls),
+    so that the call's chunks take the same path, whatever their number and sizes."""
+    if getattr(_UNIT, "large", None) is not None:
+        yield
+        return
+    with unit_of_work(work):
+        yield
 
 
 def backend(work: float | None = None) -> str:

@@ -1272,10 +1272,23 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         include_rate = np.ones(n)
 
     md_all = _modal(plist, rows)
-    if reduce is not None:
-        return _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0,
-                                 include_rate, names, chunk, reduce)
+    # the compiled path or the numpy one, decided once for all the call's chunks from the
+    # call's work (unless a unit of work around the call decides): a case's numbers then do
+    # not depend on how the cases are chunked (a small last chunk used to take the numpy
+    # path on its own, and differ by round-off)
+    with _kernel.call_unit(float(np.sum(nt_case))):
+        if reduce is not None:
+            return _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0,
+                                     include_rate, names, chunk, reduce)
+        return _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate,
+                              names, rows, chunk, method, inputs)
 
+
+def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate, names, rows,
+                   chunk, method, inputs) -> "Response":
+    """The full response of :func:`simulate` (every output at every grid point), chunk by
+    chunk of cases."""
+    n = len(plist)
     n_t = int(nt_case[0])
     t = dt * np.arange(n_t)
     ny = rows.size
