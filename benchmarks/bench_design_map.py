@@ -33,6 +33,7 @@ import time
 
 
 from trackmodel import design
+from trackmodel.parallel import HTTP_ADDRESS
 
 
 def book_maps(repeat: int, workers: int = 1) -> int:
@@ -62,7 +63,7 @@ def book_maps(repeat: int, workers: int = 1) -> int:
         from distributed import LocalCluster
         t0 = time.perf_counter()
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               host="127.0.0.1", dashboard_address="127.0.0.1:0")
+                               host="127.0.0.1", dashboard_address=HTTP_ADDRESS)
         address = cluster.scheduler_address
         total = time.perf_counter() - t0
         print(f"  dask LocalCluster of {workers} workers started in {total:.2f} s (counted)")

@@ -13,6 +13,7 @@ import pytest
 
 import trackmodel as tm
 from trackmodel import validity
+from trackmodel.parallel import HTTP_ADDRESS
 from trackmodel.pipeline import run_case
 from trackmodel.solver import Reduction
 from trackmodel.sweep import sweep
@@ -104,7 +105,7 @@ def test_sweep_on_a_dask_cluster_is_bit_for_bit_the_single_process_run(tmp_path)
     assert rc == 0, err
     single = (tmp_path / "single.csv").read_bytes()
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address="127.0.0.1:0") as cluster:
+                                  host="127.0.0.1", dashboard_address=HTTP_ADDRESS) as cluster:
         addr = cluster.scheduler_address
         assert addr.startswith("tcp://127.0.0.1:")
         rc, _, err = cli(*args, "--scheduler", addr, "--out", str(tmp_path / "dask.csv"))
@@ -133,7 +134,7 @@ def test_design_map_on_a_dask_cluster_equals_the_single_process_map():
               chunk_size=1, v_max=60 / 3.6, n_sweep=4)
     serial = design.design_map(k, D, **kw)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address="127.0.0.1:0") as cluster:
+                                  host="127.0.0.1", dashboard_address=HTTP_ADDRESS) as cluster:
         on_dask = design.design_map(k, D, scheduler=cluster.scheduler_address, **kw)
     np.testing.assert_array_equal(on_dask.speed_mps, serial.speed_mps)
     np.testing.assert_array_equal(on_dask.sweep_value, serial.sweep_value)

@@ -70,8 +70,7 @@ def _build():
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def recur(Yc, Qout, qmode, Q, PR, PI, ptr, cend, cstep, cst, cds, cjump, ctc,
                   KSr, KSi, KJr, KJi, lamr, lami, t, b0, nsteps, Wt, GAt, GRt, offt,
-                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL, RA, RS, TR,
-                  ACC, ACS, FL, Ys,
+                  has_input, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL, RA, RS, TR, Ys,
                   red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc,
                   write_y, trk_k, trk_sign, P1, P2, CV, CJ, n_grid, rows, cplx):
             n = Q.shape[1]
@@ -84,6 +83,9 @@ def _build():
             nl = Z0.shape[1]               # lanes of the road state: n, or 1 (shared inputs)
             nk = ZK.shape[1]
             na = TR.shape[0]               # slots of the road terms: n, or 1 (shared)
+            ACC = np.empty(na)             # scratch of the vectorised refresh (step 5)
+            ACS = np.empty(na)
+            FL = np.zeros(na, np.bool_)
             for r in range(nsteps):
                 j = b0 + r
                 rr = r % RB

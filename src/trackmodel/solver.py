@@ -1019,10 +1019,9 @@ class _Engine:
         """The kernel's road terms between events (:func:`trackmodel._kernel.recur_outputs`,
         step 5), per output and slot (a case, or one slot shared by all cases): their value at
         the slot's last event ``RA`` (road terms and offset), their rate ``RS`` and the
-        event's time ``TR`` [s]; then the kernel's scratch (two sums and a flag per slot)."""
+        event's time ``TR`` [s]."""
         ny = self.kW.shape[1]
-        return (np.zeros((ny, na)), np.zeros((ny, na)), np.zeros(na), np.zeros(na),
-                np.zeros(na), np.zeros(na, bool))
+        return np.zeros((ny, na)), np.zeros((ny, na)), np.zeros(na)
 
     def checkpoints(self, Qck: np.ndarray, every: int) -> "_Checkpoints":
         """What :meth:`Response.extrema` needs to rebuild the states from the checkpoints
