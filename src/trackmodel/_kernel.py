@@ -24,6 +24,10 @@ and the ``nc`` largest grid local maxima per case are tracked in the same loop.
 ``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
 refinement of :func:`trackmodel.solver._zoom`) are compiled as well.
 
+The kernels release the GIL (``nogil``): :func:`trackmodel.simulate` runs the chunks of a
+large call on threads, each chunk its own arrays.  The unit of work below is a context variable,
+so that it travels with those threads (they run in copies of the caller's context).
+
 Results equal the numpy path's to round-off (the sums run in another order); the tests compare
 them (``tests/test_kernel.py``).
 
@@ -42,6 +46,7 @@ can be written it compiles in memory on each process's first call (4-17 s measur
 from __future__ import annotations
 
 import contextlib
+import contextvars
 import os
 import threading
 
@@ -562,7 +567,11 @@ before it (the dask runs are compared bit for bit with the single-process ones).
 compiled code from the cache costs about 1 s, more than such a run takes on the numpy path."""
 
 
-_UNIT = threading.local()
+_UNIT: contextvars.ContextVar = contextvars.ContextVar("trackmodel_unit_of_work", default=None)
+"""Whether the unit of work around the caller is large (True), small (False) or absent (None):
+a context variable, so that it travels with the pieces of a call run on threads
+(:func:`trackmodel._tools.thread_map` runs each in a copy of the caller's context)."""
+_BUILD_LOCK = threading.Lock()
 
 
 @contextlib.contextmanager
@@ -572,12 +581,11 @@ def unit_of_work(work: float):
     compiled path if ``work`` (the unit's estimated case-steps) reaches :data:`AUTO_MIN_WORK`.
     Still a rule on the unit alone (its own content, never the process's history), so the
     unit's numbers are the same, bit for bit, in any process."""
-    old = getattr(_UNIT, "large", None)
-    _UNIT.large = work >= AUTO_MIN_WORK
+    token = _UNIT.set(work >= AUTO_MIN_WORK)
     try:
         yield
     finally:
-        _UNIT.large = old
+        _UNIT.reset(token)
 
 
 @contextlib.contextmanager
@@ -585,7 +593,7 @@ def call_unit(work: float):
     """:func:`unit_of_work` for one call of many chunks (:func:`trackmodel.simulate`), unless
     a unit of work is already active around it (a design-map chunk decides for all its calls),
     so that the call's chunks take the same path, whatever their number and sizes."""
-    if getattr(_UNIT, "large", None) is not None:
+    if _UNIT.get() is not None:
         yield
         return
     with unit_of_work(work):
@@ -613,14 +621,16 @@ def backend(work: float | None = None) -> str:
     choice = os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower()
     if choice == "numpy":
         return "numpy"
-    unit = getattr(_UNIT, "large", None)
+    unit = _UNIT.get()
     if unit is not None and choice != "numba":
         if not unit:
             return "numpy"
     elif choice != "numba" and work is not None and work < AUTO_MIN_WORK:
         return "numpy"
     if "recur" not in _STATE:
-        _STATE["recur"] = _build()
+        with _BUILD_LOCK:         # two threads of one call must not both compile
+            if "recur" not in _STATE:
+                _STATE["recur"] = _build()
     return "numpy" if _STATE["recur"] is None else "numba"
 
 

@@ -13,9 +13,14 @@ Engines
 * ``scheduler="tcp://HOST:PORT"`` (or the environment variable ``DASK_SCHEDULER_ADDRESS``):
   the chunks go to an existing cluster (``dask scheduler`` and ``dask worker`` on any number of
   machines, each with ``trackmodel`` installed); ``workers`` is then ignored.
+
+On a dask worker each chunk runs with one solver thread (:func:`trackmodel._tools.single_threaded`:
+the cluster already runs chunks side by side); in this process a chunk's solver calls may use
+the threads of :func:`trackmodel.simulate`.  Neither changes a bit of the results.
 """
 from __future__ import annotations
 
+import functools
 import logging
 import os
 import sys
@@ -23,7 +28,7 @@ from typing import Callable, Sequence
 
 from tqdm import tqdm
 
-from ._tools import check_int, field_error
+from ._tools import check_int, field_error, single_threaded
 
 __all__ = ["run_chunks", "scheduler_address"]
 
@@ -125,8 +130,14 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
             bar.close()
 
 
+def _one_thread(func: Callable, chunk):
+    """``func(chunk)`` with one solver thread (a dask task: the workers are the parallelism)."""
+    with single_threaded():
+        return func(chunk)
+
+
 def _gather(client, func, chunks, bar, as_completed) -> list:
-    futures = client.map(func, chunks, pure=False)
+    futures = client.map(functools.partial(_one_thread, func), chunks, pure=False)
     index = {f.key: i for i, f in enumerate(futures)}
     out = [None] * len(chunks)
     for fut in as_completed(futures, loop=client.loop):

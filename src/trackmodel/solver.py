@@ -42,6 +42,12 @@ itself and keeps the modal states only every :data:`CHECKPOINT_EVERY` grid indic
 at the candidates are rebuilt from them (bit for bit).  A full response on that path keeps the
 same checkpoints instead of the state at every grid point.
 
+Threads: on the compiled path the chunks of a large call run side by side on ``threads``
+threads (:func:`trackmodel._tools.thread_map`; the kernel releases the GIL), the call cut into
+at least that many chunks (:func:`_split_cases`), and :meth:`Response.extrema` refines chunk by
+chunk the same way.  A case's numbers do not depend on the other cases of its chunk, so the
+results are the same, bit for bit, on any number of threads.
+
 The article's "rectangular pulse series" (section 7: the input held constant over each step, a
 zero-order hold) is ``method="zoh"``; it is not exact and is offered for comparison.
 """
@@ -55,6 +61,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import _kernel
+from ._tools import fresh_array, resolve_threads, thread_map
 from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -248,7 +255,6 @@ def broadcast_cases(plist: list, speeds) -> tuple[list, np.ndarray]:
 
 
 @dataclass
-@dataclass
 class Response(OutputTable):
     """Result of :func:`simulate`.
 
@@ -287,6 +293,7 @@ class Response(OutputTable):
     _chunk: int = field(repr=False)
     _corners: _Corners = field(repr=False)
     _include_rate: np.ndarray = field(repr=False)
+    _threads: int = field(default=1, repr=False)   # threads for extrema, chunk by chunk
     _extrema_cache: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -331,19 +338,34 @@ class Response(OutputTable):
         if key in self._extrema_cache:
             return self._extrema_cache[key]
         k = self.index(name)
-        yk = self.y[:, :, k]
-        out = {}
+        n = self.n_cases
+        out = {lab: np.empty(n) for lab in ("max", "t_max", "min", "t_min")}
+        compiled = _kernel.backend(n * self.t.size) == "numba"
+        # case by case independent: on the compiled path chunk by chunk, on threads
+        ranges = [(c, min(c + self._chunk, n)) for c in range(0, n, self._chunk)] \
+            if compiled else [(0, n)]
+        thread_map(lambda r: self._extrema_cases(k, r[0], r[1], n_candidates, margin,
+                                                 compiled, out), ranges,
+                   self._threads if compiled else 1)
+        self._extrema_cache[key] = out
+        return out
+
+    def _extrema_cases(self, k: int, c0: int, c1: int, n_candidates: int, margin: float,
+                       compiled: bool, out: dict) -> None:
+        """:meth:`extrema` of output column ``k`` for the cases ``c0 <= c < c1``, written in
+        their rows of ``out``."""
+        yk = self.y[c0:c1, :, k]
+        m = c1 - c0
         exact = self.method == "exact" and not np.any(self._modal.D[:, k, :])
-        rows = np.arange(self.n_cases)
+        rows = np.arange(m)
         n_t = self.t.size
-        compiled = _kernel.backend(self.n_cases * n_t) == "numba"
         if compiled:   # one compiled pass over the grid for both signs
             nc = min(int(n_candidates), n_t)
-            g_v = np.empty((2, self.n_cases))
-            g_j = np.empty((2, self.n_cases), np.int64)
-            c_v = np.empty((2, self.n_cases, nc))
-            c_j = np.empty((2, self.n_cases, nc), np.int64)
-            _kernel.peaks(self.y, int(k), np.full(self.n_cases, n_t, np.int64),
+            g_v = np.empty((2, m))
+            g_j = np.empty((2, m), np.int64)
+            c_v = np.empty((2, m, nc))
+            c_j = np.empty((2, m, nc), np.int64)
+            _kernel.peaks(self.y[c0:c1], int(k), np.full(m, n_t, np.int64),
                           np.array([1.0, -1.0]), g_v, g_j, c_v, c_j)
         for i, (sign, label) in enumerate(((1.0, "max"), (-1.0, "min"))):
             if compiled:
@@ -357,19 +379,17 @@ class Response(OutputTable):
                 if compiled:
                     cand, cval = c_j[i], c_v[i]
                 else:
-                    cand = _top_local_maxima(v, n_candidates)          # (n, nc)
+                    cand = _top_local_maxima(v, n_candidates)          # (m, nc)
                     cval = np.take_along_axis(v, cand, 1)
-                cs, st, _, _ = _refine_steps(cand, cval, best_v, margin,
-                                             np.full(self.n_cases, self.t.size))
+                cs, st, _, _ = _refine_steps(cand, cval, best_v, margin, np.full(m, n_t))
                 if cs.size:
-                    qh, h, s = self._stored_state(cs, st)
+                    qh, h, s = self._stored_state(cs + c0, st)
                     tv, vv = _zoom(self._modal, self._corners, self._include_rate, self.t,
-                                   self.method, k, cs, st, sign, qh, h, s, compiled=compiled)
+                                   self.method, k, cs + c0, st, sign, qh, h, s,
+                                   compiled=compiled)
                     _keep_best(cs, tv, vv, best_v, best_t)
-            out[label] = sign * best_v
-            out["t_" + label] = best_t
-        self._extrema_cache[key] = out
-        return out
+            out[label][c0:c1] = sign * best_v
+            out["t_" + label][c0:c1] = best_t
 
     def _stored_state(self, cs: np.ndarray, step: np.ndarray):
         """Stored modal state, heights and slopes at (cases ``cs``, grid indices ``step``)."""
@@ -1133,8 +1153,8 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
              x0: np.ndarray | None = None, method: str = "exact",
              outputs: Sequence[str] | None = None, chunk: int = 256,
              reduce: "Reduction | None" = None, contact: str = "linear",
-             envelope: float | None = None, bridging: float | None = None
-             ) -> "Response | ReducedResponse | OutputTable":
+             envelope: float | None = None, bridging: float | None = None,
+             threads: int | None = None) -> "Response | ReducedResponse | OutputTable":
     """Simulate the model for one or many cases.
 
     Parameters
@@ -1164,8 +1184,10 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         Subset of :data:`trackmodel.model.OUTPUT_NAMES` to compute (default all; with
         ``reduce``, the outputs it names).
     chunk : int
-        Cases simulated together (memory: about ``chunk * n_t * (14 * 8 + 8 n_outputs + 80)``
-        bytes for a full response; with ``reduce``, a block of the time loop only).
+        At most this many cases are simulated together (memory: about
+        ``chunk * n_t * (14 * 8 + 8 n_outputs + 80)`` bytes for a full response; with
+        ``reduce``, a block of the time loop only, times the threads at work).
+        The results do not depend on it, bit for bit.
     reduce : Reduction, optional
         Stream the time loop block by block and keep only the reductions (exact extrema with
         their times, RMS) of each case, never the histories: memory bounded by ``chunk``, not
@@ -1184,6 +1206,14 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
     bridging : float, optional
         Roll on the track-bridging average of the road over this span [m] (0 < span <=
         ``L_1 - L_5``, :meth:`trackmodel.inputs.RoadProfile.bridged`); not with ``envelope``.
+    threads : int, optional
+        Threads for the compiled kernel (an integer >= 1; default ``$TRACKMODEL_THREADS``, else
+        the cores this process may run on; 1 inside a dask task of
+        :func:`trackmodel.parallel.run_chunks`).  A large call is cut into at least this many
+        chunks of cases, run side by side (:meth:`Response.extrema` too); each case's numbers
+        are the same, bit for bit, whatever the number of threads.  The numpy path, and calls
+        of fewer than ``threads`` x :data:`trackmodel._kernel.AUTO_MIN_WORK` case-steps, use
+        fewer threads.
 
     Returns
     -------
@@ -1275,25 +1305,43 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
     # call's work (unless a unit of work around the call decides): a case's numbers then do
     # not depend on how the cases are chunked (a small last chunk used to take the numpy
     # path on its own, and differ by round-off)
-    with _kernel.call_unit(float(np.sum(nt_case))):
+    nthreads = resolve_threads(threads, SolverError)
+    work = float(np.sum(nt_case))
+    with _kernel.call_unit(work):
+        if nthreads > 1 and not (method == "exact" and _kernel.backend(work) == "numba"):
+            nthreads = 1     # threads pay for the compiled kernel only (it releases the GIL)
+        chunk, nthreads = _split_cases(n, int(chunk), nthreads, work)
         if reduce is not None:
             return _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0,
-                                     include_rate, names, chunk, reduce)
+                                     include_rate, names, chunk, reduce, nthreads)
         return _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate,
-                              names, rows, chunk, method, inputs)
+                              names, rows, chunk, method, inputs, nthreads)
+
+
+def _split_cases(n: int, chunk: int, threads: int, work: float) -> tuple[int, int]:
+    """(cases per chunk, threads to use) for ``n`` cases of ``work`` case-steps in all, at most
+    ``chunk`` cases per chunk: with threads, at least ``threads`` chunks (a multiple of it) of
+    at least :data:`trackmodel._kernel.AUTO_MIN_WORK` case-steps each where the work allows.
+    Only the speed depends on it: a case's numbers do not depend on its chunk."""
+    n_chunks = -(-n // chunk)
+    if threads > 1:
+        most = max(1, min(n, int(work // _kernel.AUTO_MIN_WORK)))
+        n_chunks = max(n_chunks, min(threads * -(-n_chunks // threads), most))
+    size = -(-n // n_chunks)
+    return size, max(1, min(threads, -(-n // size)))
 
 
 def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate, names, rows,
-                   chunk, method, inputs) -> "Response":
+                   chunk, method, inputs, threads) -> "Response":
     """The full response of :func:`simulate` (every output at every grid point), chunk by
-    chunk of cases."""
+    chunk of cases (the chunks on ``threads`` threads)."""
     n = len(plist)
     n_t = int(nt_case[0])
     t = dt * np.arange(n_t)
     ny = rows.size
-    Y = np.empty((n, n_t, ny))
-    Qs, Hs, Ss, crs = [], [], [], []
-    for s in range(0, n, chunk):
+    # see fresh_array: no stall on the first touch; one thread: all pages mapped at once
+    Y = fresh_array((n, n_t, ny), populate=threads == 1)
+    def piece(s: int) -> tuple:
         sl = slice(s, min(s + chunk, n))
         pl = plist[sl]
         knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
@@ -1315,19 +1363,20 @@ def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rat
                        H[b0 - 1] if b0 else None, S[b0 - 1] if b0 else None)
             Y[sl, b0:b1] = np.swapaxes(eng.outputs(Q[b0:b1], H[b0:b1], S[b0:b1], has), 0, 1)
         corners.case = corners.case + s
-        Qs.append(Q)
         if eng.compiled:   # the inputs are evaluated from the knots where needed
-            Hs.append(knots)
-            Ss.append(knots)
-        else:
-            Hs.append(np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))))
-            Ss.append(S)
-        crs.append(corners)
+            return Q, knots, knots, corners
+        return (Q, np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))), S,
+                corners)
+
+    # the chunks are independent (each writes its own rows of Y): on threads when compiled
+    parts = thread_map(piece, range(0, n, chunk), threads)
+    Qs, Hs, Ss, crs = (list(x) for x in zip(*parts))
     corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
                          for f in ("case", "station", "t", "ds", "jump", "step")))
     return Response(t=t, y=Y, output_names=names, speed_mps=speeds, params=plist,
                     method=method, inputs=inputs, _modal=md_all, _q=Qs, _h=Hs, _s=Ss,
-                    _chunk=chunk, _corners=corners, _include_rate=include_rate)
+                    _chunk=chunk, _corners=corners, _include_rate=include_rate,
+                    _threads=threads)
 
 
 class _Extremum:
@@ -1384,7 +1433,7 @@ class _Extremum:
 
 
 def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, include_rate,
-                      names, chunk, red: Reduction) -> ReducedResponse:
+                      names, chunk, red: Reduction, threads: int = 1) -> ReducedResponse:
     n = len(plist)
     nx = md_all.lam.shape[1]
     signs = {nm: ((1.0, "max"), (-1.0, "min")) for nm in red.extrema}
@@ -1394,7 +1443,8 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                     for key in (lab, "t_" + lab)} for nm, sg in signs.items()}
     rms_out = {nm: np.empty(n) for nm in red.rms}
     nc = int(red.n_candidates)
-    for s in range(0, n, chunk):
+
+    def piece(s: int) -> None:   # writes the rows of its cases in ext_out and rms_out
         sl = slice(s, min(s + chunk, n))
         pl, nc_cases = plist[sl], len(plist[sl])
         ntc = nt_case[sl]
@@ -1430,7 +1480,8 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                     np.ascontiguousarray(ntc, dtype=np.int64))
             track = (np.array([pr[0] for pr in ex], np.int64),
                      np.array([pr[2] for pr in ex], float),
-                     np.full((len(ex), nc_cases), -np.inf), np.full((len(ex), nc_cases), -np.inf),
+                     np.full((len(ex), nc_cases), -np.inf),
+                     np.full((len(ex), nc_cases), -np.inf),
                      np.full((len(ex), nc, nc_cases), -np.inf),
                      np.zeros((len(ex), nc, nc_cases), np.int64))
             K = CHECKPOINT_EVERY
@@ -1503,6 +1554,9 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
                 ext_out[nm]["t_" + label][sl] = best_t
         for nm in red.rms:
             rms_out[nm][sl] = np.sqrt(sumsq[nm] / ntc)
+
+    # the chunks are independent: on threads when compiled
+    thread_map(piece, range(0, n, chunk), threads)
     return ReducedResponse(speed_mps=speeds, params=plist, t_end=np.asarray(t_case, float),
                            dt=float(dt), extrema=ext_out, rms=rms_out)
 
