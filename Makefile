@@ -4,6 +4,9 @@ SHELL := /bin/bash
 # tiny matrices, runs in parallel: one BLAS thread per process is faster than oversubscribing
 export OPENBLAS_NUM_THREADS ?= 1
 export OMP_NUM_THREADS ?= 1
+# the book's runs go JOBS at a time: one solver thread each (simulate's threads; the numbers are
+# the same on any number of threads)
+export TRACKMODEL_THREADS ?= 1
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -56,8 +59,8 @@ lint: $(STAMP)
 	$(PY) -m ruff check src scripts tests benchmarks notebooks/booktools.py
 	$(PY) -m pytest -q tests/test_docstrings.py
 
-bench: $(STAMP)
-	$(PY) benchmarks/bench_solver.py
+bench: $(STAMP)    # the solver on all the cores, as simulate's default (TRACKMODEL_THREADS unset)
+	TRACKMODEL_THREADS= $(PY) benchmarks/bench_solver.py
 
 # ---- book --------------------------------------------------------------------------------
 # make book [PARAMS=file.toml]     run every notebook of config/speeds.toml at each of its speeds

@@ -423,46 +423,75 @@ def _build():
                                 out[i, 2 * m + 1] += kr * ei + ki * er
                         p += 1
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
-        def peaks(y, k, ntc, signs, best_v, best_j, cand_v, cand_j):
-            # per case c and sign: the grid maximum of sign * y[c, :ntc[c], k] (first
-            # occurrence) and the nc largest grid local maxima (ends included; ties: the
-            # earlier one), as solver._top_local_maxima
+        def peaks(y, k, ntc, best_v, best_j, cand_v, cand_j):
+            # per case c, for +y (row 0 of the outputs) and -y (row 1) of y[c, :ntc[c], k]:
+            # the grid maximum (first occurrence) and the nc largest grid local maxima (ends
+            # included; ties: the earlier one), as solver._top_local_maxima; both signs in
+            # one pass over the grid (the scan is bound by reading y, whose rows interleave
+            # the outputs)
             n = y.shape[0]
             nc = cand_v.shape[2]
-            for i in range(signs.size):
-                sg = signs[i]
-                for c in range(n):
-                    nt = ntc[c]
+            for c in range(n):
+                nt = ntc[c]
+                cv0 = cand_v[0, c]
+                cj0 = cand_j[0, c]
+                cv1 = cand_v[1, c]
+                cj1 = cand_j[1, c]
+                for q in range(nc):
+                    cv0[q] = -np.inf
+                    cj0[q] = -1
+                    cv1[q] = -np.inf
+                    cj1[q] = -1
+                b0 = -np.inf
+                b1 = -np.inf
+                j0 = 0
+                j1 = 0
+                prev0 = -np.inf
+                prev1 = -np.inf
+                cur = y[c, 0, k]
+                for j in range(nt):
+                    has = j + 1 < nt
+                    nxt = y[c, j + 1, k] if has else 0.0
+                    u = cur
+                    w = -cur
+                    un = nxt if has else -np.inf
+                    wn = -nxt if has else -np.inf
+                    if u > b0:
+                        b0 = u
+                        j0 = j
+                    if w > b1:
+                        b1 = w
+                        j1 = j
+                    if u >= prev0 and u >= un and u > cv0[nc - 1]:
+                        q = nc - 1
+                        while q > 0 and u > cv0[q - 1]:
+                            cv0[q] = cv0[q - 1]
+                            cj0[q] = cj0[q - 1]
+                            q -= 1
+                        cv0[q] = u
+                        cj0[q] = j
+                    if w >= prev1 and w >= wn and w > cv1[nc - 1]:
+                        q = nc - 1
+                        while q > 0 and w > cv1[q - 1]:
+                            cv1[q] = cv1[q - 1]
+                            cj1[q] = cj1[q - 1]
+                            q -= 1
+                        cv1[q] = w
+                        cj1[q] = j
+                    prev0 = u
+                    prev1 = w
+                    cur = nxt
+                best_v[0, c] = b0
+                best_j[0, c] = j0
+                best_v[1, c] = b1
+                best_j[1, c] = j1
+                for i in range(2):           # fewer than nc local maxima: repeat the best
                     cv = cand_v[i, c]
                     cj = cand_j[i, c]
                     for q in range(nc):
-                        cv[q] = -np.inf
-                        cj[q] = -1
-                    bv = -np.inf
-                    bj = 0
-                    prev = -np.inf
-                    cur = sg * y[c, 0, k]
-                    for j in range(nt):
-                        nxt = sg * y[c, j + 1, k] if j + 1 < nt else -np.inf
-                        if cur > bv:
-                            bv = cur
-                            bj = j
-                        if cur >= prev and cur >= nxt and cur > cv[nc - 1]:
-                            q = nc - 1
-                            while q > 0 and cur > cv[q - 1]:
-                                cv[q] = cv[q - 1]
-                                cj[q] = cj[q - 1]
-                                q -= 1
-                            cv[q] = cur
-                            cj[q] = j
-                        prev = cur
-                        cur = nxt
-                    best_v[i, c] = bv
-                    best_j[i, c] = bj
-                    for q in range(nc):      # fewer than nc local maxima: repeat the best
                         if cj[q] < 0:
-                            cj[q] = cj[0] if cj[0] >= 0 else bj
-                            cv[q] = cv[0] if cj[0] >= 0 else bv
+                            cj[q] = cj[0] if cj[0] >= 0 else best_j[i, c]
+                            cv[q] = cv[0] if cj[0] >= 0 else best_v[i, c]
         @numba.njit(cache=cache, nogil=True, boundscheck=False)
         def zoom(lam, w, ya, yr, dt, sign, frac, n_iter, hs, he, tau_c, ga, gr, ds, jump, u,
                  out_tau, out_val):
@@ -642,8 +671,9 @@ def ride_power(*args) -> None:
 
 
 def peaks(*args) -> None:
-    """Run the compiled scan for grid extremes and the largest grid local maxima (arguments
-    as ``peaks`` in :func:`_build`); needs :func:`backend` to have returned ``'numba'``."""
+    """Run the compiled scan for grid extremes and the largest grid local maxima of ``+y`` and
+    ``-y`` (arguments as ``peaks`` in :func:`_build`); needs :func:`backend` to have returned
+    ``'numba'``."""
     _STATE["recur"]["peaks"](*args)
 
 

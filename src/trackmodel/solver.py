@@ -359,14 +359,13 @@ class Response(OutputTable):
         exact = self.method == "exact" and not np.any(self._modal.D[:, k, :])
         rows = np.arange(m)
         n_t = self.t.size
-        if compiled:   # one compiled pass over the grid for both signs
+        if compiled:   # one compiled pass over the grid for both signs (rows 0: +y, 1: -y)
             nc = min(int(n_candidates), n_t)
             g_v = np.empty((2, m))
             g_j = np.empty((2, m), np.int64)
             c_v = np.empty((2, m, nc))
             c_j = np.empty((2, m, nc), np.int64)
-            _kernel.peaks(self.y[c0:c1], int(k), np.full(m, n_t, np.int64),
-                          np.array([1.0, -1.0]), g_v, g_j, c_v, c_j)
+            _kernel.peaks(self.y[c0:c1], int(k), np.full(m, n_t, np.int64), g_v, g_j, c_v, c_j)
         for i, (sign, label) in enumerate(((1.0, "max"), (-1.0, "min"))):
             if compiled:
                 best_v, j = g_v[i].copy(), g_j[i]
@@ -498,15 +497,19 @@ class _StepEvaluator:
     """
 
     def __init__(self, md, cr, include_rate, t, k, cs, step, qh, h, s):
-        lam = md.lam[cs]                                            # (m, nx)
-        cv = md.CV[cs, k, :]                                        # (m, nx)
-        Ba = md.Ba[cs]                                              # (m, nx, 5)
-        BvE = md.Bv[cs] * include_rate[cs, None, None]
+        # the particular gains ga, gr of output k are per case: computed once per case (a
+        # case has several virtual cases, candidates and sides), then spread
+        uc, inv = np.unique(cs, return_inverse=True)
+        lam_u = md.lam[uc]                                          # (u, nx)
+        cv_u = md.CV[uc, k, :]                                      # (u, nx)
+        Ba = md.Ba[uc]                                              # (u, nx, 5)
+        BvE = md.Bv[uc] * include_rate[uc, None, None]
+        lam, cv = lam_u[inv], cv_u[inv]                             # (m, nx)
         self.lam = lam
         self.w = cv * qh                                            # (m, nx)
-        ga = (np.einsum("cm,cms->cs", cv, -Ba / lam[:, :, None])).real           # (m, 5)
-        gr = (np.einsum("cm,cms->cs", cv, -BvE / lam[:, :, None]
-                        - Ba / (lam * lam)[:, :, None])).real
+        ga = (np.einsum("cm,cms->cs", cv_u, -Ba / lam_u[:, :, None])).real[inv]   # (m, 5)
+        gr = (np.einsum("cm,cms->cs", cv_u, -BvE / lam_u[:, :, None]
+                        - Ba / (lam_u * lam_u)[:, :, None])).real[inv]
         self.ya = np.einsum("cs,cs->c", ga, h) + np.einsum("cs,cs->c", gr, s)   # at tau = 0
         self.yr = np.einsum("cs,cs->c", ga, s)                                  # d/dtau
         self.hits = None
