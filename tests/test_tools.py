@@ -115,14 +115,13 @@ def test_pwl_eval_value_and_right_slope_with_a_jump():
     assert np.all(v1 == 7.0) and np.all(s1 == 0.0)
 
 
-@pytest.mark.parametrize("populate", [False, True])
-def test_fresh_array(populate):
+def test_fresh_array():
     # a large array in its own mapping: writable, C-contiguous, of the shape asked, zero
     # (fresh anonymous memory); it survives pickling as an ordinary array
     import pickle
     from trackmodel._tools import FRESH_MIN_BYTES, fresh_array
     shape = (3, FRESH_MIN_BYTES // 8 // 3 + 5, 2)
-    a = fresh_array(shape, populate=populate)
+    a = fresh_array(shape)
     assert a.shape == shape and a.dtype == float and a.flags.c_contiguous and a.flags.writeable
     assert not a.any()
     a[1, 7, 1] = 2.5

@@ -560,16 +560,17 @@ FRESH_MIN_BYTES = 1 << 22
 maps fresh memory itself."""
 
 
-def fresh_array(shape: tuple, dtype=float, populate: bool = False) -> np.ndarray:
-    """An uninitialised C-contiguous array; a large one in fresh anonymous memory of its own.
+def fresh_array(shape: tuple, dtype=float) -> np.ndarray:
+    """An uninitialised C-contiguous array for several threads to fill: a large one in fresh
+    anonymous memory of its own, with no huge-page advice.
 
     numpy advises the kernel to back an array of 4 MiB or more with huge pages
-    (``madvise(MADV_HUGEPAGE)``); under Linux's default ``defrag=madvise`` a page fault in such
-    an array then compacts memory until a huge page is free, which stalls when memory is
-    fragmented (measured: one of the two threads of a 200-speed solver call took 52 ms instead
-    of 16, in most runs after other processes had come and gone).  An array mapped here
-    (:class:`mmap.mmap`, no advice) takes ordinary pages, or huge ones where they are free,
-    without compacting: a steady cost.
+    (``madvise(MADV_HUGEPAGE)``).  Measured on a 2-core KVM machine (Linux 6.18, THP
+    ``enabled=madvise``): when two threads of one process first write such an array, one of
+    them often stalls in the page faults (52 ms instead of 16 for one half of the 200-speed
+    solver call; never in one thread alone, nor in two processes).  An array mapped here
+    (:class:`mmap.mmap`) takes ordinary pages: a steady cost, spread over the threads that
+    first write it.
 
     Parameters
     ----------
@@ -577,11 +578,6 @@ def fresh_array(shape: tuple, dtype=float, populate: bool = False) -> np.ndarray
         The shape.
     dtype : data-type
         The element type (default float).
-    populate : bool
-        Map all the pages at once (Linux ``MAP_POPULATE``): for an array one thread fills (its
-        page faults would be taken one by one; measured 3-5 ms of 9400 faults for 38 MB).  With
-        several threads filling it, faults taken where the pages are first written are spread
-        over them (default False).
 
     Returns
     -------
@@ -590,14 +586,9 @@ def fresh_array(shape: tuple, dtype=float, populate: bool = False) -> np.ndarray
     """
     dtype = np.dtype(dtype)
     count = int(np.prod(shape, dtype=np.int64))
-    nbytes = count * dtype.itemsize
-    if nbytes < FRESH_MIN_BYTES:
+    if count * dtype.itemsize < FRESH_MIN_BYTES:
         return np.empty(shape, dtype)
-    if populate and hasattr(mmap, "MAP_POPULATE"):     # Linux: the pages in one system call
-        buf = mmap.mmap(-1, nbytes, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS
-                        | mmap.MAP_POPULATE)
-    else:
-        buf = mmap.mmap(-1, nbytes)
+    buf = mmap.mmap(-1, count * dtype.itemsize)
     return np.frombuffer(buf, dtype=dtype, count=count).reshape(shape)
 
 

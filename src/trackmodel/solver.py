@@ -1342,8 +1342,8 @@ def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rat
     n_t = int(nt_case[0])
     t = dt * np.arange(n_t)
     ny = rows.size
-    # see fresh_array: no stall on the first touch; one thread: all pages mapped at once
-    Y = fresh_array((n, n_t, ny), populate=threads == 1)
+    # written by several threads: see fresh_array (no stall in the first writes)
+    Y = fresh_array((n, n_t, ny)) if threads > 1 else np.empty((n, n_t, ny))
     def piece(s: int) -> tuple:
         sl = slice(s, min(s + chunk, n))
         pl = plist[sl]
