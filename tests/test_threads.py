@@ -118,3 +118,19 @@ def test_bad_threads_environment(monkeypatch, ref):
     monkeypatch.setenv(_tools.THREADS_ENV, "two")
     with pytest.raises(SolverError, match=r"^TRACKMODEL_THREADS: got 'two'; allowed: an integer"):
         tm.simulate(ref, tm.hill(), 5.0, t_end=0.1)
+
+
+def _square_on_threads(x):
+    return _tools.thread_map(lambda v: v * v, range(x), 2)
+
+
+def test_pool_after_fork():
+    # a process forked after the pool started has none of its threads: it makes its own pool
+    # (the inherited one would take the work and never run it)
+    import multiprocessing as mp
+    if "fork" not in mp.get_all_start_methods():
+        pytest.skip("no fork on this system")
+    assert _square_on_threads(4) == [0, 1, 4, 9]          # the pool of this process exists
+    with mp.get_context("fork").Pool(1) as pool:
+        res = pool.map_async(_square_on_threads, [5])
+        assert res.get(timeout=60) == [[0, 1, 4, 9, 16]]

@@ -593,11 +593,13 @@ def fresh_array(shape: tuple, dtype=float) -> np.ndarray:
 
 
 def _pool(threads: int) -> ThreadPoolExecutor:
+    # one pool per process and size: a child made by fork inherits the pool but not its
+    # threads (work given to it would wait forever), so it makes its own
+    key = (os.getpid(), threads)
     with _POOLS_LOCK:
-        pool = _POOLS.get(threads)
+        pool = _POOLS.get(key)
         if pool is None:
-            pool = _POOLS[threads] = ThreadPoolExecutor(threads,
-                                                        thread_name_prefix="trackmodel")
+            pool = _POOLS[key] = ThreadPoolExecutor(threads, thread_name_prefix="trackmodel")
         return pool
 
 
