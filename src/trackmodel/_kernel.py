@@ -462,6 +462,8 @@ def _build():
                     if w > b1:
                         b1 = w
                         j1 = j
+                    # the same insertion for each sign, written out: a loop over the two
+                    # signs, with their running values in arrays, was 6x slower (measured)
                     if u >= prev0 and u >= un and u > cv0[nc - 1]:
                         q = nc - 1
                         while q > 0 and u > cv0[q - 1]:

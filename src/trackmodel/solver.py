@@ -1187,10 +1187,10 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         Subset of :data:`trackmodel.model.OUTPUT_NAMES` to compute (default all; with
         ``reduce``, the outputs it names).
     chunk : int
-        At most this many cases are simulated together (memory: about
-        ``chunk * n_t * (14 * 8 + 8 n_outputs + 80)`` bytes for a full response; with
-        ``reduce``, a block of the time loop only, times the threads at work).
-        The results do not depend on it, bit for bit.
+        At most this many cases are simulated together (memory of a chunk: about
+        ``chunk * n_t * (14 * 8 + 8 n_outputs + 80)`` bytes for a full response, with
+        ``reduce`` a block of the time loop only; one chunk per thread at work).  The results
+        do not depend on it, bit for bit.
     reduce : Reduction, optional
         Stream the time loop block by block and keep only the reductions (exact extrema with
         their times, RMS) of each case, never the histories: memory bounded by ``chunk``, not
@@ -1344,6 +1344,7 @@ def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rat
     ny = rows.size
     # written by several threads: see fresh_array (no stall in the first writes)
     Y = fresh_array((n, n_t, ny)) if threads > 1 else np.empty((n, n_t, ny))
+
     def piece(s: int) -> tuple:
         sl = slice(s, min(s + chunk, n))
         pl = plist[sl]
