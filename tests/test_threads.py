@@ -91,6 +91,23 @@ def test_thread_map_order_and_errors():
     with pytest.raises(KeyError, match="piece 2"):
         _tools.thread_map(boom, range(5), 2)
 
+    # every piece has ended when the error reaches the caller (none left writing)
+    import threading
+    import time
+    done = []
+    lock = threading.Lock()
+
+    def slow_or_boom(x):
+        if x == 0:
+            raise KeyError("piece 0")
+        time.sleep(0.2)
+        with lock:
+            done.append(x)
+
+    with pytest.raises(KeyError, match="piece 0"):
+        _tools.thread_map(slow_or_boom, range(4), 2)
+    assert sorted(done) == [1, 2, 3]
+
 
 def test_dask_tasks_run_single_threaded(monkeypatch):
     monkeypatch.delenv(_tools.THREADS_ENV, raising=False)

@@ -36,7 +36,7 @@ import numbers
 import os
 import tempfile
 import threading
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, wait
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
@@ -628,11 +628,13 @@ def thread_map(fn: Callable, items: Iterable, threads: int) -> list:
     Returns
     -------
     list
-        ``fn(x)`` for each item, in order; the first exception raised by a call is re-raised.
+        ``fn(x)`` for each item, in order; an exception raised by a call is re-raised (the
+        first in the order of the items) once every call has ended.
     """
     items = list(items)
     if threads <= 1 or len(items) <= 1:
         return [fn(x) for x in items]
     pool = _pool(min(int(threads), len(items)))
     futures = [pool.submit(contextvars.copy_context().run, _piece, fn, x) for x in items]
+    wait(futures)                # none still running when this returns or raises
     return [f.result() for f in futures]
