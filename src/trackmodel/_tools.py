@@ -24,7 +24,9 @@ pvlib-python ``tools`` pattern); the public modules re-export what users call:
   (chunks of cases of :func:`trackmodel.simulate`) on the standard library's
   :class:`concurrent.futures.ThreadPoolExecutor`, for compiled code that releases the GIL.
   Each piece runs in a copy of the caller's context (:mod:`contextvars`: the solver's unit of
-  work travels with it) and may not start threads of its own.
+  work travels with it) and may not start threads of its own; :func:`single_threaded` holds a
+  block (a dask task) to one thread.  :func:`fresh_array`: a large output array for several
+  threads to fill, mapped without numpy's huge-page advice.
 """
 from __future__ import annotations
 
