@@ -43,6 +43,7 @@ latex:
 sphinx:
   local_extensions:
     offline_assets: _ext
+    figure_alt: _ext                # alt text from the caption where a figure has none
   extra_extensions:                 # the API reference page (api.md), from the docstrings
     - sphinx.ext.autodoc
     - sphinx.ext.autosummary
@@ -55,6 +56,7 @@ sphinx:
     html_context:
       default_mode: light           # an empty mode makes the theme log a console error
     html_favicon: _static/favicon.svg
+    html_css_files: [tables.css]    # tables fit the text column (book/_static/tables.css)
     nb_render_markdown_format: myst  # markdown printed by code cells may hold math and roles
     nb_merge_streams: true
     numfig: false
