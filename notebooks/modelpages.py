@@ -261,3 +261,395 @@ def profile_figure(key: str, samples, spline):
     ax.set_ylabel("height $z$ [m]")
     ax.legend()
     bt.show(key, fig)
+
+
+# ---- contact page ---------
+
+def save_crossings(R, LIN, speeds_kmh) -> list[SimpleNamespace]:
+    """Save and return the data of each crossing of the contact page.
+
+    Per speed ``v`` [km/h] (case ``k`` of the contact response ``R`` and the linear response
+    ``LIN`` on the same grid): ``fig_crossing_v<v>.csv`` (road, wheel heights [m] and track
+    forces [N] of both models, 1 ms), ``switches_v<v>.csv`` (:meth:`ContactResponse.switch_table`)
+    and ``fig_hull_accel_v<v>.csv`` (hull acceleration of both models [m/s^2], 1 ms), each up to
+    :meth:`ContactResponse.crossing_end_s`. Returns one namespace per speed: ``speed_kmh``,
+    ``t_plot`` [s], ``cross``, ``switches``, ``acc`` (the frames) and ``air`` (the airborne spans,
+    :meth:`ContactResponse.airborne_intervals`).
+    """
+    import pandas as pd
+
+    out = []
+    for k, v in enumerate(speeds_kmh):
+        t_plot = R.crossing_end_s(k)
+        keep = R.t <= t_plot
+        acc = pd.DataFrame({"t": R.t[keep], "contact": R["y_o_ddot"][k][keep],
+                            "linear": LIN["y_o_ddot"][k][keep]})
+        out.append(SimpleNamespace(
+            speed_kmh=v, t_plot=t_plot, air=R.airborne_intervals(k),
+            cross=bt.save_csv(f"fig_crossing_v{v:g}", bt.every(
+                R.crossing_table(k, linear=LIN, t_max=t_plot), 1e-3)),
+            switches=bt.save_csv(f"switches_v{v:g}", R.switch_table(k)),
+            acc=bt.save_csv(f"fig_hull_accel_v{v:g}", bt.every(acc, 1e-3))))
+    return out
+
+
+def crossing_figure(key: str, c: SimpleNamespace, Fs, K_w):
+    """Road and wheel-pad heights [m] (left) and the track force of both models [kN] (right),
+    one row per station, airborne spans shaded; ``c`` from :func:`save_crossings`, ``Fs`` the
+    static track loads [N] and ``K_w`` the track stiffnesses [N/m] (the pad sits ``Fs/K_w``
+    below the wheel)."""
+    cross, t_end = c.cross, c.t_plot
+    fig, axs = plt.subplots(5, 2, sharex=True, figsize=(8, 8.5))
+    for i in range(1, 6):
+        ax_h, ax_f = axs[i - 1]
+        ax_h.plot(cross.t, cross[f"a_{i}"], "k--", lw=1, label="road $a_i$")
+        ax_h.plot(cross.t, cross[f"y_w{i}"] - Fs[i - 1] / K_w[i - 1], label="wheel bottom")
+        ax_f.plot(cross.t, cross[f"P_tot_linear_{i}"] / 1e3, color="0.6", lw=1, label="linear model")
+        ax_f.plot(cross.t, cross[f"T_{i}"] / 1e3, color="C3", label="contact model")
+        ax_f.axhline(0, color="k", lw=0.7)
+        for ax in (ax_h, ax_f):
+            for t0, t1 in [(t0, t1) for st, t0, t1 in c.air if st == i and t0 < t_end]:
+                ax.axvspan(t0, min(t1, t_end), color="C1", alpha=0.18, lw=0)
+        ax_h.set_ylabel(f"station {i}\nheight [m]")
+        ax_f.set_ylabel("track force [kN]")
+    for ax in axs[0]:
+        ax.legend(fontsize=7, loc="upper right")
+    for ax in axs[-1]:
+        ax.set_xlabel("time [s]")
+    fig.suptitle(f"hill at {c.speed_kmh:g} km/h")
+    bt.show(key, fig)
+
+
+def hull_accel_figure(key: str, c: SimpleNamespace):
+    """Hull acceleration of both models [m/s^2] with the contact model's switching instants
+    (thin orange lines) and the article's limits; ``c`` from :func:`save_crossings`."""
+    acc, sw = c.acc, c.switches
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    ax.plot(acc.t, acc.linear, color="0.6", label="linear model")
+    ax.plot(acc.t, acc.contact, color="C3", label="contact model")
+    for t_sw in sw.t_s[sw.t_s <= c.t_plot]:
+        ax.axvline(t_sw, color="C1", lw=0.5, alpha=0.6)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("hull acceleration $\\ddot y_o$ [m/s²]")
+    ax.set_title(f"hill at {c.speed_kmh:g} km/h")
+    bt.limit_lines(ax)
+    bt.g_axis(ax)
+    ax.legend(loc="lower right", fontsize=7.5)
+    bt.show(key, fig)
+
+
+def airborne_table(R, speeds_kmh):
+    """Per speed [km/h] and station: the time off the ground [s] (``airborne_s``), the number of
+    lift-offs (contact switches to off) and of bump-stop hits of the contact response ``R``."""
+    import pandas as pd
+
+    rows = []
+    for k, v in enumerate(speeds_kmh):
+        sw = R.switches[k]
+        for st in range(1, 6):
+            rows.append({"speed_kmh": v, "station": st, "airborne_s": R.airborne_s[k, st - 1],
+                         "lift_offs": int(((sw[:, 1] == st) & (sw[:, 2] == 0)
+                                           & (sw[:, 3] == 0)).sum()),
+                         "bump_stop_hits": int(R.bump_stop_hits[k, st - 1])})
+    return pd.DataFrame(rows)
+
+
+def crossings_words(R, crossings) -> str:
+    """The switches of each crossing in words (:func:`trackmodel.reporting.crossing_switches_text`):
+    their number, the first wheel to leave the ground, the summed airborne time and the bump-stop
+    hits; ``crossings`` from :func:`save_crossings`."""
+    from trackmodel import reporting as rp
+
+    txt = []
+    for k, c in enumerate(crossings):
+        first = c.switches[c.switches.event == "leaves the ground"].head(1)
+        txt.append(rp.crossing_switches_text(
+            c.speed_kmh, len(c.switches),
+            (int(first.station.iloc[0]), float(first.t_s.iloc[0]),
+             float(first.road_position_m.iloc[0])) if len(first) else None,
+            float(R.airborne_s[k].sum()), int(R.bump_stop_hits[k].sum())))
+    return " ".join(txt)
+
+
+def table1_both_models(p, roads: dict, speeds_kmh):
+    """Table 1 of both models on each road: one row per road, model and speed [km/h] with the
+    extrema ``min``/``max`` [m/s^2], ``settling_s`` [s], and for the contact model the summed
+    ``airborne_s`` [s], the time of its maximum ``t_max_s`` and of its first switch
+    ``t_first_switch_s`` [s]. Also returns, per speed, whether the linear model's total track
+    force turns tensile on the first road."""
+    import pandas as pd
+    from trackmodel import contact as ct, simulate
+    from trackmodel.metrics import settling_time
+
+    V = np.asarray(speeds_kmh) / 3.6
+    rows, tensile = [], None
+    for path, rd in roads.items():
+        L1, C1 = simulate(p, rd, V), ct.simulate_contact(p, rd, V)
+        eL, eC = L1.extrema("y_o_ddot"), C1.extrema("y_o_ddot")
+        sL, sC = settling_time(L1.t, L1["y_o_ddot"]), settling_time(C1.t, C1["y_o_ddot"])
+        if tensile is None:
+            tensile = [bool(min(L1[f"P_tot_{i}"][k].min() for i in range(1, 6)) < 0)
+                       for k in range(len(V))]
+        for k, vk in enumerate(speeds_kmh):
+            sw = C1.switches[k]
+            rows.append({"road": path, "model": "linear", "speed_kmh": vk, "min": eL["min"][k],
+                         "max": eL["max"][k], "settling_s": sL[k], "airborne_s": np.nan})
+            rows.append({"road": path, "model": "contact", "speed_kmh": vk, "min": eC["min"][k],
+                         "max": eC["max"][k], "settling_s": sC[k],
+                         "airborne_s": C1.airborne_s[k].sum(), "t_max_s": eC["t_max"][k],
+                         "t_first_switch_s": sw[0, 0] if len(sw) else np.nan})
+    return pd.DataFrame(rows), tensile
+
+
+def table1_wide(t1, speeds_kmh):
+    """:func:`table1_both_models`'s rows as one row per road and model, the columns ``<v> km/h
+    min``, ``max`` and ``settling_s`` per speed."""
+    wide = t1.pivot_table(index=["road", "model"], columns="speed_kmh",
+                          values=["min", "max", "settling_s"], sort=False)
+    wide.columns = [f"{vk:g} km/h {q}" for q, vk in wide.columns]
+    return wide[[f"{vk:g} km/h {q}" for vk in speeds_kmh for q in ("min", "max", "settling_s")]]
+
+
+def critical_both_models(p, roads: dict):
+    """The critical speeds [km/h] of both models on each road at the article's limits, one row
+    per road, model and limit: ``critical_kmh``, ``bound_kmh`` and ``censored`` (the flag, or
+    empty), and ``c`` the :class:`trackmodel.censored.Censored` itself."""
+    import pandas as pd
+    from trackmodel import contact as ct
+    from trackmodel.metrics import critical_speed
+
+    crit = []
+    for path, rd in roads.items():
+        lin = [critical_speed(p, rd, lim * bt.G).outcome_kmh for lim in bt.LIMITS_G]
+        con = [cs.outcome_kmh for cs in ct.critical_speed(p, rd, [lim * bt.G for lim in bt.LIMITS_G])]
+        for model, cs in (("linear", lin), ("contact", con)):
+            crit += [{"road": path, "model": model, "limit_g": lim, "critical_kmh": c.value,
+                      "bound_kmh": c.bound, "censored": c.flag if c.censored else "", "c": c}
+                     for lim, c in zip(bt.LIMITS_G, cs)]
+    return pd.DataFrame(crit)
+
+
+def critical_wide(crit):
+    """:func:`critical_both_models`'s rows as one row per road and model, each limit's critical
+    speed in words (:func:`trackmodel.reporting.censored_text`)."""
+    from trackmodel import reporting as rp
+
+    cw = crit.assign(text=[rp.censored_text(c, digits=2) for c in crit.c]).pivot_table(
+        index=["road", "model"], columns="limit_g", values="text", aggfunc="first", sort=False)
+    cw.columns = [f"critical speed at {c:g} g" for c in cw.columns]
+    return cw
+
+
+def table1_words(t1, crit, speeds_kmh) -> str:
+    """What Table 1 and the critical speeds of both models say, in words: per speed the contact
+    model's peak against the linear model's (:func:`trackmodel.contact.peak_pair_text`), the
+    counted effects (:func:`trackmodel.reporting.contact_effects_text`) and per limit the
+    critical speeds (:func:`trackmodel.reporting.critical_pair_text`), on the point road."""
+    from trackmodel import contact as ct, reporting as rp
+
+    pk = t1.assign(peak=np.maximum(t1["max"].abs(), t1["min"].abs()))
+    pt = pk[pk.road == "point"].pivot(index="speed_kmh", columns="model", values="peak")
+    lines = [ct.peak_pair_text(vk, pt.loc[vk, "contact"], pt.loc[vk, "linear"])
+             for vk in speeds_kmh]
+    cc = crit.set_index(["road", "model", "limit_g"]).c
+    crit_txt = "; ".join(rp.critical_pair_text(lim, cc[("point", "contact", lim)],
+                                               cc[("point", "linear", lim)],
+                                               cc[("envelope", "contact", lim)])
+                         for lim in bt.LIMITS_G)
+    pt_l, pt_c = (t1[(t1.road == "point") & (t1.model == m)].set_index("speed_kmh")
+                  for m in ("linear", "contact"))
+    shallower = int((pt_c["min"].abs() < pt_l["min"].abs()).sum())
+    before = int((pt_c.t_max_s < pt_c.t_first_switch_s.fillna(np.inf)).sum())
+    longer = int((pt_c.settling_s > pt_l.settling_s).sum())
+    return ("On the point-contact road, " + "; ".join(lines) + ". "
+            + rp.contact_effects_text(shallower, before, longer, len(speeds_kmh)) + " "
+            + crit_txt[0].upper() + crit_txt[1:] + ".")
+
+
+__all__ += ["save_crossings", "crossing_figure", "hull_accel_figure", "airborne_table",
+            "crossings_words", "table1_both_models", "table1_wide", "critical_both_models",
+            "critical_wide", "table1_words"]
+
+
+# ---- random_terrain page ---------
+
+def rt_spectra(seeds, classes=("B", "D", "F")):
+    """The random-terrain page's profiles and spectra, saved and returned.
+
+    ``fig_profiles.csv``: the first 60 m of 400 m profiles of ``classes`` from seed 0 (2 cm...
+    5 cm samples, heights [m]); ``fig_psd.csv``: Welch estimates (100 m segments) of 1000 m of
+    class D from each of ``seeds`` beside the ISO 8608 line [m^3]. Returns ``(prof_df, psd_df,
+    psd)``, ``psd[seed] = (n [cycle/m], G_d [m^3])``.
+    """
+    import pandas as pd
+    from trackmodel import roughness as ro
+
+    demo = {c: ro.iso8608_profile(c, length=400.0, dx=0.05, seed=0) for c in classes}
+    keep = demo[classes[0]].x <= 60
+    prof_df = pd.DataFrame({"x_m": demo[classes[0]].x[keep],
+                            **{f"z_{c}_m": demo[c].z[keep] for c in demo}})
+    psd = {s: ro.psd_estimate(ro.iso8608_profile("D", length=1000.0, dx=0.05, seed=s),
+                              segment_length=100.0) for s in seeds}
+    n = psd[seeds[0]][0]
+    psd_df = pd.DataFrame({"n_cycles_per_m": n, **{f"G_seed{s}_m3": psd[s][1] for s in seeds},
+                           "G_iso_D_m3": ro.road_psd(n, "D")})
+    return bt.save_csv("fig_profiles", prof_df), bt.save_csv("fig_psd", psd_df), psd
+
+
+def rt_psd_figure(key: str, prof_df, psd_df, seeds):
+    """Profiles (left, heights in cm) and the seeds' Welch estimates against the ISO class-D
+    line inside the ISO band 0.011-2.83 cycle/m (right), from :func:`rt_spectra`'s frames."""
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.5, 3.4))
+    for col in [c for c in prof_df.columns if c.startswith("z_")]:
+        a1.plot(prof_df.x_m, prof_df[col] * 100, label=f"class {col[2:-2]}")
+    a1.set_xlabel("distance [m]")
+    a1.set_ylabel("height [cm]")
+    a1.legend()
+    n = psd_df.n_cycles_per_m
+    band = (n >= 0.011) & (n <= 2.83)
+    for s in seeds:
+        a2.loglog(n[band], psd_df[f"G_seed{s}_m3"][band], color="0.6", lw=0.6,
+                  label=f"Welch estimates ({len(seeds)} seeds)" if s == seeds[0] else None)
+    a2.loglog(n[band], psd_df.G_iso_D_m3[band], "k", lw=1.4, label="ISO 8608 class D")
+    a2.set_xlabel("spatial frequency $n$ [cycle/m]")
+    a2.set_ylabel("$G_d(n)$ [m³]")
+    a2.legend()
+    bt.show(key, fig)
+
+
+def rt_class_a_runs(p, seeds, V, x_d: float, t_settle: float, t_meas: float, dt: float):
+    """Class-A metrics at the driver per seed and speed (the random-terrain page's runs).
+
+    One class-A profile per seed (2 cm samples, long enough for ``t_settle + t_meas`` [s] at the
+    top speed), simulated at the speeds ``V`` [m/s] on a ``dt`` [s] grid; over the window after
+    ``t_settle``: ``Wk_rms_A`` the W_k-weighted RMS at the seat ``x_d`` [m ahead of the
+    centroid] [m/s^2], ``absorbed_W_A`` the absorbed power [W] and ``min_Pdyn_over_static_A``
+    the smallest dynamic track force over its station's static load (all stations) [-].
+    """
+    import pandas as pd
+    from trackmodel import comfort, simulate, static_equilibrium
+    from trackmodel import roughness as ro
+
+    S = static_equilibrium(p)["track_load_N"]
+    runs = []
+    for s in seeds:
+        road = ro.iso8608_profile("A", length=V.max() * (t_settle + t_meas) + 5.0, dx=0.02, seed=s)
+        r = simulate(p, road, V, t_end=t_settle + t_meas, dt=dt,
+                     outputs=["y_o_ddot", "theta_ddot"] + [f"P_dyn_{i}" for i in range(1, 6)])
+        a = comfort.driver_accel(r["y_o_ddot"], r["theta_ddot"], x_d)
+        win = r.t >= t_settle
+        aw = comfort.weighted(a, 1 / dt, "Wk")[:, win]
+        ap = comfort.apply_filter(a * comfort.FT_PER_M, 1 / dt, "absorbed")[:, win]
+        unload = np.min([r[f"P_dyn_{i}"][:, win].min(axis=1) / S[i - 1] for i in range(1, 6)],
+                        axis=0)
+        runs.append(pd.DataFrame({"seed": s, "speed_kmh": V * 3.6,
+                                  "Wk_rms_A": np.sqrt(np.mean(aw ** 2, axis=1)),
+                                  "absorbed_W_A": np.mean(ap ** 2, axis=1),
+                                  "min_Pdyn_over_static_A": unload}))
+    return pd.concat(runs, ignore_index=True)
+
+
+def rt_wk_per_class(runs, classes, V, spec_wk):
+    """Each class's W_k RMS [m/s^2] over the seeds (mean, min, max) and on the spectral route
+    (``spec_wk``, class A), scaled by ``2**i`` from class A (the model is linear)."""
+    import pandas as pd
+
+    g = runs.groupby("speed_kmh")["Wk_rms_A"]
+    rows = [pd.DataFrame({"class": c, "speed_kmh": V * 3.6,
+                          "Wk_rms_mean": 2 ** i * g.mean().to_numpy(),
+                          "Wk_rms_min": 2 ** i * g.min().to_numpy(),
+                          "Wk_rms_max": 2 ** i * g.max().to_numpy(),
+                          "Wk_rms_spectral": 2 ** i * spec_wk}) for i, c in enumerate(classes)]
+    return pd.concat(rows, ignore_index=True)
+
+
+def rt_wk_figure(key: str, wk, classes):
+    """:func:`rt_wk_per_class` against speed: bands over the seeds, lines the spectral route,
+    with ISO 2631-1 Annex C's comfort limits 0.315 and 2.5 m/s^2."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for i, c in enumerate(classes):
+        d = wk[wk["class"] == c]
+        ax.fill_between(d.speed_kmh, d.Wk_rms_min, d.Wk_rms_max, color=f"C{i}", alpha=0.3, lw=0)
+        ax.loglog(d.speed_kmh, d.Wk_rms_spectral, color=f"C{i}", lw=1, label=f"class {c}")
+    for lim, lab in ((0.315, "not uncomfortable <"), (2.5, "extremely uncomfortable >")):
+        ax.axhline(lim, color="crimson", ls=":", lw=0.9)
+        ax.text(2.1, lim * 1.08, f"ISO 2631-1 Annex C: {lab} {lim} m/s²", fontsize=7,
+                color="crimson")
+    ax.set_xlabel("speed [km/h]")
+    ax.set_ylabel("$W_k$-weighted RMS at the driver [m/s²]")
+    ax.set_ylim(1e-3, 1e3)
+    ax.legend(ncol=4, fontsize=7.5, loc="lower right")
+    bt.show(key, fig)
+
+
+def rt_crossing(v_kmh, y, lim: float, low: float, top: float):
+    """The lowest speed [km/h] at which the sampled ``y`` reaches ``lim`` (log-log
+    interpolation, :func:`trackmodel.metrics.first_crossing_sampled`) as a censored value:
+    not reached up to ``top``, or at or below ``low`` [km/h]."""
+    from trackmodel import reporting as rp
+    from trackmodel.metrics import first_crossing_sampled
+
+    return rp.censored_of(first_crossing_sampled(v_kmh, y, lim, scale="loglog"), top=top,
+                          floor=low)
+
+
+def rt_limits(runs, classes, seeds, low: float, top: float):
+    """Per class and seed: the 6 W speed (absorbed power ``4**i`` times class A's) and the
+    lift-off speed (``2**i`` times class A's unloading reaches the static load), each
+    :func:`rt_crossing` [km/h]. Returns ``(ride, lift)``, dicts of lists in seed order."""
+    ride = {c: [] for c in classes}
+    lift = {c: [] for c in classes}
+    for s in seeds:
+        d = runs[runs.seed == s]
+        for i, c in enumerate(classes):
+            ride[c].append(rt_crossing(d.speed_kmh, 4 ** i * d.absorbed_W_A.to_numpy(), 6.0,
+                                       low, top))
+            lift[c].append(rt_crossing(d.speed_kmh, -(2 ** i) * d.min_Pdyn_over_static_A.to_numpy(),
+                                       1.0, low, top))
+    return ride, lift
+
+
+def censored_columns(name: str, cs) -> dict:
+    """(value, bound, flag) columns ``name``, ``name_bound``, ``name_censored`` of a list of
+    :class:`trackmodel.censored.Censored` (the flag empty where exact)."""
+    return {name: [c.value for c in cs], f"{name}_bound": [c.bound for c in cs],
+            f"{name}_censored": [c.flag if c.censored else "" for c in cs]}
+
+
+def rt_limits_frame(ride, lift, spectral, classes, seeds):
+    """One row per seed and class (seed-major): the 6 W, lift-off and spectral 6 W speeds
+    [km/h] as :func:`censored_columns`."""
+    import pandas as pd
+
+    key = [(c, s) for s in seeds for c in classes]
+    return pd.DataFrame({"class": [c for c, _ in key], "seed": [s for _, s in key],
+                         **censored_columns("ride_limited_kmh", [ride[c][s] for c, s in key]),
+                         **censored_columns("lift_off_kmh", [lift[c][s] for c, s in key]),
+                         **censored_columns("spectral_kmh", [spectral[c] for c, _ in key])})
+
+
+def rt_limits_figure(key: str, ride, lift, spectral, classes, seeds):
+    """Each seed's 6 W (dots) and lift-off (triangles) speeds and the spectral 6 W speed (bars)
+    per class [km/h]; a value at or below the floor is drawn at it, one not reached is not."""
+    fig, ax = plt.subplots(figsize=(7, 3.8))
+    xi = np.arange(len(classes))
+    mid = (len(seeds) - 1) / 2
+    for k, _ in enumerate(seeds):
+        for cs, m, col, lab in ((ride, "o", "C0", "6 W, per seed"),
+                                (lift, "v", "C3", "lift-off, per seed")):
+            y = [cs[c][k].bound_or_value if cs[c][k].flag != "above" else np.nan for c in classes]
+            ax.plot(xi + (k - mid) * 0.06, y, m, ms=3.5, color=col, label=lab if k == 0 else None)
+    ax.plot(xi, [spectral[c].value if not spectral[c].censored else np.nan for c in classes], "_",
+            ms=16, mew=2, color="k", label="6 W, spectral route")
+    ax.set_xticks(xi, [f"{c}" for c in classes])
+    ax.set_yscale("log")
+    ax.set_ylim(1.5, 110)
+    ax.set_xlabel("ISO 8608 class")
+    ax.set_ylabel("speed [km/h]")
+    ax.legend(fontsize=7.5)
+    bt.show(key, fig)
+
+
+__all__ += ["rt_spectra", "rt_psd_figure", "rt_class_a_runs", "rt_wk_per_class", "rt_wk_figure",
+            "rt_crossing", "rt_limits", "censored_columns", "rt_limits_frame",
+            "rt_limits_figure"]

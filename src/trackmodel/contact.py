@@ -1365,6 +1365,32 @@ def compare_phrase(ours: float, theirs: float, equal_pct: float = 0.01) -> str:
     return f"{abs(d):.2g} % {'above' if d > 0 else 'below'}"
 
 
+def peak_pair_text(speed_kmh: float, contact_mps2: float, linear_mps2: float) -> str:
+    """The contact model's peak hull acceleration at one speed against the linear model's.
+
+    Parameters
+    ----------
+    speed_kmh : float
+        The speed [km/h].
+    contact_mps2, linear_mps2 : float
+        The peak ``|hull acceleration|`` of the contact and the linear model [m/s^2].
+
+    Returns
+    -------
+    str
+        e.g. ``"at 10 km/h the contact model's peak is 1.12 g, equal (to 0.01 %) to the linear
+        model's 1.12 g"`` (the comparison by :func:`compare_phrase`; g = 9.80665 m/s^2).
+    """
+    from .params import G
+
+    return (f"at {speed_kmh:g} km/h the contact model's peak is {contact_mps2 / G:.2f} g, "
+            f"{compare_phrase(contact_mps2, linear_mps2)} the linear model's "
+            f"{linear_mps2 / G:.2f} g")
+
+
+__all__ += ["peak_pair_text"]
+
+
 def model_of(resp) -> str:
     """Which model produced a response: ``'unilateral'`` for a :class:`ContactResponse`,
     ``'linear'`` for the linear solver's responses.
