@@ -261,3 +261,644 @@ def profile_figure(key: str, samples, spline):
     ax.set_ylabel("height $z$ [m]")
     ax.legend()
     bt.show(key, fig)
+
+
+# ---- results, amcp and parameters pages ---------
+# The results page's tables and figures read the saved runs of the hill, terrain, validity,
+# uncertainty and contact pages; their words come from :mod:`trackmodel.reporting`.
+
+def say_each(**texts):
+    """Glue each ``key=text`` as Markdown for the page's ``{glue:md}`key` `` roles."""
+    for key, text in texts.items():
+        bt.say(key, text)
+
+
+def build_runs(generated, build: dict):
+    """The saved hill, terrain and uncertainty runs under ``generated``, each checked to belong
+    to the build's set (``build``: :func:`booktools.build_params`).
+
+    Returns ``(hill_runs, terrain_runs, uq)``: two lists of run metrics sorted by speed, and
+    the uncertainty page's metrics.
+    """
+    hill_runs, terrain_runs = (bt.load_runs(generated, kind) for kind in ("hill", "terrain"))
+    uq = bt.load_runs(generated, "uncertainty")[0]          # Monte Carlo over the priors
+    for r in hill_runs + terrain_runs + [uq]:
+        assert r["build_params"]["digest"] == build["digest"], (r["_tag"], r["build_params"])
+    return hill_runs, terrain_runs, uq
+
+
+def lifted_speeds(hill_runs) -> list:
+    """Speeds [km/h] of the hill runs whose contact check finds a wheel lifting off."""
+    return [r["speed_kmh"] for r in hill_runs if r["contact"]["lift_off"]]
+
+
+def table1_words(t1, uq: dict, hill_runs, this: str) -> dict:
+    """The glued parts of the sentence under Table 1 (``t1``: :func:`reporting.compare_printed`
+    of the hill runs; ``uq``: the uncertainty page's metrics; ``this``: the set in prose)."""
+    from trackmodel import reporting as rp
+
+    lifted, qq = lifted_speeds(hill_runs), uq["quantiles"]
+    return dict(t1_lift=rp.runs_lift_text(lifted, [r["speed_kmh"] for r in hill_runs]),
+                t1_lift_so=rp.lift_validity_clause(bool(lifted)), t1_this=this,
+                t1_max=rp.size_word(rp.diffs_of(t1, "max")),
+                t1_min=rp.size_word(rp.diffs_of(t1, "min")),
+                t1_set=rp.size_word(rp.diffs_of(t1, "settling"), words=("shorter", "longer")),
+                uq_n=str(uq["n_samples"]), t1_umax=rp.interval_pct_range(t1, qq, "max"),
+                t1_umin=rp.interval_pct_range(t1, qq, "min"))
+
+
+def table2_words(t2, printed: dict, terrain_runs) -> dict:
+    """The glued parts of the sentence under Table 2: the size of the gaps and the columns
+    without a run (``printed``: the article's Table 2 by speed [km/h])."""
+    import pandas as pd
+    from trackmodel import reporting as rp
+
+    ran = [r["speed_kmh"] for r in terrain_runs]
+    acc = pd.concat([rp.diffs_of(t2, "min"), rp.diffs_of(t2, "max")])
+    return dict(t2_size=rp.size_word(acc), t2_gaps=rp.unmatched_columns_text(
+        [v for v in printed if v not in set(ran)], [v for v in ran if v not in printed]))
+
+
+def terrain_accel_frame(terrain_runs):
+    """The hull acceleration [m/s^2] of every terrain run against time [s], one column
+    ``y_o_ddot_<v>kmh`` per speed, read from each run's ``fig_outputs.csv``."""
+    import pandas as pd
+
+    curves = {r["speed_kmh"]: pd.read_csv(r["_dir"] / "fig_outputs.csv").set_index("t")["y_o_ddot"]
+              for r in terrain_runs}
+    return pd.DataFrame({f"y_o_ddot_{v:g}kmh": c for v, c in curves.items()}).reset_index()
+
+
+def terrain_accel_figure(key: str, acc):
+    """One panel per terrain speed of :func:`terrain_accel_frame`, the fastest at the top."""
+    cols = sorted(acc.columns[1:], key=lambda c: float(c[len("y_o_ddot_"):-len("kmh")]))
+    fig, axs = plt.subplots(len(cols), 1, sharex=True, figsize=(7, 1.5 + 1.3 * len(cols)))
+    axs = np.atleast_1d(axs)
+    for ax, col in zip(axs[::-1], cols):
+        ax.plot(acc["t"], acc[col], lw=1)
+        ax.set_ylabel(f"{col[len('y_o_ddot_'):-len('kmh')]} km/h\n[m/s²]")
+    axs[-1].set_xlabel("time [s]")
+    axs[0].set_title("hull vertical acceleration on the irregular terrain")
+    bt.show(key, fig)
+
+
+def article_table3() -> dict:
+    """The article's Table 3 as ``{model: {speed [mph]: (min, max) [m/s^2]}}``."""
+    from trackmodel.article import TABLE3 as T3
+
+    return {"TOSAN": {v: (lo, hi) for v, lo, hi in zip(T3.speeds_mph, T3.tosan_min, T3.tosan_max)},
+            "AMCP": {v: (lo, hi) for v, lo, hi in zip(T3.speeds_mph, T3.amcp_min, T3.amcp_max)}}
+
+
+def table3_ours(params):
+    """Table 3 rebuilt: our linear model and our AMCP-style model over the hill at 5 and 15 mph,
+    the extrema [m/s^2] beside the article's and their difference [%]."""
+    import pandas as pd
+    from trackmodel import reporting as rp
+    from trackmodel.article import TABLE3 as T3, amcp
+    from trackmodel.pipeline import run_case
+
+    printed, rows = article_table3(), []
+    for mph, kmh in zip(T3.speeds_mph, T3.speeds_kmh):
+        models = {"TOSAN": run_case("hill", kmh, params).metrics,
+                  "AMCP": amcp.run_case("hill", speed_kmh=kmh, params=params).metrics}
+        for model, m in models.items():
+            for q, key, a in zip(("min", "max"), ("hull_accel_min", "hull_accel_max"),
+                                 printed[model][mph]):
+                rows.append({"model": model, "speed": f"{mph:g} mph",
+                             "quantity": f"{q} accel. [m/s²]", "article": a, "ours": m[key],
+                             "difference [%]": rp.pct_diff(m[key], a)})
+    return pd.DataFrame(rows).set_index(["model", "speed", "quantity"])
+
+
+def model_gaps(t3) -> dict:
+    """|AMCP - TOSAN| / |TOSAN| [%] (3 digits, as text) from the article's printed extrema and
+    from our two models (``t3``: :func:`table3_ours`)."""
+    from trackmodel import reporting as rp
+    from trackmodel.article import TABLE3 as T3
+
+    def ours(model, mph):
+        return tuple(t3.loc[(model, f"{mph:g} mph", f"{q} accel. [m/s²]"), "ours"]
+                     for q in ("min", "max"))
+
+    mine = {model: {mph: ours(model, mph) for mph in T3.speeds_mph} for model in ("TOSAN", "AMCP")}
+    return {src: rp.model_gap(d, T3.speeds_mph).map("{:.3g}".format)
+            for src, d in (("article (its printed numbers)", article_table3()),
+                           ("this book (our two models)", mine))}
+
+
+def gap_values(gap_text: dict):
+    """The gaps of :func:`model_gaps` as numbers [%]: ``(article's, ours)`` arrays."""
+    return tuple(gap_text[k].astype(float).values
+                 for k in ("article (its printed numbers)", "this book (our two models)"))
+
+
+def critical_speeds(p):
+    """The linear model's critical speeds of ``p`` on the hill and the terrain at each limit,
+    over the search of :data:`trackmodel.design.RESULTS_SEARCH` (the design map's too).
+
+    Returns ``(crit, found, sweep)``: strict-JSON records by ``'<road>_<limit>g'``, the
+    :class:`trackmodel.censored.Censored` speeds [km/h] by ``(road, limit [g])``, and the
+    sweep's peak [g] against speed [km/h] (columns ``speed_kmh``, ``hill_peak_g``,
+    ``terrain_peak_g``).
+    """
+    import pandas as pd
+    from trackmodel.design import RESULTS_SEARCH
+    from trackmodel.metrics import critical_speed
+    from trackmodel.pipeline import make_road
+
+    crit, found, sweeps = {}, {}, {}
+    for kind in ("hill", "terrain"):
+        road = make_road(kind)
+        for lim in bt.LIMITS_G:
+            cs = critical_speed(p, road, lim * bt.G, **RESULTS_SEARCH)
+            crit[f"{kind}_{lim:g}g"] = cs.to_dict()          # strict JSON: value, bound, censored
+            found[(kind, lim)] = cs.outcome_kmh
+            sweeps[kind] = (cs.sweep_speed_mps * 3.6, cs.sweep_peak / bt.G)
+    sweep = pd.DataFrame({"speed_kmh": sweeps["hill"][0], "hill_peak_g": sweeps["hill"][1],
+                          "terrain_peak_g": sweeps["terrain"][1]})
+    return crit, found, sweep
+
+
+def _uq_key(lim: float) -> str:
+    return f"critical_speed_{lim:g}g_kmh".replace(".", "p")
+
+
+def critical_speed_table(found: dict, qq: dict):
+    """Each critical speed beside its 5-95 % interval over the priors (hill only; ``qq``: the
+    uncertainty page's quantiles) and the article's suggested range."""
+    import pandas as pd
+    from trackmodel import article
+    from trackmodel import reporting as rp
+
+    claims = {kind: "{:g}-{:g} km/h".format(*article.CRITICAL_SPEED_CLAIMS[f"{kind}_range_kmh"])
+              for kind in ("hill", "terrain")}
+    rows = [{"input": kind, "limit": f"{lim:g} g", "ours": rp.censored_text(c),
+             "ours, 5-95 % over the priors [km/h]": rp.uq_brackets(
+                 qq.get(_uq_key(lim)) if kind == "hill" else None),
+             "article's suggestion": claims[kind]} for (kind, lim), c in found.items()]
+    return pd.DataFrame(rows).set_index(["input", "limit"])
+
+
+def peak_vs_speed_figure(key: str, sw, hill_runs, lift: dict):
+    """Peak hull acceleration [g] against speed [km/h] (``sw``: :func:`critical_speeds`' sweep)
+    with the hill runs, the article's Table 1, the limits, the article's suggested bands and,
+    where a wheel lifts within the speeds searched, the lift-off speed (``lift``: Censored
+    speeds [km/h] by road)."""
+    from trackmodel import article
+    from trackmodel import reporting as rp
+
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    ax.plot(sw.speed_kmh, sw.hill_peak_g, "o-", ms=3, label="hill (sweep)")
+    ax.plot(sw.speed_kmh, sw.terrain_peak_g, "s-", ms=3, label="terrain (sweep)")
+    ax.plot([r["speed_kmh"] for r in hill_runs], [r["hull_accel_peak_g"] for r in hill_runs],
+            "k^", label="hill runs of this book")
+    ax.plot(list(article.TABLE1.by_speed()), article.TABLE1.peak_abs / bt.G, "rx", ms=8,
+            label="article, Table 1")
+    for lim, ls in zip(bt.LIMITS_G, ("--", ":")):
+        ax.axhline(lim, color="crimson", ls=ls, lw=0.9)
+        ax.text(sw.speed_kmh.iloc[-1], lim, f"{lim:g} g", va="bottom", ha="right", color="crimson")
+    for (kind, c), colour, y in zip(lift.items(), ("C0", "C1"), (0.97, 0.90)):
+        ax.axvspan(*article.CRITICAL_SPEED_CLAIMS[f"{kind}_range_kmh"], color=colour, alpha=0.12,
+                   label=f"article's claim, {kind}")
+        if c.flag != "above":                        # a wheel lifts within the speeds searched
+            ax.axvline(c.bound_or_value, color=colour, lw=0.8)
+            ax.annotate(f"wheel lifts {rp.lift_off_on_text(kind, c)}", (c.bound_or_value, y),
+                        xycoords=("data", "axes fraction"), fontsize=7, color=colour,
+                        ha="left", va="top", xytext=(3, 0), textcoords="offset points")
+    ax.set_xlabel("vehicle speed [km/h]")
+    ax.set_ylabel("peak |hull acceleration| [g]")
+    ax.legend(fontsize=7.5, loc="center right")
+    bt.show(key, fig)
+
+
+def critical_words(this: str, found: dict, lift: dict, uq: dict) -> dict:
+    """The glued parts of the critical-speed sentence: each speed reached or not, where a wheel
+    lifts, and the intervals over the priors (``uq``: the uncertainty page's metrics)."""
+    from trackmodel import reporting as rp
+
+    qq = uq["quantiles"]
+    return dict(crit_this=this, **{f"crit_{k}_{lim:g}".replace(".", "p"): rp.reached_text(c)
+                                   for (k, lim), c in found.items()},
+                lift_where="; ".join(rp.lift_off_on_text(k, c) for k, c in lift.items()),
+                lift_so=rp.lift_numbers_clause(any(c.flag != "above" for c in lift.values())),
+                uq_crit_3p2=rp.uq_interval_text(qq.get("critical_speed_3p2g_kmh")),
+                uq_crit_4=rp.uq_interval_text(qq.get("critical_speed_4g_kmh")),
+                uq_lift=rp.uq_interval_text(qq.get("lift_off_kmh"),
+                                            floor=uq["lift_off_grid_min_kmh"]))
+
+
+def both_models_table(hill_runs, terrain_runs):
+    """Every hill and terrain run's model variants side by side: extrema [m/s^2], settling
+    time [s] and the maximum against the article's Table 1 or 2 [%]."""
+    import pandas as pd
+    from trackmodel import article
+    from trackmodel import reporting as rp
+
+    rows = []
+    for kind, runs, printed in (("hill", hill_runs, article.TABLE1.by_speed()),
+                                ("terrain", terrain_runs, article.TABLE2.by_speed())):
+        for r in runs:
+            art = printed.get(r["speed_kmh"], {})
+            for name, v in r["models"].items():
+                rows.append({"input": kind, "speed [km/h]": r["speed_kmh"], "model": name,
+                             "min accel [m/s²]": v["hull_accel_min"],
+                             "max accel [m/s²]": v["hull_accel_max"],
+                             "settling time [s]": v["settling_time"],
+                             "max vs article [%]": rp.pct_diff(v["hull_accel_max"],
+                                                               art.get("hull_accel_max"))})
+    return pd.DataFrame(rows)
+
+
+def contact_critical(generated) -> dict:
+    """The contact page's saved critical speeds as Censored speeds [km/h] by
+    ``(model, road, limit [g])``."""
+    import pandas as pd
+    from trackmodel.censored import Censored
+
+    run = bt.load_runs(generated, "contact")[0]
+    saved, cs = run["critical_speed_kmh"], pd.DataFrame(run["critical_speeds"])
+    return {(m, rd, lg): Censored.from_json(saved[f"{rd}_{m}_{lg:g}g_kmh"])
+            for m, rd, lg in zip(cs["model"], cs["road"], cs["limit_g"])}
+
+
+def contact_critical_table(ccrit: dict, uq: dict):
+    """The contact page's critical speeds by model and road, each beside its 5-95 % interval
+    over the priors where one was computed (``uq``: the uncertainty page's metrics)."""
+    import pandas as pd
+    from trackmodel import reporting as rp
+
+    own = {("linear", "point"): uq["quantiles"], ("contact", "point"): uq["contact"]["quantiles"]}
+    rows = []
+    for (m, rd) in dict.fromkeys((m, rd) for m, rd, _ in ccrit):
+        row = {"model": m, "road": rd}
+        for lg in bt.LIMITS_G:
+            row[f"{lg:g} g"] = rp.censored_text(ccrit[(m, rd, lg)])
+            row[f"{lg:g} g, 5-95 % over the priors"] = rp.uq_brackets(
+                own.get((m, rd), {}).get(_uq_key(lg)))
+        rows.append(row)
+    return pd.DataFrame(rows).set_index(["model", "road"])
+
+
+def contact_words(both, ccrit: dict, uq: dict, this: str) -> dict:
+    """The glued parts of the paragraph on the contact model: its changes over the hill
+    (``both``: :func:`both_models_table`), its 3.2 g speeds and the article's claim."""
+    from trackmodel import article
+    from trackmodel import reporting as rp
+
+    hill_both = both[both["input"] == "hill"].set_index(["speed [km/h]", "model"])
+    c32 = {k: ccrit[k + (3.2,)] for k in (("linear", "point"), ("contact", "point"),
+                                          ("contact", "envelope"))}
+    claim_v = article.CRITICAL_SPEED_CLAIMS["hill_safe_at_3p2g_kmh"]     # 25 km/h at 3.2 g
+    uqc = uq["contact"]       # the contact model over the first draws of the priors
+    return dict(
+        ch_max=rp.change_range(hill_both, "max accel [m/s²]", "contact"),
+        ch_min=rp.change_range(hill_both, "min accel [m/s²]", "contact"),
+        ch_set=rp.change_range(hill_both, "settling time [s]", "contact"),
+        ch_env=rp.change_range(hill_both, "max accel [m/s²]", "linear, wheel envelope"),
+        **{f"c32_{m}_{rd}": rp.reached_text(c) for (m, rd), c in c32.items()},
+        claim_v=f"{claim_v:g}", n_contact=str(uqc.get("n_critical", uqc["n_samples"])),
+        claim_point=rp.safe_claim_text(
+            c32[("contact", "point")], claim_v, this, uqc["quantiles"].get("critical_speed_3p2g_kmh"),
+            over="over the priors (the contact model's own interval)"),
+        uq_moves=rp.pct_range(uqc["change_pct"]["critical_speed_3p2g_kmh"].values()),
+        claim_env=rp.safe_claim_text(c32[("contact", "envelope")], claim_v, this),
+        road_matters=rp.road_matters_text(c32[("contact", "envelope")], c32[("contact", "point")],
+                                          c32[("linear", "point")]))
+
+
+def survival_checks(hill_runs, terrain_runs) -> dict:
+    """The article's qualitative findings checked on the runs: trends with speed over the hill
+    (linear and contact model) and the 4 g bound, ``{finding: holds}``."""
+    from trackmodel import reporting as rp
+
+    con_peaks = [r["models"]["contact"]["hull_accel_peak_g"] for r in hill_runs]
+    con_settle = [r["models"]["contact"]["settling_time"] for r in hill_runs]
+    steps = {k: rp.steps_along(hill_runs, k) for k in ("hull_accel_peak_g", "settling_time")}
+    return {
+        "hill: peak acceleration grows with speed": bool(np.all(steps["hull_accel_peak_g"] > 0)),
+        "hill: settling time falls with speed": bool(np.all(steps["settling_time"] < 0)),
+        "hill: below 4 g at every run": all(r["hull_accel_peak_g"] < 4 for r in hill_runs),
+        "terrain: below 4 g at every run": all(r["hull_accel_peak_g"] < 4 for r in terrain_runs),
+        "hill, contact model: peak grows with speed": bool(np.all(np.diff(con_peaks) > 0)),
+        "hill, contact model: settling time falls with speed": bool(np.all(np.diff(con_settle) < 0)),
+        "hill, contact model: below 4 g at every run": bool(max(con_peaks) < 4),
+    }
+
+
+def survival_words(checks: dict, hill_runs, terrain_runs, uq: dict) -> dict:
+    """The glued parts of the paragraph on what survives (``checks``: :func:`survival_checks`)."""
+    from trackmodel import reporting as rp
+
+    peaks = {k: {r["speed_kmh"]: r["hull_accel_peak_g"] for r in runs}
+             for k, runs in (("hill", hill_runs), ("terrain", terrain_runs))}
+    f4 = uq["frac_above_4g_at_40kmh"]
+    return dict(
+        sv_grows=rp.holds_word(checks["hill: peak acceleration grows with speed"]),
+        sv_falls=rp.holds_word(checks["hill: settling time falls with speed"]),
+        sv_contact=rp.contact_trends_text(checks["hill, contact model: peak grows with speed"],
+                                          checks["hill, contact model: settling time falls with speed"]),
+        sv_4g=rp.holds_word(checks["hill: below 4 g at every run"]
+                            and checks["terrain: below 4 g at every run"]),
+        sv_hill=rp.limit_word(peaks["hill"], 4.0), sv_terrain=rp.limit_word(peaks["terrain"], 4.0),
+        sv_pct=f"{100 * f4:.0f} %", sv_over=rp.priors_4g_clause(f4))
+
+
+def identified_table():
+    """The ``identified`` set over the hill it was fitted on: Table 1 (the fit) and Table 3's
+    TOSAN row (held out), extrema [m/s^2] beside the article's and their difference [%]."""
+    import pandas as pd
+    from trackmodel import article
+    from trackmodel import reporting as rp
+    from trackmodel.article.identify import fitted_hill_kw
+    from trackmodel.pipeline import run_case
+
+    hill_kw, t1, tosan = fitted_hill_kw("identified"), article.TABLE1.by_speed(), article_table3()["TOSAN"]
+    cases = ([("Table 1 (fitted)", v, f"{v:g} km/h", (t1[v]["hull_accel_min"], t1[v]["hull_accel_max"]))
+              for v in t1]
+             + [("Table 3 TOSAN (held out)", kmh, f"{mph:g} mph", tosan[mph])
+                for mph, kmh in zip(article.TABLE3.speeds_mph, article.TABLE3.speeds_kmh)])
+    rows = []
+    for label, v, where, art in cases:
+        m = run_case("hill", v, "identified", hill_kw=hill_kw).metrics
+        for q, key, a in zip(("min", "max"), ("hull_accel_min", "hull_accel_max"), art):
+            rows.append({"comparison": label, "speed": where, "quantity": f"{q} accel. [m/s²]",
+                         "article": a, "identified set": m[key],
+                         "difference [%]": rp.pct_diff(m[key], a)})
+    return pd.DataFrame(rows).set_index(["comparison", "speed", "quantity"])
+
+
+def scorecard_evidence(this, t1, ti, uq, gaps, found, lift) -> dict:
+    """What the reference build's scorecard verdicts are computed from
+    (:func:`trackmodel.reporting.scorecard_rows`): Table 1's gaps and intervals, the identified
+    set's (``ti``), the model gaps (``gaps``: :func:`gap_values`), the critical speeds and the
+    lift-off onsets."""
+    from trackmodel import article
+    from trackmodel import reporting as rp
+
+    qq = uq["quantiles"]
+    over = {k: rp.interval_pcts(t1, qq, k) for k in ("max", "min")}
+    return dict(who=this, d_max=rp.diffs_of(t1, "max"), d_min=rp.diffs_of(t1, "min"),
+                d_set=rp.diffs_of(t1, "settling"), fit=ti.xs("Table 1 (fitted)")["difference [%]"],
+                held=ti.xs("Table 3 TOSAN (held out)")["difference [%]"], over=over,
+                over_verdict={k: rp.interval_reproduced(t1, qq, k) for k in over},
+                gap_art=gaps[0], gap_ours=gaps[1],
+                claim_kmh=article.CRITICAL_SPEED_CLAIMS["hill_safe_at_3p2g_kmh"],
+                table_crit=article.table_critical_speed(3.2 * bt.G), crit=found[("hill", 3.2)],
+                q_crit=qq["critical_speed_3p2g_kmh"], n_samples=uq["n_samples"],
+                terrain_crit=found[("terrain", 3.2)], lift=lift["hill"],
+                q_lift=qq["lift_off_kmh"], lift_floor=uq["lift_off_grid_min_kmh"],
+                slowest_kmh=min(article.TABLE1.by_speed()))
+
+
+def beside_reference(p, name: str, hill_runs, found: dict) -> str:
+    """The scorecard of another vehicle: the parameters in which ``p`` differs from the
+    reference set, and the headline numbers of both (Table 1 over the hill at the runs' speeds,
+    the hill's critical speeds over the same search), as Markdown."""
+    from trackmodel import reporting as rp
+    from trackmodel.design import RESULTS_SEARCH
+    from trackmodel.metrics import critical_speed
+    from trackmodel.params import UNITS, reference_params
+    from trackmodel.pipeline import make_road, run_case
+
+    ref = reference_params()
+    diffs = rp.parameter_differences(p.to_dict(include_optional=True),
+                                     ref.to_dict(include_optional=True), UNITS)
+    ours = {r["speed_kmh"]: r for r in hill_runs}
+    theirs = {v: run_case("hill", v, ref).metrics for v in ours}
+    head = [(f"Table 1, {q} hull acceleration at {v:g} km/h [m/s²]", f"{ours[v][k]:.2f}",
+             f"{theirs[v][k]:.2f}") for v in ours
+            for q, k in (("min", "hull_accel_min"), ("max", "hull_accel_max"))]
+    for lim in bt.LIMITS_G:
+        c = critical_speed(ref, make_road("hill"), lim * bt.G, **RESULTS_SEARCH)
+        head.append((f"critical speed over the hill at {lim:g} g",
+                     rp.censored_text(found[("hill", lim)]), rp.censored_text(c.outcome_kmh)))
+    return rp.scorecard_markdown(name=name, differences=diffs, headline=head)
+
+
+# The AMCP page: the AMCP-style model against TOSAN (trackmodel.article.amcp).
+
+def amcp_vehicle(params):
+    """The AMCP page's vehicle and hill: the ``identified`` set on the hill it was fitted on for
+    the article's own vehicle, otherwise the build's set on the book's hill.
+
+    Returns ``(veh, road, build, article)``: the set run, its road, the build's set and whether
+    the build is the article's vehicle (the reference set's values).
+    """
+    from trackmodel.article.identify import identified_hill
+    from trackmodel.inputs import hill
+    from trackmodel.params import load_params, reference_params
+
+    build = load_params(params)
+    article = build.digest() == reference_params().digest()
+    veh, road = (load_params("identified"), identified_hill()) if article else (build, hill())
+    return veh, road, build, article
+
+
+def _amcp_three(tosan, runs, v: float, name: str, case: int) -> tuple:
+    """TOSAN's ``name`` (case ``case``) and the AMCP model's, gravity corrected and twice, at
+    speed ``v`` [km/h]."""
+    return (tosan[name][case], runs[(v, "correct")][name][0], runs[(v, "double")][name][0])
+
+
+def _amcp_lines(ax, t, three, labels):
+    for y, label, fmt in zip(three, labels, (dict(color="k", lw=2.2),
+                                             dict(color="tab:orange", lw=1.0, ls="--"),
+                                             dict(color="tab:blue", lw=1.0))):
+        ax.plot(t, y, label=label, **fmt)
+
+
+def amcp_accel_frame(tosan, runs, speeds_kmh):
+    """The hull acceleration [m/s^2] of TOSAN and of the AMCP model (gravity corrected, counted
+    twice) against time [s] at the first two speeds [km/h] of :func:`amcp.compare_models`
+    (TOSAN's cases 0 and 1)."""
+    import pandas as pd
+
+    data = {"t": tosan.t}
+    for c, v in enumerate(speeds_kmh):
+        tag = f"{v:.2f}".replace(".", "p")
+        yt, yc, yw = _amcp_three(tosan, runs, v, "y_o_ddot", c)
+        data.update({f"tosan_{tag}": yt, f"amcp_{tag}": yc, f"amcp_double_g_{tag}": yw})
+    return pd.DataFrame(data)
+
+
+def amcp_accel_figure(key: str, data, speeds_kmh):
+    """Two panels of :func:`amcp_accel_frame`, one per speed [km/h], the first 3 s."""
+    from trackmodel.article import MPH
+
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3.4), sharey=True)
+    labels = ("TOSAN (linear)", "AMCP, gravity corrected", "AMCP, gravity added twice")
+    for ax, v in zip(axes, speeds_kmh):
+        tag = f"{v:.2f}".replace(".", "p")
+        _amcp_lines(ax, data.t, [data[f"{m}_{tag}"] for m in ("tosan", "amcp", "amcp_double_g")],
+                    labels)
+        ax.set_title(f"{v / MPH:g} mph ({v:.2f} km/h)")
+        ax.set_xlabel("time after station 1 meets the hill [s]")
+        ax.set_xlim(0, 3)
+    axes[0].set_ylabel("hull vertical acceleration [m/s²]")
+    axes[1].legend(loc="lower right")
+    bt.show(key, fig)
+
+
+def amcp_six_frame(tosan, runs, v: float):
+    """The six hull outputs of TOSAN (case 1) and of the AMCP model (corrected, gravity twice)
+    at speed ``v`` [km/h] against time [s], SI units (:data:`amcp.SIX_OUTPUTS`)."""
+    import pandas as pd
+    from trackmodel.article import amcp
+
+    data = {"t": tosan.t}
+    for name in amcp.SIX_OUTPUTS:
+        yt, yc, yw = _amcp_three(tosan, runs, v, name, 1)
+        data.update({f"tosan_{name}": yt, f"amcp_{name}": yc, f"amcp_double_g_{name}": yw})
+    return pd.DataFrame(data)
+
+
+def amcp_six_figure(key: str, data):
+    """Six panels of :func:`amcp_six_frame`, one per output, the first 3 s."""
+    from trackmodel.article import amcp
+    from trackmodel.model import OUTPUT_UNITS
+
+    fig, axes = plt.subplots(2, 3, figsize=(9, 4.8), sharex=True)
+    for ax, name in zip(axes.ravel(), amcp.SIX_OUTPUTS):
+        _amcp_lines(ax, data.t, [data[f"{m}_{name}"] for m in ("tosan", "amcp", "amcp_double_g")],
+                    ("TOSAN", "AMCP corrected", "AMCP, gravity twice"))
+        ax.set_ylabel(f"{name} [{OUTPUT_UNITS[name]}]")
+    for ax in axes[1]:
+        ax.set_xlabel("time [s]")
+    axes[0, 0].set_xlim(0, 3)
+    axes[0, 0].legend(fontsize=7)
+    bt.show(key, fig)
+
+
+def amcp_wide_table(cmp):
+    """:func:`amcp.compare_models`' extrema gaps [%] and history gap, one row per speed [km/h]
+    and output, one column per gravity variant and quantity (no ``-0``)."""
+    from trackmodel.article import amcp
+
+    wide = cmp.assign(speed_kmh=cmp.speed_kmh.round(2)).pivot_table(
+        index=["speed_kmh", "output"], columns="gravity",
+        values=["d_min_pct", "d_max_pct", "max_abs_diff_over_peak"])
+    wide.columns = [f"{'corrected' if g == 'correct' else 'gravity twice'}: {v}"
+                    for v, g in wide.columns]
+    order = {n: i for i, n in enumerate(amcp.SIX_OUTPUTS)}
+    wide = wide.reset_index().sort_values(["speed_kmh", "output"], key=lambda c: c.map(order)
+                                          if c.name == "output" else c)
+    num = sorted(wide.columns[2:])
+    wide[num] = wide[num].round(5) + 0.0          # no "-0"
+    return wide[["speed_kmh", "output"] + num]
+
+
+def _gap(rows) -> tuple[float, float]:
+    """The largest extremum gap [%] and the largest history gap (over the peak) of ``rows``."""
+    return (float(rows[["d_min_pct", "d_max_pct"]].abs().max().max()),
+            float(rows["max_abs_diff_over_peak"].max()))
+
+
+def amcp_gaps(cmp, tosan, veh) -> dict:
+    """How close the corrected AMCP model is to TOSAN: the hull acceleration's extremum gap
+    ``peak_gap`` [%] and history gap ``history_gap``, the pitch outputs' ``pitch_gap`` [%],
+    whether ``veh`` is symmetric (``symmetric``: stations mirrored, one stiffness), TOSAN's
+    largest pitch ``theta_max`` [rad] and, with gravity twice, ``double_gap`` [%]."""
+    good = cmp[cmp.gravity == "correct"]
+    peak_gap, history_gap = _gap(good[good.output == "y_o_ddot"])
+    pitch = good[good.output.isin(["theta", "theta_dot", "theta_ddot"])]
+    double = cmp[(cmp.gravity == "double") & (cmp.output == "y_o_ddot")]
+    return dict(peak_gap=peak_gap, history_gap=history_gap,
+                pitch_gap=float(pitch[["d_min_pct", "d_max_pct"]].abs().max().max()),
+                symmetric=bool(np.allclose(np.add(veh.L, veh.L[::-1]), 0.0) and len(set(veh.k)) == 1),
+                theta_max=float(np.abs(tosan["theta"]).max()),
+                double_gap=float(double[["d_min_pct", "d_max_pct"]].abs().max().max()))
+
+
+def amcp_offset(veh, speeds_kmh, road):
+    """The hull and pitch accelerations' gaps of the two models with ``veh``'s centroid moved
+    0.25 m back (every station 0.25 m further forward), gravity corrected."""
+    from trackmodel.article import amcp
+
+    off = veh.replace(L=[x + 0.25 for x in veh.L], name=f"{veh.name}, centroid 0.25 m back")
+    return amcp.compare_models(off, speeds_kmh, road, t_end=4.0, gravity_variants=("correct",),
+                               outputs=("y_o_ddot", "theta_ddot"))
+
+
+def offset_gaps(cmp_off) -> tuple[float, float]:
+    """The offset centroid's hull acceleration gaps: extremum [%] and history (over the peak)."""
+    return _gap(cmp_off[cmp_off.output == "y_o_ddot"])
+
+
+def table3_columns():
+    """:func:`trackmodel.article.table3_difference_assignment` as a table: each printed
+    difference [%], its printed header, the cell it belongs to and the value computed there."""
+    import pandas as pd
+    from trackmodel.article import table3_difference_assignment
+
+    assign = pd.DataFrame(table3_difference_assignment())
+    assign["printed_label"] = assign["printed_label"].map(" / ".join)
+    assign["cell"] = assign["cell"].map(" / ".join)
+    return assign
+
+
+def amcp_table3(veh, road, article: bool):
+    """Table 3 rebuilt (:func:`amcp.table3_rebuild`): for the article's vehicle the identified
+    set on its hill and the reference set on the book's hill, beside the printed values; for
+    another vehicle ``veh`` alone, without the article's columns."""
+    import pandas as pd
+    from trackmodel.article import amcp
+    from trackmodel.inputs import hill
+
+    if article:
+        t3 = amcp.table3_rebuild(veh, road=road, t_end=4.0).assign(set="identified (beta 45)")
+        t3_ref = amcp.table3_rebuild("reference", road=hill(), t_end=4.0).assign(
+            set="reference (x3 0.375 m)")
+        table3 = pd.concat([t3, t3_ref], ignore_index=True)
+    else:                  # the article's printed values belong to its vehicle: not shown here
+        table3 = amcp.table3_rebuild(veh, road=road, t_end=4.0).assign(set=veh.name)
+        table3 = table3.drop(columns=[c for c in table3 if c.startswith("article_")])
+    return table3[["set"] + [c for c in table3 if c != "set"]]
+
+
+def numerics_table(num):
+    """The change of each Table 3 peak [%] with each candidate numerics of
+    :func:`trackmodel.article.numerics.article_numerics`, beside the article's own gap [%]."""
+    t3n = num[num.table == "Table 3"].pivot_table(index=["speed_kmh", "extremum", "gap_pct"],
+                                                columns="method", values="change_pct")
+    order = ["sampled_5ms", "sampled_10ms", "zoh_1ms", "zoh_5ms", "zoh_10ms"]
+    return t3n[order].reset_index().rename(columns={"gap_pct": "article AMCP/TOSAN - 1 [%]"})
+
+
+def numerics_facts(num) -> dict:
+    """The Table 3 numbers :func:`trackmodel.reporting.numerics_text` states: the largest drops
+    [%] with the output sampled every 10 and 5 ms and with 10 ms pulses, the range with 1 ms
+    pulses, and the article's gaps' smallest and largest magnitude [%]."""
+    c = num[num.table == "Table 3"].groupby("method").change_pct
+    lo, hi = c.min(), c.max()
+    gap = num[(num.table == "Table 3") & (num.method == "exact")].gap_pct.abs()
+    return dict(sampled_10ms=lo["sampled_10ms"], sampled_5ms=lo["sampled_5ms"],
+                zoh_1ms=(hi["zoh_1ms"], lo["zoh_1ms"]), gap_pct=(gap.min(), gap.max()),
+                zoh_10ms=lo["zoh_10ms"])
+
+
+# The parameters page: what the set implies.
+
+def weight_share(st):
+    """How the static weight is shared between the stations (``st``:
+    :func:`trackmodel.model.static_equilibrium`): track and spring loads [N], share [%]."""
+    import pandas as pd
+
+    return pd.DataFrame({
+        "static track load [N]": st["track_load_N"],
+        "static spring load [N]": st["spring_load_N"],
+        "share of the weight [%]": 100 * st["track_load_N"] / st["track_load_N"].sum()},
+        index=pd.Index([f"station {i}" for i in range(1, len(st["track_load_N"]) + 1)]))
+
+
+def parameter_summary(p, st) -> dict:
+    """The parameters page's metrics: the side mass [kg], the hull's static sag [m], each
+    station's track-to-suspension stiffness ratio, the lowest natural frequency [Hz] and the
+    static track loads [N] (``st``: :func:`trackmodel.model.static_equilibrium` of ``p``)."""
+    from trackmodel.model import modal_analysis
+
+    return {"params": p.name, "side_mass_kg": p.M_o + sum(p.M_w),
+            "static_sag_hull_m": float(st["q"][0]),
+            "track_to_suspension_stiffness": [K / k for K, k in zip(p.K_w, p.k)],
+            "lowest_natural_frequency_Hz": float(modal_analysis(p)["f_n_Hz"][0]),
+            "track_load_N": st["track_load_N"].tolist()}

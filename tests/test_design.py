@@ -59,10 +59,12 @@ APC_HEAVY = APC.replace(D=[15e3, 12e3, 12e3, 12e3, 18e3], name="apc-like, heavy 
 
 
 def test_results_page_search_is_the_one_the_map_uses():
-    # the results page's own arguments, read from its source: the design point must use them
-    src = (Path(__file__).parents[1] / "notebooks" / "results.md").read_text()
-    assert "V_MIN, V_MAX = 5 / 3.6, 150 / 3.6" in src
-    assert "critical_speed(p, road, lim * G, v_min=V_MIN, v_max=V_MAX, n_sweep=30)" in src
+    # the results page's own search, read from its source (the page calls modelpages'
+    # critical_speeds, which searches with RESULTS_SEARCH): the design point must use it
+    nb = Path(__file__).parents[1] / "notebooks"
+    assert "mp.critical_speeds(p)" in (nb / "results.md").read_text()
+    src = (nb / "modelpages.py").read_text()
+    assert "critical_speed(p, road, lim * bt.G, **RESULTS_SEARCH)" in src
     assert de.RESULTS_SEARCH == {"v_min": 5 / 3.6, "v_max": 150 / 3.6, "n_sweep": 30}
 
 

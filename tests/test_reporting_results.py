@@ -251,3 +251,72 @@ def test_uq_brackets_every_form():
     assert rp.uq_brackets(q) == "[<= 1, beyond 60]"
     qs = quantiles([exact(10.0), exact(20.0), above(60.0)], (0.05, 0.95))
     assert rp.uq_brackets(qs) == "[11.0, beyond 60]"   # position 0.1: 10 + 0.1 * 10
+
+
+# ---- the results and AMCP pages' clauses (formerly inline on the pages) ------------------------
+
+def test_build_set_words_three_builds():
+    which, this = rp.build_set_words("reference", "shipped")
+    assert this == "the sourced set" and which.startswith("use the *sourced* `reference` set")
+    which, this = rp.build_set_words("m113", "shipped")
+    assert this == "this build's set `m113`"
+    assert which == ("use this build's set `m113`, not the shipped reference set; the "
+                     "parameters page shows which values it sets")
+    which, this = rp.build_set_words("reference", "mine.toml")     # a file named like the set
+    assert this == "this build's set `reference`"
+    assert which.startswith("use this build's set `reference`, read from the file `mine.toml`, ")
+
+
+def test_lift_clauses_say_nothing_without_a_lift():
+    assert rp.lift_validity_clause(False) == ""
+    assert rp.lift_validity_clause(True).startswith(" (some station's total track force turns "
+                                                    "tensile), so the linear model")
+    assert rp.track_pull_clause(False) == ""
+    assert rp.track_pull_clause(True) == ", so there its answers describe a vehicle whose track could pull"
+    assert rp.lift_numbers_clause(False) == ""
+    assert rp.lift_numbers_clause(True).startswith(", so every number to the right")
+
+
+def test_unmatched_columns_text_every_case():
+    assert rp.unmatched_columns_text([], []) == ""
+    assert rp.unmatched_columns_text([30.0], []) == ("; the printed 30 km/h column(s) have no "
+                                                     "terrain run")
+    assert rp.unmatched_columns_text([], [50.0, 8.5]) == (", and our 50, 8.5 km/h run(s) have no "
+                                                          "printed column")
+    assert rp.unmatched_columns_text([30.0], [50.0]) == (
+        "; the printed 30 km/h column(s) have no terrain run, and our 50 km/h run(s) have no "
+        "printed column")
+
+
+def test_contact_trends_text_each_trend():
+    assert rp.contact_trends_text(True, True) == "hold too"
+    assert rp.contact_trends_text(True, False) == ("do not both hold (peak grows: holds; settling "
+                                                   "falls: does **not** hold)")
+    assert rp.contact_trends_text(False, True) == ("do not both hold (peak grows: does **not** "
+                                                   "hold; settling falls: holds)")
+
+
+def test_priors_4g_clause_thresholds():
+    assert rp.priors_4g_clause(0.0) == ""
+    assert rp.priors_4g_clause(0.05) == ""                     # 5 % or fewer: no clause
+    assert rp.priors_4g_clause(0.06) == ", so over the priors it depends on the unknowns"
+    assert rp.priors_4g_clause(0.95) == ", so it does **not** hold over the priors either"
+    assert rp.priors_4g_clause(1.0) == ", so it does **not** hold over the priors either"
+
+
+def test_numerics_text_same_size_or_not():
+    # sampling 10 ms lowers a peak by 1.2 %; the gaps are 0.29-1.78 %: 1.2 lies in [0.097, 5.3]
+    same = rp.numerics_text(-1.2, -0.4, (0.1, -0.2), (0.29, 1.78), -9.6)
+    assert "lowers the Table 3 peaks by up to 1.2 %, every 5 ms by up to 0.4 %" in same
+    assert "rectangular pulses at 1 ms change them by 0.1 to -0.2 %" in same
+    assert "gaps are 0.3 % to 1.8 % in magnitude: of the same size" in same
+    assert "so the numerics alone can explain them" in same and "by 10 %" in same
+    # a 10 ms drop of 8 % is more than three times the largest gap (5.3 %)
+    other = rp.numerics_text(-8.0, -0.4, (0.1, -0.2), (0.29, 1.78), -9.6)
+    assert "of another size" in other and "do not explain them" in other
+    # a drop of 0.05 % is below a third of the smallest gap (0.097 %)
+    assert "of another size" in rp.numerics_text(-0.05, -0.01, (0.0, 0.0), (0.29, 1.78), -9.6)
+    assert "far more than any gap: the article's step was short" in same
+    # 10 ms pulses moving a peak by 1 %, less than the largest gap (1.78 %)
+    assert "no more than the largest gap" in rp.numerics_text(-1.2, -0.4, (0.1, -0.2),
+                                                              (0.29, 1.78), -1.0)

@@ -4226,3 +4226,199 @@ def band_trend_text(width_pct: Sequence[float], v_kmh: Sequence[float], window_s
     return (f"the bands, which {word} as the speed grows ({a} % of the spectral value at "
             f"{v0:g} km/h, {b} % at {v1:g} km/h): {window_s:g} s covers {road[0]} m of road at "
             f"{v0:g} km/h and {road[1]} m at {v1:g} km/h")
+
+
+# ---- results and AMCP pages: the clauses the pages glued from inline text --------------------
+
+__all__ += ["build_set_words", "lift_validity_clause", "track_pull_clause",
+            "unmatched_columns_text", "lift_numbers_clause", "contact_trends_text",
+            "priors_4g_clause", "numerics_text"]
+
+
+def build_set_words(name: str, file: str) -> tuple[str, str]:
+    """Which parameter set a page's headline tables use, and how the prose names it.
+
+    Parameters
+    ----------
+    name : str
+        The build's set (:func:`booktools.build_params` ``name``).
+    file : str
+        The user's file name, or ``'shipped'`` for a shipped set.
+
+    Returns
+    -------
+    tuple of str
+        ``(which, this)``: the end of "Tables 1-3 and the critical speeds below ...", and the
+        set's name in prose: ``'the sourced set'`` for the shipped reference set, otherwise
+        ``"this build's set `name`"`` (and the file it was read from, in ``which``).
+    """
+    if name == "reference" and file == "shipped":
+        return ("use the *sourced* `reference` set: every unpublished value chosen from a "
+                "stated public source, none fitted to the article (see the parameters page)",
+                "the sourced set")
+    which = (f"use this build's set `{name}`"
+             + (f", read from the file `{file}`" if file != "shipped" else "")
+             + ", not the shipped reference set; the parameters page shows which values it sets")
+    return which, f"this build's set `{name}`"
+
+
+def lift_validity_clause(lifted: bool) -> str:
+    """What a lifted wheel means for Table 1: a clause after :func:`runs_lift_text`.
+
+    Parameters
+    ----------
+    lifted : bool
+        Whether any hill run of the table lifts a wheel.
+
+    Returns
+    -------
+    str
+        ``" (some station's total track force turns tensile), so the linear model (and the
+        article's) is outside its validity there"``, or ``''`` when no wheel lifts.
+    """
+    if not lifted:
+        return ""
+    return (" (some station's total track force turns tensile), so the linear model (and the "
+            "article's) is outside its validity there")
+
+
+def track_pull_clause(lifted: bool) -> str:
+    """What a lifted wheel means for the linear model's answers (after :func:`runs_lift_text`).
+
+    Parameters
+    ----------
+    lifted : bool
+        Whether any hill run lifts a wheel.
+
+    Returns
+    -------
+    str
+        ``', so there its answers describe a vehicle whose track could pull'``, or ``''``.
+    """
+    return ", so there its answers describe a vehicle whose track could pull" if lifted else ""
+
+
+def unmatched_columns_text(no_run: Sequence[float], no_col: Sequence[float]) -> str:
+    """The printed columns without a run and the runs without a printed column [km/h].
+
+    Parameters
+    ----------
+    no_run : sequence of float
+        Printed speeds [km/h] that have no run.
+    no_col : sequence of float
+        Run speeds [km/h] that have no printed column.
+
+    Returns
+    -------
+    str
+        ``'; the printed 30 km/h column(s) have no terrain run, and our 50 km/h run(s) have no
+        printed column'``, either half alone, or ``''`` when every column matches a run.
+    """
+    out = (f"; the printed {', '.join(speed_text(v) for v in no_run)} km/h column(s) have no "
+           "terrain run" if no_run else "")
+    return out + (f", and our {', '.join(speed_text(v) for v in no_col)} km/h run(s) have no "
+                  "printed column" if no_col else "")
+
+
+def lift_numbers_clause(any_lift: bool) -> str:
+    """What a lift-off within the speeds searched means for the speed plots' numbers.
+
+    Parameters
+    ----------
+    any_lift : bool
+        Whether a wheel lifts within the speeds searched on some input.
+
+    Returns
+    -------
+    str
+        ``', so every number to the right of those speeds belongs to a model that no longer
+        describes the vehicle'``, or ``''``.
+    """
+    if not any_lift:
+        return ""
+    return (", so every number to the right of those speeds belongs to a model that no longer "
+            "describes the vehicle")
+
+
+def contact_trends_text(grows: bool, falls: bool) -> str:
+    """Whether the article's two trends over the hill hold in the contact model too.
+
+    Parameters
+    ----------
+    grows : bool
+        The contact model's peak acceleration grows with the speed.
+    falls : bool
+        Its settling time falls with the speed.
+
+    Returns
+    -------
+    str
+        ``'hold too'``, or ``'do not both hold (peak grows: holds; settling falls: does **not**
+        hold)'`` naming each.
+    """
+    if grows and falls:
+        return "hold too"
+    return (f"do not both hold (peak grows: {holds_word(grows)}; settling falls: "
+            f"{holds_word(falls)})")
+
+
+def priors_4g_clause(frac_above: float) -> str:
+    """What the share of prior draws above 4 g says about the article's 4 g conclusion.
+
+    Parameters
+    ----------
+    frac_above : float
+        Share of the draws whose peak exceeds 4 g (0-1).
+
+    Returns
+    -------
+    str
+        ``', so it does **not** hold over the priors either'`` from 95 % up, ``', so over the
+        priors it depends on the unknowns'`` above 5 %, ``''`` at 5 % or less.
+    """
+    if frac_above >= 0.95:
+        return ", so it does **not** hold over the priors either"
+    if frac_above > 0.05:
+        return ", so over the priors it depends on the unknowns"
+    return ""
+
+
+def numerics_text(sampled_10ms: float, sampled_5ms: float, zoh_1ms: Sequence[float],
+                  gap_pct: Sequence[float], zoh_10ms: float) -> str:
+    """Whether the article's numerics can explain its AMCP/TOSAN gaps (the AMCP page).
+
+    Parameters
+    ----------
+    sampled_10ms, sampled_5ms : float
+        The largest drop of a Table 3 peak with the output sampled every 10 and 5 ms [%]
+        (negative: lower).
+    zoh_1ms : sequence of float
+        The smallest and largest change with rectangular pulses of 1 ms [%].
+    gap_pct : sequence of float
+        The smallest and largest magnitude of the article's gaps [%].
+    zoh_10ms : float
+        The largest drop with rectangular pulses of 10 ms [%] (negative).
+
+    Returns
+    -------
+    str
+        The paragraph; "of the same size ..., so the numerics alone can explain them" when
+        the 10 ms sampling drop lies between a third of the smallest gap and three times the
+        largest, otherwise "of another size ..., so the numerics alone do not explain them";
+        10 ms pulses moving the peaks by more than the largest gap: "far more than any gap: the
+        article's step was short", otherwise "no more than the largest gap".
+    """
+    (z_lo, z_hi), (g_lo, g_hi) = zoh_1ms, gap_pct
+    same = g_lo / 3 <= -sampled_10ms <= 3 * g_hi
+    size = ("of the same size" if same else "of another size")
+    can = "can explain them" if same else "do not explain them"
+    step = ("far more than any gap: the article's step was short" if -zoh_10ms > g_hi else
+            "no more than the largest gap: a step of 10 ms is not ruled out")
+    return (f"Sampling the exact response every 10 ms lowers the Table 3 peaks by up to "
+            f"{-sampled_10ms:.1f} %, every 5 ms by up to {-sampled_5ms:.1f} %; rectangular pulses "
+            f"at 1 ms change them by {z_lo:.1f} to {z_hi:.1f} %. The article's gaps are "
+            f"{g_lo:.1f} % to {g_hi:.1f} % in magnitude: {size} as the output-sampling effect, so "
+            f"the numerics alone {can}. Rectangular pulses at 10 ms would move the "
+            f"peaks by {-zoh_10ms:.0f} %, {step}. "
+            f"The sign is a limit of the explanation: coarse sampling only lowers a peak, while "
+            f"one of the article's four gaps (the minimum at 5 mph) has AMCP larger.")
