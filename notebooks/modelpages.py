@@ -268,17 +268,33 @@ def profile_figure(key: str, samples, spline):
 # uncertainty and contact pages; their words come from :mod:`trackmodel.reporting`.
 
 def say_each(**texts):
-    """Glue each ``key=text`` as Markdown for the page's ``{glue:md}`key` `` roles."""
+    """Glue each sentence part as Markdown for the page's ``{glue:md}`key` `` roles.
+
+    Parameters
+    ----------
+    **texts : str
+        ``key=text`` pairs, each glued under its key (:func:`booktools.say`).
+    """
     for key, text in texts.items():
         bt.say(key, text)
 
 
 def build_runs(generated, build: dict):
-    """The saved hill, terrain and uncertainty runs under ``generated``, each checked to belong
-    to the build's set (``build``: :func:`booktools.build_params`).
+    """The saved hill, terrain and uncertainty runs, each checked to belong to the build's set.
 
-    Returns ``(hill_runs, terrain_runs, uq)``: two lists of run metrics sorted by speed, and
-    the uncertainty page's metrics.
+    Parameters
+    ----------
+    generated : str or Path
+        The folder holding the runs (``<generated>/<notebook>/<tag>/metrics.json``).
+    build : dict
+        :func:`booktools.build_params` of this build; each run's ``build_params`` digest must
+        equal its ``digest``.
+
+    Returns
+    -------
+    tuple
+        ``(hill_runs, terrain_runs, uq)``: two lists of run metrics sorted by speed, and the
+        uncertainty page's metrics.
     """
     hill_runs, terrain_runs = (bt.load_runs(generated, kind) for kind in ("hill", "terrain"))
     uq = bt.load_runs(generated, "uncertainty")[0]          # Monte Carlo over the priors
@@ -288,13 +304,40 @@ def build_runs(generated, build: dict):
 
 
 def lifted_speeds(hill_runs) -> list:
-    """Speeds [km/h] of the hill runs whose contact check finds a wheel lifting off."""
+    """Speeds of the hill runs whose contact check finds a wheel lifting off.
+
+    Parameters
+    ----------
+    hill_runs : list of dict
+        The hill runs' metrics.
+
+    Returns
+    -------
+    list of float
+        Their speeds [km/h].
+    """
     return [r["speed_kmh"] for r in hill_runs if r["contact"]["lift_off"]]
 
 
 def table1_words(t1, uq: dict, hill_runs, this: str) -> dict:
-    """The glued parts of the sentence under Table 1 (``t1``: :func:`reporting.compare_printed`
-    of the hill runs; ``uq``: the uncertainty page's metrics; ``this``: the set in prose)."""
+    """The glued parts of the paragraph under Table 1.
+
+    Parameters
+    ----------
+    t1 : pandas.DataFrame
+        :func:`trackmodel.reporting.compare_printed` of the hill runs against Table 1.
+    uq : dict
+        The uncertainty page's metrics (``quantiles``, ``n_samples``).
+    hill_runs : list of dict
+        The hill runs' metrics.
+    this : str
+        The build's set in prose (:func:`trackmodel.reporting.build_set_words`).
+
+    Returns
+    -------
+    dict
+        Text by glue key (``t1_lift``, ``t1_max``, ``t1_umax``, ...).
+    """
     from trackmodel import reporting as rp
 
     lifted, qq = lifted_speeds(hill_runs), uq["quantiles"]
@@ -308,8 +351,23 @@ def table1_words(t1, uq: dict, hill_runs, this: str) -> dict:
 
 
 def table2_words(t2, printed: dict, terrain_runs) -> dict:
-    """The glued parts of the sentence under Table 2: the size of the gaps and the columns
-    without a run (``printed``: the article's Table 2 by speed [km/h])."""
+    """The glued parts of the sentence under Table 2: the size of the gaps and the printed
+    columns without a run.
+
+    Parameters
+    ----------
+    t2 : pandas.DataFrame
+        :func:`trackmodel.reporting.compare_printed` of the terrain runs against Table 2.
+    printed : dict
+        The article's Table 2 by speed [km/h].
+    terrain_runs : list of dict
+        The terrain runs' metrics.
+
+    Returns
+    -------
+    dict
+        Text by glue key (``t2_size``, ``t2_gaps``).
+    """
     import pandas as pd
     from trackmodel import reporting as rp
 
@@ -320,8 +378,18 @@ def table2_words(t2, printed: dict, terrain_runs) -> dict:
 
 
 def terrain_accel_frame(terrain_runs):
-    """The hull acceleration [m/s^2] of every terrain run against time [s], one column
-    ``y_o_ddot_<v>kmh`` per speed, read from each run's ``fig_outputs.csv``."""
+    """The hull acceleration of every terrain run against time, read from its saved figure data.
+
+    Parameters
+    ----------
+    terrain_runs : list of dict
+        The terrain runs' metrics (``_dir``: the run folder holding ``fig_outputs.csv``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Column ``t`` [s] and one column ``y_o_ddot_<v>kmh`` [m/s^2] per speed.
+    """
     import pandas as pd
 
     curves = {r["speed_kmh"]: pd.read_csv(r["_dir"] / "fig_outputs.csv").set_index("t")["y_o_ddot"]
@@ -330,7 +398,15 @@ def terrain_accel_frame(terrain_runs):
 
 
 def terrain_accel_figure(key: str, acc):
-    """One panel per terrain speed of :func:`terrain_accel_frame`, the fastest at the top."""
+    """One panel per terrain speed, the fastest at the top (the article's Fig. 15 order).
+
+    Parameters
+    ----------
+    key : str
+        The glue key of the figure.
+    acc : pandas.DataFrame
+        :func:`terrain_accel_frame`.
+    """
     cols = sorted(acc.columns[1:], key=lambda c: float(c[len("y_o_ddot_"):-len("kmh")]))
     fig, axs = plt.subplots(len(cols), 1, sharex=True, figsize=(7, 1.5 + 1.3 * len(cols)))
     axs = np.atleast_1d(axs)
@@ -343,7 +419,13 @@ def terrain_accel_figure(key: str, acc):
 
 
 def article_table3() -> dict:
-    """The article's Table 3 as ``{model: {speed [mph]: (min, max) [m/s^2]}}``."""
+    """The article's Table 3 by model and speed.
+
+    Returns
+    -------
+    dict
+        ``{model: {speed [mph]: (min, max) [m/s^2]}}`` for ``'TOSAN'`` and ``'AMCP'``.
+    """
     from trackmodel.article import TABLE3 as T3
 
     return {"TOSAN": {v: (lo, hi) for v, lo, hi in zip(T3.speeds_mph, T3.tosan_min, T3.tosan_max)},
@@ -351,8 +433,20 @@ def article_table3() -> dict:
 
 
 def table3_ours(params):
-    """Table 3 rebuilt: our linear model and our AMCP-style model over the hill at 5 and 15 mph,
-    the extrema [m/s^2] beside the article's and their difference [%]."""
+    """Table 3 rebuilt with our linear model and our AMCP-style model over the hill at 5 and
+    15 mph.
+
+    Parameters
+    ----------
+    params : VehicleParams or str
+        The build's set.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by model, speed and quantity: ``article`` and ``ours`` [m/s^2] and their
+        ``difference [%]``.
+    """
     import pandas as pd
     from trackmodel import reporting as rp
     from trackmodel.article import TABLE3 as T3, amcp
@@ -372,8 +466,18 @@ def table3_ours(params):
 
 
 def model_gaps(t3) -> dict:
-    """|AMCP - TOSAN| / |TOSAN| [%] (3 digits, as text) from the article's printed extrema and
-    from our two models (``t3``: :func:`table3_ours`)."""
+    """|AMCP - TOSAN| / |TOSAN| from the article's printed extrema and from our two models.
+
+    Parameters
+    ----------
+    t3 : pandas.DataFrame
+        :func:`table3_ours`.
+
+    Returns
+    -------
+    dict
+        :func:`trackmodel.reporting.model_gap` [%] as text (3 significant digits) by source.
+    """
     from trackmodel import reporting as rp
     from trackmodel.article import TABLE3 as T3
 
@@ -388,19 +492,38 @@ def model_gaps(t3) -> dict:
 
 
 def gap_values(gap_text: dict):
-    """The gaps of :func:`model_gaps` as numbers [%]: ``(article's, ours)`` arrays."""
+    """The gaps of :func:`model_gaps` as numbers.
+
+    Parameters
+    ----------
+    gap_text : dict
+        :func:`model_gaps`.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(article's, ours)`` [%].
+    """
     return tuple(gap_text[k].astype(float).values
                  for k in ("article (its printed numbers)", "this book (our two models)"))
 
 
 def critical_speeds(p):
-    """The linear model's critical speeds of ``p`` on the hill and the terrain at each limit,
+    """The linear model's critical speeds of a set on the hill and the terrain at each limit,
     over the search of :data:`trackmodel.design.RESULTS_SEARCH` (the design map's too).
 
-    Returns ``(crit, found, sweep)``: strict-JSON records by ``'<road>_<limit>g'``, the
-    :class:`trackmodel.censored.Censored` speeds [km/h] by ``(road, limit [g])``, and the
-    sweep's peak [g] against speed [km/h] (columns ``speed_kmh``, ``hill_peak_g``,
-    ``terrain_peak_g``).
+    Parameters
+    ----------
+    p : VehicleParams
+        The build's set.
+
+    Returns
+    -------
+    tuple
+        ``(crit, found, sweep)``: strict-JSON records by ``'<road>_<limit>g'``; the
+        :class:`trackmodel.censored.Censored` speeds [km/h] by ``(road, limit [g])``; the
+        sweep's peak [g] against speed [km/h] (columns ``speed_kmh``, ``hill_peak_g``,
+        ``terrain_peak_g``).
     """
     import pandas as pd
     from trackmodel.design import RESULTS_SEARCH
@@ -425,8 +548,20 @@ def _uq_key(lim: float) -> str:
 
 
 def critical_speed_table(found: dict, qq: dict):
-    """Each critical speed beside its 5-95 % interval over the priors (hill only; ``qq``: the
-    uncertainty page's quantiles) and the article's suggested range."""
+    """Each critical speed beside its interval over the priors and the article's suggestion.
+
+    Parameters
+    ----------
+    found : dict
+        :func:`critical_speeds`' Censored speeds [km/h] by ``(road, limit [g])``.
+    qq : dict
+        The uncertainty page's quantiles (hill only).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by input and limit: ours, its 5-95 % interval [km/h], the article's range.
+    """
     import pandas as pd
     from trackmodel import article
     from trackmodel import reporting as rp
@@ -441,10 +576,20 @@ def critical_speed_table(found: dict, qq: dict):
 
 
 def peak_vs_speed_figure(key: str, sw, hill_runs, lift: dict):
-    """Peak hull acceleration [g] against speed [km/h] (``sw``: :func:`critical_speeds`' sweep)
-    with the hill runs, the article's Table 1, the limits, the article's suggested bands and,
-    where a wheel lifts within the speeds searched, the lift-off speed (``lift``: Censored
-    speeds [km/h] by road)."""
+    """Peak hull acceleration against speed, with the runs, Table 1, the limits, the article's
+    bands and the lift-off onsets found within the speeds searched.
+
+    Parameters
+    ----------
+    key : str
+        The glue key of the figure.
+    sw : pandas.DataFrame
+        :func:`critical_speeds`' sweep (speed [km/h], peaks [g]).
+    hill_runs : list of dict
+        The hill runs' metrics.
+    lift : dict
+        Censored lift-off speeds [km/h] by road (``'hill'``, ``'terrain'``).
+    """
     from trackmodel import article
     from trackmodel import reporting as rp
 
@@ -473,8 +618,24 @@ def peak_vs_speed_figure(key: str, sw, hill_runs, lift: dict):
 
 
 def critical_words(this: str, found: dict, lift: dict, uq: dict) -> dict:
-    """The glued parts of the critical-speed sentence: each speed reached or not, where a wheel
-    lifts, and the intervals over the priors (``uq``: the uncertainty page's metrics)."""
+    """The glued parts of the critical-speed paragraph.
+
+    Parameters
+    ----------
+    this : str
+        The build's set in prose.
+    found : dict
+        :func:`critical_speeds`' Censored speeds [km/h] by ``(road, limit [g])``.
+    lift : dict
+        Censored lift-off speeds [km/h] by road.
+    uq : dict
+        The uncertainty page's metrics.
+
+    Returns
+    -------
+    dict
+        Text by glue key (``crit_hill_3p2``, ``lift_where``, ``uq_crit_4``, ...).
+    """
     from trackmodel import reporting as rp
 
     qq = uq["quantiles"]
@@ -489,8 +650,19 @@ def critical_words(this: str, found: dict, lift: dict, uq: dict) -> dict:
 
 
 def both_models_table(hill_runs, terrain_runs):
-    """Every hill and terrain run's model variants side by side: extrema [m/s^2], settling
-    time [s] and the maximum against the article's Table 1 or 2 [%]."""
+    """Every hill and terrain run's model variants side by side.
+
+    Parameters
+    ----------
+    hill_runs, terrain_runs : list of dict
+        The runs' metrics (``models``: each variant's metrics).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per input, speed [km/h] and model: extrema [m/s^2], settling time [s] and the
+        maximum against the article's Table 1 or 2 [%].
+    """
     import pandas as pd
     from trackmodel import article
     from trackmodel import reporting as rp
@@ -511,8 +683,18 @@ def both_models_table(hill_runs, terrain_runs):
 
 
 def contact_critical(generated) -> dict:
-    """The contact page's saved critical speeds as Censored speeds [km/h] by
-    ``(model, road, limit [g])``."""
+    """The contact page's saved critical speeds, read back as censored values.
+
+    Parameters
+    ----------
+    generated : str or Path
+        The folder holding the runs.
+
+    Returns
+    -------
+    dict
+        :class:`trackmodel.censored.Censored` speeds [km/h] by ``(model, road, limit [g])``.
+    """
     import pandas as pd
     from trackmodel.censored import Censored
 
@@ -523,8 +705,21 @@ def contact_critical(generated) -> dict:
 
 
 def contact_critical_table(ccrit: dict, uq: dict):
-    """The contact page's critical speeds by model and road, each beside its 5-95 % interval
-    over the priors where one was computed (``uq``: the uncertainty page's metrics)."""
+    """The contact page's critical speeds by model and road, each beside its interval over the
+    priors where the uncertainty page computed one.
+
+    Parameters
+    ----------
+    ccrit : dict
+        :func:`contact_critical`.
+    uq : dict
+        The uncertainty page's metrics (``quantiles``; ``contact``: the contact model's).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by model and road, two columns per limit.
+    """
     import pandas as pd
     from trackmodel import reporting as rp
 
@@ -541,8 +736,24 @@ def contact_critical_table(ccrit: dict, uq: dict):
 
 
 def contact_words(both, ccrit: dict, uq: dict, this: str) -> dict:
-    """The glued parts of the paragraph on the contact model: its changes over the hill
-    (``both``: :func:`both_models_table`), its 3.2 g speeds and the article's claim."""
+    """The glued parts of the paragraph on the contact model.
+
+    Parameters
+    ----------
+    both : pandas.DataFrame
+        :func:`both_models_table`.
+    ccrit : dict
+        :func:`contact_critical`.
+    uq : dict
+        The uncertainty page's metrics.
+    this : str
+        The build's set in prose.
+
+    Returns
+    -------
+    dict
+        Text by glue key (``ch_max``, ``c32_contact_point``, ``claim_point``, ...).
+    """
     from trackmodel import article
     from trackmodel import reporting as rp
 
@@ -568,8 +779,19 @@ def contact_words(both, ccrit: dict, uq: dict, this: str) -> dict:
 
 
 def survival_checks(hill_runs, terrain_runs) -> dict:
-    """The article's qualitative findings checked on the runs: trends with speed over the hill
-    (linear and contact model) and the 4 g bound, ``{finding: holds}``."""
+    """The article's qualitative findings checked on the runs.
+
+    Parameters
+    ----------
+    hill_runs, terrain_runs : list of dict
+        The runs' metrics.
+
+    Returns
+    -------
+    dict
+        ``{finding: holds}``: trends with speed over the hill (linear and contact model) and
+        the 4 g bound.
+    """
     from trackmodel import reporting as rp
 
     con_peaks = [r["models"]["contact"]["hull_accel_peak_g"] for r in hill_runs]
@@ -587,7 +809,22 @@ def survival_checks(hill_runs, terrain_runs) -> dict:
 
 
 def survival_words(checks: dict, hill_runs, terrain_runs, uq: dict) -> dict:
-    """The glued parts of the paragraph on what survives (``checks``: :func:`survival_checks`)."""
+    """The glued parts of the paragraph on what survives.
+
+    Parameters
+    ----------
+    checks : dict
+        :func:`survival_checks`.
+    hill_runs, terrain_runs : list of dict
+        The runs' metrics.
+    uq : dict
+        The uncertainty page's metrics (``frac_above_4g_at_40kmh``).
+
+    Returns
+    -------
+    dict
+        Text by glue key (``sv_grows``, ``sv_4g``, ``sv_over``, ...).
+    """
     from trackmodel import reporting as rp
 
     peaks = {k: {r["speed_kmh"]: r["hull_accel_peak_g"] for r in runs}
@@ -606,7 +843,14 @@ def survival_words(checks: dict, hill_runs, terrain_runs, uq: dict) -> dict:
 
 def identified_table():
     """The ``identified`` set over the hill it was fitted on: Table 1 (the fit) and Table 3's
-    TOSAN row (held out), extrema [m/s^2] beside the article's and their difference [%]."""
+    TOSAN row (held out).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by comparison, speed and quantity: the article's and the set's extrema
+        [m/s^2] and their difference [%].
+    """
     import pandas as pd
     from trackmodel import article
     from trackmodel import reporting as rp
@@ -629,10 +873,30 @@ def identified_table():
 
 
 def scorecard_evidence(this, t1, ti, uq, gaps, found, lift) -> dict:
-    """What the reference build's scorecard verdicts are computed from
-    (:func:`trackmodel.reporting.scorecard_rows`): Table 1's gaps and intervals, the identified
-    set's (``ti``), the model gaps (``gaps``: :func:`gap_values`), the critical speeds and the
-    lift-off onsets."""
+    """What the reference build's scorecard verdicts are computed from.
+
+    Parameters
+    ----------
+    this : str
+        The build's set in prose.
+    t1 : pandas.DataFrame
+        Table 1 (:func:`trackmodel.reporting.compare_printed`).
+    ti : pandas.DataFrame
+        :func:`identified_table`.
+    uq : dict
+        The uncertainty page's metrics.
+    gaps : tuple of numpy.ndarray
+        :func:`gap_values` [%].
+    found : dict
+        :func:`critical_speeds`' Censored speeds [km/h].
+    lift : dict
+        Censored lift-off speeds [km/h] by road.
+
+    Returns
+    -------
+    dict
+        The evidence :func:`trackmodel.reporting.scorecard_rows` reads.
+    """
     from trackmodel import article
     from trackmodel import reporting as rp
 
@@ -652,9 +916,25 @@ def scorecard_evidence(this, t1, ti, uq, gaps, found, lift) -> dict:
 
 
 def beside_reference(p, name: str, hill_runs, found: dict) -> str:
-    """The scorecard of another vehicle: the parameters in which ``p`` differs from the
-    reference set, and the headline numbers of both (Table 1 over the hill at the runs' speeds,
-    the hill's critical speeds over the same search), as Markdown."""
+    """The scorecard of another vehicle: its parameter differences from the reference set and
+    the headline numbers of both.
+
+    Parameters
+    ----------
+    p : VehicleParams
+        The build's set.
+    name : str
+        Its name.
+    hill_runs : list of dict
+        The build's hill runs (the reference set is run at their speeds).
+    found : dict
+        :func:`critical_speeds`' Censored speeds [km/h] of the build's set.
+
+    Returns
+    -------
+    str
+        Markdown (:func:`trackmodel.reporting.scorecard_markdown`).
+    """
     from trackmodel import reporting as rp
     from trackmodel.design import RESULTS_SEARCH
     from trackmodel.metrics import critical_speed
@@ -679,11 +959,19 @@ def beside_reference(p, name: str, hill_runs, found: dict) -> str:
 # The AMCP page: the AMCP-style model against TOSAN (trackmodel.article.amcp).
 
 def amcp_vehicle(params):
-    """The AMCP page's vehicle and hill: the ``identified`` set on the hill it was fitted on for
-    the article's own vehicle, otherwise the build's set on the book's hill.
+    """The AMCP page's vehicle and hill.
 
-    Returns ``(veh, road, build, article)``: the set run, its road, the build's set and whether
-    the build is the article's vehicle (the reference set's values).
+    Parameters
+    ----------
+    params : str or Path
+        The build's set (a shipped name or a parameter file).
+
+    Returns
+    -------
+    tuple
+        ``(veh, road, build, article)``: the ``identified`` set on the hill it was fitted on
+        for the article's own vehicle (the reference set's values), otherwise the build's set
+        on the book's hill; the build's set; whether it is the article's vehicle.
     """
     from trackmodel.article.identify import identified_hill
     from trackmodel.inputs import hill
@@ -709,9 +997,24 @@ def _amcp_lines(ax, t, three, labels):
 
 
 def amcp_accel_frame(tosan, runs, speeds_kmh):
-    """The hull acceleration [m/s^2] of TOSAN and of the AMCP model (gravity corrected, counted
-    twice) against time [s] at the first two speeds [km/h] of :func:`amcp.compare_models`
-    (TOSAN's cases 0 and 1)."""
+    """The hull acceleration of TOSAN and of the AMCP-style model (gravity corrected, counted
+    twice) against time at the first two speeds.
+
+    Parameters
+    ----------
+    tosan : Response
+        TOSAN's response of :func:`trackmodel.article.amcp.compare_models` (one case a speed).
+    runs : dict
+        The AMCP-style model's responses by ``(speed [km/h], gravity variant)``.
+    speeds_kmh : sequence of float
+        The two speeds [km/h] (TOSAN's cases 0 and 1).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Column ``t`` [s] and, per speed, ``tosan_<v>``, ``amcp_<v>``, ``amcp_double_g_<v>``
+        [m/s^2].
+    """
     import pandas as pd
 
     data = {"t": tosan.t}
@@ -723,7 +1026,17 @@ def amcp_accel_frame(tosan, runs, speeds_kmh):
 
 
 def amcp_accel_figure(key: str, data, speeds_kmh):
-    """Two panels of :func:`amcp_accel_frame`, one per speed [km/h], the first 3 s."""
+    """Two panels of :func:`amcp_accel_frame`, one per speed, the first 3 s.
+
+    Parameters
+    ----------
+    key : str
+        The glue key of the figure.
+    data : pandas.DataFrame
+        :func:`amcp_accel_frame`.
+    speeds_kmh : sequence of float
+        Its two speeds [km/h].
+    """
     from trackmodel.article import MPH
 
     fig, axes = plt.subplots(1, 2, figsize=(8, 3.4), sharey=True)
@@ -741,8 +1054,23 @@ def amcp_accel_figure(key: str, data, speeds_kmh):
 
 
 def amcp_six_frame(tosan, runs, v: float):
-    """The six hull outputs of TOSAN (case 1) and of the AMCP model (corrected, gravity twice)
-    at speed ``v`` [km/h] against time [s], SI units (:data:`amcp.SIX_OUTPUTS`)."""
+    """The six hull outputs of TOSAN (case 1) and of the AMCP-style model at one speed.
+
+    Parameters
+    ----------
+    tosan : Response
+        TOSAN's response of :func:`trackmodel.article.amcp.compare_models`.
+    runs : dict
+        The AMCP-style model's responses by ``(speed [km/h], gravity variant)``.
+    v : float
+        The speed [km/h] (TOSAN's case 1).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Column ``t`` [s] and ``tosan_<output>``, ``amcp_<output>``, ``amcp_double_g_<output>``
+        for each of :data:`trackmodel.article.amcp.SIX_OUTPUTS` (SI units).
+    """
     import pandas as pd
     from trackmodel.article import amcp
 
@@ -754,7 +1082,15 @@ def amcp_six_frame(tosan, runs, v: float):
 
 
 def amcp_six_figure(key: str, data):
-    """Six panels of :func:`amcp_six_frame`, one per output, the first 3 s."""
+    """Six panels of :func:`amcp_six_frame`, one per output, the first 3 s.
+
+    Parameters
+    ----------
+    key : str
+        The glue key of the figure.
+    data : pandas.DataFrame
+        :func:`amcp_six_frame`.
+    """
     from trackmodel.article import amcp
     from trackmodel.model import OUTPUT_UNITS
 
@@ -771,8 +1107,19 @@ def amcp_six_figure(key: str, data):
 
 
 def amcp_wide_table(cmp):
-    """:func:`amcp.compare_models`' extrema gaps [%] and history gap, one row per speed [km/h]
-    and output, one column per gravity variant and quantity (no ``-0``)."""
+    """The extremum and history gaps of :func:`trackmodel.article.amcp.compare_models`, wide.
+
+    Parameters
+    ----------
+    cmp : pandas.DataFrame
+        :func:`trackmodel.article.amcp.compare_models`' table.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed [km/h] and output, one column per gravity variant and quantity
+        (``d_min_pct``, ``d_max_pct`` [%], ``max_abs_diff_over_peak``), no ``-0``.
+    """
     from trackmodel.article import amcp
 
     wide = cmp.assign(speed_kmh=cmp.speed_kmh.round(2)).pivot_table(
@@ -795,10 +1142,25 @@ def _gap(rows) -> tuple[float, float]:
 
 
 def amcp_gaps(cmp, tosan, veh) -> dict:
-    """How close the corrected AMCP model is to TOSAN: the hull acceleration's extremum gap
-    ``peak_gap`` [%] and history gap ``history_gap``, the pitch outputs' ``pitch_gap`` [%],
-    whether ``veh`` is symmetric (``symmetric``: stations mirrored, one stiffness), TOSAN's
-    largest pitch ``theta_max`` [rad] and, with gravity twice, ``double_gap`` [%]."""
+    """How close the corrected AMCP-style model is to TOSAN, and the vehicle's layout.
+
+    Parameters
+    ----------
+    cmp : pandas.DataFrame
+        :func:`trackmodel.article.amcp.compare_models`' table.
+    tosan : Response
+        TOSAN's response.
+    veh : VehicleParams
+        The set run.
+
+    Returns
+    -------
+    dict
+        ``peak_gap`` [%] and ``history_gap`` of the hull acceleration, ``pitch_gap`` [%] of the
+        pitch outputs, ``symmetric`` (stations mirrored about the centroid, one stiffness),
+        TOSAN's largest pitch ``theta_max`` [rad] and, with gravity counted twice,
+        ``double_gap`` [%].
+    """
     good = cmp[cmp.gravity == "correct"]
     peak_gap, history_gap = _gap(good[good.output == "y_o_ddot"])
     pitch = good[good.output.isin(["theta", "theta_dot", "theta_ddot"])]
@@ -811,8 +1173,22 @@ def amcp_gaps(cmp, tosan, veh) -> dict:
 
 
 def amcp_offset(veh, speeds_kmh, road):
-    """The hull and pitch accelerations' gaps of the two models with ``veh``'s centroid moved
-    0.25 m back (every station 0.25 m further forward), gravity corrected."""
+    """The two models' hull and pitch accelerations with the centroid moved 0.25 m back.
+
+    Parameters
+    ----------
+    veh : VehicleParams
+        The set run (every station is moved 0.25 m further forward).
+    speeds_kmh : sequence of float
+        Speeds [km/h].
+    road : RoadProfile
+        The hill.
+
+    Returns
+    -------
+    pandas.DataFrame
+        :func:`trackmodel.article.amcp.compare_models`' table, gravity corrected.
+    """
     from trackmodel.article import amcp
 
     off = veh.replace(L=[x + 0.25 for x in veh.L], name=f"{veh.name}, centroid 0.25 m back")
@@ -821,13 +1197,30 @@ def amcp_offset(veh, speeds_kmh, road):
 
 
 def offset_gaps(cmp_off) -> tuple[float, float]:
-    """The offset centroid's hull acceleration gaps: extremum [%] and history (over the peak)."""
+    """The offset centroid's hull acceleration gaps.
+
+    Parameters
+    ----------
+    cmp_off : pandas.DataFrame
+        :func:`amcp_offset`.
+
+    Returns
+    -------
+    tuple of float
+        The largest extremum gap [%] and history gap (over the peak).
+    """
     return _gap(cmp_off[cmp_off.output == "y_o_ddot"])
 
 
 def table3_columns():
-    """:func:`trackmodel.article.table3_difference_assignment` as a table: each printed
-    difference [%], its printed header, the cell it belongs to and the value computed there."""
+    """Which printed "Difference percentage" of Table 3 belongs to which cell, as a table.
+
+    Returns
+    -------
+    pandas.DataFrame
+        :func:`trackmodel.article.table3_difference_assignment`: each printed difference
+        [%], its printed header, its cell and the value computed there [%].
+    """
     import pandas as pd
     from trackmodel.article import table3_difference_assignment
 
@@ -838,9 +1231,24 @@ def table3_columns():
 
 
 def amcp_table3(veh, road, article: bool):
-    """Table 3 rebuilt (:func:`amcp.table3_rebuild`): for the article's vehicle the identified
-    set on its hill and the reference set on the book's hill, beside the printed values; for
-    another vehicle ``veh`` alone, without the article's columns."""
+    """Table 3 rebuilt with :func:`trackmodel.article.amcp.table3_rebuild`.
+
+    Parameters
+    ----------
+    veh : VehicleParams
+        The set run.
+    road : RoadProfile
+        Its hill.
+    article : bool
+        Whether the build is the article's vehicle: then the identified set on its hill and
+        the reference set on the book's hill, beside the printed values; otherwise ``veh``
+        alone, without the article's columns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per set, speed and extremum; column ``set`` first.
+    """
     import pandas as pd
     from trackmodel.article import amcp
     from trackmodel.inputs import hill
@@ -857,8 +1265,18 @@ def amcp_table3(veh, road, article: bool):
 
 
 def numerics_table(num):
-    """The change of each Table 3 peak [%] with each candidate numerics of
-    :func:`trackmodel.article.numerics.article_numerics`, beside the article's own gap [%]."""
+    """The change of each Table 3 peak with each candidate numerics.
+
+    Parameters
+    ----------
+    num : pandas.DataFrame
+        :func:`trackmodel.article.numerics.article_numerics`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed, extremum and article gap [%]; one column per method [%].
+    """
     t3n = num[num.table == "Table 3"].pivot_table(index=["speed_kmh", "extremum", "gap_pct"],
                                                 columns="method", values="change_pct")
     order = ["sampled_5ms", "sampled_10ms", "zoh_1ms", "zoh_5ms", "zoh_10ms"]
@@ -866,9 +1284,18 @@ def numerics_table(num):
 
 
 def numerics_facts(num) -> dict:
-    """The Table 3 numbers :func:`trackmodel.reporting.numerics_text` states: the largest drops
-    [%] with the output sampled every 10 and 5 ms and with 10 ms pulses, the range with 1 ms
-    pulses, and the article's gaps' smallest and largest magnitude [%]."""
+    """The Table 3 numbers that :func:`trackmodel.reporting.numerics_text` states.
+
+    Parameters
+    ----------
+    num : pandas.DataFrame
+        :func:`trackmodel.article.numerics.article_numerics`.
+
+    Returns
+    -------
+    dict
+        The keyword arguments of :func:`trackmodel.reporting.numerics_text` [%].
+    """
     c = num[num.table == "Table 3"].groupby("method").change_pct
     lo, hi = c.min(), c.max()
     gap = num[(num.table == "Table 3") & (num.method == "exact")].gap_pct.abs()
@@ -880,8 +1307,18 @@ def numerics_facts(num) -> dict:
 # The parameters page: what the set implies.
 
 def weight_share(st):
-    """How the static weight is shared between the stations (``st``:
-    :func:`trackmodel.model.static_equilibrium`): track and spring loads [N], share [%]."""
+    """How the static weight is shared between the stations.
+
+    Parameters
+    ----------
+    st : dict
+        :func:`trackmodel.model.static_equilibrium`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per station: static track and spring loads [N], share of the weight [%].
+    """
     import pandas as pd
 
     return pd.DataFrame({
@@ -892,9 +1329,21 @@ def weight_share(st):
 
 
 def parameter_summary(p, st) -> dict:
-    """The parameters page's metrics: the side mass [kg], the hull's static sag [m], each
-    station's track-to-suspension stiffness ratio, the lowest natural frequency [Hz] and the
-    static track loads [N] (``st``: :func:`trackmodel.model.static_equilibrium` of ``p``)."""
+    """The parameters page's metrics.
+
+    Parameters
+    ----------
+    p : VehicleParams
+        The set.
+    st : dict
+        :func:`trackmodel.model.static_equilibrium` of ``p``.
+
+    Returns
+    -------
+    dict
+        ``side_mass_kg`` [kg], ``static_sag_hull_m`` [m], ``track_to_suspension_stiffness``
+        (per station), ``lowest_natural_frequency_Hz`` [Hz], ``track_load_N`` [N].
+    """
     from trackmodel.model import modal_analysis
 
     return {"params": p.name, "side_mass_kg": p.M_o + sum(p.M_w),

@@ -256,6 +256,9 @@ def test_uq_brackets_every_form():
 # ---- the results and AMCP pages' clauses (formerly inline on the pages) ------------------------
 
 def test_build_set_words_three_builds():
+    assert rp.is_sourced_build("reference", "shipped")
+    assert not rp.is_sourced_build("m113", "shipped")
+    assert not rp.is_sourced_build("reference", "mine.toml")
     which, this = rp.build_set_words("reference", "shipped")
     assert this == "the sourced set" and which.startswith("use the *sourced* `reference` set")
     which, this = rp.build_set_words("m113", "shipped")

@@ -4230,9 +4230,27 @@ def band_trend_text(width_pct: Sequence[float], v_kmh: Sequence[float], window_s
 
 # ---- results and AMCP pages: the clauses the pages glued from inline text --------------------
 
-__all__ += ["build_set_words", "lift_validity_clause", "track_pull_clause",
+__all__ += ["is_sourced_build", "build_set_words", "lift_validity_clause", "track_pull_clause",
             "unmatched_columns_text", "lift_numbers_clause", "contact_trends_text",
             "priors_4g_clause", "numerics_text"]
+
+
+def is_sourced_build(name: str, file: str) -> bool:
+    """Whether a build uses the shipped, sourced reference set (the article's vehicle).
+
+    Parameters
+    ----------
+    name : str
+        The build's set (:func:`booktools.build_params` ``name``).
+    file : str
+        The user's file name, or ``'shipped'`` for a shipped set.
+
+    Returns
+    -------
+    bool
+        True only for the shipped set named ``reference``.
+    """
+    return name == "reference" and file == "shipped"
 
 
 def build_set_words(name: str, file: str) -> tuple[str, str]:
@@ -4252,7 +4270,7 @@ def build_set_words(name: str, file: str) -> tuple[str, str]:
         set's name in prose: ``'the sourced set'`` for the shipped reference set, otherwise
         ``"this build's set `name`"`` (and the file it was read from, in ``which``).
     """
-    if name == "reference" and file == "shipped":
+    if is_sourced_build(name, file):
         return ("use the *sourced* `reference` set: every unpublished value chosen from a "
                 "stated public source, none fitted to the article (see the parameters page)",
                 "the sourced set")
