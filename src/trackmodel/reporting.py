@@ -4226,3 +4226,358 @@ def band_trend_text(width_pct: Sequence[float], v_kmh: Sequence[float], window_s
     return (f"the bands, which {word} as the speed grows ({a} % of the spectral value at "
             f"{v0:g} km/h, {b} % at {v1:g} km/h): {window_s:g} s covers {road[0]} m of road at "
             f"{v0:g} km/h and {road[1]} m at {v1:g} km/h")
+
+
+# ---- uncertainty and validity pages: Sobol censoring and the pages' verdicts -------------------
+# The uncertainty page's Sobol summary with its censored evaluations counted, its verdicts on the
+# contact draws and the sample size, and the validity page's words on where the stations are at
+# the lift-off onset (notebooks/uncertainty.md, notebooks/validity.md).
+
+__all__ += ["SOBOL_MOSTLY_CENSORED", "sobol_censored_text", "uq_sobol_censored_line",
+            "uq_article_speed_text", "uq_contact_counts_text", "uq_contact_change_text",
+            "uq_settled_text", "uq_contact_settled_text", "block_position_word",
+            "onset_where_text", "onset_positions_text"]
+
+SOBOL_MOSTLY_CENSORED = 0.5
+"""Share of a quantity's Sobol evaluations above which its indices rank nothing [-]: more than
+half of the evaluations then enter the estimate at a bound of the search, not at a value."""
+
+
+def sobol_censored_text(qs: Mapping, unit: str = "km/h", digits: int = 1) -> str:
+    """How many Sobol evaluations of a searched quantity are censored, and how they enter.
+
+    Parameters
+    ----------
+    qs : mapping
+        The evaluations' censored counts (:func:`trackmodel.censored.quantiles` or
+        :func:`trackmodel.uncertainty.censored_quantiles` over the Sobol sample): ``n``,
+        ``n_above``, ``n_below``, ``above_bound``, ``below_bound`` [km/h].
+    unit : str
+        Unit printed after the bounds (text only).
+    digits : int
+        Decimals of the bounds (trailing zeros dropped).
+
+    Returns
+    -------
+    str
+        ``'none of its 288 evaluations is censored'``, or e.g. ``'120 of its 288 evaluations
+        are censored (120 not reached up to 60 km/h, each entering the estimate at 60 km/h)'``.
+    """
+    n, na, nb = int(qs["n"]), int(qs["n_above"]), int(qs["n_below"])
+    if not na + nb:
+        return f"none of its {n} evaluations is censored"
+    parts = []
+    if na:
+        b = censored_text(above(qs["above_bound"]), unit, digits)
+        parts.append(f"{na} {b}, each entering the estimate at {b.removeprefix('not reached up to ')}")
+    if nb:
+        c = censored_text(below(qs["below_bound"]), unit, digits)
+        parts.append(f"{nb} {c}, each entering the estimate at "
+                     f"{c.removeprefix('at or below ').split(' (')[0]}")
+    verb = "is" if na + nb == 1 else "are"
+    return f"{na + nb} of its {n} evaluations {verb} censored ({'; '.join(parts)})"
+
+
+def uq_sobol_censored_line(key: str, first: Mapping, second: Mapping, qs: Mapping | None = None,
+                           constant: str | None = None, unit: str = "km/h") -> str:
+    """One bullet of the Sobol summary, with the quantity's censored evaluations counted.
+
+    A searched quantity (a speed) whose evaluations are mostly censored
+    (:data:`SOBOL_MOSTLY_CENSORED`) gets no ranking: most of its evaluations are a bound of
+    the search, so its indices say which unknown decides whether the search range is left, not
+    how the quantity depends on it.
+
+    Parameters
+    ----------
+    key : str
+        The quantity.
+    first, second : mapping
+        The two factors with the largest total index: ``factor``, ``ST``, ``ST_conf`` [-]
+        (:func:`uq_sobol_line`).
+    qs : mapping, optional
+        The censored counts of its Sobol evaluations (:func:`sobol_censored_text`); None for a
+        quantity that is not searched (a hull acceleration extremum [m/s^2]).
+    constant : str, optional
+        Its value as text where it is the same in every evaluation; None otherwise.
+    unit : str
+        Unit of the bounds (text only).
+
+    Returns
+    -------
+    str
+        :func:`uq_sobol_line`, followed for a searched quantity by its censored count
+        (``'... overlap at this sample size; 3 of its 288 evaluations are censored (...).'``),
+        or ``'* key: 250 of its 288 evaluations are censored (...): its ranking is not
+        meaningful.'``.
+    """
+    if qs is None:
+        return uq_sobol_line(key, first, second, constant)
+    n_c = int(qs["n_above"]) + int(qs["n_below"])
+    count = sobol_censored_text(qs, unit)
+    if n_c > SOBOL_MOSTLY_CENSORED * int(qs["n"]):
+        return f"* {key}: {count}: its ranking is not meaningful."
+    return uq_sobol_line(key, first, second, constant).removesuffix(".") + f"; {count}."
+
+
+def uq_article_speed_text(art_kmh: float, where: str, frac_below: float, table1_g: float,
+                          limit_g: float = 3.2) -> str:
+    """The article's critical speed against the interval of the draws (its own vehicle only).
+
+    Parameters
+    ----------
+    art_kmh : float
+        The article's critical speed [km/h].
+    where : str
+        Its position against the 5-95 % interval (:func:`position_word`: ``'inside'``,
+        ``'below'``, ``'above'``).
+    frac_below : float
+        Share of the draws whose critical speed is below it [-].
+    table1_g : float
+        The article's Table 1 peak at that speed [g].
+    limit_g : float
+        The limit [g].
+
+    Returns
+    -------
+    str
+        Two sentences: where the article's speed lies, and that whether the model contradicts
+        it depends (inside) or does not depend on the unpublished parameters.
+    """
+    return (f"The article's {art_kmh:g} km/h is {where} that interval, and "
+            f"{100 * frac_below:.0f} % of the draws put the critical speed below it. So whether "
+            f"our model contradicts the article's {art_kmh:g} km/h "
+            + ("depends" if where == "inside" else "does not depend")
+            + f" on the unpublished parameters; the article's own Table 1 ({table1_g:.2f} g at "
+            f"{art_kmh:g} km/h, {'above' if table1_g > limit_g else 'below'} {limit_g:g} g) "
+            "settles the question alone.")
+
+
+def uq_contact_counts_text(n: int, n_crit: int, n_bracketed: Mapping[str, int],
+                           limit_text: Mapping[str, str]) -> str:
+    """On how many contact draws the page computed what, and how many brackets held.
+
+    Parameters
+    ----------
+    n : int
+        Draws through the contact model (Table 1 peaks).
+    n_crit : int
+        Those of them with critical speeds.
+    n_bracketed : mapping of str to int
+        Per limit tag (``'3p2g'``), the draws whose bracket around the linear draw's critical
+        speed held.
+    limit_text : mapping of str to str
+        Per limit tag, its name in the text (``'3.2 g'``).
+
+    Returns
+    -------
+    str
+        Two or three sentences.
+    """
+    return (f"The contact model's Table 1 peaks are computed on all {n} draws, "
+            + (f"and its critical speeds on the same {n_crit} draws" if n_crit == n else
+               f"its critical speeds on the first {n_crit} only, so their intervals below rest "
+               "on fewer draws") + ". Critical speeds whose "
+            "bracket around the linear draw's held (no other contact run needed): "
+            + "; ".join(f"{limit_text[k]}: {v} of {n_crit} draws" for k, v in n_bracketed.items())
+            + (". The others ran the grid speeds above their highest known speed below the "
+               "limit." if min(n_bracketed.values()) < n_crit else "."))
+
+
+def uq_contact_change_text(changes: Mapping[str, str], n: int, n_crit: int,
+                           shift: Mapping[str, float], no_width: Sequence[str],
+                           overlap: Mapping[str, str]) -> str:
+    """The contact model's paired changes against the spread the unknowns make.
+
+    Parameters
+    ----------
+    changes : mapping of str to str
+        The range of the paired changes as text (:func:`pct_range`) of the ``'maxima'``,
+        ``'minima'`` and ``'critical speeds'``.
+    n, n_crit : int
+        Contact draws with peaks, and with critical speeds.
+    shift : mapping of str to float
+        Per quantity, its largest paired change over the width of the linear model's 5-95 %
+        interval [-] (only quantities whose interval has a finite width).
+    no_width : sequence of str
+        The quantities whose linear interval reaches beyond the speed grid.
+    overlap : mapping of str to str
+        Per quantity, :func:`overlap_word` of the two models' intervals (``'apart'`` where they
+        share no value).
+
+    Returns
+    -------
+    str
+        Three sentences: the ranges of the changes; which quantities change by under a tenth,
+        a tenth to one, or more than one width of the linear interval; which intervals are
+        apart.
+    """
+    groups = {"small": [k for k, v in shift.items() if v < 0.1],
+              "mid": [k for k, v in shift.items() if 0.1 <= v < 1],
+              "large": [k for k, v in shift.items() if v >= 1]}
+    said = {"small": "under a tenth of the width of the linear model's 5-95 % interval (the "
+                     "unknowns matter far more than the contact model)",
+            "mid": "between a tenth of that width and the whole of it (both matter)",
+            "large": "more than that whole width (the model matters more than the unknowns)"}
+    apart = [k for k, v in overlap.items() if v == "apart"]
+    return (
+        f"Over these draws the contact model changes the maxima by {changes['maxima']}, the "
+        f"minima by {changes['minima']} ({n} draws) and the critical speeds by "
+        f"{changes['critical speeds']} ({n_crit} draws). "
+        "The largest change of a draw is "
+        + "; ".join(f"{said[g]} for {', '.join(ks)}" for g, ks in groups.items() if ks)
+        + (f" (not compared for {', '.join(no_width)}: the linear interval over all draws "
+           "reaches beyond the speed grid)" if no_width else "")
+        + ". The contact model's own 5-95 % interval shares no value with the linear model's "
+        + (f"over the same draws for {', '.join(apart)}" if apart else
+           "for none of the quantities: every interval overlaps the linear one over the same "
+           "draws")
+        + (", and overlaps it for the others." if apart and len(apart) < len(overlap) else ".")
+        + " Whether these intervals are resolved by this many draws is checked at the end of "
+        "the page.")
+
+
+def uq_settled_text(worst: float, n_from: int, n_to: int) -> str:
+    """Whether the linear model's intervals have settled over the last doubling of the sample.
+
+    Parameters
+    ----------
+    worst : float
+        The largest move of a 5 % or 95 % quantile over the last doubling, over the interval's
+        width [-] (:func:`last_doubling_change`).
+    n_from, n_to : int
+        The sample sizes of the last doubling.
+
+    Returns
+    -------
+    str
+        One sentence: settled to about a tenth of their width (``worst <= 0.1``) or still
+        moving.
+    """
+    settled = ("settled to about a tenth of their width" if worst <= 0.1 else
+               "still moving; read them to their first digit")
+    return (f"Over the last doubling of the sample ({n_from} to {n_to} draws) the 5 % and "
+            f"95 % quantiles move by at most {100 * worst:.0f} % of the interval's width: the "
+            f"intervals are {settled}.")
+
+
+def uq_contact_settled_text(worst: float, sizes: Mapping[str, Sequence[int]],
+                            gap: Mapping[str, float], moved: Mapping[str, float]) -> str:
+    """Whether the contact draws resolve the difference between the two models.
+
+    Parameters
+    ----------
+    worst : float
+        The largest last-doubling move of a 5 % or 95 % quantile of the contact draws, over
+        the interval's width [-].
+    sizes : mapping of str to sequence of int
+        Per quantity, the sample sizes of its convergence check (the last two are its last
+        doubling).
+    gap : mapping of str to float
+        Per quantity, the distance of the contact interval's ends from the linear ends over
+        the linear interval's width [-] (:func:`end_gap_fraction`; infinite or NaN where an
+        end lies beyond the grid).
+    moved : mapping of str to float
+        Per quantity, its own last-doubling move [-].
+
+    Returns
+    -------
+    str
+        Two sentences: how settled the contact intervals are (a tenth, a quarter, still
+        moving), and for which quantities the models' difference exceeds the sampling error
+        (gap larger than the last-doubling move).
+    """
+    keys = list(sizes)
+    resolved = [k for k in keys if gap[k] > moved[k]]
+    settled = ("settled to about a tenth of their width" if worst <= 0.1 else
+               "settled to about a quarter of their width" if worst <= 0.25 else
+               "still moving; read them to their first digit")
+    return (
+        "Over the last doubling of the contact draws ("
+        + ", ".join(f"{sizes[k][-2]} to {sizes[k][-1]} for {k}" for k in keys)
+        + f") its 5 % and 95 % quantiles move by at most {100 * worst:.0f} % of the interval's "
+        f"width: the contact model's intervals of these quantities are {settled}. The ends of "
+        "the contact interval lie "
+        + "; ".join((f"{100 * gap[k]:.0f} % of the linear interval's width from the linear ends"
+                     if math.isfinite(gap[k]) else
+                     "beyond the grid at one end (no width to compare)")
+                    + f" for {k} (last-doubling move {100 * moved[k]:.0f} %)" for k in keys)
+        + ": the difference between the models is "
+        + (f"larger than the sampling error of the interval for {', '.join(resolved)}"
+           if resolved else "not larger than the sampling error of the interval for any of them")
+        + (f", not for {', '.join(k for k in keys if k not in resolved)}."
+           if resolved and len(resolved) < len(keys) else "."))
+
+
+def block_position_word(x_m: float, rise_m: float = 0.15, top_m: float = 0.30,
+                        end_m: float = 0.675) -> str:
+    """Where on the hill's block a station is, from its distance along the block.
+
+    Parameters
+    ----------
+    x_m : float
+        Distance of the station from the foot of the block [m] (negative: before it).
+    rise_m, top_m, end_m : float
+        Where the rise ends, the top ends and the fall ends [m] (the article's block).
+
+    Returns
+    -------
+    str
+        ``'before the block'``, ``'on the rise'``, ``'on the top'``, ``'on the fall'`` or
+        ``'past the block'``.
+    """
+    return ("before the block" if x_m < 0 else "on the rise" if x_m < rise_m else "on the top"
+            if x_m <= top_m else "on the fall" if x_m < end_m else "past the block")
+
+
+def onset_where_text(v_kmh: float, flag: str) -> str:
+    """The speed at which the validity page splits the forces, and what it is.
+
+    Parameters
+    ----------
+    v_kmh : float
+        The speed [km/h] (just above the onset, or above the bound of the search).
+    flag : str
+        The onset's censoring flag: ``'exact'``, ``'below'`` (at or below the lowest speed
+        searched) or ``'above'`` (not reached up to the top).
+
+    Returns
+    -------
+    str
+        ``'1.061 km/h, just above the onset found'`` and the like.
+    """
+    return f"{v_kmh:.3f} km/h, " + (
+        "just above the onset found" if flag == "exact" else
+        "just above the speed at which the search starts" if flag == "below" else
+        "the top of the searched range, where no wheel lifts")
+
+
+def onset_positions_text(station: int, t_s: float, positions_m: Mapping[int, float],
+                         v_kmh: float) -> str:
+    """Where the most tensile station and the other stations on the block are at that instant.
+
+    Parameters
+    ----------
+    station : int
+        The most tensile station (1-based).
+    t_s : float
+        The instant [s].
+    positions_m : mapping of int to float
+        Per station, its distance from the foot of the block [m].
+    v_kmh : float
+        The speed [km/h].
+
+    Returns
+    -------
+    str
+        One sentence, e.g. ``'At 1.061 km/h the most tensile station is **station 1**, at
+        t = 0.523 s, +0.160 m from the foot of the block (on the top), while station 2 is on
+        the rise (+0.010 m). '`` (with a trailing space, for the next sentence).
+    """
+    where = {i: block_position_word(x) for i, x in positions_m.items()}
+    others = [i for i in where
+              if i != station and where[i] not in ("before the block", "past the block")]
+    return (f"At {v_kmh:.3f} km/h the most tensile station is **station {station}**, at "
+            f"t = {t_s:.3f} s, {positions_m[station]:+.3f} m from the foot of the block "
+            f"({where[station]}), while "
+            + (", ".join(f"station {i} is {where[i]} ({positions_m[i]:+.3f} m)" for i in others)
+               or "no other station is on the block") + ". ")
