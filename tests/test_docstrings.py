@@ -30,6 +30,7 @@ MODULES = [
     "trackmodel.article.errata",
     "trackmodel.article.identify",
     "trackmodel.article.identify_checks",
+    "trackmodel.article.identify_report",
     "trackmodel.frequency",
     "trackmodel.model",
     "trackmodel.metrics",
