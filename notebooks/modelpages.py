@@ -287,7 +287,7 @@ def facts_table(facts: dict, units: dict | None = None):
             return "yes" if v else "no"
         text = ", ".join(f"{x:g}" for x in v) if isinstance(v, (list, tuple)) else f"{v:g}"
         return f"{text} {units[k]}" if k in units else text
-    return pd.DataFrame({"check": [k.replace("_", " ") for k in facts],
+    return pd.DataFrame({"check": list(facts),
                          "result": [word(k, v) for k, v in facts.items()]})
 
 
@@ -312,13 +312,7 @@ def printed_models_figure(key: str, a, b):
 
 
 # ---- identification page ---------
-__all__ += ["rounded_columns", "profiles_figure", "fit_figure"]
-
-
-def rounded_columns(df, cols: list[str], decimals: dict):
-    """The columns ``cols`` of ``df``, each rounded to its ``decimals`` entry (others as they are),
-    for a table of the page."""
-    return df[cols].round(decimals)
+__all__ += ["profiles_figure", "fit_figure"]
 
 
 def profiles_figure(key: str, prof, bounds: dict):

@@ -71,10 +71,11 @@ def test_hill_angles_closed_form():
 
 def test_table2_facts_from_the_printed_tables():
     f = er.table2_facts()
-    assert f["same_as_table1"] is True
-    assert f["columns_kmh"] == [10, 25, 30, 40] and f["text_speeds_kmh"] == [10, 25, 40, 50]
-    assert f["over_4g_kmh"] == [30, 40]          # 44.60 and 48.65 m/s^2 > 4 g = 39.23 m/s^2
-    assert f["settling_max_s"] == 3.53
+    assert f["identical to Table 1"] is True
+    assert f["Table 2 columns"] == [10, 25, 30, 40]
+    assert f["terrain speeds of the text"] == [10, 25, 40, 50]
+    assert f["columns above 4 g"] == [30, 40]    # 44.60 and 48.65 m/s^2 > 4 g = 39.23 m/s^2
+    assert f["longest settling time"] == 3.53
 
 
 def test_limits_first_speeds_by_hand():

@@ -477,16 +477,18 @@ def table2_facts() -> dict:
     Returns
     -------
     dict
-        ``same_as_table1`` (every cell equal, bool), ``text_speeds_kmh`` and ``columns_kmh``
-        (the terrain speeds of the text and of the table [km/h]), ``over_4g_kmh`` (the columns
-        whose peak exceeds 4 g [km/h]) and ``settling_max_s`` (its longest settling time [s]).
+        ``'identical to Table 1'`` (every cell equal, bool), ``'terrain speeds of the text'``
+        and ``'Table 2 columns'`` [km/h], ``'columns above 4 g'`` (the columns whose peak
+        exceeds 4 g [km/h]) and ``'longest settling time'`` [s].
     """
     same = all(getattr(TABLE1, f) == getattr(TABLE2, f)
                for f in ("speeds_kmh", "accel_min", "accel_max", "settling_s"))
-    return {"same_as_table1": same, "text_speeds_kmh": list(TABLE2_TEXT_SPEEDS_KMH),
-            "columns_kmh": list(TABLE2.speeds_kmh),
-            "over_4g_kmh": [v for v, m in zip(TABLE2.speeds_kmh, TABLE2.peak_abs) if m > 4 * G],
-            "settling_max_s": float(max(TABLE2.settling_s))}
+    return {"identical to Table 1": same,
+            "terrain speeds of the text": list(TABLE2_TEXT_SPEEDS_KMH),
+            "Table 2 columns": list(TABLE2.speeds_kmh),
+            "columns above 4 g": [v for v, m in zip(TABLE2.speeds_kmh, TABLE2.peak_abs)
+                                  if m > 4 * G],
+            "longest settling time": float(max(TABLE2.settling_s))}
 
 
 def terrain_peaks(p) -> Finding:
