@@ -47,11 +47,12 @@ The article's own studies: the subpackage :mod:`trackmodel.article`
 
 - :mod:`trackmodel.article.tables`, :mod:`trackmodel.article.printed` - its tables as printed
   and its printed equations built literally (both re-exported by :mod:`trackmodel.article`)
-- :mod:`trackmodel.article.errata` - the errata page's summary and effect wording
+- :mod:`trackmodel.article.errata` - the errata page's sections, summary and effect wording
 - :mod:`trackmodel.article.amcp` - an independent AMCP-706-356-style model (Table 3)
 - :mod:`trackmodel.article.identify`, :mod:`trackmodel.article.identify_checks`,
   :mod:`trackmodel.article.identify_intervals` - the unpublished parameters fitted to Table 1,
   their sensitivity and plausibility, their intervals
+- :mod:`trackmodel.article.identify_report` - the identification page's sentences and tables
 - :mod:`trackmodel.article.settling_study` - settling-time definitions against Table 1
 - :mod:`trackmodel.article.numerics` - Tables 1 and 3 rerun with the article's probable numerics
 

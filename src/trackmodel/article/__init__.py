@@ -9,12 +9,14 @@ go beyond the article) is outside it and never imports it.
   what the tables themselves imply
 - :mod:`trackmodel.article.printed`  - the printed equations (6)-(14) and (1)-(3) built literally,
   run on the library's solver, and the effect of each printed difference
-- :mod:`trackmodel.article.errata`   - the errata page's summary rows and effect wording
+- :mod:`trackmodel.article.errata`   - the errata page's sections: each one's table and summary
+  rows, and the wording of an effect
 - :mod:`trackmodel.article.amcp`     - an independent AMCP-706-356-style reference model (Table 3)
 - :mod:`trackmodel.article.identify` - the unpublished parameters fitted to Table 1 (the
   ``identified`` set, and the hill geometry it was fitted on: :func:`identified_hill`)
 - :mod:`trackmodel.article.identify_checks` - elasticities and physical plausibility of a fitted set
 - :mod:`trackmodel.article.identify_intervals` - the Table 1 fit as maximum likelihood
+- :mod:`trackmodel.article.identify_report` - the identification page's sentences and tables
 - :mod:`trackmodel.article.settling_study` - settling-time definitions against Table 1
 - :mod:`trackmodel.article.numerics` - Tables 1 and 3 rerun with the article's probable numerics
 
