@@ -214,3 +214,28 @@ def test_critical_speed_words(flag, v, support, words):
 def test_critical_speed_words_unknown_case():
     with pytest.raises(KeyError):
         ir.critical_speed_words(crit_rows("", 21.0), "other", (3.2, 4.0))
+
+
+def test_residual_words_branches():
+    res = np.array([[-0.0958, 0.0139, -0.047, 0.026], [0.034, 0.038, 0.005, -0.012]])
+    best = SimpleNamespace(residual=res, rms=0.0433, speeds_kmh=(10.0, 25.0, 30.0, 40.0))
+    two = fit("two", 0.064, max_abs=0.133, at_bound={"M_o": "upper", "K_w": None})
+    w = ir.residual_words(best, two)
+    assert w == {"within": "all eight", "rms": "4.3", "largest": "the minimum at 10 km/h",
+                 "two": "no set within the bounds does: the best misses by 13 % with M_o on "
+                        "its upper bound"}
+    best.residual = res + np.array([[0, 0, 0, 0], [0, 0, 0.2, 0]])       # max at 30 km/h: 20.5 %
+    two = fit("two", 0.05, max_abs=0.08)
+    w = ir.residual_words(best, two)
+    assert w["within"] == "7 of the eight" and w["largest"] == "the maximum at 30 km/h"
+    assert w["two"] == "the best misses by 8 %"
+
+
+def test_held_out_words_branches():
+    def held(mph, kmh):
+        return pd.DataFrame({"label": ["5 mph", "15 mph", "'10 km/h'", "'25 km/h'"],
+                             "error_pct": [mph[0], mph[1], kmh[0], kmh[1]]})
+    assert ir.held_out_words(held((-0.95, 10.8), (15.7, 36.51))) == {
+        "mph": "1 % to 11 %", "kmh": "37 %", "compare": "much larger"}
+    assert ir.held_out_words(held((-2.0, 10.0), (15.0, -3.0)))["compare"] == "larger"
+    assert ir.held_out_words(held((-2.0, 10.0), (5.0, -3.0)))["compare"] == "not larger"

@@ -25,7 +25,8 @@ from . import identify_intervals as iid
 __all__ = ["FV101_COMBAT_MASS_T", "candidates_sentence", "five_quantity_fits", "five_sentence",
            "find_fit", "profile_table", "verdict_items", "check_shipped", "identified_sentence",
            "unbounded_mass_fit", "unbounded_mass_sentence", "fit_curves", "fit_figure_data",
-           "plausibility_sentence", "settling_sentence", "critical_speed_words"]
+           "plausibility_sentence", "settling_sentence", "critical_speed_words", "residual_words",
+           "held_out_words"]
 
 FV101_COMBAT_MASS_T = (7.9, 8.1)
 """Sourced combat mass of the FV101 Scorpion [t] (low, high); see
@@ -496,3 +497,56 @@ def critical_speed_words(crit: pd.DataFrame, case: str, limits_g: Sequence[float
     return support, ", ".join(
         f"{lg:g} g near {c.value:.0f} km/h" if c.flag == "exact"
         else f"{lg:g} g {rp.censored_text(c, digits=0)}" for lg, c in cs.items())
+
+
+def residual_words(best: "idf.FitResult", two: "idf.FitResult") -> dict[str, str]:
+    """The residual paragraph's parts: how well the identified fit and the two-damper fit do.
+
+    Parameters
+    ----------
+    best : FitResult
+        The identified set's fit (dampers at every station).
+    two : FitResult
+        The best fit with the printed two dampers.
+
+    Returns
+    -------
+    dict
+        ``within`` (``'all eight'`` or ``'7 of the eight'`` peaks within 10 %), ``rms`` [%],
+        ``largest`` (``'the minimum at 10 km/h'``), ``two`` (``'none does: the best misses by
+        13 % with M_o on its upper bound'``, or ``'the best misses by 8 %'`` when it is within
+        10 %).
+    """
+    n = int(np.count_nonzero(np.abs(best.residual) <= 0.10))
+    r, j = np.unravel_index(int(np.argmax(np.abs(best.residual))), best.residual.shape)
+    bounds = ", ".join(f"{n_} on its {b} bound" for n_, b in two.at_bound.items() if b)
+    miss = f"the best misses by {100 * two.max_abs:.0f} %" + (f" with {bounds}" if bounds else "")
+    return {"within": "all eight" if n == best.residual.size else f"{n} of the eight",
+            "rms": f"{100 * best.rms:.1f}",
+            "largest": f"the {('minimum', 'maximum')[r]} at {best.speeds_kmh[j]:g} km/h",
+            "two": ("no set within the bounds does: " if two.max_abs > 0.10 else "") + miss}
+
+
+def held_out_words(held: pd.DataFrame) -> dict[str, str]:
+    """The held-out Table 3 errors in words, at the mph speeds and at the text's km/h labels.
+
+    Parameters
+    ----------
+    held : pandas.DataFrame
+        :func:`~trackmodel.article.identify.held_out_table3`: ``label`` (``'5 mph'``,
+        ``'15 mph'``, ``"'10 km/h'"``, ``"'25 km/h'"``) and ``error_pct`` [%].
+
+    Returns
+    -------
+    dict
+        ``mph`` (``'1 % to 11 %'``, the range of |error| at 5 and 15 mph), ``kmh`` (``'37 %'``,
+        the largest |error| at the km/h labels) and ``compare`` (``'much larger'`` when that is
+        over twice the mph speeds' largest, ``'larger'``, or ``'not larger'``).
+    """
+    err = held["error_pct"].abs()
+    mph = err[held["label"].str.endswith("mph")]
+    kmh = err[~held["label"].str.endswith("mph")]
+    compare = ("much larger" if kmh.max() > 2 * mph.max() else
+               "larger" if kmh.max() > mph.max() else "not larger")
+    return {"mph": f"{mph.min():.0f} % to {mph.max():.0f} %", "kmh": f"{kmh.max():.0f} %",
+            "compare": compare}
