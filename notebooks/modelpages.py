@@ -2247,3 +2247,90 @@ def sensitivity_figure(key: str, df, factors):
     ax.set_ylabel("hill lift-off speed [km/h]")
     ax.legend()
     bt.show(key, fig)
+
+
+# ---- errata page ---------
+__all__ += ["no_negative_zero", "facts_table", "printed_models_figure"]
+
+
+def no_negative_zero(df, decimals: int = 5):
+    """``df`` with its numeric columns rounded to ``decimals`` and no ``-0`` shown."""
+    d = df.copy()
+    num = d.select_dtypes("number").columns
+    d[num] = d[num].round(decimals) + 0.0
+    return d
+
+
+def facts_table(facts: dict, units: dict | None = None):
+    """A dict of checks as a two-column table (``check``, ``result``): booleans as yes/no,
+    lists of numbers joined by commas, each with its unit from ``units`` (key -> unit)."""
+    import pandas as pd
+
+    units = units or {}
+
+    def word(k, v):
+        if isinstance(v, bool):
+            return "yes" if v else "no"
+        text = ", ".join(f"{x:g}" for x in v) if isinstance(v, (list, tuple)) else f"{v:g}"
+        return f"{text} {units[k]}" if k in units else text
+    return pd.DataFrame({"check": list(facts),
+                         "result": [word(k, v) for k, v in facts.items()]})
+
+
+def printed_models_figure(key: str, a, b):
+    """Left: the printed eqs. (6)-(14) minus the consistent model (``a``: ``t`` [s],
+    ``consistent``, ``printed_6_14`` [m/s^2]); right: |hull acceleration| of the printed eqs.
+    (1)-(3) and of the consistent model on a log scale (``b``: ``t``, ``consistent``,
+    ``printed_1_3``)."""
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(8.5, 3.3))
+    a1.plot(a.t, a.printed_6_14 - a.consistent, color="tab:red")
+    a1.set_xlabel("time [s]")
+    a1.set_ylabel("printed eqs. (6)-(14) minus consistent [m/s²]")
+    a1.set_title(f"eqs. (6)-(14); peak |a| = {np.abs(a.consistent).max():.1f} m/s²")
+    a2.semilogy(b.t, np.abs(b.printed_1_3), color="tab:red", label="printed eqs. (1)-(3)")
+    a2.semilogy(b.t, np.abs(b.consistent), color="k", label="consistent")
+    a2.set_ylim(1e-2, None)
+    a2.set_xlabel("time [s]")
+    a2.set_ylabel("|hull acceleration| [m/s²]")
+    a2.set_title("eqs. (1)-(3): unstable")
+    a2.legend()
+    bt.show(key, fig)
+
+
+# ---- identification page ---------
+__all__ += ["profiles_figure", "fit_figure"]
+
+
+def profiles_figure(key: str, prof, bounds: dict):
+    """The rms residual after refitting (``prof``: ``name``, ``value``, ``rms_pct``) against each
+    fixed value as a fraction of its ``bounds`` entry ``(low, high, ...)`` interval."""
+    fig, ax = plt.subplots(figsize=(6, 3.2))
+    for n, g in prof.groupby("name", sort=False):
+        lo, hi = bounds[n][:2]
+        ax.plot((g["value"] - lo) / (hi - lo), g["rms_pct"], "o-", label=n)
+    ax.set_xlabel("fixed value, as a fraction of its bound interval [-]")
+    ax.set_ylabel("rms residual after refitting M_o, K_w [%]")
+    ax.legend()
+    bt.show(key, fig)
+
+
+def fit_figure(key: str, data, labels: dict, table, v_lift: float):
+    """Hull-acceleration maxima (solid) and minima (dashed) against speed (``data``: columns
+    ``speed_kmh`` and ``<key>_min_mps2`` / ``<key>_max_mps2`` for each key of ``labels``, key ->
+    legend label), the article's table (``table``: ``speeds_kmh``, ``accel_min``, ``accel_max``)
+    as triangles, grey above ``v_lift`` [km/h] (a wheel lifts off)."""
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    V = data.speed_kmh
+    for (k, lab), c in zip(labels.items(), ("tab:blue", "tab:green", "tab:gray")):
+        ax.plot(V, data[f"{k}_max_mps2"], color=c, label=f"{lab}: max")
+        ax.plot(V, data[f"{k}_min_mps2"], color=c, ls="--", label=f"{lab}: min")
+    ax.axvspan(max(v_lift, V.iloc[0]), V.iloc[-1], color="0.9", zorder=0,
+               label=f"a wheel lifts (above {v_lift:.2g} km/h): outside the linear model")
+    ax.plot(table.speeds_kmh, table.accel_max, "k^", label="Table 1: max")
+    ax.plot(table.speeds_kmh, table.accel_min, "kv", label="Table 1: min")
+    bt.limit_lines(ax)
+    bt.g_axis(ax)
+    ax.set_xlabel("speed [km/h]")
+    ax.set_ylabel("hull acceleration extremum [m/s²]")
+    ax.legend(fontsize=7, loc="center right")
+    bt.show(key, fig)
