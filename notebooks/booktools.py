@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 
 import matplotlib
@@ -187,7 +188,12 @@ def md_table(df: pd.DataFrame, index: bool = True, floatfmt: str = "g", escape: 
         if index:
             d.index = [md_escape(i) for i in d.index]
     d = d.astype(object).where(d.notna(), None)   # a missing value prints as a dash, not nan
-    return Markdown(d.to_markdown(index=index, floatfmt=floatfmt, missingval="–"))
+    text = d.to_markdown(index=index, floatfmt=floatfmt, missingval="–")
+    return Markdown(NEG_ZERO.sub(r"\1", text))   # a value that rounds to zero prints 0, not -0
+
+
+NEG_ZERO = re.compile(r"(?<=\| )-(0(?:\.0*)?)(?= *\|)")
+"""A table cell that reads -0, -0.0, -0.00 ...: the sign of a value that rounds to zero."""
 
 
 def contact_check(resp, case: int = 0) -> tuple[pd.DataFrame, dict]:
