@@ -536,7 +536,7 @@ def limits_table1() -> Finding:
     Returns
     -------
     Finding
-        Per speed: the peak |a| [m/s^2] and [g] and whether it exceeds each limit; the summary
+        Per speed: the peak ``|a|`` [m/s^2] and [g] and whether it exceeds each limit; the summary
         row: the first speed over each limit [km/h].
     """
     lim = pd.DataFrame({"speed_kmh": TABLE1.speeds_kmh, "peak |a| [m/s²]": TABLE1.peak_abs,
