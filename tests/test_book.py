@@ -128,6 +128,10 @@ class WebDriver:
         return self._cmd("POST", f"/session/{self.session}/execute/async",
                          {"script": script, "args": list(args)})
 
+    def set_width(self, width: int, height: int = 900):
+        self._cmd("POST", f"/session/{self.session}/window/rect",
+                  {"width": int(width), "height": int(height)})
+
     def logs(self):
         return self._cmd("POST", f"/session/{self.session}/se/log", {"type": "browser"}) or []
 
@@ -278,6 +282,67 @@ def test_every_page_in_the_browser(book_server, browser):
     assert typeset_pages > 0, "no page with math was found: the MathJax check checked nothing"
 
 
+LAYOUT_STATE = """
+const art = document.querySelector('article.bd-article') || document.querySelector('main');
+const column = art ? art.clientWidth : document.documentElement.clientWidth;
+const tables = Array.from(document.querySelectorAll('table')).map(t => [
+  (t.querySelector('th, td') || {textContent: ''}).textContent.trim().slice(0, 40),
+  t.scrollWidth]);
+const imgs = Array.from(document.images).map(i => [i.getAttribute('src'),
+                                                   (i.getAttribute('alt') || '').trim()]);
+return {column: column, tables: tables, imgs: imgs};
+"""
+
+
+def test_tables_fit_and_figures_have_alt_text(book_server, browser):
+    """At a 1,400 px window no table is wider than the text column (no sideways scrolling, nothing
+    cut off), and every image has alt text in words (not empty, not a file name).  The widths
+    are the browser's own layout of the built pages (issue 23, item 5)."""
+    browser.set_width(1400)
+    problems: list[str] = []
+    n_tables = n_imgs = 0
+    try:
+        for page in book_pages():
+            browser.get(f"{book_server}/{page}")
+            st = browser.js(LAYOUT_STATE)
+            for i, (first, width) in enumerate(st["tables"]):
+                n_tables += 1
+                if width > st["column"] + 1:
+                    problems.append(f"{page}: table {i} ({first!r}...) is {width} px wide, the "
+                                    f"text column {st['column']} px")
+            for src, alt in st["imgs"]:
+                if "_images/" not in (src or ""):
+                    continue            # theme logos and icons
+                n_imgs += 1
+                words = alt.replace("_", " ").split()
+                if len(words) < 3 or alt.lower().endswith((".png", ".svg", ".jpg")):
+                    problems.append(f"{page}: figure {src} has alt text {alt!r}")
+    finally:
+        browser.set_width(1280)
+    assert n_tables and n_imgs, "no table or figure was found: the check checked nothing"
+    assert not problems, f"{len(problems)} layout problem(s):\n" + "\n".join(problems[:60])
+
+
+def test_figures_are_opaque():
+    """Every figure is an opaque PNG (a white card), so it stays legible in the theme's dark
+    mode: a transparent figure would draw black axes on the dark background."""
+    from PIL import Image
+
+    imgs = sorted((BOOK / "_images").glob("*.png")) if BOOK.is_dir() else []
+    if not imgs:
+        _skip_or_fail(f"the book is not built (no figures under {BOOK / '_images'})")
+    see_through = []
+    for f in imgs:
+        with Image.open(f) as im:
+            rgba = im.convert("RGBA")
+            w, h = rgba.size
+            corners = [rgba.getpixel(xy)[3] for xy in ((0, 0), (w - 1, 0), (0, h - 1),
+                                                       (w - 1, h - 1))]
+        if min(corners) < 255:
+            see_through.append(f.name)
+    assert not see_through, f"transparent figures: {see_through[:10]}"
+
+
 def test_internal_links_resolve(book_server):
     """Every internal link of every page points to a served file and, if any, an existing id."""
     pages = book_pages()
@@ -349,3 +414,19 @@ def test_no_page_shows_warnings_or_machine_paths():
         if root in html:
             bad.append(f"{page}: shows the absolute path {root}")
     assert not bad, "\n".join(bad)
+
+
+def test_caption_alt_is_the_captions_first_sentence():
+    """Hand-worked cases of the alt text the book's extension derives from a caption."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("figure_alt", ROOT / "book/_ext/figure_alt.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert mod.caption_alt("Hull  acceleration on the hill. The dashed line is 3.2 g.") == \
+        "Hull acceleration on the hill"
+    assert mod.caption_alt("The six outputs: bounce and pitch") == "The six outputs"
+    assert mod.caption_alt("No full stop at all") == "No full stop at all"
+    long = "word " * 100
+    out = mod.caption_alt(long, limit=40)
+    assert len(out) <= 40 and out.endswith("…") and " " in out
