@@ -251,16 +251,11 @@ def test_bad_errata_rejected(ref):
         ar.printed_state_space(ref, "c")
 
 
-def test_former_module_paths_import_the_moved_modules():
-    # the article's studies moved into trackmodel.article (issue 13); the old paths are the same
-    # module objects, and the article's names are still reachable from trackmodel.article
+def test_former_flat_paths_are_gone_and_the_article_names_are_its_modules():
+    # the article's studies live in trackmodel.article only (the 0.1.0 import finder is removed)
     for old in ("amcp", "identify", "identify_intervals", "settling_study", "numerics"):
-        mod = importlib.import_module(f"trackmodel.{old}")
-        assert mod is importlib.import_module(f"trackmodel.article.{old}")
-        assert mod.__spec__.name == f"trackmodel.article.{old}"   # its own spec, kept
-    from trackmodel import amcp, identify
-    assert amcp.__name__ == "trackmodel.article.amcp"
-    assert identify.__name__ == "trackmodel.article.identify"
+        with pytest.raises(ModuleNotFoundError):
+            importlib.import_module(f"trackmodel.{old}")
     assert ar.TABLE1 is tables.TABLE1
     assert ar.printed_state_space is printed.printed_state_space
     for name in ar.__all__:

@@ -117,10 +117,3 @@ def test_fit_record_of_the_identified_set():
 def test_fit_record_unknown_name():
     with pytest.raises(KeyError, match="available: identified"):
         idf.fit_record("nonesuch")
-
-
-def test_moved_checks_still_reachable_from_identify():
-    # sensitivity and plausibility moved to identify_checks; the old attribute path still works
-    assert idf.sensitivity is checks.sensitivity and idf.plausibility is checks.plausibility
-    with pytest.raises(AttributeError):
-        idf.no_such_name

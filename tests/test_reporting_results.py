@@ -8,21 +8,16 @@ from trackmodel import reporting as rp
 from trackmodel.censored import above, below, exact, quantiles
 
 
-# ---- reading a censored value back ------------------------------------------------------------
+# ---- a sampled crossing as a censored value ----------------------------------------------
 
-def test_censored_of_every_stored_form():
-    assert rp.censored_of({"value": 23.6, "bound": None, "censored": None}) == exact(23.6)
-    assert rp.censored_of({"value": None, "bound": 150.0, "censored": "above"}) == above(150.0)
-    assert rp.censored_of(exact(2.0)) == exact(2.0)
+def test_censored_of_a_sampled_crossing_every_branch():
     assert rp.censored_of(23.6) == exact(23.6)
-    assert rp.censored_of(None, top=100.0) == above(100.0)
     assert rp.censored_of(math.nan, top=100.0) == above(100.0)
-    assert rp.censored_of(math.inf, top=60.0) == above(60.0)
-    # an older record of "already over at the lowest speed" is the lowest speed itself
+    # reached at the lowest sample: at or below it
     assert rp.censored_of(5.0, top=100.0, floor=5.0) == below(5.0)
     assert rp.censored_of(5.1, top=100.0, floor=5.0) == exact(5.1)
     with pytest.raises(ValueError, match="top"):
-        rp.censored_of(None)
+        rp.censored_of(math.nan)
 
 
 # ---- critical speeds in prose, in the CLI and against a claim -------------------------------

@@ -96,11 +96,9 @@ def test_sampled_crossing_edges_first_of_several_never_and_at_once():
     assert tl.first_crossing_sampled(v, y, 2.0) == 1.0     # reached exactly at a sample
 
 
-def test_the_crossing_finders_are_the_ones_the_modules_export():
-    from trackmodel import inputs, metrics, validity
-    assert validity.first_crossing is tl.first_crossing
+def test_the_sampled_crossing_metrics_exports_is_the_one_rule():
+    from trackmodel import metrics
     assert metrics.first_crossing_sampled is tl.first_crossing_sampled
-    assert inputs._pwl_eval is tl.pwl_eval
 
 
 # -- piecewise-linear evaluation --------------------------------------------------------------

@@ -157,7 +157,7 @@ def test_cli_bad_input_one_line_exit_2(tmp_path, capsys, argv, field, monkeypatc
 
 def test_first_crossing_gtol_stops_early_at_a_root():
     """g(v) = (v - 3.3)^3 + 0.1 (v - 3.3): closed-form root 3.3, slow near it."""
-    from trackmodel.validity import first_crossing
+    from trackmodel._tools import first_crossing
 
     def g(idx, v):
         return (v - 3.3) ** 3 + 0.1 * (v - 3.3)

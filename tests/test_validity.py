@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from trackmodel import validity as va
+from trackmodel._tools import first_crossing
 from trackmodel.inputs import hill, reference_terrain
 from trackmodel.model import mass_damping_stiffness, static_equilibrium
 from trackmodel.params import reference_params
@@ -140,7 +141,7 @@ def test_lift_off_speed_does_not_depend_on_the_output_step():
 # -- the batched crossing search on closed forms ----------------------------------------------
 def test_first_crossing_finds_linear_roots_exactly():
     c = np.array([1.3, 2.7, 4.05, 9.5])
-    r = va.first_crossing(lambda i, v: v - c[i], 4, 0.5, 8.0, n_sweep=6, xtol=1e-10)
+    r = first_crossing(lambda i, v: v - c[i], 4, 0.5, 8.0, n_sweep=6, xtol=1e-10)
     np.testing.assert_allclose(r["speed_mps"][:3], c[:3], rtol=1e-12)
     assert list(r["found"]) == [True, True, True, False] and np.isnan(r["speed_mps"][3])
 
@@ -149,12 +150,12 @@ def test_first_crossing_takes_the_earliest_of_several_crossings():
     # g = sin(v) - 0.5 crosses at pi/6 + 2 pi k; a sweep dense enough sees the first one
     def g(i, v):
         return np.sin(v + 0.0 * i) - 0.5
-    r = va.first_crossing(g, 1, 0.1, 20.0, n_sweep=60, xtol=1e-9)
+    r = first_crossing(g, 1, 0.1, 20.0, n_sweep=60, xtol=1e-9)
     assert r["speed_mps"][0] == pytest.approx(np.pi / 6, rel=1e-7)
 
 
 def test_first_crossing_over_at_v_min_and_progressive_sweep():
-    r = va.first_crossing(lambda i, v: v - 0.2, 1, 1.0, 2.0)
+    r = first_crossing(lambda i, v: v - 0.2, 1, 1.0, 2.0)
     assert r["found"][0] and not r["below_at_v_min"][0] and r["speed_mps"][0] == 1.0
     c = np.array([2.0, 5.0])
     calls = []
@@ -163,7 +164,7 @@ def test_first_crossing_over_at_v_min_and_progressive_sweep():
         calls.append(len(i))
         return np.exp(v) - np.exp(c[i])           # non-linear, monotonic
 
-    r = va.first_crossing(g, 2, 1.0, 10.0, n_sweep=10, xtol=1e-9, progressive=True,
+    r = first_crossing(g, 2, 1.0, 10.0, n_sweep=10, xtol=1e-9, progressive=True,
                           max_step=0.5)
     np.testing.assert_allclose(r["speed_mps"], c, rtol=1e-9)
     assert np.all(np.diff(r["sweep_v"]) <= 0.5 + 1e-12)
@@ -175,8 +176,8 @@ def test_first_crossing_over_at_v_min_and_progressive_sweep():
     (lambda: va.check_response(simulate(P, hill(), 3.0, outputs=va.VALIDITY_OUTPUTS),
                                travel_m=0.0), "travel_m"),
     (lambda: va.validity_limit_speed(P, hill(), "wobble"), "criterion"),
-    (lambda: va.first_crossing(lambda i, v: v, 1, 2.0, 1.0), "v_min"),
-    (lambda: va.first_crossing(lambda i, v: v, 1, 1.0, 2.0, n_sweep=1), "n_sweep"),
+    (lambda: first_crossing(lambda i, v: v, 1, 2.0, 1.0), "v_min"),
+    (lambda: first_crossing(lambda i, v: v, 1, 1.0, 2.0, n_sweep=1), "n_sweep"),
     (lambda: va.validity_margins(P, hill(), [-1.0]), "speeds_mps"),
 ])
 def test_bad_input_raises_value_error_naming_the_parameter(call, match):

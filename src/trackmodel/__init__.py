@@ -55,20 +55,11 @@ The article's own studies: the subpackage :mod:`trackmodel.article`
 - :mod:`trackmodel.article.settling_study` - settling-time definitions against Table 1
 - :mod:`trackmodel.article.numerics` - Tables 1 and 3 rerun with the article's probable numerics
 
-The general modules never import :mod:`trackmodel.article`.  Its studies' former flat paths
-(``trackmodel.amcp``, ``trackmodel.identify``, ``trackmodel.identify_intervals``,
-``trackmodel.settling_study``, ``trackmodel.numerics``) still import: a finder below maps each to
-its module in the subpackage (the same module object, loaded on first use, so ``import
-trackmodel`` stays as light as before and no shim files stand beside the general modules).
+The general modules never import :mod:`trackmodel.article`.
 
 Sign convention: displacements, accelerations and hull forces up positive, pitch nose-up positive,
 station positions ``L`` forward positive; SI units throughout.
 """
-import importlib
-import importlib.abc
-import importlib.util
-import sys
-
 from .params import VehicleParams, load_params, reference_params, ParameterError
 from .model import state_space, static_equilibrium, modal_analysis, OUTPUT_NAMES, STATE_NAMES, INPUT_NAMES
 from .inputs import (RoadProfile, StationInputs, hill, step_input, initial_state,
@@ -86,31 +77,3 @@ __all__ = [
     "simulate", "Response", "SolverError",
 ]
 
-
-# -- former flat paths of the article's studies ------------------------------------------------
-_MOVED = {f"trackmodel.{m}": f"trackmodel.article.{m}"
-          for m in ("amcp", "identify", "identify_intervals", "settling_study", "numerics")}
-"""Former module path -> its module in :mod:`trackmodel.article` (moved in issue 13)."""
-
-
-class _MovedModuleFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
-    """Import a former path as the module it moved to (one module object under two names)."""
-
-    def find_spec(self, fullname, path=None, target=None):
-        if fullname not in _MOVED:
-            return None
-        return importlib.util.spec_from_loader(fullname, self)
-
-    def create_module(self, spec):
-        module = importlib.import_module(_MOVED[spec.name])
-        spec.loader_state = module.__spec__   # its own spec, which the import system replaces
-        return module
-
-    def exec_module(self, module):
-        # already executed under its new name; give it back its own __spec__ (relative imports
-        # in it check __spec__.parent against __package__)
-        module.__spec__ = module.__spec__.loader_state
-
-
-if not any(isinstance(f, _MovedModuleFinder) for f in sys.meta_path):
-    sys.meta_path.insert(0, _MovedModuleFinder())

@@ -10,15 +10,13 @@ pvlib-python ``tools`` pattern); the public modules re-export what users call:
   (:class:`trackmodel.params.ParameterError`, :class:`trackmodel.inputs.InputError`, ...; all
   subclasses of :class:`ValueError`).
 * **The first speed that crosses a limit** -- :func:`first_crossing` for a function that can be
-  evaluated anywhere (batched sweep, then Illinois false position;
-  re-exported as :func:`trackmodel.validity.first_crossing`) and
+  evaluated anywhere (batched sweep, then Illinois false position) and
   :func:`first_crossing_sampled` for values known only at sampled speeds (interpolation between
   the two samples that bracket the first crossing, linear or log-log; re-exported as
   :func:`trackmodel.metrics.first_crossing_sampled`).
 * **Piecewise-linear evaluation** -- :func:`pwl_eval`, the right-continuous value and slope of a
   piecewise-linear function with jumps (roads, station inputs; used by
-  :mod:`trackmodel.inputs`, and by :mod:`trackmodel.contact` under its old name
-  ``trackmodel.inputs._pwl_eval``).
+  :mod:`trackmodel.inputs` and :mod:`trackmodel.contact`).
 * **Files** -- :func:`atomic_write_text`, :func:`current_umask`.
 * **Threads** -- :func:`resolve_threads` and :func:`thread_map`: independent pieces of one call
   (chunks of cases of :func:`trackmodel.simulate`) on the standard library's

@@ -38,7 +38,7 @@ Algorithm (critical speed), all grid points of a chunk together
    speed share one call, :func:`trackmodel.validity.simulate_reduce`); the exact peak of each
    response from :meth:`~trackmodel.solver.Response.extrema`.
 2. Bracket: the first sweep interval whose upper end reaches the limit.
-3. Refine: batched Illinois false position (:func:`trackmodel.validity.first_crossing`): one
+3. Refine: batched Illinois false position (:func:`trackmodel._tools.first_crossing`): one
    solver call per iteration for all unconverged grid points, each at its own speed, until the
    bracket is narrower than ``xtol`` (default 0.05 km/h), typically 3-5 iterations.
 

@@ -20,7 +20,7 @@ from typing import Sequence
 import numpy as np
 
 from ._tools import check_number, field_error
-from ._tools import pwl_eval as _pwl_eval  # the old private name (solver, contact)
+from ._tools import pwl_eval
 from .params import N_STATIONS
 
 __all__ = [
@@ -99,7 +99,7 @@ class StationInputs:
         a = np.empty((N_STATIONS, t.size))
         ad = np.empty_like(a)
         for i in range(N_STATIONS):
-            a[i], ad[i] = _pwl_eval(self.t[i], self.z[i], t)
+            a[i], ad[i] = pwl_eval(self.t[i], self.z[i], t)
         return a, ad
 
     def corner_times(self) -> np.ndarray:
@@ -138,11 +138,11 @@ class RoadProfile:
 
     def height(self, x) -> np.ndarray:
         """Height [m] at distances ``x`` [m] (right-continuous at jumps)."""
-        return _pwl_eval(self.x, self.z, np.atleast_1d(np.asarray(x, float)))[0]
+        return pwl_eval(self.x, self.z, np.atleast_1d(np.asarray(x, float)))[0]
 
     def slope(self, x) -> np.ndarray:
         """Forward slope dz/dx [-] at distances ``x`` [m]."""
-        return _pwl_eval(self.x, self.z, np.atleast_1d(np.asarray(x, float)))[1]
+        return pwl_eval(self.x, self.z, np.atleast_1d(np.asarray(x, float)))[1]
 
     def envelope(self, radius_m: float = ROAD_WHEEL_RADIUS_M, spacing: float | None = None
                  ) -> "RoadProfile":
@@ -212,7 +212,7 @@ class RoadProfile:
         def integral(v):  # integral of z from u[0] to v (constant continuation beyond the ends)
             v = np.asarray(v, float)
             k = np.clip(np.searchsorted(u, v, side="right") - 1, 0, u.size - 1)
-            zk, sl = _pwl_eval(u, z, np.clip(v, u[0], u[-1]))
+            zk, sl = pwl_eval(u, z, np.clip(v, u[0], u[-1]))
             # value and slope at the knot k (right segment), then the quadratic from it
             zk0 = z[k]
             m = sl

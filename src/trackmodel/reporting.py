@@ -2389,21 +2389,20 @@ __all__ += ["censored_of", "reached_text", "critical_speed_text", "safe_verdict"
             "markdown_table", "parameter_differences", "beside_reference_text"]
 
 
-def censored_of(d, top: float | None = None, floor: float | None = None) -> Censored:
-    """A censored value read back from JSON, CSV or an older record.
+def censored_of(d: float, top: float | None = None, floor: float | None = None) -> Censored:
+    """A sampled first crossing as a censored value.
 
     Parameters
     ----------
-    d : mapping, float or None
-        The strict-JSON form ``{"value", "bound", "censored"}``
-        (:meth:`trackmodel.censored.Censored.to_json`), a bare number (found, exact), or
-        None / NaN / inf (not reached: an older record's way to say it).
+    d : float
+        The crossing of :func:`trackmodel._tools.first_crossing_sampled` (NaN: not reached over
+        the samples), in the unit of the samples (e.g. km/h).
     top : float, optional
-        The top of the searched range, in the unit of ``d``: the bound of a value that was not
-        reached; required when ``d`` is None, NaN or inf.
+        The top of the sampled range, in the unit of ``d``: the bound of a crossing that was not
+        reached; required when ``d`` is NaN.
     floor : float, optional
-        The lowest point searched, in the unit of ``d``: a bare number at or below it is an
-        older record of "already reached there", read as ``below(floor)``.
+        The lowest sample, in the unit of ``d``: a crossing at or below it was already reached
+        there, read as ``below(floor)``.
 
     Returns
     -------
@@ -2412,17 +2411,13 @@ def censored_of(d, top: float | None = None, floor: float | None = None) -> Cens
     Raises
     ------
     ValueError
-        If ``d`` says "not reached" and no ``top`` is given.
+        If ``d`` is NaN and no ``top`` is given.
     """
-    if isinstance(d, Censored):
-        return d
-    if isinstance(d, Mapping):
-        return Censored.from_json(d)
-    x = math.nan if d is None else float(d)
-    if math.isfinite(x):
+    x = float(d)
+    if not math.isnan(x):
         return below(floor) if floor is not None and x <= floor else exact(x)
     if top is None:
-        raise field_error("top", None, f"the top of the searched range for a value not reached ({d!r})")
+        raise field_error("top", None, f"the top of the sampled range for a crossing not reached ({d!r})")
     return above(top)
 
 

@@ -610,7 +610,7 @@ class _Knots:
     histories shared by all cases), ``ZK`` (5, K) heights [m]; ``jk`` the first grid index with
     ``t_j >= TK`` (a knot acts from that index on, as the corner kicks assume).  Values at grid
     points are computed only inside each station's window of knots, with the arithmetic of
-    :func:`trackmodel.inputs._pwl_eval` (so they do not depend on how the grid is blocked).
+    :func:`trackmodel._tools.pwl_eval` (so they do not depend on how the grid is blocked).
     """
 
     def __init__(self, t: np.ndarray, n: int, TK: np.ndarray | None, ZK: np.ndarray | None):

@@ -26,7 +26,8 @@ Speed limits of validity
 ------------------------
 :func:`validity_limit_speed` finds the lowest speed at which a criterion fails: a batched sweep
 over speeds (one solver call per group of similar speeds), then a batched Illinois
-(safeguarded false-position) refinement of the first crossing (:func:`first_crossing`).  As for
+(safeguarded false-position) refinement of the first crossing
+(:func:`trackmodel._tools.first_crossing`).  As for
 :func:`trackmodel.metrics.critical_speed`, a crossing that starts and ends between two sweep
 speeds is missed; refine ``n_sweep`` to rule that out.
 
@@ -50,7 +51,7 @@ from .params import N_STATIONS, VehicleParams, load_params
 from .solver import broadcast_cases, simulate
 
 __all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
-           "ValidityReport", "check_response", "first_crossing", "simulate_reduce",
+           "ValidityReport", "check_response", "simulate_reduce",
            "validity_margins", "LimitSpeed", "validity_limit_speed", "CRITERIA",
            "quasi_static_track_force", "onset_forces"]
 

@@ -22,10 +22,7 @@ The names of :mod:`~trackmodel.article.tables` and :mod:`~trackmodel.article.pri
 re-exported here, so ``from trackmodel.article import TABLE1, printed_state_space`` and
 ``from trackmodel import article; article.literal_effect(...)`` work as they did when this was
 one module.  The other studies are imported by their path (``from trackmodel.article import
-amcp``).  Their former flat paths (``trackmodel.amcp``, ``trackmodel.identify``,
-``trackmodel.identify_intervals``, ``trackmodel.settling_study``, ``trackmodel.numerics``) keep
-working: :mod:`trackmodel` maps them to these modules when they are imported (the same module
-objects, loaded only on first use), so no shim files stand beside the general modules.
+amcp``).
 """
 from .printed import *  # noqa: F401,F403
 from .printed import __all__ as _printed_all

@@ -737,14 +737,3 @@ def identified_hill(name: str = "identified") -> RoadProfile:
         :func:`trackmodel.inputs.hill` with :func:`fitted_hill_kw`, heights and distances [m].
     """
     return hill(**fitted_hill_kw(name))
-
-
-def __getattr__(name: str):
-    # sensitivity and plausibility moved to identify_checks, which imports this module: resolved
-    # on first use (an import here at the top would be a cycle), so ``identify.sensitivity``
-    # keeps working.
-    if name in ("sensitivity", "plausibility", "ELASTICITY_FLOOR"):
-        from . import identify_checks
-
-        return getattr(identify_checks, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
