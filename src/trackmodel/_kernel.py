@@ -17,9 +17,15 @@ per step; the road segment of each (station, case) is updated only at its knots'
 (a sorted list of events), and so are the road terms ``G_A^T h + G_R^T s + offset``, which are
 linear in time between two events: each step adds their value at the last event plus their rate
 times the time since (two operations per output and case instead of four per station).
-Outputs are staged for 32 steps and written case by case.  States are kept every step
-(``qmode = 1``), every ``qmode`` steps (checkpoints, rebuilt on demand, bit for bit, by
-``restate``) or not at all.  Streaming: grid extremes, sums of squares
+The imaginary parts of real modes (round-off of the complex eigenvectors, read by no output)
+are kept at zero and skipped, with the rows of the output matrix that are exactly zero.
+Outputs are staged for 32 steps and written case by case (writing each step's values straight
+into ``y``, whose case rows are ``n_t * n_outputs`` apart, thrashed the caches).  States are
+kept every step (``qmode = 1``), every ``qmode`` steps or not at all.  A full response keeps
+them every 64 grid points (2.7 MB for the 200-speed hill sweep instead of the 173 MB of a state
+at every point); :meth:`trackmodel.solver.Response.extrema` rebuilds the state at the steps it
+refines from the checkpoint before (``restate``), with the kernel's own operations in the same
+order, so with the same numbers, bit for bit.  Streaming: grid extremes, sums of squares
 and the ``nc`` largest grid local maxima per case are tracked in the same loop.
 ``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
 refinement of :func:`trackmodel.solver._zoom`) are compiled as well.
@@ -29,13 +35,20 @@ large call on threads, each chunk its own arrays.  The unit of work below is a c
 so that it travels with those threads (they run in copies of the caller's context).
 
 Results equal the numpy path's to round-off (the sums run in another order); the tests compare
-them (``tests/test_kernel.py``).
+them (``tests/test_kernel.py``: both paths agree to 1e-12 of each output's scale on the hill,
+the terrain, an initial condition, a step input, the streaming reductions, the spectral ride
+sum, the rebuilt states against the numpy path's stored ones and streaming against the full
+response; extremum times to the zoom's resolution).  The measurements behind these choices
+are in ``benchmarks/RESULTS.md``.
 
 Which path runs (:func:`backend`): ``TRACKMODEL_KERNEL=numpy`` (environment) forces the
 pure-numpy reference path; ``numba`` uses this kernel whenever numba can be imported; ``auto``
 (default) uses it for calls large enough to pay for loading numba (:data:`AUTO_MIN_WORK`, a
 rule on the call alone, so results never depend on what a process ran before; or once for a
-unit of many small calls, :func:`unit_of_work`).  Without numba,
+unit of many small calls, :func:`unit_of_work`: a design-map chunk decides once for all its
+solver calls, most of them small refinement iterations; and one decision for all the chunks of
+a :func:`trackmodel.simulate` call, :func:`call_unit`, so that the numbers do not depend on the
+chunk size either).  Without numba,
 the numpy path runs, silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
 Compilation is cached on disk (``cache=True``): in ``NUMBA_CACHE_DIR`` if set, else in
