@@ -12,12 +12,13 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: venv test test-unit lock bench lint help
+.PHONY: venv test test-unit test-fast lock bench lint help
 .DEFAULT_GOAL := help
 
 help:
 	@echo "make book   - set up .venv, run every notebook at every speed, build the book"
 	@echo "make test   - set up .venv, build the book, run the whole test suite"
+	@echo "make test-fast - the tests not marked slow (no book build): the inner loop while editing"
 	@echo "make run NOTEBOOK=hill SPEED=35, make book PARAMS=my.toml, make regen, make clean, make bench"
 
 # ---- environment -------------------------------------------------------------------------
@@ -41,6 +42,8 @@ lock: $(STAMP)
 #                 tests/reference/, and the headless-browser check of the built book
 # make test-unit  the pytest suite on what is already built (no sweep; the figure and browser
 #                 tests skip, with a message, when there is no book)
+# make test-fast  the tests not marked slow (pytest -m "not slow"; no book build, no notebook
+#                 runs, no browser): the inner loop while editing; make test still runs everything
 # make regen      rerun the sweep and rewrite tests/reference/ on purpose; review the diff
 .PHONY: regen
 test: book
@@ -48,6 +51,9 @@ test: book
 
 test-unit: $(STAMP)
 	$(PY) -m pytest -q
+
+test-fast: $(STAMP)
+	$(PY) -m pytest -q -m "not slow"
 
 # --force-regen makes pytest-regressions rewrite every reference that differs (those tests then
 # fail by design); the second pass must pass. New data files get a reference, dropped ones lose it.

@@ -40,6 +40,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow   # opens every page of the built book in a browser
+
 ROOT = Path(__file__).resolve().parent.parent
 BOOK = Path(os.environ.get("TRACKRIDE_BOOK_HTML", ROOT / "book" / "_build" / "html"))
 CHROMIUM = [os.environ.get("TRACKRIDE_CHROMIUM", ""), "/usr/bin/chromium",

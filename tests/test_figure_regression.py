@@ -124,11 +124,13 @@ def _changed(dataframe_regression, run_dir: Path) -> list[str]:
     return bad
 
 
+@pytest.mark.slow   # three runs of the hill page
 def test_guard_passes_when_nothing_changes(hill10_runs, dataframe_regression):
     a, _, _ = hill10_runs
     assert _changed(dataframe_regression, a) == []
 
 
+@pytest.mark.slow   # three runs of the hill page
 def test_guard_fails_on_a_one_percent_parameter_change(hill10_runs, dataframe_regression):
     _, _, k3 = hill10_runs
     bad = _changed(dataframe_regression, k3)
@@ -139,6 +141,7 @@ def test_guard_fails_on_a_one_percent_parameter_change(hill10_runs, dataframe_re
     assert text.index("platform difference") < text.index("make regen")
 
 
+@pytest.mark.slow   # three runs of the hill page
 def test_two_clean_runs_are_byte_identical(hill10_runs):
     a, b, _ = hill10_runs
     files = figdata.data_files(a)

@@ -33,6 +33,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 import figdata  # noqa: E402
 
+pytestmark = pytest.mark.slow   # builds the whole book of another vehicle
+
 SET = "m113"
 BOOK = ROOT / "build" / f"params-{SET}" / "book"
 BUILD = BOOK / "generated"

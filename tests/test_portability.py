@@ -19,6 +19,8 @@ import pytest
 
 from test_figure_regression import REF, RUNNER, ROOT, check_data_file, figdata
 
+pytestmark = pytest.mark.slow   # reruns four notebooks under another BLAS kernel
+
 SENSITIVE = ("derivation", "frequency", "amcp", "identification")
 
 

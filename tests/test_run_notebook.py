@@ -14,6 +14,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow   # runs the notebook runner and planner in subprocesses
+
 ROOT = Path(__file__).resolve().parent.parent
 RUNNER = ROOT / "scripts" / "run_notebook.py"
 PLANNER = ROOT / "scripts" / "build_book.py"
