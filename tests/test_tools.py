@@ -51,6 +51,28 @@ def test_validator_writes_one_line_naming_the_field_value_and_range(call, expect
     assert _message(call) == expected
 
 
+def test_rule_error_states_the_problem_or_only_what_is_allowed():
+    e = tl.rule_error("outputs", "unknown output 'zz'", "y_o, theta")
+    assert str(e) == "outputs: unknown output 'zz'; allowed: y_o, theta"
+    assert str(tl.rule_error("speeds", None, "finite speeds > 0")) == \
+        "speeds: allowed: finite speeds > 0"
+    assert type(e) is tl.TrackmodelError
+    assert type(tl.rule_error("k", "missing", "a name", error=KeyError)) is KeyError
+
+
+def test_one_exception_base_for_the_package_and_it_is_a_value_error():
+    import trackmodel as tm
+    from trackmodel.uncertainty import PriorError
+    assert tm.TrackmodelError is tl.TrackmodelError and issubclass(tl.TrackmodelError, ValueError)
+    for cls in (tm.ParameterError, tm.InputError, tm.SolverError, PriorError):
+        assert issubclass(cls, tl.TrackmodelError), cls
+    assert type(tl.field_error("x", 1, "finite")) is tl.TrackmodelError
+    # a module's own check raises the base, with the one-line text
+    from trackmodel import design
+    with pytest.raises(tl.TrackmodelError, match=r"^peak: got 'x'; allowed: 'exact' or 'grid'$"):
+        design.design_map([1e5], [1e4], peak="x", progress=False)
+
+
 def test_validator_returns_the_value_and_accepts_the_edges():
     assert tl.check_number("2.5", "x", lo=0.0) == 2.5
     assert tl.check_number(0.0, "x", lo=0.0, lo_open=False) == 0.0

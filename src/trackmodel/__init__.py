@@ -65,6 +65,7 @@ from .model import state_space, static_equilibrium, modal_analysis, OUTPUT_NAMES
 from .inputs import (RoadProfile, StationInputs, hill, step_input, initial_state,
                      reference_terrain, terrain_from_csv, InputError)
 from .solver import simulate, Response, SolverError
+from ._tools import TrackmodelError
 
 __version__ = "0.1.0"
 
@@ -74,6 +75,6 @@ __all__ = [
     "OUTPUT_NAMES", "STATE_NAMES", "INPUT_NAMES",
     "RoadProfile", "StationInputs", "hill", "step_input", "initial_state",
     "reference_terrain", "terrain_from_csv", "InputError",
-    "simulate", "Response", "SolverError",
+    "simulate", "Response", "SolverError", "TrackmodelError",
 ]
 

@@ -6,9 +6,10 @@ pvlib-python ``tools`` pattern); the public modules re-export what users call:
 * **Validation** -- :func:`check_number`, :func:`check_int`, :func:`check_range`,
   :func:`check_choice` and :func:`field_error` write the package's one-line messages
   ``"<field>: got <value> [unit]; allowed: <what is allowed>"`` (GUIDE: bad input gets one clear
-  line naming the field and the allowed range).  Each raises the exception class it is given
-  (:class:`trackmodel.params.ParameterError`, :class:`trackmodel.inputs.InputError`, ...; all
-  subclasses of :class:`ValueError`).
+  line naming the field and the allowed range); :func:`rule_error` writes the same line for a
+  rule stated in words.  Each raises the exception class it is given
+  (:class:`trackmodel.params.ParameterError`, :class:`trackmodel.inputs.InputError`, ...), by
+  default :class:`TrackmodelError`, the package's one base (a :class:`ValueError`).
 * **The first speed that crosses a limit** -- :func:`first_crossing` for a function that can be
   evaluated anywhere (batched sweep, then Illinois false position) and
   :func:`first_crossing_sampled` for values known only at sampled speeds (interpolation between
@@ -42,7 +43,8 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
-__all__ = ["atomic_write_text", "current_umask", "field_error", "check_number", "check_int",
+__all__ = ["TrackmodelError", "atomic_write_text", "current_umask", "field_error", "rule_error",
+           "check_number", "check_int",
            "check_range", "check_choice", "first_crossing", "first_crossing_sampled",
            "pwl_eval", "fresh_array", "resolve_threads", "single_threaded", "thread_map"]
 
@@ -87,6 +89,44 @@ def atomic_write_text(path: "str | Path", text: str) -> Path:
 
 
 # -- validation: one line naming the field, the value and what is allowed --------------------
+class TrackmodelError(ValueError):
+    """Bad input to trackmodel: one line ``"<field>: got <value>; allowed: <what is allowed>"``.
+
+    The base of the package's exceptions (:class:`trackmodel.params.ParameterError`,
+    :class:`trackmodel.inputs.InputError`, :class:`trackmodel.solver.SolverError`,
+    :class:`trackmodel.uncertainty.PriorError`); a :class:`ValueError`, so ``except ValueError``
+    catches it too.
+    """
+
+
+def rule_error(field: str, problem: str | None, allowed: str, *,
+               error: type[Exception] = TrackmodelError) -> Exception:
+    """The exception for input that breaks a rule: ``"<field>: <problem>; allowed: <allowed>"``.
+
+    For a value that is simply out of range use :func:`field_error` (``"got <value>"``); this
+    form states what is wrong in words (``"unknown output 'x'"``, ``"missing"``), or, with
+    ``problem=None``, only what is allowed (``"<field>: allowed: <allowed>"``).
+
+    Parameters
+    ----------
+    field : str
+        The name the user wrote (a parameter key, ``--option``, argument name).
+    problem : str or None
+        What is wrong, in words; None to state only what is allowed.
+    allowed : str
+        What is allowed, in words or as a range.
+    error : type
+        Exception class to build (default :class:`TrackmodelError`).
+
+    Returns
+    -------
+    Exception
+        An instance of ``error`` (to ``raise``), its message one line.
+    """
+    head = f"{field}: {problem}; " if problem is not None else f"{field}: "
+    return error(f"{head}allowed: {allowed}")
+
+
 def _shown(value: Any, fmt: str) -> str:
     if fmt == "g" and isinstance(value, numbers.Real) and not isinstance(value, bool):
         return format(float(value), "g")
@@ -96,7 +136,7 @@ def _shown(value: Any, fmt: str) -> str:
 
 
 def field_error(field: str, value: Any, allowed: str, *, unit: str | None = None,
-                error: type[Exception] = ValueError, fmt: str = "r") -> Exception:
+                error: type[Exception] = TrackmodelError, fmt: str = "r") -> Exception:
     """The exception for a bad value: ``"<field>: got <value>[ <unit>]; allowed: <allowed>"``.
 
     Parameters
@@ -111,7 +151,7 @@ def field_error(field: str, value: Any, allowed: str, *, unit: str | None = None
     unit : str, optional
         Unit written after the value (e.g. ``'m'``, ``'km/h'``).
     error : type
-        Exception class to build (default :class:`ValueError`).
+        Exception class to build (default :class:`TrackmodelError`).
     fmt : {'r', 'g', 's'}
         How the value is shown (see ``value``).
 
@@ -121,7 +161,7 @@ def field_error(field: str, value: Any, allowed: str, *, unit: str | None = None
         An instance of ``error`` (to ``raise``), its message one line.
     """
     got = _shown(value, fmt) + (f" {unit}" if unit else "")
-    return error(f"{field}: got {got}; allowed: {allowed}")
+    return rule_error(field, f"got {got}", allowed, error=error)
 
 
 def _bound_words(field: str, lo, hi, lo_open: bool, hi_open: bool, fmt_b: str = "g") -> str:
@@ -137,7 +177,7 @@ def _bound_words(field: str, lo, hi, lo_open: bool, hi_open: bool, fmt_b: str = 
 
 def check_number(value: Any, field: str, *, lo: float | None = None, hi: float | None = None,
                  lo_open: bool = True, hi_open: bool = False, unit: str | None = None,
-                 allowed: str | None = None, error: type[Exception] = ValueError,
+                 allowed: str | None = None, error: type[Exception] = TrackmodelError,
                  fmt: str = "r") -> float:
     """A finite real number within optional bounds, as a float; else one clear error line.
 
@@ -157,7 +197,7 @@ def check_number(value: Any, field: str, *, lo: float | None = None, hi: float |
         The "allowed" text; by default built from the bounds (``"finite and > 0"``,
         ``"0 < field <= 90"``).
     error : type
-        Exception class raised (default :class:`ValueError`).
+        Exception class raised (default :class:`TrackmodelError`).
     fmt : {'r', 'g', 's'}
         How the value is shown in the message (see :func:`field_error`).
 
@@ -184,7 +224,7 @@ def check_number(value: Any, field: str, *, lo: float | None = None, hi: float |
 
 
 def check_int(value: Any, field: str, *, lo: int | None = None, hi: int | None = None,
-              allowed: str | None = None, error: type[Exception] = ValueError,
+              allowed: str | None = None, error: type[Exception] = TrackmodelError,
               integral_float: bool = True) -> int:
     """An integer within optional inclusive bounds; else one clear error line.
 
@@ -200,7 +240,7 @@ def check_int(value: Any, field: str, *, lo: int | None = None, hi: int | None =
     allowed : str, optional
         The "allowed" text; by default ``"an integer >= lo"`` or ``"an integer in [lo, hi]"``.
     error : type
-        Exception class raised (default :class:`ValueError`).
+        Exception class raised (default :class:`TrackmodelError`).
     integral_float : bool
         Accept a float with an integral value (default True; False for counts such as a seed,
         a chunk size or a number of processes, where a float is a mistake).
@@ -230,7 +270,7 @@ def check_int(value: Any, field: str, *, lo: int | None = None, hi: int | None =
 
 
 def check_range(lo: Any, hi: Any, field: str, *, unit: str | None = None, positive: bool = True,
-                error: type[Exception] = ValueError) -> tuple[float, float]:
+                error: type[Exception] = TrackmodelError) -> tuple[float, float]:
     """A finite interval ``(lo, hi)`` with ``lo < hi`` (and ``0 < lo`` if ``positive``).
 
     Parameters
@@ -244,7 +284,7 @@ def check_range(lo: Any, hi: Any, field: str, *, unit: str | None = None, positi
     positive : bool
         Also require ``lo > 0`` (default True).
     error : type
-        Exception class raised (default :class:`ValueError`).
+        Exception class raised (default :class:`TrackmodelError`).
 
     Returns
     -------
@@ -264,7 +304,7 @@ def check_range(lo: Any, hi: Any, field: str, *, unit: str | None = None, positi
 
 
 def check_choice(value: Any, field: str, choices: Iterable, *,
-                 error: type[Exception] = ValueError) -> Any:
+                 error: type[Exception] = TrackmodelError) -> Any:
     """One of a fixed set of values; else ``"<field>: got 'x'; allowed: a, b, c"``.
 
     Parameters
@@ -276,7 +316,7 @@ def check_choice(value: Any, field: str, choices: Iterable, *,
     choices : iterable
         The allowed values (shown with ``str``, comma separated).
     error : type
-        Exception class raised (default :class:`ValueError`).
+        Exception class raised (default :class:`TrackmodelError`).
 
     Returns
     -------

@@ -63,7 +63,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ._tools import check_choice, check_number, first_crossing_sampled
+from ._tools import check_choice, check_number, field_error, first_crossing_sampled, rule_error
 from .censored import Censored, above, below, exact
 from .params import DEFAULT_DRIVER_X, G
 
@@ -234,7 +234,7 @@ def _check_signal(a, fs, name: str = "a") -> tuple[np.ndarray, float]:
         raise ValueError(f"{name}: expected samples along the last axis (at least 2), got shape "
                          f"{a.shape}")
     if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name}: contains NaN or infinite values; allowed: finite numbers")
+        raise rule_error(name, "contains NaN or infinite values", "finite numbers")
     fs = check_number(fs, "fs", lo=0.0, unit="Hz")
     return a, fs
 
@@ -295,13 +295,13 @@ def apply_filter(a, fs: float, weighting: str, method: str = "fft",
         for sec in secs:
             k = sec.w_warp / math.tan(sec.w_warp / (2.0 * fs))   # pre-warped s = k (z-1)/(z+1)
             if not math.isfinite(k) or sec.w_warp / (2.0 * fs) >= math.pi / 2:
-                raise ValueError(f"fs: {fs:g} Hz is too low for the bilinear {sec.name} section "
-                                 f"(corner {sec.w_warp / (2 * math.pi):g} Hz); allowed: fs > "
-                                 f"{sec.w_warp / math.pi:g} Hz")
+                raise rule_error("fs", f"{fs:g} Hz is too low for the bilinear {sec.name} section "
+                                 f"(corner {sec.w_warp / (2 * math.pi):g} Hz)",
+                                 f"fs > {sec.w_warp / math.pi:g} Hz")
             bz, az = bilinear(sec.b, sec.a, fs=k / 2.0)
             y = lfilter(bz, az, y, axis=-1)
         return y
-    raise ValueError(f"method: got {method!r}; allowed: 'fft' or 'bilinear'")
+    raise field_error("method", method, "'fft' or 'bilinear'")
 
 
 def weighted(a, fs: float, weighting: str = "Wk", method: str = "fft",
@@ -389,8 +389,8 @@ def running_rms(a_w, fs: float, tau: float = 1.0) -> np.ndarray:
     check_number(tau, "tau", lo=0.0, unit="s")
     m = int(round(tau * fs))
     if m < 1 or m > a_w.shape[-1]:
-        raise ValueError(f"tau: {tau:g} s is {m} samples; allowed: between 1 sample and the "
-                         f"record length ({a_w.shape[-1]} samples)")
+        raise rule_error("tau", f"{tau:g} s is {m} samples",
+                         f"between 1 sample and the record length ({a_w.shape[-1]} samples)")
     c = np.cumsum(a_w * a_w, axis=-1)
     c = np.concatenate([np.zeros(c.shape[:-1] + (1,)), c], axis=-1)
     ms = (c[..., m:] - c[..., :-m]) / m

@@ -89,7 +89,7 @@ import pandas as pd
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from ._tools import pwl_eval
+from ._tools import field_error, pwl_eval, rule_error
 from .inputs import InputError, RoadProfile, wheel_path
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
@@ -126,6 +126,12 @@ ALL_OUTPUTS = OUTPUT_NAMES + EXTRA_OUTPUTS
 
 # -- mode matrices ---------------------------------------------------------------------------
 @functools.lru_cache(maxsize=256)
+def _chattering() -> SolverError:
+    """The error of a contact problem that switches without end within one output step."""
+    return rule_error("contact", "more than 10000 switches within one output step (chattering)",
+                      "a well-posed contact problem", error=SolverError)
+
+
 def _base(p: VehicleParams):
     """Second-order matrices without the track (suspension only) and the static loads."""
     n = 2 + NS
@@ -488,8 +494,7 @@ def _advance(p, roads: _Roads, c: int, x, mode: int, ta: float, tb: float, log: 
         log.append((t, bbit, int(mode >> bbit & 1)))
         guard += 1
         if guard > 10000:
-            raise SolverError("contact: more than 10000 switches within one output step "
-                              "(chattering); allowed: a well-posed contact problem")
+            raise _chattering()
 
 
 # -- response --------------------------------------------------------------------------------
@@ -759,8 +764,7 @@ def _advance_many_fn(p, roads, c, x0, m0, ta, dt):
                 size = 4 * logs[0].size
                 logs[:] = [np.zeros(size), np.zeros(size, np.int64), np.zeros(size, np.int64)]
             elif st == CHATTER:
-                raise SolverError("contact: more than 10000 switches within one output step "
-                                  "(chattering); allowed: a well-posed contact problem")
+                raise _chattering()
             elif not tab.fill(int(st) - 1):
                 return slow(taus)
     return fast
@@ -805,8 +809,8 @@ def _make_roads(road: RoadProfile, p: VehicleParams, V: np.ndarray) -> _Roads:
     z = road.z
     dx = np.diff(road.x)
     if np.any((dx == 0) & (np.diff(z) != 0)):
-        raise InputError(f"{road.name}: the contact model needs a continuous road (this one "
-                         "has a jump); allowed: a road without jumps, e.g. with --envelope R")
+        raise rule_error(road.name, "the contact model needs a continuous road (this one has a jump)",
+                         "a road without jumps, e.g. with --envelope R", error=InputError)
     off = np.asarray(p.L[0]) - np.asarray(p.L)
     knots = [np.unique(((road.x[None, :] + off[:, None]) / v).ravel()) for v in V]
     return _Roads(road, np.asarray(V, float), off, knots)
@@ -843,15 +847,15 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
     p = load_params(params)
     V = np.atleast_1d(np.asarray(speed_mps, float))
     if not np.all(np.isfinite(V) & (V > 0)):
-        raise InputError("speed: allowed: finite speeds > 0 m/s")
+        raise rule_error("speed", None, "finite speeds > 0 m/s", error=InputError)
     if not (math.isfinite(dt) and dt > 0):
-        raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
+        raise field_error("dt", dt, "finite and > 0", unit="s", error=SolverError)
     if t_end is None:
         t_end = default_t_end(road, V, p.L)
     names = ALL_OUTPUTS if outputs is None else tuple(outputs)
     unknown = [n for n in names if n not in ALL_OUTPUTS]
     if unknown:
-        raise SolverError(f"outputs: unknown {unknown[0]!r}; allowed: {', '.join(ALL_OUTPUTS)}")
+        raise rule_error("outputs", f"unknown {unknown[0]!r}", ', '.join(ALL_OUTPUTS), error=SolverError)
     n_t = int(round(t_end / dt)) + 1
     t = dt * np.arange(n_t)
     n = V.size
@@ -1028,8 +1032,7 @@ def _run_compiled(kern, p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress)
                 LT, LB, LN = (np.concatenate([A, np.zeros((n, size - A.shape[1]), A.dtype)],
                                              axis=1) for A in (LT, LB, LN))
             elif st == CHATTER:
-                raise SolverError("contact: more than 10000 switches within one output step "
-                                  "(chattering); allowed: a well-posed contact problem")
+                raise _chattering()
             elif not tab.fill(int(st) - 1):
                 return False
         if progress:
@@ -1182,9 +1185,10 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
     p = load_params(params)
     lims = np.atleast_1d(np.asarray(limit_mps2, float))
     if not np.all(np.isfinite(lims) & (lims > 0)):
-        raise InputError(f"limit: got {limit_mps2!r} m/s^2; allowed: finite and > 0")
+        raise field_error("limit", limit_mps2, "finite and > 0", unit="m/s^2", error=InputError)
     if not (0 < v_min < v_max):
-        raise InputError(f"speed range: got [{v_min!r}, {v_max!r}] m/s; allowed: 0 < v_min < v_max")
+        raise rule_error("speed range", f"got [{v_min!r}, {v_max!r}] m/s", "0 < v_min < v_max",
+                         error=InputError)
     Vs = np.linspace(v_min, v_max, int(n_sweep))
     peaks = sweep(p, road, Vs, dt=dt, refine=True, settle=settle)["peak"]
     out = [_critical_from_sweep(p, road, float(lim), Vs, peaks, xtol, dt, settle)
@@ -1310,8 +1314,7 @@ def simulate_entry(params, road, speed_mps, contact: str = "linear",
         One line naming the option and what is allowed.
     """
     if not isinstance(contact, str) or contact not in CONTACT_MODELS:
-        raise SolverError(f"contact: got {contact!r}; allowed: "
-                          f"{', '.join(map(repr, CONTACT_MODELS))}")
+        raise field_error("contact", contact, ", ".join(map(repr, CONTACT_MODELS)), error=SolverError)
     plist = [load_params(q) for q in (params if isinstance(params, (list, tuple)) else [params])]
     if envelope is not None or bridging is not None or contact != "linear":
         if not isinstance(road, RoadProfile):
@@ -1328,7 +1331,7 @@ def simulate_entry(params, road, speed_mps, contact: str = "linear",
                                ("x0", x0 is not None, "None (rest)"),
                                ("reduce", reduce is not None, "None")):
         if bad:
-            raise SolverError(f"{name}: not supported with contact='unilateral'; allowed: {allowed}")
+            raise rule_error(name, "not supported with contact='unilateral'", allowed, error=SolverError)
     if speed_mps is None:
         raise InputError("speed: required for a road profile")
     if t_end is not None and np.ndim(t_end) != 0:
@@ -1384,5 +1387,5 @@ def model_of(resp) -> str:
         return resp.contact
     if type(resp).__name__ in from_solver and type(resp).__module__ == "trackmodel.solver":
         return "linear"
-    raise TypeError(f"resp: got {type(resp).__name__}; allowed: a response of "
-                    "trackmodel.solver.simulate or trackmodel.contact.simulate_contact")
+    raise rule_error("resp", f"got {type(resp).__name__}", "a response of trackmodel.solver.simulate "
+                     "or trackmodel.contact.simulate_contact", error=TypeError)

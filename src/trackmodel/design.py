@@ -74,7 +74,7 @@ from .metrics import critical_speed as linear_critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction
-from ._tools import field_error, first_crossing
+from ._tools import field_error, first_crossing, rule_error
 from .validity import simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "RESULTS_SEARCH", "grid_params",
@@ -266,7 +266,7 @@ def default_grid(n_k: int = 40, n_D: int = 40, base: "VehicleParams | str | None
     """
     for nm, v in (("n_k", n_k), ("n_D", n_D)):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 2:
-            raise ValueError(f"{nm}: got {v!r}; allowed: an integer >= 2")
+            raise field_error(nm, v, "an integer >= 2")
     k0, D0 = design_point(base)
     ka, Da = DESIGN_POINT
     # (value * end) / article's value: exact for the article's own point
@@ -326,7 +326,7 @@ def peak_accel(params: Sequence[VehicleParams], road: RoadProfile, speeds, *, dt
         Peak ``|output|`` per case [m/s^2 for the hull acceleration].
     """
     if peak not in ("exact", "grid"):
-        raise ValueError(f"peak: got {peak!r}; allowed: 'exact' or 'grid'")
+        raise field_error("peak", peak, "'exact' or 'grid'")
 
     if peak == "grid":
         return simulate_reduce(list(params), road, speeds,
@@ -413,7 +413,7 @@ def _evaluate_chunk(chunk: MapChunk, plist: list) -> dict:
                                chunk.v_max, n_sweep=max(chunk.n_sweep, 2), xtol=chunk.xtol,
                                n_per_decade=chunk.n_per_decade)
     else:
-        raise ValueError(f"quantity: got {chunk.quantity!r}; allowed: {', '.join(QUANTITIES)}")
+        raise field_error("quantity", chunk.quantity, ', '.join(QUANTITIES))
     sweep = chunk.limit * np.exp(r["sweep_g"])   # g = log(value/limit): peaks [m/s^2] or W
     return {"speed_mps": r["speed_mps"], "found": r["found"],
             "below_at_v_min": r["below_at_v_min"], "sweep_v": r["sweep_v"],
@@ -446,7 +446,7 @@ def make_chunks(k_values, D_values, quantity: str, chunk_size: int = 100, **sett
     kf, Df = K.ravel(), Dm.ravel()
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
             or chunk_size < 1:
-        raise ValueError(f"chunk_size: got {chunk_size!r}; allowed: an integer >= 1")
+        raise field_error("chunk_size", chunk_size, "an integer >= 1")
     return [MapChunk(tuple(kf[s:s + chunk_size]), tuple(Df[s:s + chunk_size]), quantity,
                      **settings) for s in range(0, kf.size, chunk_size)]
 
@@ -538,12 +538,12 @@ def _grid_and_road(k_values, D_values, road) -> tuple[np.ndarray, np.ndarray, Ro
     k_values = np.atleast_1d(np.asarray(k_values, float))
     D_values = np.atleast_1d(np.asarray(D_values, float))
     if k_values.ndim != 1 or not np.all(np.isfinite(k_values) & (k_values > 0)):
-        raise ValueError("k_values: allowed: a 1-D array of finite stiffnesses > 0 N/m")
+        raise rule_error("k_values", None, "a 1-D array of finite stiffnesses > 0 N/m")
     if D_values.ndim != 1 or not np.all(np.isfinite(D_values) & (D_values >= 0)):
-        raise ValueError("D_values: allowed: a 1-D array of finite dampings >= 0 N s/m")
+        raise rule_error("D_values", None, "a 1-D array of finite dampings >= 0 N s/m")
     if isinstance(road, str):
         if road not in ("hill", "terrain"):
-            raise ValueError(f"road: got {road!r}; allowed: 'hill', 'terrain' or a RoadProfile")
+            raise field_error("road", road, "'hill', 'terrain' or a RoadProfile")
         road = hill() if road == "hill" else reference_terrain()
     return k_values, D_values, road
 
@@ -652,7 +652,7 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
     DesignMap
     """
     if quantity not in QUANTITIES:
-        raise ValueError(f"quantity: got {quantity!r}; allowed: {', '.join(QUANTITIES)}")
+        raise field_error("quantity", quantity, ', '.join(QUANTITIES))
     if k_values is None or D_values is None:
         dk, dD = default_grid(base=base)
         k_values = dk if k_values is None else k_values
@@ -661,7 +661,7 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
     if limit is None:
         limit = CRITICAL_LIMIT_MPS2 if quantity == "critical_speed" else RIDE_LIMIT_W
     if not (math.isfinite(limit) and limit > 0):
-        raise ValueError(f"limit: got {limit!r}; allowed: finite and > 0")
+        raise field_error("limit", limit, "finite and > 0")
     if n_sweep is None:
         n_sweep = 12 if quantity == "critical_speed" else 24
     if v_min is None:
@@ -675,7 +675,7 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
                     dt=float(dt), settle=float(settle), peak=peak, x_d=x_d,
                     n_per_decade=int(n_per_decade))
     if peak not in ("exact", "grid"):
-        raise ValueError(f"peak: got {peak!r}; allowed: 'exact' or 'grid'")
+        raise field_error("peak", peak, "'exact' or 'grid'")
     t0 = time.perf_counter()
     chunks = make_chunks(k_values, D_values, quantity, chunk_size, **settings)
     desc = f"{quantity} {D_values.size}x{k_values.size}"
@@ -819,10 +819,10 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
     k_values, D_values, road = _grid_and_road(k_values, D_values, road)
     limit = CRITICAL_LIMIT_MPS2 if limit is None else float(limit)
     if not (math.isfinite(limit) and limit > 0):
-        raise ValueError(f"limit: got {limit!r}; allowed: finite and > 0")
+        raise field_error("limit", limit, "finite and > 0")
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
             or chunk_size < 1:
-        raise ValueError(f"chunk_size: got {chunk_size!r}; allowed: an integer >= 1")
+        raise field_error("chunk_size", chunk_size, "an integer >= 1")
     settings = dict(base=load_params(base), road=road, limit=limit, v_min=float(v_min),
                     v_max=float(v_max), n_sweep=int(n_sweep), xtol=float(xtol), dt=float(dt),
                     settle=float(settle))

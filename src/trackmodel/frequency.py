@@ -45,7 +45,7 @@ import numpy as np
 import pandas as pd
 
 from . import _kernel, comfort
-from ._tools import first_crossing
+from ._tools import field_error, first_crossing, rule_error
 from .constants import MAX_SPEED_MPS
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -178,9 +178,9 @@ def mode_shape_on_vehicle(params: "VehicleParams | str | None" = None, mode: int
     m = modes(p)
     n_modes = m["shape"].shape[1]
     if isinstance(mode, bool) or not isinstance(mode, (int, np.integer)) or not 0 <= mode < n_modes:
-        raise ValueError(f"mode: got {mode!r}; allowed: an integer 0..{n_modes - 1}")
+        raise field_error("mode", mode, f"an integer 0..{n_modes - 1}")
     if not (math.isfinite(scale) and scale > 0):
-        raise ValueError(f"scale: got {scale!r} m; allowed: finite and > 0")
+        raise field_error("scale", scale, "finite and > 0", unit="m")
     s = canonical_shape(m["shape"][:, mode]).real   # reference component exactly 1 + 0j
     hx = np.array([half_length, -half_length])
     L = np.asarray(p.L)
@@ -235,7 +235,7 @@ def _output_rows(outputs: Sequence[str]) -> list[int]:
     rows = []
     for nm in outputs:
         if nm not in OUTPUT_NAMES:
-            raise ValueError(f"outputs: unknown output {nm!r}; allowed: {', '.join(OUTPUT_NAMES)}")
+            raise rule_error("outputs", f"unknown output {nm!r}", ', '.join(OUTPUT_NAMES))
         rows.append(OUTPUT_NAMES.index(nm))
     return rows
 
@@ -312,7 +312,7 @@ def _delays(p: VehicleParams) -> np.ndarray:
 def _check_speeds(speed_mps) -> np.ndarray:
     v = np.atleast_1d(np.asarray(speed_mps, float))
     if v.ndim != 1 or not np.all(np.isfinite(v)) or np.any(v <= 0):
-        raise ValueError(f"speed_mps: got {speed_mps!r}; allowed: finite speeds > 0 m/s")
+        raise field_error("speed_mps", speed_mps, "finite speeds > 0 m/s")
     return v
 
 
@@ -327,7 +327,7 @@ def _outputs_for(output: str, x_d: float | None) -> tuple[str, ...]:
     if x_d is None:
         return (output,)
     if not math.isfinite(float(x_d)):
-        raise ValueError(f"x_d: got {x_d!r} m; allowed: finite (or None for the centroid)")
+        raise field_error("x_d", x_d, "finite (or None for the centroid)", unit="m")
     if output != "y_o_ddot":
         raise ValueError(f"output: x_d applies to 'y_o_ddot' only, got {output!r}")
     return ("y_o_ddot", "theta_ddot")
@@ -431,10 +431,10 @@ class SpectralRide:
         self.gd0 = gd_n0(self.road_class)
         n_min, n_max = self.n_band
         if not (0 < n_min < n_max):
-            raise ValueError(f"n_band: got {self.n_band!r}; allowed: 0 < n_min < n_max cycles/m")
+            raise field_error("n_band", self.n_band, "0 < n_min < n_max cycles/m")
         v_lo, v_hi = (float(v) for v in self.v_range)
         if not (0 < v_lo <= v_hi and math.isfinite(v_hi)):
-            raise ValueError(f"v_range: got {self.v_range!r} m/s; allowed: 0 < v_lo <= v_hi")
+            raise field_error("v_range", self.v_range, "0 < v_lo <= v_hi", unit="m/s")
         f_lo, f_hi = v_lo * n_min, v_hi * n_max
         n = max(int(math.ceil(self.n_per_decade * math.log10(f_hi / f_lo))), 8) + 1
         self.f = np.geomspace(f_lo, f_hi, n)
@@ -455,8 +455,7 @@ class SpectralRide:
         ``cases`` (m,) indices into ``params``, one speed per case -> (m,).
         """
         if weighting not in self._gain:
-            raise ValueError(f"weighting: got {weighting!r}; allowed: None, 'Wk', 'Wd', "
-                             "'absorbed'")
+            raise field_error("weighting", weighting, "None, 'Wk', 'Wd', 'absorbed'")
         V = _check_speeds(speed_mps)
         v_lo, v_hi = self.v_range
         if np.any(V < v_lo * (1 - 1e-12)) or np.any(V > v_hi * (1 + 1e-12)):
@@ -600,10 +599,9 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
     """
     plist = _plist(params)
     if not (math.isfinite(limit_w) and limit_w > 0):
-        raise ValueError(f"limit_w: got {limit_w!r} W; allowed: finite and > 0")
+        raise field_error("limit_w", limit_w, "finite and > 0", unit="W")
     if not (0 < v_min < v_max and math.isfinite(v_max)):
-        raise ValueError(f"v_min, v_max: got ({v_min!r}, {v_max!r}) m/s; allowed: "
-                         "0 < v_min < v_max")
+        raise field_error("v_min, v_max", (v_min, v_max), "0 < v_min < v_max", unit="m/s")
     ev = SpectralRide(plist, road_class, (v_min, v_max), x_d, n_band, n_per_decade)
 
     def g(idx, v):
@@ -655,9 +653,9 @@ def simulated_ride(params, road, speed_mps, t_settle: float = 5.0, t_measure: fl
     from .solver import simulate
 
     if not (math.isfinite(t_settle) and t_settle >= 0):
-        raise ValueError(f"t_settle: got {t_settle!r} s; allowed: finite and >= 0")
+        raise field_error("t_settle", t_settle, "finite and >= 0", unit="s")
     if not (math.isfinite(t_measure) and t_measure > 0):
-        raise ValueError(f"t_measure: got {t_measure!r} s; allowed: finite and > 0")
+        raise field_error("t_measure", t_measure, "finite and > 0", unit="s")
     V = _check_speeds(speed_mps)
     outs = ["y_o_ddot"] if x_d is None else ["y_o_ddot", "theta_ddot"]
     resp = simulate(params, road, V, t_end=t_settle + t_measure, dt=dt, outputs=outs)

@@ -19,8 +19,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ._tools import check_number, field_error
-from ._tools import pwl_eval
+from ._tools import TrackmodelError, check_number, field_error, pwl_eval
 from .params import N_STATIONS
 
 __all__ = [
@@ -50,7 +49,7 @@ WHEEL_PATHS = ("point", "envelope", "bridging")
 the envelope of a wheel of radius R rolling over it, or a track-bridging moving average."""
 
 
-class InputError(ValueError):
+class InputError(TrackmodelError):
     """An input (road geometry, terrain file, speed) is invalid; the message is one line."""
 
 

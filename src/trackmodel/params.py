@@ -70,7 +70,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
-from ._tools import check_number, field_error
+from ._tools import TrackmodelError, check_number, field_error, rule_error
 
 __all__ = [
     "N_STATIONS",
@@ -141,7 +141,7 @@ ORIGINS = ("file", "reference")
 """Where a value of a set comes from: its own file, or the reference set (a key it omits)."""
 
 
-class ParameterError(ValueError):
+class ParameterError(TrackmodelError):
     """A parameter file or value is invalid.  The message is one line naming the field."""
 
 
@@ -184,8 +184,8 @@ class VehicleParams:
                     f"L: must be strictly decreasing from front (station 1) to rear (station 5), "
                     f"got L[{i + 1}]={L[i]:g} m and L[{i + 2}]={L[i + 1]:g} m")
         if self.bump_travel is not None and self.bump_stiffness is None:
-            raise ParameterError("bump_stiffness: required where bump_travel is set; allowed: "
-                                 "finite and > 0 (N/m), a scalar or a list of 5")
+            raise rule_error("bump_stiffness", "required where bump_travel is set",
+                             "finite and > 0 (N/m), a scalar or a list of 5", error=ParameterError)
 
     # -- conversions -------------------------------------------------------------------------
     def to_dict(self, include_optional: bool = False) -> dict[str, Any]:

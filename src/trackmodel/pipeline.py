@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from ._tools import atomic_write_text, check_choice, check_number, field_error
+from ._tools import atomic_write_text, check_choice, check_number, field_error, rule_error
 from .constants import MAX_SPEED_KMH
 from .contact import CONTACT_MODELS, contact_metrics, simulate_contact
 from .inputs import (ROAD_WHEEL_RADIUS_M, InputError, RoadProfile, hill, initial_state,
@@ -115,8 +115,8 @@ def prepare_case(kind: str, speed_kmh: float | None,
     p = load_params(params)
     if kind in ("hill", "terrain"):
         if speed_kmh is None:
-            raise InputError(f"speed: required for {kind}; allowed: 0 < speed <= "
-                             f"{MAX_SPEED_KMH:g} km/h")
+            raise rule_error("speed", f"required for {kind}", f"0 < speed <= {MAX_SPEED_KMH:g} km/h",
+                             error=InputError)
         v = check_speed_kmh(speed_kmh)
         return p, v, make_road(kind, terrain=terrain, **(hill_kw or {}))
     return p, (None if speed_kmh is None else check_speed_kmh(speed_kmh)), None
@@ -401,9 +401,9 @@ def _same_linear_case(case: CaseResult, kind: str, speed_kmh: float, p: VehicleP
             and case.road is not None and np.array_equal(case.road.x, road.x)
             and np.array_equal(case.road.z, road.z))
     if not same:
-        raise InputError("linear: got a case that is not this comparison's linear variant; "
-                         f"allowed: run_case({kind!r}, {speed_kmh:g}, params) with the same road "
-                         "and the defaults (method 'exact', dt 1 ms, point contact)")
+        raise rule_error("linear", "got a case that is not this comparison's linear variant",
+                         f"run_case({kind!r}, {speed_kmh:g}, params) with the same road "
+                         "and the defaults (method 'exact', dt 1 ms, point contact)", error=InputError)
 
 
 def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,

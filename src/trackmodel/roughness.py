@@ -28,7 +28,7 @@ from typing import Iterable
 
 import numpy as np
 
-from ._tools import check_int, check_number
+from ._tools import check_int, check_number, field_error, rule_error
 from .inputs import RoadProfile
 
 __all__ = ["N0", "WAVINESS", "ISO8608_CLASSES", "N_BAND", "gd_n0", "road_psd",
@@ -68,16 +68,15 @@ def gd_n0(road_class: "str | float") -> float:
     if isinstance(road_class, str):
         key = road_class.strip().upper()
         if key not in ISO8608_CLASSES:
-            raise ValueError(f"road_class: got {road_class!r}; allowed: one of "
-                             + ", ".join(ISO8608_CLASSES) + " or Gd(n0) > 0 in m^3")
+            raise field_error("road_class", road_class,
+                              "one of " + ", ".join(ISO8608_CLASSES) + " or Gd(n0) > 0 in m^3")
         return ISO8608_CLASSES[key]
     try:
         v = float(road_class)
     except (TypeError, ValueError):
-        raise ValueError(f"road_class: got {road_class!r}; allowed: A..H or Gd(n0) > 0 in m^3"
-                         ) from None
+        raise field_error("road_class", road_class, "A..H or Gd(n0) > 0 in m^3") from None
     if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"road_class: got Gd(n0) = {road_class!r}; allowed: finite and > 0 m^3")
+        raise rule_error("road_class", f"got Gd(n0) = {road_class!r}", "finite and > 0 m^3")
     return v
 
 
@@ -108,8 +107,7 @@ def road_psd(n, road_class: "str | float", w: float = WAVINESS) -> np.ndarray:
 
 def _check_band(n_min: float, n_max: float) -> None:
     if not (math.isfinite(n_min) and math.isfinite(n_max) and 0 < n_min < n_max):
-        raise ValueError(f"n_min, n_max: got ({n_min!r}, {n_max!r}) cycles/m; allowed: "
-                         "0 < n_min < n_max, finite")
+        raise field_error("n_min, n_max", (n_min, n_max), "0 < n_min < n_max, finite", unit="cycles/m")
 
 
 def _psd_integral(g0: float, lo, hi, w: float):
@@ -203,8 +201,8 @@ def iso8608_profile(road_class: "str | float", length: float = 200.0, dx: float 
     k = k[(k >= 1) & (k < n_x / 2)]
     k = k[np.minimum((k + 0.5) / length, n_max) > np.maximum((k - 0.5) / length, n_min)]
     if k.size == 0:
-        raise ValueError(f"length: {length:g} m holds no harmonic k/length in [{n_min:g}, "
-                         f"{n_max:g}] cycles/m; allowed: length >= 1/(n_max - n_min)")
+        raise rule_error("length", f"{length:g} m holds no harmonic k/length in [{n_min:g}, "
+                         f"{n_max:g}] cycles/m", "length >= 1/(n_max - n_min)")
     n_k = k / length
     dn = 1.0 / length
     # power of each harmonic: Gd integrated over its cell [n_k - dn/2, n_k + dn/2], clipped to
@@ -221,7 +219,7 @@ def iso8608_profile(road_class: "str | float", length: float = 200.0, dx: float 
     total = length * int(repeat)
     x = np.linspace(0.0, total, n_x * int(repeat) + 1)
     if taper > total / 2:
-        raise ValueError(f"taper: got {taper!r} m; allowed: 0 <= taper <= half the road length")
+        raise field_error("taper", taper, "0 <= taper <= half the road length", unit="m")
     if taper > 0:
         ramp = np.clip(np.minimum(x, total - x) / taper, 0.0, 1.0)
         z = z * 0.5 * (1.0 - np.cos(np.pi * ramp))
@@ -274,8 +272,8 @@ def psd_estimate(profile: "RoadProfile | np.ndarray", dx: float | None = None,
         raise ValueError("profile: expected a 1-D array of at least 8 heights")
     nper = int(round(segment_length / dx))
     if not (8 <= nper <= z.size):
-        raise ValueError(f"segment_length: got {segment_length!r} m; allowed: between 8 dx and "
-                         f"the profile length ({z.size * dx:g} m)")
+        raise field_error("segment_length", segment_length,
+                          f"between 8 dx and the profile length ({z.size * dx:g} m)", unit="m")
     welch_kw.setdefault("window", "hann")
     welch_kw.setdefault("detrend", "constant")
     n, G = welch(z, fs=1.0 / dx, nperseg=nper, **welch_kw)

@@ -61,7 +61,8 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import _kernel
-from ._tools import fresh_array, resolve_threads, thread_map
+from ._tools import (TrackmodelError, field_error, fresh_array, resolve_threads, rule_error,
+                     thread_map)
 from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -71,7 +72,7 @@ __all__ = ["simulate", "Response", "OutputTable", "SolverError", "default_t_end"
 
 
 
-class SolverError(ValueError):
+class SolverError(TrackmodelError):
     """The model cannot be simulated as asked (unstable or non-diagonalisable set, bad grid)."""
 
 
@@ -132,10 +133,9 @@ def _modal_one(p: VehicleParams, rows: tuple[int, ...]) -> tuple:
     lam, V = np.linalg.eig(ss.A)
     if np.any(lam.real >= 0):
         worst = lam[np.argmax(lam.real)]
-        raise SolverError(
-            f"params {p.name!r}: the model is not asymptotically stable (eigenvalue "
-            f"{worst.real:.3g}{worst.imag:+.3g}j has real part >= 0); allowed: all "
-            "eigenvalues with negative real part")
+        raise rule_error(f"params {p.name!r}", "the model is not asymptotically stable (eigenvalue "
+                         f"{worst.real:.3g}{worst.imag:+.3g}j has real part >= 0)",
+                         "all eigenvalues with negative real part", error=SolverError)
     Vinv = np.linalg.inv(V)
     err = np.abs(V @ (lam[:, None] * Vinv) - ss.A).max() / np.abs(ss.A).max()
     if not err < 1e-8:
@@ -1233,11 +1233,11 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         if resp is not None:
             return resp
     if method not in ("exact", "zoh"):
-        raise SolverError(f"method: got {method!r}; allowed: 'exact' or 'zoh'")
+        raise field_error("method", method, "'exact' or 'zoh'", error=SolverError)
     if reduce is not None and method != "exact":
         raise SolverError("method: reduce= needs method 'exact'")
     if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
-        raise SolverError(f"chunk: got {chunk!r}; allowed: an integer >= 1")
+        raise field_error("chunk", chunk, "an integer >= 1", error=SolverError)
     plist = [load_params(p) for p in _as_list(params)]
     if isinstance(road, RoadProfile):
         if speed_mps is None:
@@ -1245,7 +1245,7 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         speeds = np.atleast_1d(np.asarray(speed_mps, dtype=float))
         for v in speeds:
             if not (math.isfinite(v) and v > 0):
-                raise InputError(f"speed: got {v!r} m/s; allowed: finite and > 0")
+                raise field_error("speed", v, "finite and > 0", unit="m/s", error=InputError)
     elif road is None or isinstance(road, StationInputs):
         speeds = np.array([np.nan]) if speed_mps is None else np.atleast_1d(
             np.asarray(speed_mps, dtype=float))
@@ -1254,7 +1254,7 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
     plist, speeds = broadcast_cases(plist, speeds)
     n = len(plist)
     if not (math.isfinite(dt) and dt > 0):
-        raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
+        raise field_error("dt", dt, "finite and > 0", unit="s", error=SolverError)
     is_road = isinstance(road, RoadProfile)
     if t_end is None:
         if reduce is not None:
@@ -1269,12 +1269,13 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
     if t_end is not None:
         t_case = np.atleast_1d(np.asarray(t_end, dtype=float))
         if t_case.size != 1 and (reduce is None or t_case.size != n):
-            raise SolverError(f"t_end: got {t_case.size} values; allowed: one"
-                              + (f" or one per case ({n})" if reduce is not None else ""))
+            raise rule_error("t_end", f"got {t_case.size} values",
+                             "one" + (f" or one per case ({n})" if reduce is not None else ""),
+                             error=SolverError)
         t_case = np.broadcast_to(t_case, (n,))
     for te in np.unique(t_case):
         if not (math.isfinite(te) and te > 0):
-            raise SolverError(f"t_end: got {te!r} s; allowed: finite and > 0")
+            raise field_error("t_end", te, "finite and > 0", unit="s", error=SolverError)
     nt_case = np.rint(t_case / dt).astype(np.int64) + 1
     if np.any(nt_case < 2):
         raise SolverError(f"t_end: {t_case.min()!r} s is shorter than one step dt={dt!r} s")
@@ -1287,7 +1288,7 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         names = OUTPUT_NAMES if outputs is None else tuple(outputs)
     for nm in names:
         if nm not in OUTPUT_NAMES:
-            raise SolverError(f"outputs: unknown output {nm!r}; allowed: {', '.join(OUTPUT_NAMES)}")
+            raise rule_error("outputs", f"unknown output {nm!r}", ', '.join(OUTPUT_NAMES), error=SolverError)
     rows = np.array([OUTPUT_NAMES.index(nm) for nm in names], dtype=int)
 
     if x0 is not None:
@@ -1576,8 +1577,8 @@ def _modal_system(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray,
     lam, V = np.linalg.eig(A)
     scale = np.abs(A).max()
     if np.any(np.abs(lam) <= 1e-12 * scale):
-        raise SolverError("sys: A has an eigenvalue at zero (a free integrator); allowed: "
-                          "nonzero eigenvalues")
+        raise rule_error("sys", "A has an eigenvalue at zero (a free integrator)",
+                         "nonzero eigenvalues", error=SolverError)
     Vinv = np.linalg.inv(V)
     err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / scale
     if not err < 1e-8:
@@ -1645,9 +1646,9 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
     nx = A.shape[0]
     if A.shape != (nx, nx) or B.shape != (nx, 2 * N_STATIONS) or C.shape[1] != nx or \
             D.shape != (C.shape[0], 2 * N_STATIONS):
-        raise SolverError(f"sys: shapes A {A.shape}, B {B.shape}, C {C.shape}, D {D.shape}; "
-                          f"allowed: A (n, n), B (n, {2 * N_STATIONS}), C (ny, n), "
-                          f"D (ny, {2 * N_STATIONS})")
+        raise rule_error("sys", f"shapes A {A.shape}, B {B.shape}, C {C.shape}, D {D.shape}",
+                         f"A (n, n), B (n, {2 * N_STATIONS}), C (ny, n), D (ny, {2 * N_STATIONS})",
+                         error=SolverError)
     all_names = tuple(getattr(sys, "output_names", None) or
                       (f"y{k}" for k in range(C.shape[0])))
     off = np.asarray(getattr(sys, "y_offset", None) if getattr(sys, "y_offset", None) is not None
@@ -1655,7 +1656,7 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
     names = all_names if outputs is None else tuple(outputs)
     for nm in names:
         if nm not in all_names:
-            raise SolverError(f"outputs: unknown output {nm!r}; allowed: {', '.join(all_names)}")
+            raise rule_error("outputs", f"unknown output {nm!r}", ', '.join(all_names), error=SolverError)
     rows = [all_names.index(nm) for nm in names]
     speed = math.nan
     if isinstance(road, RoadProfile):
@@ -1670,9 +1671,9 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
     if t_end is None:
         t_end = default_t_end(None, None, ())
     if not (math.isfinite(dt) and dt > 0):
-        raise SolverError(f"dt: got {dt!r} s; allowed: finite and > 0")
+        raise field_error("dt", dt, "finite and > 0", unit="s", error=SolverError)
     if not (math.isfinite(t_end) and t_end >= dt):
-        raise SolverError(f"t_end: got {t_end!r} s; allowed: finite and >= one step dt={dt!r} s")
+        raise field_error("t_end", t_end, f"finite and >= one step dt={dt!r} s", unit="s", error=SolverError)
     n_t = int(np.rint(t_end / dt)) + 1
     if x0 is not None:
         x0 = np.asarray(x0, float)

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._tools import check_int, check_number
+from ._tools import check_int, check_number, rule_error
 from .inputs import InputError, RoadProfile
 from .model import static_equilibrium
 from .params import VehicleParams, load_params
@@ -127,7 +127,7 @@ def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | 
     p = load_params(params)
     V = np.atleast_1d(np.asarray(speeds_mps, float))
     if V.ndim != 1 or V.size == 0 or not np.all(np.isfinite(V) & (V > 0)):
-        raise InputError("speeds: allowed: one or more finite speeds > 0")
+        raise rule_error("speeds", None, "one or more finite speeds > 0", error=InputError)
     check_int(chunk, "chunk", lo=1, integral_float=False)
     check_number(dt, "dt", lo=0.0, unit="s")
     chunks = [SweepChunk(p, road, tuple(float(v) for v in V[s:s + chunk]), float(dt))

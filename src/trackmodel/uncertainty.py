@@ -80,7 +80,7 @@ from .model import static_equilibrium
 from .parallel import run_chunks
 from .params import (FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params,
                      params_from_dict, reference_params)
-from ._tools import field_error, first_crossing
+from ._tools import TrackmodelError, field_error, first_crossing, rule_error
 from .validity import FORCE_OUTPUTS, simulate_reduce
 
 __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "default_priors",
@@ -97,7 +97,7 @@ DISTRIBUTIONS = ("uniform", "triangular", "loguniform")
 APPLY = ("scalar", "radius_of_gyration", "all_stations", "span", "centroid_offset")
 
 
-class PriorError(ValueError):
+class PriorError(TrackmodelError):
     """A priors file is invalid (one line naming the file, the factor and the field)."""
 
 
@@ -379,19 +379,18 @@ def _factor(name: str, d: Mapping, base: VehicleParams) -> Factor:
     def num(key, v=None):
         v = d.get(key) if v is None else v
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise PriorError(f"factors.{name}.{key}: got {v!r}; allowed: a finite number")
+            raise field_error(f"factors.{name}.{key}", v, "a finite number", error=PriorError)
         return float(v)
 
     for key in ("param", "apply", "dist", "unit", "source"):
         if not isinstance(d.get(key), str) or not d.get(key):
-            raise PriorError(f"factors.{name}.{key}: missing; allowed: a non-empty string")
+            raise rule_error(f"factors.{name}.{key}", "missing", "a non-empty string", error=PriorError)
     if d["param"] not in FIELDS:
-        raise PriorError(f"factors.{name}.param: got {d['param']!r}; allowed: {', '.join(FIELDS)}")
+        raise field_error(f"factors.{name}.param", d['param'], ', '.join(FIELDS), error=PriorError)
     if d["apply"] not in APPLY:
-        raise PriorError(f"factors.{name}.apply: got {d['apply']!r}; allowed: {', '.join(APPLY)}")
+        raise field_error(f"factors.{name}.apply", d['apply'], ', '.join(APPLY), error=PriorError)
     if d["dist"] not in DISTRIBUTIONS:
-        raise PriorError(f"factors.{name}.dist: got {d['dist']!r}; allowed: "
-                         f"{', '.join(DISTRIBUTIONS)}")
+        raise field_error(f"factors.{name}.dist", d["dist"], ", ".join(DISTRIBUTIONS), error=PriorError)
     rel = None
     if "relative" in d:
         r = d["relative"]
@@ -421,12 +420,12 @@ def _factor(name: str, d: Mapping, base: VehicleParams) -> Factor:
     else:
         lo, hi, mode = num("lo"), num("hi"), num("mode")
     if not lo < hi or not lo <= mode <= hi:
-        raise PriorError(f"factors.{name}: got lo={lo:g}, mode={mode:g}, hi={hi:g}; allowed: "
-                         "lo <= mode <= hi and lo < hi")
+        raise rule_error(f"factors.{name}", f"got lo={lo:g}, mode={mode:g}, hi={hi:g}",
+                         "lo <= mode <= hi and lo < hi", error=PriorError)
     if d["dist"] == "loguniform" and lo <= 0:
-        raise PriorError(f"factors.{name}.lo: got {lo:g}; allowed: > 0 for 'loguniform'")
+        raise rule_error(f"factors.{name}.lo", f"got {lo:g}", "> 0 for 'loguniform'", error=PriorError)
     if d["apply"] != "centroid_offset" and lo <= 0:
-        raise PriorError(f"factors.{name}.lo: got {lo:g}; allowed: > 0 ({d['unit']})")
+        raise rule_error(f"factors.{name}.lo", f"got {lo:g}", f"> 0 ({d['unit']})", error=PriorError)
     return Factor(name, d["param"], d["apply"], d["dist"], lo, hi, mode, d["unit"], d["source"],
                   rel)
 
@@ -1064,11 +1063,11 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
     values = np.atleast_2d(np.asarray(values, float))
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
             or chunk_size < 1:
-        raise ValueError(f"chunk_size: got {chunk_size!r}; allowed: an integer >= 1")
+        raise field_error("chunk_size", chunk_size, "an integer >= 1")
     n = values.shape[0]
     cut = n if critical_on is None else int(critical_on)
     if isinstance(critical_on, bool) or not 0 <= cut <= n:
-        raise ValueError(f"critical_on: got {critical_on!r}; allowed: an integer 0..{n}")
+        raise field_error("critical_on", critical_on, f"an integer 0..{n}")
     s_pk = dataclasses.replace(s, limits_g=())
     chunks = []
     for a in range(0, n, chunk_size):
@@ -1236,7 +1235,7 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
         If ``n`` is not an integer >= 1.
     """
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"samples: got {n!r}; allowed: an integer >= 1")
+        raise field_error("samples", n, "an integer >= 1")
     pr = load_priors() if priors is None else priors
     s = UQSettings() if settings is None else settings
     t0 = time.perf_counter()

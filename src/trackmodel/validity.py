@@ -43,7 +43,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ._tools import check_choice, check_number, field_error, first_crossing
+from ._tools import check_choice, check_number, field_error, first_crossing, rule_error
 from .censored import Censored, from_search
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
@@ -307,7 +307,7 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
     plist = _plist(params)
     plist, V = broadcast_cases(plist, speeds_mps)
     if not np.all(np.isfinite(V) & (V > 0)):
-        raise ValueError("speeds_mps: allowed: finite speeds > 0 m/s")
+        raise rule_error("speeds_mps", None, "finite speeds > 0 m/s")
     travel = np.array([station_travel(p, travel_m) for p in plist])          # (n, 5)
 
     def reducer(resp):

@@ -68,6 +68,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
+from .._tools import field_error
 from ..inputs import InputError, RoadProfile, StationInputs, hill, initial_state, step_input
 from ..metrics import SETTLING_BAND
 from ..model import OUTPUT_NAMES
@@ -113,7 +114,7 @@ class AmcpModel:
     def __init__(self, p: "VehicleParams | str | None" = None, gravity: str = "correct",
                  g: float = G):
         if gravity not in GRAVITY_VARIANTS:
-            raise InputError(f"gravity: got {gravity!r}; allowed: {', '.join(GRAVITY_VARIANTS)}")
+            raise field_error("gravity", gravity, ', '.join(GRAVITY_VARIANTS), error=InputError)
         self.p = load_params(p)
         self.gravity = gravity
         self.g = float(g)
@@ -396,7 +397,7 @@ def simulate_amcp(p: "VehicleParams | str | None" = None,
     pp = model.p
     if isinstance(road, RoadProfile):
         if speed_mps is None or not (math.isfinite(speed_mps) and speed_mps > 0):
-            raise InputError(f"speed: got {speed_mps!r} m/s; allowed: finite and > 0")
+            raise field_error("speed", speed_mps, "finite and > 0", unit="m/s", error=InputError)
         plan = _PiecewiseInputs(t_end, road=road, speed_mps=speed_mps, L=pp.L, t0=t0)
     elif isinstance(road, StationInputs):
         plan = _PiecewiseInputs(t_end, inputs=road)

@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
+from .._tools import rule_error
+
 __all__ = ["ErrataSummary", "EXACTLY_NONE_PCT", "peak_change_text"]
 
 EXACTLY_NONE_PCT = 1e-9
@@ -48,7 +50,7 @@ class ErrataSummary:
             If ``key`` was noted before.
         """
         if any(r["erratum"] == key for r in self.rows):
-            raise ValueError(f"key: {key!r} noted twice; allowed: a key not yet in the summary")
+            raise rule_error("key", f"{key!r} noted twice", "a key not yet in the summary")
         self.rows.append(dict(zip(COLUMNS, (key, where, what, effect))))
 
     def frame(self) -> pd.DataFrame:
@@ -88,7 +90,7 @@ def peak_change_text(effects: pd.DataFrame, setname: str, erratum: str,
     """
     r = effects[(effects["set"] == setname) & (effects["erratum"] == erratum)][column]
     if len(r) != 1:
-        raise KeyError(f"effects: {len(r)} rows for set {setname!r} and erratum {erratum!r}; "
-                       "allowed: exactly one")
+        raise rule_error("effects", f"{len(r)} rows for set {setname!r} and erratum {erratum!r}",
+                         "exactly one", error=KeyError)
     c = float(r.iloc[0])
     return "none (exactly)" if c < EXACTLY_NONE_PCT else f"{c:.2g} %"

@@ -52,6 +52,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
+from .._tools import field_error
 from ..constants import ACCEL_LIMITS_G
 from ..inputs import RoadProfile, hill
 from ..metrics import critical_speed
@@ -254,7 +255,7 @@ def model_peaks(param_sets: Sequence[VehicleParams], road: RoadProfile,
     if sign == "down":
         mn, mx = -mx, -mn
     elif sign != "up":
-        raise ValueError(f"sign: got {sign!r}; allowed: 'up' or 'down'")
+        raise field_error("sign", sign, "'up' or 'down'")
     return np.stack([mn, mx], axis=1)
 
 

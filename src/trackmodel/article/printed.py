@@ -24,6 +24,7 @@ from typing import Iterable, Sequence
 import numpy as np
 import pandas as pd
 
+from .._tools import field_error, rule_error
 from ..inputs import RoadProfile, StationInputs, hill
 from ..model import OUTPUT_NAMES, state_space
 from ..params import N_STATIONS, VehicleParams, load_params
@@ -195,12 +196,12 @@ def printed_state_space(p: "VehicleParams | str | None" = None, variant: str = "
     elif variant == "b":
         table = ERRATA_B
     else:
-        raise ValueError(f"variant: got {variant!r}; allowed: 'a' (eqs. 6-14) or 'b' (eqs. 1-3)")
+        raise field_error("variant", variant, "'a' (eqs. 6-14) or 'b' (eqs. 1-3)")
     err = tuple(table) if errata is None else tuple(errata)
     for e in err:
         if e not in table:
-            raise ValueError(f"errata: {e!r} is not a printed difference of variant {variant!r}; "
-                             f"allowed: {', '.join(table)}")
+            raise rule_error("errata", f"{e!r} is not a printed difference of variant {variant!r}",
+                             ", ".join(table))
     hull = L.copy()
     wheel = L.copy()
     k_h, k_w = k.copy(), k.copy()
@@ -304,7 +305,7 @@ def simulate_lti(model: PrintedModel, inputs: StationInputs, t: np.ndarray,
     dt = float(t[1] - t[0]) if t.size > 1 else math.nan
     if not (t.size > 1 and t[0] == 0 and dt > 0
             and np.allclose(t, dt * np.arange(t.size), rtol=0, atol=1e-9 * dt)):
-        raise ValueError("t: allowed: a uniform grid from 0 (dt * arange(n_t)), at least 2 points")
+        raise rule_error("t", None, "a uniform grid from 0 (dt * arange(n_t)), at least 2 points")
     resp = simulate_ss(model, inputs, t_end=dt * (t.size - 1), dt=dt, x0=x0)
     return resp.y[0]
 
