@@ -30,6 +30,7 @@ def test_params_json_round_trip(tmp_path):
     assert json.loads(out)["sources"]["M_o"].startswith("Half sprung mass")   # the file's own
 
 
+@pytest.mark.slow
 def test_run_hill_json_agrees_with_the_api(ref):
     rc, out, err = run("run", "hill", "--speed", "25", "--json")
     assert rc == 0, err
@@ -41,6 +42,7 @@ def test_run_hill_json_agrees_with_the_api(ref):
     assert d["speed_kmh"] == 25.0
 
 
+@pytest.mark.slow
 def test_run_out_writes_timeseries_and_metrics(tmp_path):
     out = tmp_path / "o"
     rc, _, err = run("run", "terrain", "--speed", "10", "--out", str(out))
@@ -53,6 +55,7 @@ def test_run_out_writes_timeseries_and_metrics(tmp_path):
     assert sorted(p.name for p in out.iterdir()) == ["metrics.json", "timeseries.csv"]
 
 
+@pytest.mark.slow
 def test_hill_geometry_options_reach_the_model(ref):
     rc, out, err = run("run", "hill", "--speed", "25", "--beta-deg", "45", "--json")
     assert rc == 0, err
@@ -62,12 +65,14 @@ def test_hill_geometry_options_reach_the_model(ref):
     assert rc == 2 and "x3 or beta_deg" in err
 
 
+@pytest.mark.slow
 def test_amcp_model_option():
     rc, out, err = run("run", "hill", "--speed", "10", "--model", "amcp", "--json")
     assert rc == 0, err
     assert json.loads(out)["model"] == "amcp"
 
 
+@pytest.mark.slow
 def test_standard_inputs_run():
     for kind in ("step", "initial"):
         rc, out, err = run("run", kind, "--json")
@@ -82,6 +87,7 @@ def _strict(text):
     return json.loads(text, parse_constant=refuse)
 
 
+@pytest.mark.slow
 def test_critical_speed_json():
     rc, out, err = run("critical-speed", "hill", "--limit-g", "3.2", "--json")
     assert rc == 0, err
@@ -91,6 +97,7 @@ def test_critical_speed_json():
     assert c["censored"] is None and c["bound"] is None and lo <= c["value"] <= hi
 
 
+@pytest.mark.slow
 def test_critical_speed_not_reached_is_strict_json_with_a_bound():
     # 50 g: the block's peak grows about linearly with speed (4.4 g at 40 km/h, Table 1 of
     # the reference set), so it stays far below 50 g up to 100 km/h, the default search's top;
@@ -104,6 +111,7 @@ def test_critical_speed_not_reached_is_strict_json_with_a_bound():
     assert rc == 0 and "not reached up to 100 km/h" in out
 
 
+@pytest.mark.slow
 def test_critical_speed_already_reached_at_the_lowest_speed():
     # 0.01 g is exceeded at once (the block's corners give several g even at 1 km/h)
     rc, out, err = run("critical-speed", "hill", "--limit-g", "0.01", "--json")
@@ -115,6 +123,7 @@ def test_critical_speed_already_reached_at_the_lowest_speed():
     assert "at or below 1 km/h (the lowest speed searched)" in out
 
 
+@pytest.mark.slow
 def test_run_hill_reports_lift_off_and_bump_stops(ref):
     from trackmodel.validity import check_response
 
@@ -133,6 +142,7 @@ def test_run_hill_reports_lift_off_and_bump_stops(ref):
     assert ("no bump stop is hit" in line) == (not w["bump_stop"])
 
 
+@pytest.mark.slow
 def test_run_hill_contact_reports_the_bump_stop_hits(ref):
     rc, out, err = run("run", "hill", "--speed", "25", "--contact", "unilateral", "--json")
     assert rc == 0, err
@@ -221,6 +231,7 @@ def test_closed_pipe_is_quiet():
     assert "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr
 
 
+@pytest.mark.slow
 def test_outputs_follow_the_umask(tmp_path):
     import os
     import stat
@@ -239,6 +250,7 @@ def test_no_doubled_prefix_in_errors():
 
 
 # -- the contact model (issue 11) ------------------------------------------------------------
+@pytest.mark.slow
 def test_run_hill_contact_json_has_the_contact_keys(ref):
     rc, out, err = run("run", "hill", "--speed", "25", "--contact", "unilateral", "--json")
     assert rc == 0, err
@@ -254,11 +266,13 @@ def test_run_hill_contact_json_has_the_contact_keys(ref):
     assert d["hull_accel_max"] == pytest.approx(r.extrema("y_o_ddot")["max"][0], rel=1e-12)
 
 
+@pytest.mark.slow
 def test_run_linear_stays_the_default():
     rc, out, _ = run("run", "hill", "--speed", "10", "--json")
     assert rc == 0 and "contact" not in json.loads(out)
 
 
+@pytest.mark.slow
 def test_run_envelope_changes_the_road_not_the_model(ref):
     rc, out, err = run("run", "hill", "--speed", "25", "--envelope", "0.305", "--json")
     assert rc == 0, err

@@ -68,7 +68,8 @@ def test_no_switch_equals_the_linear_solver(ref):
 
 @pytest.mark.parametrize("speed_kmh, params_change", [
     (10.0, {}),
-    (25.0, {"bump_travel": 0.06}),               # a short travel so that the stops engage
+    pytest.param(25.0, {"bump_travel": 0.06},    # a short travel so that the stops engage
+                 marks=pytest.mark.slow),
 ])
 def test_agrees_with_solve_ivp_with_events(ref, speed_kmh, params_change):
     p = ref.replace(**params_change)

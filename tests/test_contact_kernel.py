@@ -38,6 +38,7 @@ def _kernel_available():
     return ct._kernel_for(10 ** 9) is not None
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not _kernel_available(), reason="numba not importable")
 @pytest.mark.parametrize("change, speeds_kmh, road", [
     ({}, (4.0, 10.0, 25.0, 60.0), "hill"),

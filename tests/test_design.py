@@ -220,6 +220,7 @@ def test_bad_input_raises_value_error_naming_the_parameter(kw, match):
 
 
 # -- the contact-model map ---------------------------------------------------------------------
+@pytest.mark.slow
 def test_contact_map_critical_speed_reaches_the_limit_by_solve_ivp():
     """Independent method: solve_ivp with event location (tests/contact_ivp.py), written force
     by force from the equations, run at the map's critical speed: its peak hull acceleration

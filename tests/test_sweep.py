@@ -86,6 +86,7 @@ def test_chunk_size_changes_nothing_but_round_off():
         np.testing.assert_allclose(a[c], b[c], rtol=1e-12, atol=1e-12)
 
 
+@pytest.mark.slow
 def test_sweep_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path):
     out = tmp_path / "s.csv"
     cases = ((["--speed-min", "0"], "--speed-min"), (["--speed-max", "151"], "--speed-max"),
@@ -97,6 +98,7 @@ def test_sweep_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path):
         assert not out.exists()
 
 
+@pytest.mark.slow
 def test_sweep_on_a_dask_cluster_is_bit_for_bit_the_single_process_run(tmp_path):
     distributed = pytest.importorskip("distributed")
     args = ["sweep", "hill", "--speed-min", "2", "--speed-max", "80", "--n", "24",
@@ -125,6 +127,7 @@ def test_sweep_on_a_dask_cluster_is_bit_for_bit_the_single_process_run(tmp_path)
     assert len(lines) == 25
 
 
+@pytest.mark.slow
 def test_design_map_on_a_dask_cluster_equals_the_single_process_map():
     distributed = pytest.importorskip("distributed")
     from trackmodel import design
@@ -140,6 +143,7 @@ def test_design_map_on_a_dask_cluster_equals_the_single_process_map():
     np.testing.assert_array_equal(on_dask.sweep_value, serial.sweep_value)
 
 
+@pytest.mark.slow
 def test_contact_sweep_gives_the_extrema_of_run(tmp_path):
     """`sweep --contact unilateral` = `run --contact unilateral` (the same exact contact solve)."""
     import json as _json

@@ -314,6 +314,7 @@ def contact_mc(priors):
     return uq.monte_carlo(2, 31, priors, _cheap_contact_settings(), chunk_size=1)
 
 
+@pytest.mark.slow
 def test_contact_monte_carlo_reproducible_any_chunking_and_workers(priors, contact_mc):
     """Same seed, same numbers, bit for bit: in one chunk of two draws, and one draw per
     chunk on a two-worker dask LocalCluster (each draw's contact runs and its linear bracket
