@@ -80,7 +80,6 @@ linear solver where no switch happens.
 from __future__ import annotations
 
 import functools
-import math
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
@@ -89,7 +88,7 @@ import pandas as pd
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from ._tools import field_error, pwl_eval, rule_error
+from ._tools import check_number, field_error, pwl_eval, rule_error
 from .inputs import InputError, RoadProfile, wheel_path
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
@@ -848,8 +847,7 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
     V = np.atleast_1d(np.asarray(speed_mps, float))
     if not np.all(np.isfinite(V) & (V > 0)):
         raise rule_error("speed", None, "finite speeds > 0 m/s", error=InputError)
-    if not (math.isfinite(dt) and dt > 0):
-        raise field_error("dt", dt, "finite and > 0", unit="s", error=SolverError)
+    check_number(dt, "dt", lo=0.0, unit="s", error=SolverError)
     if t_end is None:
         t_end = default_t_end(road, V, p.L)
     names = ALL_OUTPUTS if outputs is None else tuple(outputs)

@@ -74,7 +74,7 @@ from .metrics import critical_speed as linear_critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction
-from ._tools import field_error, first_crossing, rule_error
+from ._tools import check_number, field_error, first_crossing, rule_error
 from .validity import simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "RESULTS_SEARCH", "grid_params",
@@ -660,8 +660,7 @@ def design_map(k_values=None, D_values=None, quantity: str = "critical_speed", *
     k_values, D_values, road = _grid_and_road(k_values, D_values, road)
     if limit is None:
         limit = CRITICAL_LIMIT_MPS2 if quantity == "critical_speed" else RIDE_LIMIT_W
-    if not (math.isfinite(limit) and limit > 0):
-        raise field_error("limit", limit, "finite and > 0")
+    check_number(limit, "limit", lo=0.0)
     if n_sweep is None:
         n_sweep = 12 if quantity == "critical_speed" else 24
     if v_min is None:
@@ -818,8 +817,7 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
     """
     k_values, D_values, road = _grid_and_road(k_values, D_values, road)
     limit = CRITICAL_LIMIT_MPS2 if limit is None else float(limit)
-    if not (math.isfinite(limit) and limit > 0):
-        raise field_error("limit", limit, "finite and > 0")
+    check_number(limit, "limit", lo=0.0)
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) \
             or chunk_size < 1:
         raise field_error("chunk_size", chunk_size, "an integer >= 1")

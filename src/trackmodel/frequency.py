@@ -45,7 +45,7 @@ import numpy as np
 import pandas as pd
 
 from . import _kernel, comfort
-from ._tools import field_error, first_crossing, rule_error
+from ._tools import check_number, field_error, first_crossing, rule_error
 from .constants import MAX_SPEED_MPS
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -179,8 +179,7 @@ def mode_shape_on_vehicle(params: "VehicleParams | str | None" = None, mode: int
     n_modes = m["shape"].shape[1]
     if isinstance(mode, bool) or not isinstance(mode, (int, np.integer)) or not 0 <= mode < n_modes:
         raise field_error("mode", mode, f"an integer 0..{n_modes - 1}")
-    if not (math.isfinite(scale) and scale > 0):
-        raise field_error("scale", scale, "finite and > 0", unit="m")
+    check_number(scale, "scale", lo=0.0, unit="m")
     s = canonical_shape(m["shape"][:, mode]).real   # reference component exactly 1 + 0j
     hx = np.array([half_length, -half_length])
     L = np.asarray(p.L)
@@ -598,8 +597,7 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
         (already over the limit at ``v_min``), ``bracket_lo``, ``bracket_hi`` [m/s].
     """
     plist = _plist(params)
-    if not (math.isfinite(limit_w) and limit_w > 0):
-        raise field_error("limit_w", limit_w, "finite and > 0", unit="W")
+    check_number(limit_w, "limit_w", lo=0.0, unit="W")
     if not (0 < v_min < v_max and math.isfinite(v_max)):
         raise field_error("v_min, v_max", (v_min, v_max), "0 < v_min < v_max", unit="m/s")
     ev = SpectralRide(plist, road_class, (v_min, v_max), x_d, n_band, n_per_decade)
@@ -652,10 +650,8 @@ def simulated_ride(params, road, speed_mps, t_settle: float = 5.0, t_measure: fl
     """
     from .solver import simulate
 
-    if not (math.isfinite(t_settle) and t_settle >= 0):
-        raise field_error("t_settle", t_settle, "finite and >= 0", unit="s")
-    if not (math.isfinite(t_measure) and t_measure > 0):
-        raise field_error("t_measure", t_measure, "finite and > 0", unit="s")
+    check_number(t_settle, "t_settle", lo=0.0, lo_open=False, unit="s")
+    check_number(t_measure, "t_measure", lo=0.0, unit="s")
     V = _check_speeds(speed_mps)
     outs = ["y_o_ddot"] if x_d is None else ["y_o_ddot", "theta_ddot"]
     resp = simulate(params, road, V, t_end=t_settle + t_measure, dt=dt, outputs=outs)

@@ -61,7 +61,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import _kernel
-from ._tools import (TrackmodelError, field_error, fresh_array, resolve_threads, rule_error,
+from ._tools import (TrackmodelError, check_number, field_error, fresh_array, resolve_threads, rule_error,
                      thread_map)
 from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
@@ -1244,8 +1244,7 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
             raise InputError("speed: required for a road profile")
         speeds = np.atleast_1d(np.asarray(speed_mps, dtype=float))
         for v in speeds:
-            if not (math.isfinite(v) and v > 0):
-                raise field_error("speed", v, "finite and > 0", unit="m/s", error=InputError)
+            check_number(v, "speed", lo=0.0, unit="m/s", error=InputError)
     elif road is None or isinstance(road, StationInputs):
         speeds = np.array([np.nan]) if speed_mps is None else np.atleast_1d(
             np.asarray(speed_mps, dtype=float))
@@ -1253,8 +1252,7 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         raise InputError(f"road: expected a RoadProfile, StationInputs or None, got {type(road)}")
     plist, speeds = broadcast_cases(plist, speeds)
     n = len(plist)
-    if not (math.isfinite(dt) and dt > 0):
-        raise field_error("dt", dt, "finite and > 0", unit="s", error=SolverError)
+    check_number(dt, "dt", lo=0.0, unit="s", error=SolverError)
     is_road = isinstance(road, RoadProfile)
     if t_end is None:
         if reduce is not None:
@@ -1274,8 +1272,7 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
                              error=SolverError)
         t_case = np.broadcast_to(t_case, (n,))
     for te in np.unique(t_case):
-        if not (math.isfinite(te) and te > 0):
-            raise field_error("t_end", te, "finite and > 0", unit="s", error=SolverError)
+        check_number(te, "t_end", lo=0.0, unit="s", error=SolverError)
     nt_case = np.rint(t_case / dt).astype(np.int64) + 1
     if np.any(nt_case < 2):
         raise SolverError(f"t_end: {t_case.min()!r} s is shorter than one step dt={dt!r} s")
@@ -1670,8 +1667,7 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
         raise InputError(f"road: expected a RoadProfile, StationInputs or None, got {type(road)}")
     if t_end is None:
         t_end = default_t_end(None, None, ())
-    if not (math.isfinite(dt) and dt > 0):
-        raise field_error("dt", dt, "finite and > 0", unit="s", error=SolverError)
+    check_number(dt, "dt", lo=0.0, unit="s", error=SolverError)
     if not (math.isfinite(t_end) and t_end >= dt):
         raise field_error("t_end", t_end, f"finite and >= one step dt={dt!r} s", unit="s", error=SolverError)
     n_t = int(np.rint(t_end / dt)) + 1
