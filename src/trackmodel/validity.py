@@ -26,7 +26,8 @@ Speed limits of validity
 ------------------------
 :func:`validity_limit_speed` finds the lowest speed at which a criterion fails: a batched sweep
 over speeds (one solver call per group of similar speeds), then a batched Illinois
-(safeguarded false-position) refinement of the first crossing (:func:`first_crossing`).  As for
+(safeguarded false-position) refinement of the first crossing
+(:func:`trackmodel._tools.first_crossing`).  As for
 :func:`trackmodel.metrics.critical_speed`, a crossing that starts and ends between two sweep
 speeds is missed; refine ``n_sweep`` to rule that out.
 
@@ -42,7 +43,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ._tools import check_choice, check_number, field_error, first_crossing
+from ._tools import check_choice, check_number, field_error, first_crossing, rule_error
 from .censored import Censored, from_search
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
@@ -50,7 +51,7 @@ from .params import N_STATIONS, VehicleParams, load_params
 from .solver import broadcast_cases, simulate
 
 __all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
-           "ValidityReport", "check_response", "first_crossing", "simulate_reduce",
+           "ValidityReport", "check_response", "simulate_reduce",
            "validity_margins", "LimitSpeed", "validity_limit_speed", "CRITERIA",
            "quasi_static_track_force", "onset_forces"]
 
@@ -306,7 +307,7 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
     plist = _plist(params)
     plist, V = broadcast_cases(plist, speeds_mps)
     if not np.all(np.isfinite(V) & (V > 0)):
-        raise ValueError("speeds_mps: allowed: finite speeds > 0 m/s")
+        raise rule_error("speeds_mps", None, "finite speeds > 0 m/s")
     travel = np.array([station_travel(p, travel_m) for p in plist])          # (n, 5)
 
     def reducer(resp):

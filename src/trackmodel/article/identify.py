@@ -52,6 +52,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
+from .._tools import field_error
 from ..constants import ACCEL_LIMITS_G
 from ..inputs import RoadProfile, hill
 from ..metrics import critical_speed
@@ -254,7 +255,7 @@ def model_peaks(param_sets: Sequence[VehicleParams], road: RoadProfile,
     if sign == "down":
         mn, mx = -mx, -mn
     elif sign != "up":
-        raise ValueError(f"sign: got {sign!r}; allowed: 'up' or 'down'")
+        raise field_error("sign", sign, "'up' or 'down'")
     return np.stack([mn, mx], axis=1)
 
 
@@ -737,14 +738,3 @@ def identified_hill(name: str = "identified") -> RoadProfile:
         :func:`trackmodel.inputs.hill` with :func:`fitted_hill_kw`, heights and distances [m].
     """
     return hill(**fitted_hill_kw(name))
-
-
-def __getattr__(name: str):
-    # sensitivity and plausibility moved to identify_checks, which imports this module: resolved
-    # on first use (an import here at the top would be a cycle), so ``identify.sensitivity``
-    # keeps working.
-    if name in ("sensitivity", "plausibility", "ELASTICITY_FLOOR"):
-        from . import identify_checks
-
-        return getattr(identify_checks, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
