@@ -2193,18 +2193,19 @@ def margins_figure(key: str, df, onset: dict, travel, y_min: float):
     bt.show(key, fig)
 
 
-def limits_table(limits: dict, onset: dict):
+def limits_table(brackets: dict, onset: dict):
     """The limit speeds as a table: per ``(road, criterion)`` the speed found [km/h] (empty
-    where censored), its bracket or its censored text, the bound and the flag; ``limits``:
-    :class:`trackmodel.validity.LimitSpeed` per key, ``onset``: its outcome in km/h."""
+    where censored), its bracket or its censored text, the bound and the flag; ``brackets``:
+    per key the sweep interval ``(lo, hi)`` [km/h] of the crossing, ``onset``: the outcome in
+    km/h."""
     import pandas as pd
     from trackmodel import reporting as rp
 
     rows = []
-    for (name, crit), lim in limits.items():
+    for (name, crit), (b_lo, b_hi) in brackets.items():
         o = onset[(name, crit)]
         rows.append({"road": name, "criterion": crit.replace("_", "-"), "speed_kmh": o.value,
-                     "bracket_kmh": f"{lim.bracket_lo[0] * 3.6:.2f}-{lim.bracket_hi[0] * 3.6:.2f}"
+                     "bracket_kmh": f"{b_lo:.2f}-{b_hi:.2f}"
                      if o.flag == "exact" else rp.censored_text(o, digits=2),
                      "bound_kmh": o.bound, "censored": o.flag if o.censored else ""})
     return pd.DataFrame(rows)
@@ -2334,3 +2335,142 @@ def fit_figure(key: str, data, labels: dict, table, v_lift: float):
     ax.set_ylabel("hull acceleration extremum [m/s²]")
     ax.legend(fontsize=7, loc="center right")
     bt.show(key, fig)
+
+
+# ---- validity page: the lift-off onset searched from near zero, the dampers switched off -------
+# The onset of notebooks/validity.md found on a fine sweep from near zero (the library's
+# first_crossing with a geometric grid and a largest step), every lift-off window it brackets,
+# and the same search on the set with each damper switched off.
+
+FINE_FLOOR_KMH = 0.2
+"""Lowest speed of the fine lift-off sweep [km/h] (below it, the rest limit of the page)."""
+FINE_STEP_KMH = 0.05
+"""Largest step of the fine lift-off sweep [km/h]."""
+
+
+def damper_off_sets(p):
+    """The set ``p`` with each damper switched off (``D_i = 0``, one station at a time) and,
+    where it has more than one damper, with every damper off; returns the sets, their labels
+    (``'station i'``, ``'all stations'``) and the label of the set without any damper."""
+    sets, labels = [], []
+    for i, d in enumerate(p.D):
+        if d > 0:
+            sets.append(p.replace(D=[0.0 if j == i else x for j, x in enumerate(p.D)]))
+            labels.append(f"station {i + 1}")
+    if len(labels) > 1:
+        sets.append(p.replace(D=[0.0] * len(p.D)))
+        labels.append("all stations")
+    return sets, labels, (labels[-1] if labels else None)
+
+
+def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
+                  step_kmh: float = FINE_STEP_KMH, n_geometric: int = 16, xtol_mps: float = 1e-3):
+    """The lowest lift-off speed of each set on a sweep from near zero (one batched search).
+
+    The sweep is :func:`trackmodel._tools.first_crossing`'s geometric grid of ``n_geometric``
+    speeds from ``floor_kmh`` to ``top_kmh`` with points added wherever two are more than
+    ``step_kmh`` apart; the criterion is that of :func:`trackmodel.validity.validity_limit_speed`
+    (the smallest track force over its static share below zero). Returns a namespace:
+    ``sweep_kmh`` (speeds), ``fails`` (sets x speeds, a wheel lifts), ``outcome`` (one
+    :class:`~trackmodel.censored.Censored` per set [km/h]), ``windows`` (per set,
+    :func:`trackmodel.reporting.lift_windows`), ``bracket_kmh`` (per set, the sweep interval
+    of the first crossing), ``margin`` (sets x speeds, the force margin [-]), ``xtol_kmh``,
+    ``floor_kmh``, ``top_kmh``."""
+    from trackmodel import reporting as rp, validity as va
+    from trackmodel._tools import first_crossing
+    from trackmodel.censored import from_search
+
+    def g(idx, v):
+        return -va.validity_margins([sets[i] for i in idx], road, v)["force_margin"]
+
+    lo, hi = floor_kmh / 3.6, top_kmh / 3.6
+    r = first_crossing(g, len(sets), lo, hi, n_sweep=n_geometric, spacing="geometric",
+                       max_step=step_kmh / 3.6, xtol=xtol_mps)
+    V = r["sweep_v"] * 3.6
+    fails = r["sweep_g"] >= 0
+    outs = [from_search(bool(r["found"][j]), bool(r["below_at_v_min"][j]),
+                        float(r["speed_mps"][j]), lo, hi).scaled(3.6) for j in range(len(sets))]
+    return SimpleNamespace(sweep_kmh=V, fails=fails, outcome=outs, margin=-r["sweep_g"],
+                           windows=[rp.lift_windows(V, f) for f in fails],
+                           bracket_kmh=list(zip(r["bracket_lo"] * 3.6, r["bracket_hi"] * 3.6)),
+                           xtol_kmh=xtol_mps * 3.6, floor_kmh=floor_kmh, top_kmh=top_kmh)
+
+
+def fine_top_kmh(coarse) -> float:
+    """Top of the fine sweep [km/h]: twice the coarse search's onset (``coarse``, a
+    :class:`~trackmodel.censored.Censored` in km/h; its bound where censored), between 1 and
+    100 km/h, so that the fine sweep covers every speed below the onset the coarse one found."""
+    return float(min(max(2.0 * coarse.bound_or_value, 1.0), 100.0))
+
+
+def fine_sweep_frame(fine, labels):
+    """The fine sweep as a long table: ``set`` (label), ``speed_kmh``, ``force_margin`` (the
+    smallest track force over its static share [-]) and ``lifts`` (0/1)."""
+    import pandas as pd
+
+    return pd.concat([pd.DataFrame({"set": lab, "speed_kmh": fine.sweep_kmh,
+                                    "force_margin": fine.margin[j],
+                                    "lifts": fine.fails[j].astype(int)})
+                      for j, lab in enumerate(labels)], ignore_index=True)
+
+
+def fine_onset_table(fine, labels):
+    """One row per set of the fine search: ``set``, ``lift_off_kmh`` (empty where censored),
+    ``bound_kmh``, ``censored``, ``bracket_kmh`` (the sweep interval of the first crossing,
+    or the bound in words) and ``windows`` (lift-off windows on the sweep)."""
+    import pandas as pd
+    from trackmodel import reporting as rp
+
+    return pd.DataFrame([{"set": lab, "lift_off_kmh": o.value, "bound_kmh": o.bound,
+                          "censored": o.flag if o.censored else "",
+                          "bracket_kmh": f"{b[0]:.3f}-{b[1]:.3f}" if o.flag == "exact"
+                          else rp.censored_text(o, digits=3),
+                          "windows": len(w)}
+                         for lab, o, b, w in zip(labels, fine.outcome, fine.bracket_kmh,
+                                                 fine.windows)])
+
+
+def fine_sweep_figure(key: str, df):
+    """The force margin [-] of each set of :func:`fine_sweep_frame` against speed [km/h], the
+    lift-off line at zero; a marker at every sweep speed, so the grid shows."""
+    fig, ax = plt.subplots(figsize=(7, 3.4))
+    for k, (lab, d) in enumerate(df.groupby("set", sort=False)):
+        ax.plot(d.speed_kmh, d.force_margin, ".-", ms=3, lw=1, color=f"C{k}", label=lab)
+    ax.axhline(0, color="crimson", lw=0.9)
+    ax.set_xscale("log")
+    ax.set_xlabel("speed [km/h] (log scale)")
+    ax.set_ylabel("min $P_{tot,i}$ / static share [-]")
+    ax.legend(fontsize=7.5)
+    bt.show(key, fig)
+
+
+def cause_table(of, p):
+    """The forces on the most tensile wheel at the onset (``of``:
+    :func:`trackmodel.validity.onset_forces`; ``p`` the set), with the static track load
+    (the spring's preload plus the wheel's weight) apart from the dynamic terms that unload
+    it: a frame indexed by term, column ``force [N]``; the dynamic terms and the static load
+    sum to the total track force."""
+    import pandas as pd
+    from trackmodel.params import G
+
+    st = of["station"] - 1
+    w = of["wheel_terms"]
+    weight = float(p.M_w[st]) * G
+    spring = w["suspension spring k (static + dynamic)"]
+    inertia = w["inertia and weight M_w (y_w'' + g)"]
+    kw = of["track_terms"]["track spring K_w (static + dynamic)"]
+    rows = {"static track load (spring preload + wheel weight)": of["static_N"],
+            "  of which the spring's static preload": of["preload_N"],
+            "  of which the wheel's weight M_w g": weight,
+            "suspension spring k, dynamic part": spring - of["preload_N"],
+            "suspension damper D": w["suspension damper D"],
+            "wheel inertia M_w y_w''": inertia - weight,
+            "track spring K_w, dynamic part": kw - of["static_N"],
+            "track damper D_w": of["track_terms"]["track damper D_w"],
+            "total track force P_tot": of["total_N"]}
+    return pd.DataFrame({"force [N]": rows})
+
+
+__all__ += ["FINE_FLOOR_KMH", "FINE_STEP_KMH", "damper_off_sets", "fine_lift_off",
+            "fine_top_kmh", "fine_sweep_frame", "fine_onset_table", "fine_sweep_figure",
+            "cause_table"]

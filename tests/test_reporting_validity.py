@@ -93,8 +93,9 @@ def test_unloading_text_geometry_alone_lifts():
     assert txt == ("At rest in the same position on the road station 1 would already pull on the "
                    "ground (-10.41 kN of a static load of 10.00 kN): the road's geometry alone "
                    "lifts this wheel; the motion changes the force by -0.75 kN, to -11.16 kN. "
-                   "The suspension spring's static preload at this station is 8.92 kN; it is "
-                   "part of the spring term above.")
+                   "The static load it starts from is the suspension spring's static preload, "
+                   "8.92 kN, plus the wheel's weight, 1.08 kN: a load the wheel carries at rest, "
+                   "stated apart from the parts that unload it.")
 
 
 def test_unloading_text_partly_unloaded_and_loaded():

@@ -1443,8 +1443,10 @@ def unloading_text(station: int, static_N: float, quasi_static_N: float, total_N
                f"{kn(quasi_static_N)}, more than its static load of {kn(static_N)}")
     dyn_txt = (f"the motion changes the force by {'+' if dyn >= 0 else '-'}{kn(abs(dyn))}, to "
                f"{kn(total_N)}")
-    return (geo[0].upper() + geo[1:] + "; " + dyn_txt + ". The suspension spring's static "
-            f"preload at this station is {kn(preload_N)}; it is part of the spring term above.")
+    return (geo[0].upper() + geo[1:] + "; " + dyn_txt + ". The static load it starts from is "
+            f"the suspension spring's static preload, {kn(preload_N)}, plus the wheel's weight, "
+            f"{kn(static_N - preload_N)}: a load the wheel carries at rest, stated apart from "
+            "the parts that unload it.")
 
 
 def bump_stop_text(travel_m: Sequence[float] | None, stiffness_Npm: Sequence[float] | None,
@@ -4892,3 +4894,429 @@ def onset_positions_text(station: int, t_s: float, positions_m: Mapping[int, flo
             f"({where[station]}), while "
             + (", ".join(f"station {i} is {where[i]} ({positions_m[i]:+.3f} m)" for i in others)
                or "no other station is on the block") + ". ")
+
+
+# ---- claims judged over what they depend on: the fine lift-off search, the dampers switched off,
+# ---- paired model comparisons with their censored draws (issue 20, items 3, 4 and 6)
+# The validity page's onset searched from near zero (what its grid resolves, every lift-off
+# window it brackets, what each damper switched off does) and the uncertainty page's paired
+# contact-vs-linear changes, counted over every draw, censored ones included.
+
+__all__ += ["ONE_PCT", "fine_sweep_text", "lift_windows", "lift_windows_text",
+            "censored_order", "damper_off_text", "unloading_shares_text", "paired_counts",
+            "paired_change_cell", "paired_change_text", "uq_model_vs_unknowns_text",
+            "uq_lift_floor_text"]
+
+ONE_PCT = 1.0
+"""Paired change [%] above which a draw counts as changed by the other model."""
+
+
+def fine_sweep_text(sweep_kmh: Sequence[float], xtol_kmh: float, floor_kmh: float) -> str:
+    """What a speed sweep from near zero resolves.
+
+    Parameters
+    ----------
+    sweep_kmh : sequence of float
+        The speeds of the sweep, increasing [km/h].
+    xtol_kmh : float
+        Width to which the first crossing is refined [km/h].
+    floor_kmh : float
+        The lowest speed searched [km/h] (the first of ``sweep_kmh``).
+
+    Returns
+    -------
+    str
+        Two sentences: the grid (its count, range and largest and smallest step) and what it
+        cannot see (a window narrower than the step where it lies, or one below the floor).
+    """
+    v = np.asarray(sweep_kmh, float)
+    dv = np.diff(v)
+    return (f"The sweep runs over {v.size} speeds from {floor_kmh:g} to {v[-1]:.3g} km/h, "
+            f"{dv.min():.3f} km/h apart at the bottom and never more than {dv.max():.3f} km/h "
+            f"apart, and the first crossing is refined to {xtol_kmh:.4f} km/h. It resolves "
+            "every lift-off window at least as wide as the step where it lies; a narrower window "
+            f"between two of its speeds, or one below {floor_kmh:g} km/h, it does not see.")
+
+
+def lift_windows(sweep_kmh: Sequence[float], fails: Sequence[bool]) -> list[tuple]:
+    """The runs of a sweep in which a criterion fails, each end bracketed by two sweep speeds.
+
+    Parameters
+    ----------
+    sweep_kmh : sequence of float
+        The sweep's speeds, increasing [km/h].
+    fails : sequence of bool
+        At each speed, whether the criterion fails (a wheel lifts).
+
+    Returns
+    -------
+    list of tuple
+        One ``(start, end)`` per run: ``start`` is ``(lo, hi)``, the last passing and the first
+        failing speed, or None where the run starts at the first speed; ``end`` is ``(lo, hi)``,
+        the last failing and the first passing speed, or None where it lasts to the last speed.
+    """
+    v = np.asarray(sweep_kmh, float)
+    f = np.asarray(fails, bool)
+    out, start = [], None if f[0] else False
+    for j in range(1, v.size):
+        if f[j] and not f[j - 1]:
+            start = (float(v[j - 1]), float(v[j]))
+        elif f[j - 1] and not f[j]:
+            out.append((start, (float(v[j - 1]), float(v[j]))))
+            start = False
+    if f[-1]:
+        out.append((start, None))
+    return out
+
+
+def lift_windows_text(windows: Sequence[tuple], floor_kmh: float, top_kmh: float,
+                      digits: int = 2) -> str:
+    """The lift-off windows of a sweep (:func:`lift_windows`) in words, every end bracketed.
+
+    Parameters
+    ----------
+    windows : sequence of tuple
+        :func:`lift_windows`' runs [km/h].
+    floor_kmh, top_kmh : float
+        The sweep's lowest and highest speed [km/h].
+    digits : int
+        Decimals (default 2).
+
+    Returns
+    -------
+    str
+        e.g. ``'a wheel lifts in 2 windows of the sweep: from 0.38-0.41 to 0.41-0.44 km/h, and
+        from 0.44-0.47 km/h to the top of the sweep (2.11 km/h)'``, ``'no wheel lifts at any
+        speed of the sweep (up to 2.11 km/h)'`` or ``'a wheel lifts at every speed of the sweep
+        (0.2-2.11 km/h)'``. Each end ``a-b`` is the last speed on one side and the first on the
+        other.
+    """
+    def br(b):
+        return f"{b[0]:.{digits}f}-{b[1]:.{digits}f}"
+    if not windows:
+        return f"no wheel lifts at any speed of the sweep (up to {top_kmh:.3g} km/h)"
+    if len(windows) == 1 and windows[0] == (None, None):
+        return f"a wheel lifts at every speed of the sweep ({floor_kmh:g}-{top_kmh:.3g} km/h)"
+    parts = []
+    for s, e in windows:
+        a = f"the bottom of the sweep ({floor_kmh:g} km/h)" if s is None else br(s)
+        b = f"the top of the sweep ({top_kmh:.3g} km/h)" if e is None else br(e) + " km/h"
+        parts.append(f"from {a}{' km/h' if s is not None and e is None else ''} to {b}")
+    n = len(windows)
+    head = ("a wheel lifts in one window of the sweep: " if n == 1 else
+            f"a wheel lifts in {n} separate windows of the sweep (the onset is not monotonic in "
+            "speed): ")
+    return head + ("; ".join(parts[:-1]) + ", and " if n > 1 else "") + parts[-1]
+
+
+def censored_order(a: Censored, b: Censored, tol: float = 0.0) -> int | None:
+    """Whether one censored value is decidably below, equal to or above another.
+
+    Parameters
+    ----------
+    a, b : Censored
+        Two values in the same unit (``below(x)``: in (0, x]; ``above(x)``: beyond x).
+    tol : float
+        Largest difference of two exact values called equal (their unit).
+
+    Returns
+    -------
+    int or None
+        -1 (a below b), 0 (equal: exact within ``tol``), +1 (a above b), or None where the
+        censoring leaves it open (both at or below a floor, both not reached, or a bound on
+        the wrong side).
+    """
+    def lo(c):
+        return c.value if c.flag == "exact" else (0.0 if c.flag == "below" else c.bound)
+
+    def hi(c):
+        return c.value if c.flag == "exact" else (c.bound if c.flag == "below" else math.inf)
+    if a.flag == b.flag == "exact":
+        d = a.value - b.value
+        return 0 if abs(d) <= tol else (1 if d > 0 else -1)
+    if hi(a) < lo(b) or (hi(a) == lo(b) and (a.flag == "below" or b.flag == "above")):
+        return -1
+    if hi(b) < lo(a) or (hi(b) == lo(a) and (b.flag == "below" or a.flag == "above")):
+        return 1
+    return None
+
+
+def damper_off_text(base: Censored, off: Mapping[str, Censored], all_label: str | None,
+                    unit: str = "km/h", digits: int = 3, tol: float = 1e-3) -> str:
+    """What switching each damper off does to a lift-off onset, and whether the dampers delay it.
+
+    Parameters
+    ----------
+    base : Censored
+        The onset with every damper of the set [``unit``].
+    off : mapping of str to Censored
+        Per label (``'station 1'``, ..., and ``all_label``), the onset of the set with that
+        damper (those dampers) switched off [``unit``].
+    all_label : str or None
+        The label of the set with every damper off (None: not among ``off``).
+    unit : str
+        Unit printed.
+    digits : int
+        Decimals (default 3).
+    tol : float
+        Largest change called none [``unit``].
+
+    Returns
+    -------
+    str
+        One sentence per label and a verdict: ``'the dampers delay lift-off'`` where the onset
+        without any damper is decidably lower, ``'the dampers bring lift-off forward'`` where it
+        is decidably higher, ``'the dampers do not move the onset'`` where it is equal within
+        ``tol``, else that the search cannot tell.
+    """
+    if not off:
+        return "The set has no damper to switch off."
+    said = {-1: "lowers it to {t}", 1: "raises it to {t}", 0: "leaves it at {t}",
+            None: "gives {t}, which the search cannot order against the onset with every damper"}
+    groups: dict = {}
+    for lab, c in off.items():
+        groups.setdefault((censored_order(c, base, tol), censored_text(c, unit, digits)),
+                          []).append(lab)
+
+    def who(labs):
+        nums = [lab.removeprefix("station ") for lab in labs if lab != all_label]
+        parts = ([("the damper at station " if len(nums) == 1 else
+                   "the damper at any one of stations ") + ", ".join(nums[:-1])
+                  + (" or " if len(nums) > 1 else "") + nums[-1]] if nums else [])
+        return ", or ".join(parts + (["every damper"] if all_label in labs else []))
+    parts = [f"switching off {who(labs)} " + said[o].format(t=t)
+             for (o, t), labs in groups.items()]
+    txt = (f"With every damper the onset is {censored_text(base, unit, digits)}; "
+           + "; ".join(parts) + ".")
+    if all_label is None or all_label not in off:
+        return txt
+    o = censored_order(off[all_label], base, tol)
+    verdict = {-1: "The dampers delay lift-off on this set: without them a wheel lifts at a lower "
+                   "speed.",
+               1: "The dampers bring lift-off forward on this set: without them it comes at a "
+                  "higher speed.",
+               0: f"The dampers do not move the onset on this set (within {tol:g} {unit}).",
+               None: "Whether the dampers delay lift-off the search cannot tell: both onsets lie "
+                     "at the same bound of the sweep."}[o]
+    return txt + " " + verdict
+
+
+def unloading_shares_text(static_N: float, quasi_static_N: float, total_N: float) -> str:
+    """How the unloading of a station at the onset splits into geometry and motion, in shares.
+
+    Parameters
+    ----------
+    static_N : float
+        The station's static track load [N] (spring preload plus the wheel's weight).
+    quasi_static_N : float
+        Its track force at rest in the same position on the road [N].
+    total_N : float
+        Its track force in the crossing [N].
+
+    Returns
+    -------
+    str
+        ``'Of the 7.85 kN the station loses from its static load, the road's geometry alone
+        takes 6.26 kN (80 %) and the motion 1.60 kN (20 %).'``; where one part adds load
+        instead, the signed parts without shares; where the station is not unloaded, that.
+    """
+    lost, geo, dyn = static_N - total_N, static_N - quasi_static_N, quasi_static_N - total_N
+    if lost <= 0:
+        return (f"The station is not unloaded: it carries {total_N / 1e3:.2f} kN, its static "
+                f"load is {static_N / 1e3:.2f} kN.")
+    if geo >= 0 and dyn >= 0:
+        return (f"Of the {lost / 1e3:.2f} kN the station loses from its static load, the road's "
+                f"geometry alone takes {geo / 1e3:.2f} kN ({100 * geo / lost:.0f} %) and the "
+                f"motion {dyn / 1e3:.2f} kN ({100 * dyn / lost:.0f} %).")
+    return (f"The station loses {lost / 1e3:.2f} kN from its static load: the road's geometry "
+            f"alone changes its force by {-geo / 1e3:+.2f} kN and the motion by "
+            f"{-dyn / 1e3:+.2f} kN, so the two parts do not split the loss into shares.")
+
+
+def paired_counts(linear: Sequence[Censored], other: Sequence[Censored]) -> dict:
+    """Paired changes of draws from one model to another, censored draws counted.
+
+    Parameters
+    ----------
+    linear, other : sequence of Censored
+        The same draws' values in the two models (the first ``len(other)`` of ``linear``).
+
+    Returns
+    -------
+    dict
+        ``n`` (pairs), ``pct`` (array of ``100 (other - linear) / linear`` over the pairs exact
+        in both, the book's convention), ``n_exact``, ``n_changed`` (exact pairs changing by
+        more than :data:`ONE_PCT`), and per kind of censored pair its count and the other
+        model's values: ``other_only`` (the other model's value exact, the linear one
+        censored; ``other_only_values``), ``linear_only`` (the reverse; ``linear_only_values``)
+        and ``neither`` (both censored); ``linear_bounds`` and ``other_bounds``, the censored
+        values themselves of each kind.
+    """
+    pairs = list(zip(linear, other))
+    ex = [(a.value, b.value) for a, b in pairs if a.flag == b.flag == "exact" and a.value != 0]
+    pct = np.array([100.0 * (b - a) / a for a, b in ex], float)
+    oo = [(a, b) for a, b in pairs if a.censored and not b.censored]
+    lo = [(a, b) for a, b in pairs if b.censored and not a.censored]
+    ne = [(a, b) for a, b in pairs if a.censored and b.censored]
+    return {"n": len(pairs), "pct": pct, "n_exact": len(ex),
+            "n_changed": int(np.sum(np.abs(pct) > ONE_PCT)),
+            "other_only": len(oo), "other_only_values": [b.value for _, b in oo],
+            "other_only_linear": [a for a, _ in oo],
+            "linear_only": len(lo), "linear_only_values": [a.value for a, _ in lo],
+            "linear_only_other": [b for _, b in lo],
+            "neither": len(ne), "neither_pairs": ne}
+
+
+def _bounds_text(cs: Sequence[Censored], unit: str, digits: int) -> str:
+    texts = sorted({censored_text(c, unit, digits) for c in cs})
+    return " or ".join(texts)
+
+
+def paired_change_cell(pc: Mapping, digits: int = 1) -> str:
+    """A table cell of paired changes: their range over the pairs both models give, then the
+    censored pairs counted.
+
+    Parameters
+    ----------
+    pc : mapping
+        :func:`paired_counts`.
+    digits : int
+        Decimals (default 1).
+
+    Returns
+    -------
+    str
+        ``'-32.7 to +0.0 % (86 draws); 8 contact only, 6 neither'``, ``'+0.0 % (100 draws)'``,
+        ``'no draw both reach; 3 linear only'``.
+    """
+    head = (f"{pct_range(pc['pct'], digits)} ({pc['n_exact']} draws)" if pc["n_exact"] else
+            "no draw both reach")
+    rest = [f"{pc[k]} {w}" for k, w in (("other_only", "contact only"),
+                                       ("linear_only", "linear only"), ("neither", "neither"))
+            if pc[k]]
+    return head + ("; " + ", ".join(rest) if rest else "")
+
+
+def paired_change_text(pc: Mapping, what: str = "the limit", unit: str = "km/h",
+                       digits: int = 1) -> str:
+    """Paired changes over every draw, censored pairs with their values and bounds, in words.
+
+    Parameters
+    ----------
+    pc : mapping
+        :func:`paired_counts` (the second model is the contact model).
+    what : str
+        What is reached (``'3.2 g'``), for the censored pairs.
+    unit : str
+        Unit of the values (text only).
+    digits : int
+        Decimals.
+
+    Returns
+    -------
+    str
+        e.g. ``'by -32.7 to +0.0 % over the 86 draws in which both models reach 3.2 g; in 8
+        draws the contact model reaches it (at 38.0-59.0 km/h) where the linear model does not
+        (not reached up to 60 km/h), and in 6 neither does (not reached up to 60 km/h)'``.
+    """
+    if pc["n_exact"] == pc["n"]:
+        return f"by {pct_range(pc['pct'], digits)} over all {pc['n']} draws"
+    out = (f"by {pct_range(pc['pct'], digits)} over the {pc['n_exact']} draws in which both "
+           f"models reach {what}" if pc["n_exact"] else
+           f"in none of the {pc['n']} draws do both models reach {what}")
+    more = []
+    if pc["other_only"]:
+        v = pc["other_only_values"]
+        more.append(f"in {pc['other_only']} the contact model reaches it (at "
+                    f"{min(v):.{digits}f}-{max(v):.{digits}f} {unit}) where the linear model "
+                    f"does not ({_bounds_text(pc['other_only_linear'], unit, digits)})")
+    if pc["linear_only"]:
+        v = pc["linear_only_values"]
+        more.append(f"in {pc['linear_only']} the linear model reaches it (at "
+                    f"{min(v):.{digits}f}-{max(v):.{digits}f} {unit}) where the contact model "
+                    f"does not ({_bounds_text(pc['linear_only_other'], unit, digits)})")
+    if pc["neither"]:
+        more.append(f"in {pc['neither']} neither gives a value "
+                    f"({_bounds_text([a for a, _ in pc['neither_pairs']], unit, digits)} for the "
+                    "linear model)")
+    return out + ("; " + "; ".join(more) if more else "")
+
+
+def uq_model_vs_unknowns_text(key: str, shift: Sequence[float], pc: Mapping) -> str:
+    """Whether the model or the unknowns matter more for one quantity, judged over every draw.
+
+    Parameters
+    ----------
+    key : str
+        The quantity.
+    shift : sequence of float
+        Per paired draw both models give, ``|contact - linear|`` over the width of the linear
+        model's 5-95 % interval over all draws [-].
+    pc : mapping
+        :func:`paired_counts` of the quantity.
+
+    Returns
+    -------
+    str
+        e.g. ``'hull_accel_max_v25: 2 of 100 draws change by more than 1 %, 1 by more than the
+        width of the linear interval (largest: 2.5 widths): the model matters more than the
+        unknowns in 1 of 100 draws, not in the others'``; ``'... in every draw'`` where every
+        paired draw changes by more than the width, ``'the unknowns matter far more than the
+        model in every draw'`` where none changes by a tenth of it.
+    """
+    s = np.asarray(shift, float)
+    n = s.size
+    big, small = int(np.sum(s >= 1)), int(np.sum(s < 0.1))
+    head = (f"{key}: {pc['n_changed']} of {n} draws change by more than {ONE_PCT:g} %, {big} by "
+            f"more than the width of the linear interval (largest: {s.max():.2g} widths)"
+            if n else f"{key}: no draw both models give")
+    if not n:
+        return head
+    if big == n:
+        verdict = "the model matters more than the unknowns in every draw"
+    elif small == n:
+        verdict = "the unknowns matter far more than the model in every draw"
+    elif big:
+        verdict = f"the model matters more than the unknowns in {big} of {n} draws, not in the others"
+    else:
+        verdict = ("the model changes no draw by the width of the linear interval: the unknowns "
+                   "matter more in every draw")
+    cens = n != pc["n"]
+    return head + ": " + verdict + (f" ({pc['n'] - n} draws with a censored value not compared)"
+                                    if cens else "")
+
+
+def uq_lift_floor_text(qs: Mapping, unit: str = "km/h", digits: int = 1) -> str:
+    """The lift-off interval over the draws, with the draws at the search floor said as such.
+
+    Parameters
+    ----------
+    qs : mapping
+        The lift-off speed's censored quantiles [km/h] (:func:`trackmodel.censored.quantiles`;
+        levels 0.05 and 0.95).
+    unit : str
+        Unit printed.
+    digits : int
+        Decimals.
+
+    Returns
+    -------
+    str
+        e.g. ``'In 204 of 256 draws (80 %) a wheel lifts already at the lowest speed searched,
+        1 km/h: for those the onset is at or below 1 km/h, a bound at the floor of the search,
+        not a measurement; the 5-95 % interval runs from at or below 1 km/h (the floor) to
+        1.4 km/h.'``
+    """
+    n, nb = int(qs["n"]), int(qs["n_below"])
+    a, b = qs["quantiles"][0.05], qs["quantiles"][0.95]
+    if not nb:
+        return ("No draw lifts a wheel at the lowest speed searched; the 5-95 % interval is "
+                f"{censored_interval_text(qs, unit, digits)}.")
+    fl = f"{qs['below_bound']:g} {unit}"
+    head = (f"In {nb} of {n} draws ({100 * nb / n:.0f} %) a wheel lifts already at the lowest "
+            f"speed searched, {fl}: for those the onset is at or below {fl}, a bound at the floor "
+            "of the search, not a measurement")
+    if b.flag == "below":
+        return head + "; so is the 95 % quantile: the interval is the floor, not a measurement."
+    lo = (f"at or below {fl} (the floor)" if a.flag == "below" else censored_text(a, unit, digits))
+    return head + f"; the 5-95 % interval runs from {lo} to {censored_text(b, unit, digits)}."
