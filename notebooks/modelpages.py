@@ -2014,12 +2014,13 @@ def uq_sobol_summary(si, show: list[str], results: dict, counts: dict, settings)
     return "\n".join(lines)
 
 
-def uq_contact_table(qc, pc, sep: dict, linear: dict, contact: dict, settings, n_linear: int):
+def uq_contact_table(qc, paired, sep: dict, linear: dict, contact: dict, settings,
+                     n_linear: int):
     """The two models side by side: per quantity of ``qc`` (the contact draws'
     :func:`trackmodel.uncertainty.quantile_table`) the linear model's 5-95 % interval over all
     ``n_linear`` draws and over the contact draws, the contact model's, its draws not reached,
-    whether the intervals share a value (``sep``) and the paired changes [%] (``pc``,
-    :func:`trackmodel.uncertainty.paired_changes`). ``linear``, ``contact``: the draws
+    whether the intervals share a value (``sep``) and the paired changes [%] with the censored
+    pairs counted (``paired``: :func:`uq_paired`). ``linear``, ``contact``: the draws
     ([km/h] or [m/s²])."""
     import pandas as pd
     from trackmodel import reporting as rp
@@ -2037,8 +2038,7 @@ def uq_contact_table(qc, pc, sep: dict, linear: dict, contact: dict, settings, n
         "contact, same draws": [cell(k, contact[k]) for k in qc.index],
         "contact not reached": qc["n_not_reached"].astype(int).to_numpy(),
         "contact vs linear interval": [sep[k] for k in qc.index],
-        "contact vs linear, per draw [%]": [
-            rp.pct_range(pc.loc[k, ["change_lo_pct", "change_hi_pct"]]) for k in qc.index]})
+        "contact vs linear, per draw [%]": [rp.paired_change_cell(paired[k]) for k in qc.index]})
 
 
 def convergence_figure(key: str, conv, sizes: list[int], dashed=None):
@@ -2397,10 +2397,11 @@ def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
 
 
 def fine_top_kmh(coarse) -> float:
-    """Top of the fine sweep [km/h]: twice the coarse search's onset (``coarse``, a
+    """Top of the fine sweep [km/h]: three times the coarse search's onset (``coarse``, a
     :class:`~trackmodel.censored.Censored` in km/h; its bound where censored), between 1 and
-    100 km/h, so that the fine sweep covers every speed below the onset the coarse one found."""
-    return float(min(max(2.0 * coarse.bound_or_value, 1.0), 100.0))
+    100 km/h, so that the fine sweep covers every speed below the onset the coarse one found,
+    and room above it for the sets that move it up."""
+    return float(min(max(3.0 * coarse.bound_or_value, 1.0), 100.0))
 
 
 def fine_sweep_frame(fine, labels):
@@ -2474,3 +2475,46 @@ def cause_table(of, p):
 __all__ += ["FINE_FLOOR_KMH", "FINE_STEP_KMH", "damper_off_sets", "fine_lift_off",
             "fine_top_kmh", "fine_sweep_frame", "fine_onset_table", "fine_sweep_figure",
             "cause_table"]
+
+
+# ---- uncertainty page: paired model comparisons over every draw, censored ones counted ---------
+# The contact-vs-linear changes of notebooks/uncertainty.md with the censored pairs of draws
+# (not reached by one model or both) counted, and each quantity's change against the spread of
+# the unknowns judged draw by draw.
+
+def uq_paired(linear: dict, contact: dict, settings, csettings) -> dict:
+    """Per quantity of ``contact``, :func:`trackmodel.reporting.paired_counts` of the same draws
+    censored (:func:`trackmodel.uncertainty.censor`; ``settings`` of the linear, ``csettings``
+    of the contact study; draws [km/h] or [m/s²])."""
+    from trackmodel import reporting as rp, uncertainty as uq
+
+    return {k: rp.paired_counts(uq.censor(k, linear[k][:len(v)], settings),
+                                uq.censor(k, v, csettings)) for k, v in contact.items()}
+
+
+def uq_shift(linear: dict, contact: dict, width: dict, settings, csettings) -> dict:
+    """Per quantity whose ``width`` (the linear 5-95 % interval over all draws) is finite, the
+    ``|contact - linear|`` of every pair of draws exact in both models over that width [-]."""
+    from trackmodel import uncertainty as uq
+
+    out = {}
+    for k, v in contact.items():
+        if np.isfinite(width[k]):
+            a, b = uq.censor(k, linear[k][:len(v)], settings), uq.censor(k, v, csettings)
+            out[k] = np.array([abs(y.value - x.value) / width[k] for x, y in zip(a, b)
+                               if x.flag == y.flag == "exact"], float)
+    return out
+
+
+def uq_paired_frame(paired: dict):
+    """The censored pairs of each quantity as columns for ``intervals_contact.csv``:
+    ``n_both`` (exact in both models), ``n_contact_only``, ``n_linear_only``, ``n_neither``
+    and ``n_changed_1pct`` (pairs exact in both changing by more than 1 %)."""
+    import pandas as pd
+
+    return pd.DataFrame({k: {"n_both": pc["n_exact"], "n_contact_only": pc["other_only"],
+                             "n_linear_only": pc["linear_only"], "n_neither": pc["neither"],
+                             "n_changed_1pct": pc["n_changed"]} for k, pc in paired.items()}).T
+
+
+__all__ += ["uq_paired", "uq_shift", "uq_paired_frame"]

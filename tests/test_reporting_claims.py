@@ -147,14 +147,15 @@ def test_model_vs_unknowns_judged_over_every_draw():
     t = rp.uq_model_vs_unknowns_text("q", [0.0, 0.0, 0.01, 2.0], pc)
     # one draw of four changes by more than 1 % (+100 %) and by more than the width
     assert t == ("q: 1 of 4 draws change by more than 1 %, 1 by more than the width of the "
-                 "linear interval (largest: 2 widths): the model matters more than the unknowns "
+                 "linear interval (largest: 2.00 widths): the model matters more than the unknowns "
                  "in 1 of 4 draws, not in the others")
     big = rp.paired_counts([exact(10.0)] * 2, [exact(20.0)] * 2)
     assert rp.uq_model_vs_unknowns_text("q", [1.5, 2.0], big).endswith(
         "the model matters more than the unknowns in every draw")
     small = rp.paired_counts([exact(10.0)] * 2, [exact(10.0)] * 2)
-    assert rp.uq_model_vs_unknowns_text("q", [0.0, 0.05], small).endswith(
-        "the unknowns matter far more than the model in every draw")
+    t = rp.uq_model_vs_unknowns_text("q", [0.0, 1e-9], small)
+    assert "(largest: under 0.01 widths)" in t
+    assert t.endswith("the unknowns matter far more than the model in every draw")
     assert rp.uq_model_vs_unknowns_text("q", [0.0, 0.5], small).endswith(
         "the unknowns matter more in every draw")
     cens = rp.paired_counts([exact(10.0), above(60.0)], [exact(10.0), exact(40.0)])
@@ -171,10 +172,10 @@ def _qs(n, nb, q5, q95):
 
 def test_uq_lift_floor_text_branches():
     t = rp.uq_lift_floor_text(_qs(256, 204, below(1.0), exact(1.43)))
-    assert t == ("In 204 of 256 draws (80 %) a wheel lifts already at the lowest speed searched, "
-                 "1 km/h: for those the onset is at or below 1 km/h, a bound at the floor of the "
-                 "search, not a measurement; the 5-95 % interval runs from at or below 1 km/h "
-                 "(the floor) to 1.4 km/h.")
+    assert t == ("For the 204 of 256 draws (80 %) that lift a wheel at the lowest speed searched "
+                 "the onset is at or below 1 km/h: a bound at the floor of the search, not a "
+                 "measurement; the 5-95 % interval runs from at or below 1 km/h (the floor) to "
+                 "1.4 km/h.")
     t = rp.uq_lift_floor_text(_qs(100, 3, exact(1.2), exact(2.0)))
     assert t.endswith("the 5-95 % interval runs from 1.2 km/h to 2.0 km/h.")
     t = rp.uq_lift_floor_text(_qs(100, 99, below(1.0), below(1.0)))
@@ -184,6 +185,36 @@ def test_uq_lift_floor_text_branches():
                  "between 1.2 and 2.0 km/h (5-95 %).")
 
 
-@pytest.mark.parametrize("name", rp.__all__[-12:])
+@pytest.mark.parametrize("name", rp.__all__[-14:])
 def test_new_names_exported(name):
     assert hasattr(rp, name)
+
+
+# -- uq_contact_paired_text / floor_note_text --------------------------------------------------
+def test_uq_contact_paired_text():
+    t = rp.uq_contact_paired_text({"maxima": "+0.0 to +95.6 %", "minima": "-67.1 to -4.6 %"}, 100,
+                                  {"3.2 g": "by -1.0 to +0.0 % over all 100 draws"},
+                                  ["a: 2 of 100 draws change by more than 1 %"], ["crit"],
+                                  {"a": "apart", "b": "overlap"})
+    assert t.startswith("Over these draws the contact model changes the maxima by +0.0 to +95.6 % "
+                        "and the minima by -67.1 to -4.6 % (each over all 100 draws); the 3.2 g "
+                        "critical speed changes by -1.0 to +0.0 % over all 100 draws. ")
+    assert "(not compared for crit: the linear interval" in t
+    assert "\n\n* a: 2 of 100 draws change by more than 1 %.\n\n" in t
+    assert "shares no value with the linear model's over the same draws for a, and overlaps it " \
+           "for the others." in t
+    t = rp.uq_contact_paired_text({"maxima": "x", "minima": "y"}, 5, {}, ["v"], [],
+                                  {"a": "overlap"})
+    assert "(each over all 5 draws). Against" in t and "judged draw by draw over every paired " \
+        "draw:\n\n" in t
+    assert "for none of the quantities: every interval overlaps" in t
+    t = rp.uq_contact_paired_text({"maxima": "x", "minima": "y"}, 5, {}, ["v"], [],
+                                  {"a": "apart"})
+    assert "over the same draws for a. Whether" in t
+
+
+def test_floor_note_text():
+    assert rp.floor_note_text("lift-off", _qs(256, 204, below(1.0), exact(1.4))) == (
+        "The lift-off bar starts at 1 km/h, the lowest speed searched, where 204 of 256 draws "
+        "(80 %) lie: that end is a bound, not a measurement.")
+    assert rp.floor_note_text("lift-off", _qs(256, 3, exact(1.2), exact(1.4))) == ""

@@ -86,24 +86,6 @@ def test_contact_counts_text_same_or_fewer_draws_and_brackets():
     assert "3.2 g: 31 of 40 draws" in t and t.endswith("below the limit.")
 
 
-def test_contact_change_text_groups_and_overlap():
-    chg = {"maxima": "-5.0 to +0.0 %", "minima": "-1.0 to +0.0 %",
-           "critical speeds": "+0.0 to +2.0 %"}
-    shift = {"a": 0.05, "b": 0.5, "c": 1.0}               # one of each: < 0.1, [0.1, 1), >= 1
-    t = rp.uq_contact_change_text(chg, 100, 90, shift, [], {"a": "overlap", "b": "overlap"})
-    assert t.startswith("Over these draws the contact model changes the maxima by -5.0 to +0.0 %")
-    assert "(100 draws) and the critical speeds by +0.0 to +2.0 % (90 draws)" in t
-    assert "(the unknowns matter far more than the contact model) for a;" in t
-    assert "(both matter) for b;" in t and "(the model matters more than the unknowns) for c" in t
-    assert "for none of the quantities" in t and "not compared" not in t
-    t = rp.uq_contact_change_text(chg, 100, 90, {"a": 0.05}, ["crit"],
-                                  {"a": "apart", "b": "overlap"})
-    assert "(not compared for crit: the linear interval" in t
-    assert "over the same draws for a, and overlaps it for the others." in t
-    t = rp.uq_contact_change_text(chg, 100, 90, {"a": 0.05}, [], {"a": "apart"})
-    assert "over the same draws for a. Whether" in t
-
-
 def test_settled_texts():
     assert rp.uq_settled_text(0.1, 128, 256) == (
         "Over the last doubling of the sample (128 to 256 draws) the 5 % and 95 % quantiles "

@@ -4547,7 +4547,7 @@ def numerics_text(sampled_10ms: float, sampled_5ms: float, zoh_1ms: Sequence[flo
 # the lift-off onset (notebooks/uncertainty.md, notebooks/validity.md).
 
 __all__ += ["SOBOL_MOSTLY_CENSORED", "sobol_censored_text", "uq_sobol_censored_line",
-            "uq_article_speed_text", "uq_contact_counts_text", "uq_contact_change_text",
+            "uq_article_speed_text", "uq_contact_counts_text",
             "uq_settled_text", "uq_contact_settled_text", "block_position_word",
             "onset_where_text", "onset_positions_text"]
 
@@ -4694,59 +4694,6 @@ def uq_contact_counts_text(n: int, n_crit: int, n_bracketed: Mapping[str, int],
             + "; ".join(f"{limit_text[k]}: {v} of {n_crit} draws" for k, v in n_bracketed.items())
             + (". The others ran the grid speeds above their highest known speed below the "
                "limit." if min(n_bracketed.values()) < n_crit else "."))
-
-
-def uq_contact_change_text(changes: Mapping[str, str], n: int, n_crit: int,
-                           shift: Mapping[str, float], no_width: Sequence[str],
-                           overlap: Mapping[str, str]) -> str:
-    """The contact model's paired changes against the spread the unknowns make.
-
-    Parameters
-    ----------
-    changes : mapping of str to str
-        The range of the paired changes as text (:func:`pct_range`) of the ``'maxima'``,
-        ``'minima'`` and ``'critical speeds'``.
-    n, n_crit : int
-        Contact draws with peaks, and with critical speeds.
-    shift : mapping of str to float
-        Per quantity, its largest paired change over the width of the linear model's 5-95 %
-        interval [-] (only quantities whose interval has a finite width).
-    no_width : sequence of str
-        The quantities whose linear interval reaches beyond the speed grid.
-    overlap : mapping of str to str
-        Per quantity, :func:`overlap_word` of the two models' intervals (``'apart'`` where they
-        share no value).
-
-    Returns
-    -------
-    str
-        Three sentences: the ranges of the changes; which quantities change by under a tenth,
-        a tenth to one, or more than one width of the linear interval; which intervals are
-        apart.
-    """
-    groups = {"small": [k for k, v in shift.items() if v < 0.1],
-              "mid": [k for k, v in shift.items() if 0.1 <= v < 1],
-              "large": [k for k, v in shift.items() if v >= 1]}
-    said = {"small": "under a tenth of the width of the linear model's 5-95 % interval (the "
-                     "unknowns matter far more than the contact model)",
-            "mid": "between a tenth of that width and the whole of it (both matter)",
-            "large": "more than that whole width (the model matters more than the unknowns)"}
-    apart = [k for k, v in overlap.items() if v == "apart"]
-    return (
-        f"Over these draws the contact model changes the maxima by {changes['maxima']}, the "
-        f"minima by {changes['minima']} ({n} draws) and the critical speeds by "
-        f"{changes['critical speeds']} ({n_crit} draws). "
-        "The largest change of a draw is "
-        + "; ".join(f"{said[g]} for {', '.join(ks)}" for g, ks in groups.items() if ks)
-        + (f" (not compared for {', '.join(no_width)}: the linear interval over all draws "
-           "reaches beyond the speed grid)" if no_width else "")
-        + ". The contact model's own 5-95 % interval shares no value with the linear model's "
-        + (f"over the same draws for {', '.join(apart)}" if apart else
-           "for none of the quantities: every interval overlaps the linear one over the same "
-           "draws")
-        + (", and overlaps it for the others." if apart and len(apart) < len(overlap) else ".")
-        + " Whether these intervals are resolved by this many draws is checked at the end of "
-        "the page.")
 
 
 def uq_settled_text(worst: float, n_from: int, n_to: int) -> str:
@@ -5267,11 +5214,11 @@ def uq_model_vs_unknowns_text(key: str, shift: Sequence[float], pc: Mapping) -> 
     s = np.asarray(shift, float)
     n = s.size
     big, small = int(np.sum(s >= 1)), int(np.sum(s < 0.1))
-    head = (f"{key}: {pc['n_changed']} of {n} draws change by more than {ONE_PCT:g} %, {big} by "
-            f"more than the width of the linear interval (largest: {s.max():.2g} widths)"
-            if n else f"{key}: no draw both models give")
     if not n:
-        return head
+        return f"{key}: no draw both models give"
+    mx = f"{s.max():.2f} widths" if s.max() >= 0.005 else "under 0.01 widths"
+    head = (f"{key}: {pc['n_changed']} of {n} draws change by more than {ONE_PCT:g} %, {big} by "
+            f"more than the width of the linear interval (largest: {mx})")
     if big == n:
         verdict = "the model matters more than the unknowns in every draw"
     elif small == n:
@@ -5302,10 +5249,9 @@ def uq_lift_floor_text(qs: Mapping, unit: str = "km/h", digits: int = 1) -> str:
     Returns
     -------
     str
-        e.g. ``'In 204 of 256 draws (80 %) a wheel lifts already at the lowest speed searched,
-        1 km/h: for those the onset is at or below 1 km/h, a bound at the floor of the search,
-        not a measurement; the 5-95 % interval runs from at or below 1 km/h (the floor) to
-        1.4 km/h.'``
+        e.g. ``'For the 204 of 256 draws (80 %) that lift a wheel at the lowest speed searched
+        the onset is at or below 1 km/h: a bound at the floor of the search, not a measurement;
+        the 5-95 % interval runs from at or below 1 km/h (the floor) to 1.4 km/h.'``
     """
     n, nb = int(qs["n"]), int(qs["n_below"])
     a, b = qs["quantiles"][0.05], qs["quantiles"][0.95]
@@ -5313,10 +5259,89 @@ def uq_lift_floor_text(qs: Mapping, unit: str = "km/h", digits: int = 1) -> str:
         return ("No draw lifts a wheel at the lowest speed searched; the 5-95 % interval is "
                 f"{censored_interval_text(qs, unit, digits)}.")
     fl = f"{qs['below_bound']:g} {unit}"
-    head = (f"In {nb} of {n} draws ({100 * nb / n:.0f} %) a wheel lifts already at the lowest "
-            f"speed searched, {fl}: for those the onset is at or below {fl}, a bound at the floor "
-            "of the search, not a measurement")
+    head = (f"For the {nb} of {n} draws ({100 * nb / n:.0f} %) that lift a wheel at the lowest "
+            f"speed searched the onset is at or below {fl}: a bound at the floor of the search, "
+            "not a measurement")
     if b.flag == "below":
         return head + "; so is the 95 % quantile: the interval is the floor, not a measurement."
     lo = (f"at or below {fl} (the floor)" if a.flag == "below" else censored_text(a, unit, digits))
     return head + f"; the 5-95 % interval runs from {lo} to {censored_text(b, unit, digits)}."
+
+
+__all__ += ["uq_contact_paired_text", "floor_note_text"]
+
+
+def uq_contact_paired_text(changes: Mapping[str, str], n: int, crit: Mapping[str, str],
+                           verdicts: Sequence[str], no_width: Sequence[str],
+                           overlap: Mapping[str, str]) -> str:
+    """The contact model's paired changes over every draw, censored ones counted, and whether the
+    model or the unknowns matter more, judged over every paired draw.
+
+    Parameters
+    ----------
+    changes : mapping of str to str
+        The range of the paired changes (:func:`pct_range`) of the ``'maxima'`` and the
+        ``'minima'`` (never censored).
+    n : int
+        Contact draws with peaks.
+    crit : mapping of str to str
+        Per limit (``'3.2 g'``), :func:`paired_change_text` of its critical speed.
+    verdicts : sequence of str
+        One :func:`uq_model_vs_unknowns_text` per quantity compared.
+    no_width : sequence of str
+        The quantities whose linear interval reaches beyond the speed grid (no width).
+    overlap : mapping of str to str
+        Per quantity, :func:`overlap_word` of the two models' intervals.
+
+    Returns
+    -------
+    str
+        Three paragraphs' worth of sentences: the changes, the verdicts as a list, which
+        intervals are apart.
+    """
+    apart = [k for k, v in overlap.items() if v == "apart"]
+    crit_txt = "; ".join(f"the {lim} critical speed changes {t}" for lim, t in crit.items())
+    return (
+        f"Over these draws the contact model changes the maxima by {changes['maxima']} and the "
+        f"minima by {changes['minima']} (each over all {n} draws)"
+        + (f"; {crit_txt}" if crit else "") + ". "
+        "Against the spread the unknowns make (the width of the linear model's 5-95 % interval "
+        "over all draws), judged draw by draw over every paired draw"
+        + (f" (not compared for {', '.join(no_width)}: the linear interval over all draws "
+           "reaches beyond the speed grid, so it has no width)" if no_width else "") + ":\n\n"
+        + "\n".join(f"* {v}." for v in verdicts) + "\n\n"
+        "The contact model's own 5-95 % interval shares no value with the linear model's "
+        + (f"over the same draws for {', '.join(apart)}" if apart else
+           "for none of the quantities: every interval overlaps the linear one over the same "
+           "draws")
+        + (", and overlaps it for the others." if apart and len(apart) < len(overlap) else ".")
+        + " Whether these intervals are resolved by this many draws is checked at the end of "
+        "the page.")
+
+
+def floor_note_text(name: str, qs: Mapping, unit: str = "km/h") -> str:
+    """A sentence for a figure whose interval starts at the floor of its search.
+
+    Parameters
+    ----------
+    name : str
+        What the bar shows (``'lift-off'``).
+    qs : mapping
+        Its censored quantiles (:func:`trackmodel.censored.quantiles`): ``n``, ``n_below``,
+        ``below_bound`` and ``quantiles`` (0.05).
+    unit : str
+        Unit printed.
+
+    Returns
+    -------
+    str
+        ``''`` where the 5 % quantile is not at the floor, else e.g. ``'The lift-off bar starts at
+        1 km/h, the lowest speed searched, where 204 of 256 draws (80 %) lie: that end is a
+        bound, not a measurement.'``.
+    """
+    if qs["quantiles"][0.05].flag != "below":
+        return ""
+    n, nb = int(qs["n"]), int(qs["n_below"])
+    return (f"The {name} bar starts at {qs['below_bound']:g} {unit}, the lowest speed searched, "
+            f"where {nb} of {n} draws ({100 * nb / n:.0f} %) lie: that end is a bound, not a "
+            "measurement.")
