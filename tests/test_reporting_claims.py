@@ -33,7 +33,9 @@ def test_lift_windows_text_branches():
     two = rp.lift_windows_text([((0.2, 0.3), (0.4, 0.5)), ((0.5, 0.6), None)], 0.2, 0.7)
     assert two == ("a wheel lifts in 2 separate windows of the sweep (the onset is not monotonic "
                    "in speed): from 0.20-0.30 to 0.40-0.50 km/h, and from 0.50-0.60 km/h to the "
-                   "top of the sweep (0.7 km/h)")
+                   "top of the sweep (0.7 km/h); windows this close together may hide narrower "
+                   "ones between two speeds of the sweep, so the first is the lowest onset this "
+                   "sweep sees, not necessarily the lowest there is")
     one = rp.lift_windows_text([((1.04, 1.09), None)], 0.2, 2.11)
     assert one == ("a wheel lifts in one window of the sweep: from 1.04-1.09 km/h to the top of "
                    "the sweep (2.11 km/h)")
@@ -185,7 +187,7 @@ def test_uq_lift_floor_text_branches():
                  "between 1.2 and 2.0 km/h (5-95 %).")
 
 
-@pytest.mark.parametrize("name", rp.__all__[-14:])
+@pytest.mark.parametrize("name", rp.__all__[-15:])
 def test_new_names_exported(name):
     assert hasattr(rp, name)
 
@@ -218,3 +220,15 @@ def test_floor_note_text():
         "The lift-off bar starts at 1 km/h, the lowest speed searched, where 204 of 256 draws "
         "(80 %) lie: that end is a bound, not a measurement.")
     assert rp.floor_note_text("lift-off", _qs(256, 3, exact(1.2), exact(1.4))) == ""
+
+
+def test_dampers_windows_text():
+    w2 = [((0.2, 0.3), (0.4, 0.5)), ((0.5, 0.6), None)]
+    t = rp.dampers_windows_text({"station 1": [((1.0, 1.1), None)], "all stations": w2},
+                                "all stations", 0.2, 0.7)
+    assert t.startswith("With the dampers at all stations off, a wheel lifts in 2 separate "
+                        "windows of the sweep")
+    assert "station 1" not in t and t.endswith("not necessarily the lowest there is.")
+    t = rp.dampers_windows_text({"station 2": w2}, None, 0.2, 0.7)
+    assert t.startswith("With the damper at station 2 off, a wheel lifts in 2")
+    assert rp.dampers_windows_text({"station 1": []}, None, 0.2, 0.7) == ""

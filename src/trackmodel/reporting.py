@@ -4936,7 +4936,8 @@ def lift_windows_text(windows: Sequence[tuple], floor_kmh: float, top_kmh: float
         from 0.44-0.47 km/h to the top of the sweep (2.11 km/h)'``, ``'no wheel lifts at any
         speed of the sweep (up to 2.11 km/h)'`` or ``'a wheel lifts at every speed of the sweep
         (0.2-2.11 km/h)'``. Each end ``a-b`` is the last speed on one side and the first on the
-        other.
+        other. With more than one window, the caveat that a narrower one may lie between two
+        speeds of the sweep, below the first.
     """
     def br(b):
         return f"{b[0]:.{digits}f}-{b[1]:.{digits}f}"
@@ -4953,7 +4954,10 @@ def lift_windows_text(windows: Sequence[tuple], floor_kmh: float, top_kmh: float
     head = ("a wheel lifts in one window of the sweep: " if n == 1 else
             f"a wheel lifts in {n} separate windows of the sweep (the onset is not monotonic in "
             "speed): ")
-    return head + ("; ".join(parts[:-1]) + ", and " if n > 1 else "") + parts[-1]
+    tail = ("; windows this close together may hide narrower ones between two speeds of the "
+            "sweep, so the first is the lowest onset this sweep sees, not necessarily the lowest "
+            "there is" if n > 1 else "")
+    return head + ("; ".join(parts[:-1]) + ", and " if n > 1 else "") + parts[-1] + tail
 
 
 def censored_order(a: Censored, b: Censored, tol: float = 0.0) -> int | None:
@@ -5345,3 +5349,31 @@ def floor_note_text(name: str, qs: Mapping, unit: str = "km/h") -> str:
     return (f"The {name} bar starts at {qs['below_bound']:g} {unit}, the lowest speed searched, "
             f"where {nb} of {n} draws ({100 * nb / n:.0f} %) lie: that end is a bound, not a "
             "measurement.")
+
+
+__all__ += ["dampers_windows_text"]
+
+
+def dampers_windows_text(windows: Mapping[str, Sequence[tuple]], all_label: str | None,
+                         floor_kmh: float, top_kmh: float) -> str:
+    """The lift-off windows of the sets with a damper switched off, where there is more than one.
+
+    Parameters
+    ----------
+    windows : mapping of str to sequence of tuple
+        Per label (``'station 1'``, ``all_label``), :func:`lift_windows` of that set [km/h].
+    all_label : str or None
+        The label of the set with every damper off.
+    floor_kmh, top_kmh : float
+        The sweep's lowest and highest speed [km/h].
+
+    Returns
+    -------
+    str
+        One sentence per set with more than one window (:func:`lift_windows_text`), e.g.
+        ``'With the dampers at all stations off, a wheel lifts in 2 separate windows ...'``;
+        ``''`` where every set has at most one.
+    """
+    return " ".join(f"With the damper{'s' if lab == all_label else ''} at {lab} off, "
+                    f"{lift_windows_text(w, floor_kmh, top_kmh)}."
+                    for lab, w in windows.items() if len(w) > 1)
