@@ -213,6 +213,11 @@ def test_uq_contact_paired_text():
     t = rp.uq_contact_paired_text({"maxima": "x", "minima": "y"}, 5, {}, ["v"], [],
                                   {"a": "apart"})
     assert "over the same draws for a. Whether" in t
+    t = rp.uq_contact_paired_text({"maxima": "x", "minima": "y"}, 5,
+                                  {"4 g": "in none of the 5 draws do both models reach 4 g"},
+                                  ["v"], [], {"a": "apart"})
+    assert "(each over all 5 draws); for the 4 g critical speed, in none of the 5 draws do both " \
+        "models reach 4 g. Against" in t
 
 
 def test_floor_note_text():

@@ -5304,7 +5304,8 @@ def uq_contact_paired_text(changes: Mapping[str, str], n: int, crit: Mapping[str
         intervals are apart.
     """
     apart = [k for k, v in overlap.items() if v == "apart"]
-    crit_txt = "; ".join(f"the {lim} critical speed changes {t}" for lim, t in crit.items())
+    crit_txt = "; ".join(f"the {lim} critical speed changes {t}" if t.startswith("by ") else
+                         f"for the {lim} critical speed, {t}" for lim, t in crit.items())
     return (
         f"Over these draws the contact model changes the maxima by {changes['maxima']} and the "
         f"minima by {changes['minima']} (each over all {n} draws)"
