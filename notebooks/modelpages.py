@@ -1309,7 +1309,7 @@ def contact_words(both, ccrit: dict, uq: dict, this: str) -> dict:
         claim_point=rp.safe_claim_text(
             c32[("contact", "point")], claim_v, this, uqc["quantiles"].get("critical_speed_3p2g_kmh"),
             over="over the priors (the contact model's own interval)"),
-        uq_moves=rp.pct_range(uqc["change_pct"]["critical_speed_3p2g_kmh"].values()),
+        uq_moves=uq_moves_cell(uqc, "critical_speed_3p2g_kmh"),
         claim_env=rp.safe_claim_text(c32[("contact", "envelope")], claim_v, this),
         road_matters=rp.road_matters_text(c32[("contact", "envelope")], c32[("contact", "point")],
                                           c32[("linear", "point")]))
@@ -2518,3 +2518,20 @@ def uq_paired_frame(paired: dict):
 
 
 __all__ += ["uq_paired", "uq_shift", "uq_paired_frame"]
+
+
+# ---- results page: the contact model's change over the draws, censored pairs counted ---------
+def uq_moves_cell(uqc: dict, key: str) -> str:
+    """How the contact model moves ``key`` over the uncertainty page's paired draws, as
+    :func:`trackmodel.reporting.paired_change_cell`: the range over the draws both models reach
+    [%], then the censored pairs counted (``uqc``: the ``contact`` part of that page's metrics,
+    its ``change_pct`` range and its ``paired`` counts)."""
+    from trackmodel import reporting as rp
+
+    ch, pc = uqc["change_pct"][key], uqc["paired"][key]
+    return rp.paired_change_cell({"pct": np.array([ch["change_lo_pct"], ch["change_hi_pct"]]),
+                                  "n_exact": pc["n_both"], "other_only": pc["n_contact_only"],
+                                  "linear_only": pc["n_linear_only"], "neither": pc["n_neither"]})
+
+
+__all__ += ["uq_moves_cell"]
