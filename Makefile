@@ -62,7 +62,7 @@ regen: sweep
 	$(PY) -m pytest -q tests/test_figure_regression.py -k test_figure_data
 
 lint: $(STAMP)
-	$(PY) -m ruff check src scripts tests benchmarks notebooks/booktools.py notebooks/modelpages.py
+	$(PY) -m ruff check src scripts tests benchmarks notebooks/booktools.py notebooks/pages
 	$(PY) -m pytest -q tests/test_docstrings.py
 
 bench: $(STAMP)    # the solver on all the cores, as simulate's default (TRACKMODEL_THREADS unset)
@@ -102,7 +102,7 @@ GEN := $(BOOK_SRC)/generated
 # data, except the shipped parameter sets (a run depends on the one it uses, PARAMS_DEP; a
 # notebook that loads another set lists it under depends = [...] in config/speeds.toml)
 MODEL_SRC := $(shell find src/trackmodel -type f -not -path '*/__pycache__/*' -not -path '*/data/params/*' 2>/dev/null | sort)
-RUN_DEPS := $(MODEL_SRC) $(PARAMS_DEP) $(wildcard $(PRIORS)) scripts/run_notebook.py notebooks/booktools.py notebooks/modelpages.py $(STAMP)
+RUN_DEPS := $(MODEL_SRC) $(PARAMS_DEP) $(wildcard $(PRIORS)) scripts/run_notebook.py notebooks/booktools.py $(wildcard notebooks/pages/*.py) $(STAMP)
 RUN_NOTEBOOK := $(PY) scripts/run_notebook.py --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG))
 # in CI (CI=true) a notebook listed in config/speeds.toml but missing is an error, not a note
 STRICT := $(if $(filter-out 0 false no,$(CI)),--strict)

@@ -59,11 +59,11 @@ APC_HEAVY = APC.replace(D=[15e3, 12e3, 12e3, 12e3, 18e3], name="apc-like, heavy 
 
 
 def test_results_page_search_is_the_one_the_map_uses():
-    # the results page's own search, read from its source (the page calls modelpages'
+    # the results page's own search, read from its source (the page calls pages/results.py's
     # critical_speeds, which searches with RESULTS_SEARCH): the design point must use it
     nb = Path(__file__).parents[1] / "notebooks"
     assert "mp.critical_speeds(p)" in (nb / "results.md").read_text()
-    src = (nb / "modelpages.py").read_text()
+    src = (nb / "pages" / "results.py").read_text()
     assert "critical_speed(p, road, lim * bt.G, **RESULTS_SEARCH)" in src
     assert de.RESULTS_SEARCH == {"v_min": 5 / 3.6, "v_max": 150 / 3.6, "n_sweep": 30}
 

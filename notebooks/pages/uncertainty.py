@@ -1,0 +1,271 @@
+"""Figures, tables and glued words of the uncertainty page, ``notebooks/uncertainty.md``.
+
+They keep the page readable as text: the page calls one short function per figure or table.
+
+Not part of the trackmodel library: the glue between the library and the page's text (the
+numbers come from the library, the wording from :mod:`trackmodel.reporting`). Units: SI inside.
+"""
+from __future__ import annotations
+
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+import booktools as bt
+
+__all__ = ["uq_intervals_table", "uq_figure_rows", "uq_intervals_figure", "sobol_figure",
+           "uq_sobol_summary", "uq_contact_table", "convergence_figure", "uq_quantiles_json",
+           "uq_contact_json", "uq_paired_convergence", "uq_paired", "uq_shift", "uq_paired_frame"]
+
+
+def _speed_or_accel(keys) -> list[str]:
+    return ["km/h" if "kmh" in k else "m/s²" for k in keys]
+
+
+def uq_intervals_table(q, cq: dict, ref_c: dict):
+    """The headline numbers' table: the single sourced value, the 5 %, 50 % and 95 % quantiles
+    and the censored draws of each quantity (:func:`trackmodel.reporting.uq_quantile_cell`,
+    :func:`trackmodel.reporting.censored_interval_text`).
+
+    Parameters
+    ----------
+    q : pandas.DataFrame
+        :func:`trackmodel.uncertainty.quantile_table`, indexed by quantity.
+    cq : dict
+        Per quantity, its censored quantiles (:func:`trackmodel.uncertainty.censored_quantiles`).
+    ref_c : dict
+        Per quantity, the single sourced set's value (:class:`trackmodel.censored.Censored`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row a quantity, speeds in km/h and accelerations in m/s² (with g).
+    """
+    import pandas as pd
+    from trackmodel import reporting as rp
+
+    cell = {k: [rp.uq_quantile_cell(k, c, bt.G) for c in [ref_c[k], *cq[k]["quantiles"].values()]]
+            for k in q.index}
+    disp = pd.DataFrame(cell.values(), columns=["single sourced value", "5 %", "median", "95 %"])
+    disp.insert(0, "unit", _speed_or_accel(q.index))
+    disp.insert(0, "quantity", list(q.index))
+    disp["censored draws"] = [rp.censored_interval_text(cq[k]).partition("(5-95 %")[2]
+                              .strip("; )") if "kmh" in k else "" for k in q.index]
+    return disp
+
+
+def uq_figure_rows(q):
+    """The intervals figure's data: the 5, 50 and 95 % quantiles and the single sourced value of
+    each extremum in g and each speed in km/h (the quantities of ``q``, a
+    :func:`trackmodel.uncertainty.quantile_table`; ``inf`` beyond the top of a search)."""
+    import pandas as pd
+
+    speeds = [k for k in q.index if k.startswith("critical") or k.endswith("_kmh")]
+    peaks = [k for k in q.index if k.startswith("hull_accel")]
+    rows = []
+    for keys, scale, unit in ((peaks, 1 / bt.G, "g"), (speeds, 1.0, "km/h")):
+        for k in keys:
+            rows.append({"quantity": k, "unit": unit,
+                         **{c: q.loc[k, c] * scale for c in ("q5", "q50", "q95", "reference")}})
+    return pd.DataFrame(rows)
+
+
+def uq_intervals_figure(key: str, rows, top_kmh: float):
+    """Each interval of ``rows`` (:func:`uq_figure_rows`) as a bar from its 5 to its 95 %
+    quantile, the median a dot and the single sourced value a cross: extrema [g] left with the
+    article's limits, speeds [km/h] right; a 95 % quantile beyond the grid ends in an arrow at
+    ``top_kmh`` [km/h]."""
+    fig, axs = plt.subplots(1, 2, figsize=(9.5, 3.8), gridspec_kw={"width_ratios": [1.4, 1]})
+    for ax, unit in zip(axs, ("g", "km/h")):
+        d = rows[rows.unit == unit].reset_index(drop=True)
+        y, open_top = np.arange(len(d)), ~np.isfinite(d.q95.to_numpy())
+        hi = np.where(open_top, top_kmh, d.q95)
+        ax.hlines(y, d.q5, hi, color="C0", lw=4, alpha=0.5, capstyle="butt", label="5-95 %")
+        ax.plot(hi[open_top], y[open_top], ">", color="C0", ms=7)
+        ax.plot(d.q50, y, "o", color="C0", label="median")
+        ax.plot(d.reference, y, "kx", ms=8, label="single sourced value")
+        ax.set_yticks(y, [k.replace("hull_accel_", "").replace("_kmh", "") for k in d.quantity],
+                      fontsize=8)
+        ax.set_xlabel(f"[{unit}]")
+        ax.invert_yaxis()
+    for lim in bt.LIMITS_G:
+        for sgn in (1, -1):
+            axs[0].axvline(sgn * lim, color="crimson", ls="--" if lim == 3.2 else ":", lw=0.9)
+    axs[0].set_title("hull acceleration extrema on the hill")
+    axs[1].set_title("speeds")
+    axs[0].legend(fontsize=7, loc="lower left")
+    bt.show(key, fig)
+
+
+def sobol_figure(key: str, si, show: list[str], names: list[str]):
+    """First-order and total Sobol indices [-] (``si``: quantity, factor, S1, S1_conf, ST,
+    ST_conf; :func:`trackmodel.uncertainty.sobol_indices`) of the quantities ``show`` (six, on
+    a 2 x 3 grid), one pair of bars per factor of ``names``, bootstrap half-widths as error
+    bars."""
+    fig, axs = plt.subplots(2, 3, figsize=(9.5, 5.2), sharey=True)
+    x = np.arange(len(names))
+    for ax, k in zip(axs.ravel(), show):
+        d = si[si.quantity == k].set_index("factor").loc[names]
+        ax.bar(x - 0.2, d.S1, 0.4, yerr=d.S1_conf, label="$S_1$", color="C0", capsize=2)
+        ax.bar(x + 0.2, d.ST, 0.4, yerr=d.ST_conf, label="$S_T$", color="C1", capsize=2)
+        ax.set_xticks(x, names, fontsize=8)
+        ax.set_title(k.replace("_kmh", " [km/h]"), fontsize=9)
+        ax.set_ylim(-0.2, 1.5)
+    for ax in axs[:, 0]:
+        ax.set_ylabel("Sobol index [-]")
+    axs[0, 0].legend(fontsize=8)
+    bt.show(key, fig)
+
+
+def uq_sobol_summary(si, show: list[str], results: dict, counts: dict, settings) -> str:
+    """The Sobol summary's bullets (:func:`trackmodel.reporting.uq_sobol_censored_line`): per
+    quantity of ``show`` its two largest total indices and, for a searched speed, how many of its
+    Sobol evaluations are censored (``counts``: per searched quantity its
+    :func:`trackmodel.uncertainty.censored_quantiles` over the evaluations ``results``), with no
+    ranking where most are."""
+    from trackmodel import reporting as rp
+    from trackmodel import uncertainty as uq
+
+    top = (si[si.quantity.isin(show)].sort_values("ST", ascending=False)
+           .groupby("quantity", sort=False).head(2))
+    lines = []
+    for k in show:
+        c = uq.censor(k, results[k], settings)
+        const = rp.censored_text(c[0]) if len({x.number for x in c}) == 1 else None
+        lines.append(rp.uq_sobol_censored_line(
+            k, *top[top.quantity == k].iloc[:2].to_dict("records"), qs=counts.get(k),
+            constant=const))
+    return "\n".join(lines)
+
+
+def uq_contact_table(qc, paired, sep: dict, linear: dict, contact: dict, settings,
+                     n_linear: int):
+    """The two models side by side: per quantity of ``qc`` (the contact draws'
+    :func:`trackmodel.uncertainty.quantile_table`) the linear model's 5-95 % interval over all
+    ``n_linear`` draws and over the contact draws, the contact model's, its draws not reached,
+    whether the intervals share a value (``sep``) and the paired changes [%] with the censored
+    pairs counted (``paired``: :func:`uq_paired`). ``linear``, ``contact``: the draws
+    ([km/h] or [m/s²])."""
+    import pandas as pd
+    from trackmodel import reporting as rp
+    from trackmodel import uncertainty as uq
+
+    def cell(k, v):                                    # a censored end quoted as its bound
+        return rp.uq_interval_cell(k, uq.censored_quantiles(k, v, settings))
+
+    n_of = {k: len(contact[k]) for k in qc.index}
+    return pd.DataFrame({
+        "quantity": list(qc.index), "unit": _speed_or_accel(qc.index),
+        f"linear, all {n_linear} draws (5-95 %)": [cell(k, linear[k]) for k in qc.index],
+        "contact draws": [n_of[k] for k in qc.index],
+        "linear, same draws": [cell(k, linear[k][:n_of[k]]) for k in qc.index],
+        "contact, same draws": [cell(k, contact[k]) for k in qc.index],
+        "contact not reached": qc["n_not_reached"].astype(int).to_numpy(),
+        "contact vs linear interval": [sep[k] for k in qc.index],
+        "contact vs linear, per draw [%]": [rp.paired_change_cell(paired[k]) for k in qc.index]})
+
+
+def convergence_figure(key: str, conv, sizes: list[int], dashed=None):
+    """The 5, 50 and 95 % quantiles of each quantity of ``conv``
+    (:func:`trackmodel.uncertainty.convergence`) against the number of draws (a quantile beyond
+    the grid is not drawn), one axis a quantity; ``sizes``: the draw counts (a list, or per
+    quantity a dict); ``dashed``: the same quantiles of another model over the same draws,
+    drawn dashed."""
+    fig, axs = plt.subplots(1, 3, figsize=(9.5, 3.2))
+    for ax, (k, d) in zip(axs, conv.groupby("quantity", sort=False)):
+        m = sizes[k] if isinstance(sizes, dict) else sizes
+        for j, (c, lab) in enumerate((("q5", "5 %"), ("q50", "median"), ("q95", "95 %"))):
+            fmt = {"color": f"C{j}"} if dashed is not None else {}
+            ax.semilogx(d.n_samples, np.where(np.isfinite(d[c]), d[c], np.nan), "o-", ms=3,
+                        label=f"contact, {lab}" if dashed is not None else lab, **fmt)
+            if dashed is not None:
+                dl = dashed[dashed.quantity == k]
+                ax.semilogx(dl.n_samples, np.where(np.isfinite(dl[c]), dl[c], np.nan), "--",
+                            lw=0.9, label=f"linear, {lab}", **fmt)
+        ax.set_xticks(m, [str(x) for x in m], fontsize=7)
+        ax.minorticks_off()
+        ax.set_xlabel("number of draws")
+        ax.set_title(k, fontsize=9)
+    axs[0].set_ylabel("quantile [km/h or m/s²]")
+    axs[0].legend(fontsize=7 if dashed is None else 6)
+    bt.show(key, fig)
+
+
+def uq_quantiles_json(q, cq: dict, ref_c: dict) -> dict:
+    """The ``quantiles`` entry of the uncertainty page's ``metrics.json``: per quantity of ``q``
+    (:func:`trackmodel.uncertainty.quantile_table`) its 5, 50 and 95 % quantiles, the single
+    sourced value and the draws not reached ([km/h] or [m/s²]; ``inf`` becomes ``null`` in
+    :func:`booktools.save_json`), the censoring flag of each quantile and of the single value
+    (``cq``, ``ref_c``: as for :func:`uq_intervals_table`) and the censored draws per side."""
+    return {k: {**{c: q.loc[k, c] for c in ("q5", "q50", "q95", "reference", "n_not_reached")},
+                "censored": {f"q{100 * x:g}": c.to_json()["censored"]
+                             for x, c in cq[k]["quantiles"].items()},
+                "reference_censored": ref_c[k].to_json()["censored"],
+                "n_above": cq[k]["n_above"], "n_below": cq[k]["n_below"]} for k in q.index}
+
+
+def uq_contact_json(qc, pc) -> dict:
+    """The contact model's ``quantiles`` (5, 50, 95 %, draws not reached; ``qc``) and paired
+    ``change_pct`` (lowest and highest change of a draw [%]; ``pc``,
+    :func:`trackmodel.uncertainty.paired_changes`) for the page's ``metrics.json``."""
+    return {"quantiles": {k: {c: qc.loc[k, c] for c in ("q5", "q50", "q95", "n_not_reached")}
+                          for k in qc.index},
+            "change_pct": {k: {c: pc.loc[k, c] for c in ("change_lo_pct", "change_hi_pct")}
+                           for k in pc.index}}
+
+
+def uq_paired_convergence(contact: dict, linear: dict, keys) -> tuple[dict, object, object]:
+    """The convergence check of the contact draws beside the linear model's over the same
+    draws: per quantity of ``keys``, the sizes halving from its number of contact draws (four
+    at most, none below 1), and :func:`trackmodel.uncertainty.convergence` of each model over
+    the first draws of ``contact`` and ``linear`` (draws per quantity, [km/h] or [m/s²]).
+
+    Returns
+    -------
+    tuple
+        ``(sizes, contact_frame, linear_frame)``: sizes per quantity, then the two long tables
+        (quantity, n_samples, q5, q50, q95), quantities in the order of ``keys``.
+    """
+    import pandas as pd
+    from trackmodel import uncertainty as uq
+
+    n_of = {k: len(contact[k]) for k in keys}
+    sizes = {k: sorted({max(1, n_of[k] // 2 ** j) for j in range(3, -1, -1)}) for k in keys}
+    frames = [pd.concat([uq.convergence({k: res[k][:n_of[k]]}, sizes[k]) for k in keys],
+                        ignore_index=True) for res in (contact, linear)]
+    return sizes, frames[0], frames[1]
+
+
+def uq_paired(linear: dict, contact: dict, settings, csettings) -> dict:
+    """Per quantity of ``contact``, :func:`trackmodel.reporting.paired_counts` of the same draws
+    censored (:func:`trackmodel.uncertainty.censor`; ``settings`` of the linear, ``csettings``
+    of the contact study; draws [km/h] or [m/s²])."""
+    from trackmodel import reporting as rp, uncertainty as uq
+
+    return {k: rp.paired_counts(uq.censor(k, linear[k][:len(v)], settings),
+                                uq.censor(k, v, csettings)) for k, v in contact.items()}
+
+
+def uq_shift(linear: dict, contact: dict, width: dict, settings, csettings) -> dict:
+    """Per quantity whose ``width`` (the linear 5-95 % interval over all draws) is finite, the
+    ``|contact - linear|`` of every pair of draws exact in both models over that width [-]."""
+    from trackmodel import uncertainty as uq
+
+    out = {}
+    for k, v in contact.items():
+        if np.isfinite(width[k]):
+            a, b = uq.censor(k, linear[k][:len(v)], settings), uq.censor(k, v, csettings)
+            out[k] = np.array([abs(y.value - x.value) / width[k] for x, y in zip(a, b)
+                               if x.flag == y.flag == "exact"], float)
+    return out
+
+
+def uq_paired_frame(paired: dict):
+    """The censored pairs of each quantity as columns for ``intervals_contact.csv``:
+    ``n_both`` (exact in both models), ``n_contact_only``, ``n_linear_only``, ``n_neither``
+    and ``n_changed_1pct`` (pairs exact in both changing by more than 1 %)."""
+    import pandas as pd
+
+    return pd.DataFrame({k: {"n_both": pc["n_exact"], "n_contact_only": pc["other_only"],
+                             "n_linear_only": pc["linear_only"], "n_neither": pc["neither"],
+                             "n_changed_1pct": pc["n_changed"]} for k, pc in paired.items()}).T
