@@ -173,6 +173,8 @@ def _declares(name: str, parameter: str) -> bool:
 def plan(src: Path, params: str, strict: bool, config: Path = CONFIG, priors: str = "") -> int:
     entries = read_config(config)
     check_params(params, priors)
+    from trackmodel._tools import check_writable
+    check_writable(src / "generated", "--src", folder=True, error=BadInput)
     if src.resolve() != BOOK.resolve():
         stage_source(src)
     gen = src / "generated"

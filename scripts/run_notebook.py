@@ -191,6 +191,10 @@ def main(argv: list[str] | None = None) -> int:
             out = Path(a.out)
         else:
             out = Path(a.out_root or ROOT / "book" / "generated") / name / tag
+        # the destination first, before any work (a folder replaced by one rename)
+        from trackmodel._tools import check_writable
+        check_writable(out, "--out-root" if a.out_root and not a.out else "--out", folder=True,
+                       error=BadInput)
         import jupytext
 
         md_text = path.read_text(encoding="utf-8")

@@ -19,7 +19,8 @@ pvlib-python ``tools`` pattern); the public modules re-export what users call:
   piecewise-linear function with jumps (roads, station inputs; used by
   :mod:`trackmodel.inputs`, and by :mod:`trackmodel.contact` under its old name
   ``trackmodel.inputs._pwl_eval``).
-* **Files** -- :func:`atomic_write_text`, :func:`current_umask`.
+* **Files** -- :func:`atomic_write_text`, :func:`check_writable` (a destination checked
+  before any work: one line naming the option), :func:`current_umask`.
 * **Threads** -- :func:`resolve_threads` and :func:`thread_map`: independent pieces of one call
   (chunks of cases of :func:`trackmodel.simulate`) on the standard library's
   :class:`concurrent.futures.ThreadPoolExecutor`, for compiled code that releases the GIL.
@@ -44,7 +45,7 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
-__all__ = ["atomic_write_text", "current_umask", "field_error", "check_number", "check_int",
+__all__ = ["atomic_write_text", "check_writable", "current_umask", "field_error", "check_number", "check_int",
            "check_range", "check_choice", "first_crossing", "first_crossing_sampled",
            "pwl_eval", "fresh_array", "resolve_threads", "single_threaded", "thread_map"]
 
@@ -85,6 +86,62 @@ def atomic_write_text(path: "str | Path", text: str) -> Path:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    return path
+
+
+def check_writable(path: "str | Path", field: str, *, folder: bool = False,
+                   error: type = ValueError) -> Path:
+    """Check that ``path`` can be written, before any work: one line naming ``field``.
+
+    The checks :func:`atomic_write_text` (and a folder replaced by a rename) would fail later:
+    an existing part of the path that is a file where a folder is needed, a file asked for
+    where a folder is (or the reverse), and a folder (the nearest existing one, where the
+    missing ones would be created) that the user may not write.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file (or, with ``folder=True``, the folder) to be written.
+    field : str
+        The option named in the message (``'--out'``).
+    folder : bool
+        ``path`` is a folder to write into (default: a file).
+    error : type
+        Exception class raised (default :class:`ValueError`).
+
+    Returns
+    -------
+    Path
+        ``path``, unchanged.
+
+    Raises
+    ------
+    error
+        ``"<field>: cannot write <path>: <reason>"``.
+    """
+    path = Path(path)
+
+    def fail(reason: str):
+        raise error(f"{field}: cannot write {path}: {reason}")
+
+    if path.exists() or path.is_symlink():
+        if folder and not path.is_dir():
+            fail("it is a file, not a folder")
+        if not folder and path.is_dir():
+            fail("it is a folder, not a file")
+        target = path if folder else path.parent
+    else:
+        target = path.parent
+    # the nearest existing ancestor: the folders below it would be created
+    missing = not target.exists()
+    while not target.exists() and not target.is_symlink() and target != target.parent:
+        target = target.parent
+    if not target.is_dir():
+        fail("its parent is a file" if target == path.parent else f"{target} is a file, not a "
+             "folder")
+    if not os.access(target, os.W_OK | os.X_OK):
+        fail(f"{'no permission to create folders in' if missing else 'no permission to write'}"
+             f" {target}")
     return path
 
 

@@ -33,7 +33,7 @@ from typing import Sequence
 import numpy as np
 
 from . import __version__
-from ._tools import atomic_write_text, check_int, check_number, field_error
+from ._tools import atomic_write_text, check_int, check_number, check_writable, field_error
 from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
 from .inputs import InputError, hill, wheel_path
 from .params import G, ParameterError, load_params
@@ -205,6 +205,10 @@ def _cmd_run(a) -> int:
     if a.kind in ("hill", "terrain") and a.speed is None:
         raise InputError(f"--speed: required for {a.kind}; allowed: 0 < speed <= "
                          f"{MAX_SPEED_KMH:g} km/h")
+    if a.out:                                        # the destination first, before any work
+        check_writable(a.out, "--out", folder=True, error=InputError)
+        for name in ("timeseries.csv", "metrics.json"):
+            check_writable(Path(a.out) / name, "--out", error=InputError)
     uses_contact = a.contact != "linear" or a.envelope is not None or a.bridging is not None
     if uses_contact and a.kind not in ("hill", "terrain"):
         raise InputError(f"--contact, --envelope, --bridging: apply to hill and terrain; got "
@@ -285,8 +289,9 @@ def _cmd_uncertainty(a) -> int:
         if out.suffix.lower() != ".csv":
             raise field_error("--samples-out", a.samples_out, "a path ending in .csv",
                               error=InputError)
-        if not out.parent.is_dir():
+        if not out.parent.is_dir() and not out.parent.is_file():
             raise InputError(f"--samples-out: folder {str(out.parent)!r} does not exist")
+        check_writable(out, "--samples-out", error=InputError)
     base = load_params(a.params)
     try:
         priors = uq.load_priors(a.priors or uq.default_priors(base), base=base)
@@ -379,6 +384,7 @@ def _cmd_sweep(a) -> int:
         raise InputError(f"--speed-min: got {lo:g} km/h > --speed-max {hi:g} km/h; allowed: "
                          "speed-min <= speed-max")
     check_int(a.workers, "--workers", lo=1, error=InputError)
+    check_writable(a.out, "--out", error=InputError)  # the destination first, before any work
     chunk = check_int(DEFAULT_CHUNK if a.chunk is None else a.chunk, "--chunk", lo=1,
                       error=InputError)
     p = load_params(a.params)
@@ -430,6 +436,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
+    except OSError as exc:
+        # a fault of the machine (disk full, a folder removed meanwhile): one line;
+        # atomic_write_text has left no half-written file
+        where = f"{exc.filename}: " if exc.filename else ""
+        sys.stderr.write(f"trackmodel: error: {where}"
+                         f"{exc.strerror or str(exc).splitlines()[0]}\n")
+        return EXIT_USAGE
 
 
 if __name__ == "__main__":  # pragma: no cover
