@@ -13,6 +13,7 @@ import errno
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -142,3 +143,105 @@ def test_book_source_under_a_file_is_one_line_exit_2(a_file):
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 2, p.stderr
     assert "--src: cannot write" in one_line(p.stderr) and "is a file" in p.stderr
+
+
+# -- 2. the cluster --------------------------------------------------------------------------
+def _free_port() -> int:
+    import socket
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.parametrize("command", [
+    ["sweep", "hill", "--n", "3", "--out", "{d}/s.csv"],
+    ["uncertainty", "hill", "--samples", "3", "--samples-out", "{d}/s.csv"],
+])
+def test_an_unreachable_scheduler_is_one_line_within_10_s(tmp_path, command):
+    address = f"tcp://127.0.0.1:{_free_port()}"      # nothing listens there
+    t0 = time.monotonic()
+    rc, _, err = cli(*[x.format(d=tmp_path) for x in command], "--scheduler", address,
+                     timeout=60)
+    elapsed = time.monotonic() - t0
+    assert rc == 2
+    line = one_line(err)
+    assert address in line and "connection refused" in line, line
+    assert elapsed < 10, f"{elapsed:.1f} s"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_unknown_scheduler_host_names_the_host(tmp_path):
+    rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path / "s.csv"),
+                     "--scheduler", "tcp://no-such-host.invalid:8786", timeout=60)
+    assert rc == 2 and "unknown host 'no-such-host.invalid'" in one_line(err)
+
+
+@pytest.mark.parametrize("value", ["0", "-1", "nan", "1e9"])
+def test_bad_connect_timeout_is_one_line(tmp_path, value):
+    rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path / "s.csv"),
+                     "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", value)
+    assert rc == 2 and one_line(err).startswith("trackmodel: error: --connect-timeout: got")
+
+
+def test_connect_timeout_is_documented():
+    rc, out, _ = cli("sweep", "--help")
+    assert rc == 0 and "--connect-timeout" in out
+
+
+def test_a_worker_killed_mid_sweep_changes_nothing(tmp_path):
+    """SIGKILL to one worker process of the sweep's LocalCluster while chunks are running: dask
+    reruns its chunks; the CSV is byte-identical to a one-process run."""
+    import signal
+
+    import psutil
+
+    args = ["hill", "--speed-min", "5", "--speed-max", "60", "--n", "96", "--chunk", "4",
+            "--quiet"]
+    one = tmp_path / "one.csv"
+    rc, _, err = cli("sweep", *args, "--out", str(one), timeout=600)
+    assert rc == 0, err
+    two = tmp_path / "two.csv"
+    proc = subprocess.Popen([sys.executable, "-m", "trackmodel.cli", "sweep", *args,
+                             "--workers", "2", "--out", str(two)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    killed = None
+    deadline = time.monotonic() + 300
+    while killed is None and proc.poll() is None and time.monotonic() < deadline:
+        workers, busy = [], []
+        for c in psutil.Process(proc.pid).children(recursive=True):
+            try:                               # short-lived helpers come and go
+                if "resource_tracker" in " ".join(c.cmdline()):
+                    continue
+                workers.append(c)
+                if c.cpu_percent(interval=0.2) > 20:
+                    busy.append(c)
+            except psutil.Error:
+                pass
+        if len(workers) >= 2 and busy:         # chunks running on the workers
+            time.sleep(1.0)
+            killed = busy[0].pid
+            os.kill(killed, signal.SIGKILL)
+    out, err = proc.communicate(timeout=600)
+    assert killed is not None, "the sweep ended before a worker could be killed"
+    assert proc.returncode == 0, err
+    assert two.read_bytes() == one.read_bytes()
+
+
+def test_a_cluster_without_workers_fails_in_one_line_and_writes_nothing(tmp_path, monkeypatch,
+                                                                         capsys):
+    from distributed import LocalCluster
+
+    import trackmodel.parallel as parallel
+
+    monkeypatch.setattr(parallel, "NO_WORKER_GRACE_S", 2.0)
+    out = tmp_path / "s.csv"
+    with LocalCluster(n_workers=0, processes=True, host="127.0.0.1",
+                      dashboard_address=parallel.HTTP_ADDRESS) as cluster:
+        rc = main(["sweep", "hill", "--n", "3", "--out", str(out), "--quiet",
+                   "--scheduler", cluster.scheduler_address])
+    err = capsys.readouterr().err
+    assert rc == 2
+    line = one_line(err)
+    assert cluster.scheduler_address in line and "no worker left" in line
+    assert line.endswith("nothing written")
+    assert list(tmp_path.iterdir()) == []

@@ -104,6 +104,29 @@ def _contact_options(parser: argparse.ArgumentParser) -> None:
                         "at most the first-to-last station length)")
 
 
+def _connect_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--connect-timeout", type=float, default=None, metavar="S",
+                        help="seconds to wait for the scheduler before reporting it unreachable "
+                             "(default 5); a cluster left without workers fails after 20 s; "
+                             "either way one line, exit 2, nothing written")
+
+
+def _cluster(a):
+    """The block in which the command's cluster (if any) waits --connect-timeout for its
+    scheduler.  Checks the value and reaches the scheduler first, before any work and before
+    the slow imports (a scheduler that is down is reported within the timeout)."""
+    from .parallel import (DEFAULT_CONNECT_TIMEOUT_S, check_scheduler, connect_timeout,
+                           scheduler_address)
+
+    if a.connect_timeout is not None:
+        check_number(a.connect_timeout, "--connect-timeout", lo=0.0, hi=3600.0, unit="s",
+                     error=InputError)
+    address = scheduler_address(a.scheduler)
+    if address is not None:
+        check_scheduler(address, a.connect_timeout or DEFAULT_CONNECT_TIMEOUT_S)
+    return connect_timeout(a.connect_timeout)
+
+
 def _build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="trackmodel", description="7-DOF tracked-vehicle ride model (trackride).")
     p.add_argument("--version", action="version", version=f"trackmodel {__version__}")
@@ -151,6 +174,7 @@ def _build_parser() -> argparse.ArgumentParser:
     pu.add_argument("--scheduler", default=None,
                     help="address of an existing dask scheduler, tcp://HOST:PORT (default "
                          "$DASK_SCHEDULER_ADDRESS; overrides --workers)")
+    _connect_option(pu)
     pu.add_argument("--samples-out", default=None,
                     help="write every sample's parameters and results to this CSV (a "
                          "censored speed: an empty cell, <name>_censored above|below and "
@@ -175,6 +199,7 @@ def _build_parser() -> argparse.ArgumentParser:
     ps.add_argument("--scheduler", default=None,
                     help="address of an existing dask scheduler, tcp://HOST:PORT (default "
                          "$DASK_SCHEDULER_ADDRESS; overrides --workers)")
+    _connect_option(ps)
     ps.add_argument("--chunk", type=int, default=None,
                     help="speeds per chunk, the unit of work (default 256; results do not "
                          "depend on the engine)")
@@ -278,6 +303,9 @@ def _cmd_critical(a) -> int:
 
 
 def _cmd_uncertainty(a) -> int:
+    if a.samples_out is not None and Path(a.samples_out).suffix.lower() == ".csv":
+        check_writable(a.samples_out, "--samples-out", error=InputError)
+    cluster = _cluster(a)                           # the scheduler first, before the imports
     from . import uncertainty as uq                  # lazy: see the note at the imports
 
     check_int(a.samples, "--samples", lo=1, hi=1_000_000, error=InputError)
@@ -307,7 +335,9 @@ def _cmd_uncertainty(a) -> int:
                       max_span_m=priors.base.L[0] - priors.base.L[-1])
     settings = uq.UQSettings(road=road, model=a.contact)
     chunk = 1 if a.contact == "unilateral" else 100
-    mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn, chunk_size=chunk)
+    with cluster:
+        mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn,
+                            chunk_size=chunk)
     cq = {k: uq.censored_quantiles(k, v, settings) for k, v in mc.results.items()}
     if out is not None:
         frame = mc.frame()
@@ -365,6 +395,8 @@ def _dispatch(args) -> int:
 
 
 def _cmd_sweep(a) -> int:
+    check_writable(a.out, "--out", error=InputError)  # the destination first, before any work
+    cluster = _cluster(a)                           # the scheduler, before the imports
     from .contact import sweep as contact_sweep      # lazy: see the note at the imports
     from .pipeline import check_speed_kmh, format_frame, make_road
     from .sweep import DEFAULT_CHUNK, sweep
@@ -384,7 +416,6 @@ def _cmd_sweep(a) -> int:
         raise InputError(f"--speed-min: got {lo:g} km/h > --speed-max {hi:g} km/h; allowed: "
                          "speed-min <= speed-max")
     check_int(a.workers, "--workers", lo=1, error=InputError)
-    check_writable(a.out, "--out", error=InputError)  # the destination first, before any work
     chunk = check_int(DEFAULT_CHUNK if a.chunk is None else a.chunk, "--chunk", lo=1,
                       error=InputError)
     p = load_params(a.params)
@@ -400,8 +431,9 @@ def _cmd_sweep(a) -> int:
                            "airborne_s_total": r["airborne_s"].sum(axis=1),
                            "t_end_s": r["t_end"]})
     else:
-        df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
-                   progress=not a.quiet)
+        with cluster:
+            df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers,
+                       scheduler=a.scheduler, progress=not a.quiet)
     df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
     atomic_write_text(Path(a.out), format_frame(df, "%.17g"))
     if not a.quiet:
@@ -442,6 +474,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f"{exc.filename}: " if exc.filename else ""
         sys.stderr.write(f"trackmodel: error: {where}"
                          f"{exc.strerror or str(exc).splitlines()[0]}\n")
+        return EXIT_USAGE
+    except Exception as exc:
+        from .parallel import ClusterError         # a fault of the cluster: one line, no file
+        if not isinstance(exc, ClusterError):
+            raise
+        sys.stderr.write(f"trackmodel: error: {str(exc).splitlines()[0]}; nothing written\n")
         return EXIT_USAGE
 
 

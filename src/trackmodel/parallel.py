@@ -14,23 +14,131 @@ Engines
   the chunks go to an existing cluster (``dask scheduler`` and ``dask worker`` on any number of
   machines, each with ``trackmodel`` installed); ``workers`` is then ignored.
 
+Faults of a cluster
+-------------------
+* A scheduler that cannot be reached (nothing listens, an unknown host, no answer within the
+  connect timeout, :data:`DEFAULT_CONNECT_TIMEOUT_S` or :func:`connect_timeout`) or that does
+  not answer as a dask scheduler raises :class:`ClusterError` with the address and the reason,
+  within about the connect timeout (dask's own default would wait 30 s).
+* A worker lost during the work changes nothing: the scheduler reruns its chunks elsewhere
+  (a LocalCluster's nanny also restarts it), and a chunk's result depends on the chunk only.
+* A cluster left without any worker for :data:`NO_WORKER_GRACE_S` (or a chunk that killed
+  every worker it ran on, dask's ``distributed.scheduler.allowed-failures``) raises
+  :class:`ClusterError`: the caller writes nothing.
+
 On a dask worker each chunk runs with one solver thread (:func:`trackmodel._tools.single_threaded`:
 the cluster already runs chunks side by side); in this process a chunk's solver calls may use
 the threads of :func:`trackmodel.simulate`.  Neither changes a bit of the results.
 """
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import functools
 import logging
 import os
+import socket
 import sys
-from typing import Callable, Sequence
+import time
+from typing import Callable, Iterator, Sequence
+from urllib.parse import urlsplit
 
 from tqdm import tqdm
 
 from ._tools import check_int, field_error, single_threaded
 
-__all__ = ["run_chunks", "scheduler_address"]
+__all__ = ["run_chunks", "scheduler_address", "check_scheduler", "ClusterError",
+           "connect_timeout",
+           "DEFAULT_CONNECT_TIMEOUT_S", "NO_WORKER_GRACE_S"]
+
+DEFAULT_CONNECT_TIMEOUT_S = 5.0
+"""How long [s] a scheduler may take to accept the connection before it counts as unreachable
+(the command line's ``--connect-timeout``)."""
+
+NO_WORKER_GRACE_S = 20.0
+"""How long [s] a cluster may have no worker at all, with chunks still to run, before the work
+fails (a LocalCluster's nanny restarts a killed worker within a few seconds)."""
+
+_CONNECT_TIMEOUT: contextvars.ContextVar[float | None] = contextvars.ContextVar(
+    "trackmodel_connect_timeout", default=None)
+
+
+class ClusterError(RuntimeError):
+    """The dask cluster cannot run the work: unreachable, not a scheduler, or out of workers.
+
+    Its message is one line naming the address and the reason.
+    """
+
+
+@contextlib.contextmanager
+def connect_timeout(seconds: float | None) -> Iterator[None]:
+    """Within the block, :func:`run_chunks` waits at most ``seconds`` for a scheduler.
+
+    Parameters
+    ----------
+    seconds : float or None
+        Connect timeout [s] (> 0); None keeps :data:`DEFAULT_CONNECT_TIMEOUT_S`.
+    """
+    token = _CONNECT_TIMEOUT.set(seconds)
+    try:
+        yield
+    finally:
+        _CONNECT_TIMEOUT.reset(token)
+
+
+def check_scheduler(address: str, timeout: float = DEFAULT_CONNECT_TIMEOUT_S) -> None:
+    """Open (and close) a plain TCP connection to a ``tcp://`` scheduler, before any work.
+
+    It gives the reason a connection fails (refused, unknown host, no answer), which dask's
+    retries hide behind a timeout, and costs no import of dask.
+
+    Parameters
+    ----------
+    address : str
+        ``tcp://HOST:PORT`` (other schemes are left to dask).
+    timeout : float
+        Longest wait [s] for the connection.
+
+    Raises
+    ------
+    ClusterError
+        One line: the address and the reason.
+    """
+    parts = urlsplit(address if "://" in address else f"tcp://{address}")
+    if parts.scheme not in ("tcp", "tls"):
+        return                           # inproc://, ucx://: left to dask
+    try:
+        host, port = parts.hostname, parts.port
+    except ValueError:
+        port = None
+    if not host or port is None:
+        raise ClusterError(f"scheduler {address}: not an address tcp://HOST:PORT")
+    try:
+        socket.create_connection((host, port), timeout=timeout).close()
+    except ConnectionRefusedError:
+        raise ClusterError(f"scheduler {address}: connection refused (no scheduler listens "
+                           "on that port)") from None
+    except socket.gaierror as exc:
+        raise ClusterError(f"scheduler {address}: unknown host {host!r} ({exc.strerror})"
+                           ) from None
+    except (TimeoutError, socket.timeout):
+        raise ClusterError(f"scheduler {address}: no answer within {timeout:g} s "
+                           "(--connect-timeout)") from None
+    except OSError as exc:
+        raise ClusterError(f"scheduler {address}: {exc.strerror or exc}") from None
+
+
+def _connect(address: str, timeout: float):
+    """A :class:`distributed.Client` of the scheduler at ``address``, or :class:`ClusterError`."""
+    from distributed import Client
+
+    try:
+        return Client(address, timeout=timeout, set_as_default=False)
+    except (OSError, TimeoutError) as exc:
+        raise ClusterError(f"scheduler {address}: {str(exc).splitlines()[0]}") from None
+    except Exception as exc:             # something listens, but not a dask scheduler
+        raise ClusterError(f"scheduler {address}: does not answer as a dask scheduler "
+                           f"({type(exc).__name__})") from None
 
 
 HTTP_ADDRESS = "127.0.0.1:0"
@@ -60,7 +168,7 @@ def scheduler_address(scheduler: str | None = None) -> str | None:
 
 def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
                scheduler: str | None = None, progress: bool = False, desc: str | None = None,
-               unit: str = "chunk") -> list:
+               unit: str = "chunk", connect_timeout_s: float | None = None) -> list:
     """``[func(c) for c in chunks]``, on the engine chosen by ``workers`` and ``scheduler``.
 
     Parameters
@@ -79,21 +187,33 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
         Label of the progress bar.
     unit : str
         Unit shown by the progress bar (default ``'chunk'``).
+    connect_timeout_s : float, optional
+        How long [s] to wait for the scheduler (default: the block's :func:`connect_timeout`,
+        else :data:`DEFAULT_CONNECT_TIMEOUT_S`).
 
     Returns
     -------
     list
         The results in the order of ``chunks``.
+
+    Raises
+    ------
+    ClusterError
+        The scheduler cannot be reached or is not one, or the cluster lost every worker (one
+        line: the address and the reason); no result is returned.
     """
     if not isinstance(workers, int):   # a numpy integer was refused before: still is
         raise field_error("workers", workers, "an integer >= 1")
     check_int(workers, "workers", lo=1, integral_float=False)
     chunks = list(chunks)
+    address = scheduler_address(scheduler)
+    timeout = connect_timeout_s or _CONNECT_TIMEOUT.get() or DEFAULT_CONNECT_TIMEOUT_S
+    if address is not None:
+        check_scheduler(address, timeout)            # before the progress bar: one line
     bar = None
     if progress:
         bar = tqdm(total=len(chunks), desc=desc, unit=unit, file=sys.stderr, mininterval=0.5)
     try:
-        address = scheduler_address(scheduler)
         if address is None and (workers == 1 or len(chunks) <= 1):
             out = []
             for c in chunks:
@@ -103,11 +223,11 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
             return out
         # local imports, measured: dask.distributed costs 0.5-3.5 s (python -X importtime, on
         # the shared 2-core machine), which the in-process engine (the default) never needs
-        from distributed import Client, LocalCluster, as_completed
+        from distributed import Client, LocalCluster
 
         if address is not None:
-            with Client(address, set_as_default=False) as client:
-                return _gather(client, func, chunks, bar, as_completed)
+            with _connect(address, timeout) as client:
+                return _gather(client, func, chunks, bar, address)
         import dask
 
         # The nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, which also freezes glibc's
@@ -124,7 +244,7 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
                              host="127.0.0.1", dashboard_address=HTTP_ADDRESS,
                              silence_logs=logging.ERROR) as cluster, \
                 Client(cluster, set_as_default=False) as client:
-            return _gather(client, func, chunks, bar, as_completed)
+            return _gather(client, func, chunks, bar, "a LocalCluster")
     finally:
         if bar is not None:
             bar.close()
@@ -136,12 +256,42 @@ def _one_thread(func: Callable, chunk):
         return func(chunk)
 
 
-def _gather(client, func, chunks, bar, as_completed) -> list:
+def _gather(client, func, chunks, bar, where: str) -> list:
+    """The chunks' results in order; :class:`ClusterError` when the cluster has had no worker
+    for :data:`NO_WORKER_GRACE_S`, or a chunk killed every worker it was given."""
+    from distributed import KilledWorker, as_completed
+
     futures = client.map(functools.partial(_one_thread, func), chunks, pure=False)
     index = {f.key: i for i, f in enumerate(futures)}
     out = [None] * len(chunks)
-    for fut in as_completed(futures, loop=client.loop):
-        out[index[fut.key]] = fut.result()
-        if bar is not None:
-            bar.update(1)
+    pending = as_completed(futures, loop=client.loop)
+    since, checked = None, time.monotonic()
+    while not pending.is_empty():
+        if pending.has_ready():
+            for fut in pending.next_batch(block=False):
+                try:
+                    out[index[fut.key]] = fut.result()
+                except KilledWorker as exc:
+                    raise ClusterError(f"{where}: a chunk was lost with every worker it ran on "
+                                       f"({str(exc).splitlines()[0][:120]})") from None
+                if bar is not None:
+                    bar.update(1)
+            since = None
+            continue
+        time.sleep(0.05)
+        if time.monotonic() - checked < 1.0:
+            continue
+        checked = time.monotonic()
+        try:
+            alive = client.nthreads()          # the scheduler's workers, asked each second
+        except (OSError, TimeoutError) as exc:
+            raise ClusterError(f"{where}: lost the connection to the scheduler "
+                               f"({str(exc).splitlines()[0][:120]})") from None
+        if alive:
+            since = None
+        elif since is None:
+            since = checked
+        elif checked - since > NO_WORKER_GRACE_S:
+            raise ClusterError(f"{where}: no worker left for {NO_WORKER_GRACE_S:g} s, "
+                               f"{pending.count()} of {len(chunks)} chunks not run")
     return out
