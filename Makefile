@@ -18,7 +18,8 @@ STAMP := $(VENV)/.installed-stamp
 help:
 	@echo "make book   - set up .venv, run every notebook at every speed, build the book"
 	@echo "make test   - set up .venv, build the book, run the whole test suite"
-	@echo "make run NOTEBOOK=hill SPEED=35, make book PARAMS=my.toml, make regen, make clean, make bench"
+	@echo "make run NOTEBOOK=hill SPEED=35, make book PARAMS=my.toml, make book CELL_TIMEOUT=1200 (s per cell),"
+	@echo "make regen, make clean, make bench (details: the comments of each section of this Makefile)"
 
 # ---- environment -------------------------------------------------------------------------
 $(STAMP): requirements.lock pyproject.toml
@@ -71,6 +72,10 @@ bench: $(STAMP)    # the solver on all the cores, as simulate's default (TRACKMO
 #                                  PRIORS (a file or a shipped name) sets the uncertainty page's
 #                                  priors; default: reference for the reference set, priors
 #                                  relative to the set (data/priors/relative.toml) for any other.
+# make book CELL_TIMEOUT=1200      the longest time [s] one notebook cell may run (default 600);
+#                                  a cell that passes it fails its run like a cell that raises:
+#                                  notebook, speed, cell and its first line, the limit, the saved
+#                                  copy of the executed notebook; exit status 2.  Also for make run.
 # make sweep                       the runs only (what the figure-data regression reads)
 # make run NOTEBOOK=hill SPEED=35  one run outside the book, into runs/<notebook>/<tag>/
 # make clean                       remove every generated file (runs, executed notebooks, books)
@@ -97,7 +102,7 @@ GEN := $(BOOK_SRC)/generated
 # notebook that loads another set lists it under depends = [...] in config/speeds.toml)
 MODEL_SRC := $(shell find src/trackmodel -type f -not -path '*/__pycache__/*' -not -path '*/data/params/*' 2>/dev/null | sort)
 RUN_DEPS := $(MODEL_SRC) $(PARAMS_DEP) $(wildcard $(PRIORS)) scripts/run_notebook.py notebooks/booktools.py notebooks/modelpages.py $(STAMP)
-RUN_NOTEBOOK := $(PY) scripts/run_notebook.py --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG))
+RUN_NOTEBOOK := $(PY) scripts/run_notebook.py --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(if $(strip $(CELL_TIMEOUT)),--cell-timeout $(strip $(CELL_TIMEOUT)))
 # in CI (CI=true) a notebook listed in config/speeds.toml but missing is an error, not a note
 STRICT := $(if $(filter-out 0 false no,$(CI)),--strict)
 BOOK_PAGES := $(wildcard book/*.md book/*.bib book/_config.yml book/_ext/*.py book/_static/*)

@@ -20,7 +20,11 @@ What it does, in order:
    chooses, :func:`trackmodel.uncertainty.default_priors`);
 4. on success replaces ``--out`` by the new folder in one rename; on failure removes the temporary
    folder (the previous good run stays), names the notebook, the speed and the failing cell with
-   its line in the source, and exits with status 1.
+   its line in the source, and exits with status 1.  A cell that runs longer than the cell
+   timeout (``--cell-timeout``, ``$CELL_TIMEOUT``, default 600 s; ``make book CELL_TIMEOUT=...``)
+   or a kernel that dies is reported the same way (the limit, the saved copy), exit status 2.
+
+The output folder is checked first (``--out``/``--out-root``: one line, exit 2, before any work).
 
 The layout of the outputs is described in ``book/LAYOUT.md``.
 """
@@ -117,6 +121,20 @@ def check_speed(value) -> float:
         raise BadInput(str(exc).splitlines()[0]) from None
 
 
+def check_timeout(value) -> float:
+    """The cell timeout [s]: ``value``, else ``$CELL_TIMEOUT``, else :data:`CELL_TIMEOUT_S`."""
+    if value in (None, ""):
+        value = os.environ.get("CELL_TIMEOUT") or CELL_TIMEOUT_S
+    try:
+        t = float(value)
+    except (TypeError, ValueError):
+        t = float("nan")
+    if not (0 < t <= 86400):
+        raise BadInput(f"cell timeout: got {value!r}; allowed: seconds, 0 < t <= 86400 "
+                       "(CELL_TIMEOUT=..., --cell-timeout)")
+    return t
+
+
 def declared_parameters(nb) -> tuple[int | None, set[str]]:
     """Index of the cell tagged ``parameters`` and the names it assigns."""
     for i, cell in enumerate(nb.cells):
@@ -178,6 +196,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out-root", default=None,
                     help="put the run in <out-root>/<notebook>/<tag> (instead of --out)")
     ap.add_argument("--progress", default="", help="label printed with the progress lines")
+    ap.add_argument("--cell-timeout", default=None,
+                    help=f"longest time [s] one cell may run (default {CELL_TIMEOUT_S}, or "
+                         "$CELL_TIMEOUT; make book CELL_TIMEOUT=...); a cell that passes it is "
+                         "reported like a cell that raises, exit status 2")
     a = ap.parse_args(argv)
 
     try:
@@ -186,6 +208,7 @@ def main(argv: list[str] | None = None) -> int:
         speed = None if a.speed in (None, "") else check_speed(a.speed)
         params = check_params(a.params)
         priors = check_priors(a.priors, params)
+        timeout = check_timeout(a.cell_timeout)
         tag = tag_for(speed)
         if a.out:
             out = Path(a.out)
@@ -258,50 +281,56 @@ def main(argv: list[str] | None = None) -> int:
     os.environ["TRACKRIDE_PARAMS_SOURCE"] = params_file.name if params_file else "shipped"
     import logging
     import papermill
+    from nbclient.exceptions import CellTimeoutError, DeadKernelError
     from papermill.exceptions import PapermillExecutionError
 
-    logging.getLogger("papermill").setLevel(logging.ERROR)
+    # papermill's log (nbclient's too: "Timeout waiting for execute reply"): a failure is
+    # reported below in one place, from the notebook's outputs
+    logging.getLogger("papermill").setLevel(logging.CRITICAL)
     target = tmp / f"{name}.ipynb"
     try:
         papermill.execute_notebook(nb, str(target), parameters=parameters, kernel_name=KERNEL,
                                    language="python", progress_bar=False, log_output=False,
-                                   request_save_on_cell_execute=False, cwd=str(tmp),
-                                   execution_timeout=CELL_TIMEOUT_S,
+                                   # saved as each cell starts: a cell that hangs
+                                   # leaves a copy that shows where it stopped
+                                   request_save_on_cell_execute=True, cwd=str(tmp),
+                                   execution_timeout=timeout,
                                    kernel_manager_class=_ipc_kernel_manager(),
                                    # the kernel's own log (shutdown chatter); cell errors are
                                    # reported from the notebook's outputs, not from this log
                                    extra_arguments=["--IPKernelApp.log_level=CRITICAL"])
-    except PapermillExecutionError as exc:
-        # papermill's index counts its injected parameters cell (right after the notebook's own
-        # parameters cell): map it back to the source notebook's cell, by index, not by text
-        idx = exc.cell_index
-        if parameters:
-            if p_index is not None and idx > p_index:
-                idx -= 1
-        src_cell = nb.cells[idx] if 0 <= idx < len(nb.cells) else None
-        src_index = (sum(1 for c in nb.cells[:idx] if c.cell_type == "code")
-                     if src_cell is not None and src_cell.cell_type == "code" else None)
-        lines = code_cell_lines(md_text)
-        line = lines[src_index] if src_index is not None and src_index < len(lines) else None
-        tags = src_cell.get("metadata", {}).get("tags", []) if src_cell is not None else []
-        where = f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}"
-        where += f":{line}" if line else ""
-        if tags:
-            where += f", tags {','.join(tags)}"
+    except (PapermillExecutionError, CellTimeoutError, DeadKernelError) as exc:
+        if isinstance(exc, PapermillExecutionError):
+            idx = exc.cell_index
+            what = (f"{exc.ename}: "
+                    f"{str(exc.evalue).splitlines()[0] if exc.evalue else ''}")
+            status = EXIT_NOTEBOOK_FAILED
+        else:
+            # a cell that hangs (or a kernel that died) is a fault of the run, not of the code:
+            # the saved copy tells which cell was running, the last one papermill started
+            idx = _last_started_cell(target)
+            what = (f"timed out after {timeout:g} s (the cell timeout: make book "
+                    f"CELL_TIMEOUT=seconds, run_notebook.py --cell-timeout)"
+                    if isinstance(exc, CellTimeoutError) else
+                    f"the kernel died ({str(exc).splitlines()[0][:80]})")
+            status = EXIT_BAD_INPUT
+        src_index, where, first = _locate(nb, idx, bool(parameters), p_index, md_text, path)
         failed = Path(tempfile.gettempdir()) / f"trackride-failed-{name}-{tag}.ipynb"
+        copy_note = ("executed copy with the traceback"
+                     if isinstance(exc, PapermillExecutionError) else "executed copy, as it stopped")
         if target.exists():
             shutil.copyfile(target, failed)
+        else:
+            copy_note = "no executed copy was saved; would have been"
         shutil.rmtree(tmp, ignore_errors=True)
-        first = next((ln for ln in (exc.source or "").splitlines() if ln.strip()), "")
         speed_msg = f"at speed {speed_text(speed)} km/h" if speed is not None else "(run once)"
         sys.stderr.write(
             f"{prefix} FAILED: notebook {name} {speed_msg}, code cell "
             f"{'?' if src_index is None else src_index + 1} "
-            f"({where}: {first.strip()[:70]}): {exc.ename}: "
-            f"{str(exc.evalue).splitlines()[0] if exc.evalue else ''}\n"
-            f"{prefix}   executed copy with the traceback: {failed}\n"
+            f"({where}: {first[:70]}): {what}\n"
+            f"{prefix}   {copy_note}: {failed}\n"
             f"{prefix}   the previous good run (if any) is left in {out}\n")
-        return EXIT_NOTEBOOK_FAILED
+        return status
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
@@ -322,6 +351,42 @@ def main(argv: list[str] | None = None) -> int:
           f"{out.relative_to(ROOT) if out.is_relative_to(ROOT) else out}: {', '.join(files)}",
           flush=True)
     return 0
+
+
+def _last_started_cell(executed: Path) -> int:
+    """Index (in the executed notebook) of the last cell papermill started: the one running
+    when the run stopped (-1 if none is recorded)."""
+    try:
+        cells = json.loads(executed.read_text(encoding="utf-8")).get("cells", [])
+    except (OSError, ValueError):
+        return -1
+    started = [i for i, c in enumerate(cells)
+               if c.get("metadata", {}).get("papermill", {}).get("start_time")]
+    return started[-1] if started else -1
+
+
+def _locate(nb, idx: int, injected: bool, p_index, md_text: str, path: Path):
+    """The source notebook's code cell (0-based among code cells, or None), ``file:line[, tags]``
+    and its first line, for cell ``idx`` of the executed notebook.
+
+    papermill's index counts its injected parameters cell (right after the notebook's own
+    parameters cell): it is mapped back to the source notebook's cell, by index, not by text.
+    """
+    if injected and p_index is not None and idx > p_index:
+        idx -= 1
+    src_cell = nb.cells[idx] if 0 <= idx < len(nb.cells) else None
+    src_index = (sum(1 for c in nb.cells[:idx] if c.cell_type == "code")
+                 if src_cell is not None and src_cell.cell_type == "code" else None)
+    lines = code_cell_lines(md_text)
+    line = lines[src_index] if src_index is not None and src_index < len(lines) else None
+    tags = src_cell.get("metadata", {}).get("tags", []) if src_cell is not None else []
+    where = f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}"
+    where += f":{line}" if line else ""
+    if tags:
+        where += f", tags {','.join(tags)}"
+    first = next((ln.strip() for ln in (src_cell.source if src_cell is not None else "")
+                  .splitlines() if ln.strip()), "")
+    return src_index, where, first
 
 
 def _ipc_kernel_manager():

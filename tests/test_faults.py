@@ -195,33 +195,39 @@ def test_a_worker_killed_mid_sweep_changes_nothing(tmp_path):
 
     import psutil
 
-    args = ["hill", "--speed-min", "5", "--speed-max", "60", "--n", "96", "--chunk", "4",
-            "--quiet"]
+    import re
+    import threading
+
+    args = ["hill", "--speed-min", "5", "--speed-max", "60", "--n", "96", "--chunk", "4"]
     one = tmp_path / "one.csv"
-    rc, _, err = cli("sweep", *args, "--out", str(one), timeout=600)
+    rc, _, err = cli("sweep", *args, "--quiet", "--out", str(one), timeout=600)
     assert rc == 0, err
     two = tmp_path / "two.csv"
     proc = subprocess.Popen([sys.executable, "-m", "trackmodel.cli", "sweep", *args,
                              "--workers", "2", "--out", str(two)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    err_chars: list[str] = []
+    reader = threading.Thread(target=lambda: err_chars.extend(iter(lambda: proc.stderr.read(1),
+                                                                    "")), daemon=True)
+    reader.start()
     killed = None
     deadline = time.monotonic() + 300
     while killed is None and proc.poll() is None and time.monotonic() < deadline:
-        workers, busy = [], []
+        time.sleep(0.2)
+        done = [int(n) for n in re.findall(r"(\d+)/24", "".join(err_chars))]
+        if not done or not 1 <= max(done) <= 20:
+            continue                           # the cluster is starting: not mid-sweep yet
         for c in psutil.Process(proc.pid).children(recursive=True):
-            try:                               # short-lived helpers come and go
-                if "resource_tracker" in " ".join(c.cmdline()):
-                    continue
-                workers.append(c)
-                if c.cpu_percent(interval=0.2) > 20:
-                    busy.append(c)
+            try:                               # a worker process, running a chunk
+                if "resource_tracker" not in " ".join(c.cmdline()):
+                    killed = c.pid
+                    os.kill(killed, signal.SIGKILL)
+                    break
             except psutil.Error:
                 pass
-        if len(workers) >= 2 and busy:         # chunks running on the workers
-            time.sleep(1.0)
-            killed = busy[0].pid
-            os.kill(killed, signal.SIGKILL)
-    out, err = proc.communicate(timeout=600)
+    proc.wait(timeout=600)
+    reader.join(timeout=10)
+    err = "".join(err_chars)
     assert killed is not None, "the sweep ended before a worker could be killed"
     assert proc.returncode == 0, err
     assert two.read_bytes() == one.read_bytes()
@@ -245,3 +251,96 @@ def test_a_cluster_without_workers_fails_in_one_line_and_writes_nothing(tmp_path
     assert cluster.scheduler_address in line and "no worker left" in line
     assert line.endswith("nothing written")
     assert list(tmp_path.iterdir()) == []
+
+
+# -- 4. a cell that hangs --------------------------------------------------------------------
+HANGING = """\
+---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  name: trackride
+  display_name: Python (trackride)
+  language: python
+---
+# Hangs at {{speed_kmh}} km/h
+
+```{code-cell} ipython3
+:tags: [parameters]
+
+speed_kmh = 1.0
+```
+
+```{code-cell} ipython3
+x = 1
+```
+
+```{code-cell} ipython3
+import time  # waits for ever
+time.sleep(3600)
+```
+"""
+
+
+def _kernel_available() -> bool:
+    try:
+        from jupyter_client.kernelspec import KernelSpecManager
+        return "trackride" in KernelSpecManager().find_kernel_specs()
+    except Exception:
+        return False
+
+
+needs_kernel = pytest.mark.skipif(not _kernel_available(),
+                                  reason="the 'trackride' Jupyter kernel is not registered")
+
+
+@needs_kernel
+@pytest.mark.parametrize("how", ["option", "environment"])
+def test_a_hanging_cell_is_reported_like_a_raised_error(tmp_path, how):
+    nb = tmp_path / "hangs.md"
+    nb.write_text(HANGING, encoding="utf-8")
+    out = tmp_path / "gen" / "hangs" / "v30"
+    out.mkdir(parents=True)
+    (out / "fig_x.csv").write_text("t,y\n0,1\n")               # the last good run's output
+    env = dict(os.environ)
+    extra = []
+    if how == "option":
+        extra = ["--cell-timeout", "4"]
+    else:
+        env["CELL_TIMEOUT"] = "4"
+    t0 = time.monotonic()
+    p = subprocess.run([sys.executable, str(RUNNER), str(nb), "--speed", "30", "--out", str(out),
+                        *extra], capture_output=True, text=True, timeout=300, env=env)
+    assert time.monotonic() - t0 < 200
+    assert p.returncode == 2, p.stderr
+    err = p.stderr
+    assert "Traceback" not in err and len(err.splitlines()) == 3, err
+    line = HANGING.splitlines().index("import time  # waits for ever") + 1
+    first = err.splitlines()[0]
+    assert "notebook hangs at speed 30 km/h, code cell 3" in first
+    assert f"hangs.md:{line}: import time  # waits for ever" in first
+    assert "timed out after 4 s" in first and "CELL_TIMEOUT" in first
+    copy = Path(err.splitlines()[1].split(": ", 1)[1])
+    assert copy.is_file() and "time.sleep(3600)" in copy.read_text()
+    assert (out / "fig_x.csv").read_text() == "t,y\n0,1\n"       # untouched
+    assert sorted(q.name for q in out.parent.iterdir()) == ["v30"]
+
+
+@pytest.mark.parametrize("value", ["0", "-3", "soon"])
+def test_a_bad_cell_timeout_is_one_line_exit_2(tmp_path, value):
+    nb = tmp_path / "hangs.md"
+    nb.write_text(HANGING, encoding="utf-8")
+    p = subprocess.run([sys.executable, str(RUNNER), str(nb), "--speed", "30", "--out",
+                        str(tmp_path / "o"), "--cell-timeout", value],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2
+    assert one_line(p.stderr).startswith("run_notebook: error: cell timeout: got")
+
+
+def test_make_passes_cell_timeout_to_every_run():
+    p = subprocess.run(["make", "-n", "run", "NOTEBOOK=hill", "SPEED=10", "CELL_TIMEOUT=7"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert "scripts/run_notebook.py" in p.stdout and "--cell-timeout 7 " in p.stdout

@@ -239,12 +239,16 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
         env.update(MALLOC_TRIM_THRESHOLD_=1 << 30, MALLOC_MMAP_THRESHOLD_=1 << 25,
                    OMP_NUM_THREADS=1, MKL_NUM_THREADS=1, OPENBLAS_NUM_THREADS=1)
         with dask.config.set({"distributed.worker.profile.enabled": False,
-                              "distributed.nanny.pre-spawn-environ": env}), \
-                LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                             host="127.0.0.1", dashboard_address=HTTP_ADDRESS,
-                             silence_logs=logging.ERROR) as cluster, \
-                Client(cluster, set_as_default=False) as client:
-            return _gather(client, func, chunks, bar, "a LocalCluster")
+                              "distributed.nanny.pre-spawn-environ": env}):
+            try:
+                cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                       host="127.0.0.1", dashboard_address=HTTP_ADDRESS,
+                                       silence_logs=logging.ERROR)
+            except Exception as exc:         # a worker killed while starting, no free port...
+                raise ClusterError(f"a LocalCluster of {workers} workers did not start "
+                                   f"({str(exc).splitlines()[0][:120]})") from None
+            with cluster, Client(cluster, set_as_default=False) as client:
+                return _gather(client, func, chunks, bar, "a LocalCluster")
     finally:
         if bar is not None:
             bar.close()
