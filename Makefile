@@ -76,11 +76,17 @@ bench: $(STAMP)    # the solver on all the cores, as simulate's default (TRACKMO
 #                                  a cell that passes it fails its run like a cell that raises:
 #                                  notebook, speed, cell and its first line, the limit, the saved
 #                                  copy of the executed notebook; exit status 2.  Also for make run.
+#                                  Integrity: each run records its files (sizes, sha256) in
+#                                  _manifest.json; make book reruns a run whose files changed or
+#                                  are missing (saying which), publishes a copy of the checked
+#                                  build in one step (an interrupted build leaves the last good
+#                                  book whole), and refuses in one line while another make book
+#                                  or make sweep runs in this checkout.
 # make sweep                       the runs only (what the figure-data regression reads)
 # make run NOTEBOOK=hill SPEED=35  one run outside the book, into runs/<notebook>/<tag>/
 # make clean                       remove every generated file (runs, executed notebooks, books)
 # Layout of the outputs (book/generated/<notebook>/<tag>/*.csv|*.json): book/LAYOUT.md.
-.PHONY: book sweep run clean _book-runs _book-html
+.PHONY: book sweep run clean _book-runs _book-html _book-locked _sweep-locked
 JOBS ?= 2
 KERNEL_SPEC := $(VENV)/share/jupyter/kernels/trackride/kernel.json
 ifeq ($(strip $(PARAMS)),)
@@ -112,12 +118,20 @@ $(KERNEL_SPEC): $(STAMP)
 	@$(PY) -m ipykernel install --sys-prefix --name trackride --display-name "Python (trackride)" >/dev/null
 	@echo "[env] registered the Jupyter kernel 'trackride' in $(VENV)"
 
+# one build at a time in a checkout: the lock is held by make and everything it starts
+BOOK_LOCK := $(PY) scripts/build_book.py locked --
 book: $(STAMP) $(KERNEL_SPEC)
+	@$(BOOK_LOCK) $(MAKE) --no-print-directory _book-locked
+
+_book-locked:
 	@$(PY) scripts/build_book.py plan --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(STRICT)
 	@$(MAKE) --no-print-directory -j$(JOBS) _book-html BOOK_PHASE=1
 	@echo "[book] $(abspath $(HTML_INDEX))"
 
 sweep: $(STAMP) $(KERNEL_SPEC)
+	@$(BOOK_LOCK) $(MAKE) --no-print-directory _sweep-locked
+
+_sweep-locked:
 	@$(PY) scripts/build_book.py plan --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(STRICT)
 	@$(MAKE) --no-print-directory -j$(JOBS) _book-runs BOOK_PHASE=1
 	@echo "[sweep] figure data and metrics in $(GEN)/<notebook>/<tag>/ (see book/LAYOUT.md)"

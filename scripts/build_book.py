@@ -3,6 +3,7 @@
 
     python scripts/build_book.py plan --src book [--params reference] [--priors P] [--strict]
     python scripts/build_book.py html --src book
+    python scripts/build_book.py locked -- make ...
 
 ``plan`` reads ``config/speeds.toml`` (which notebooks run, at which speeds, in which part of the
 book), checks it and the parameter set, and writes under ``<src>/generated/.make/``:
@@ -23,6 +24,14 @@ route: ``jupyter-book config sphinx`` writes ``<src>/conf.py`` from ``_config.ym
 lines of ``CONF_EXTRA``), and ``sphinx-build -W --keep-going`` builds into
 ``<src>/_build/.work/html`` (incremental); only when that succeeds is ``<src>/_build/html``
 replaced by the new build, so a failed build leaves the last good book in place.
+
+Integrity: every run records its files (name, size, sha256) in ``_manifest.json``
+(``scripts/run_notebook.py``).  ``plan`` reruns a run whose files differ from its manifest
+(changed, truncated, missing, added; it says which); ``html`` checks every manifest again before
+and after Sphinx, leaves out of the published copy any download that no run wrote, and
+publishes by replacing the link ``<src>/_build/html`` in one rename (:func:`publish`), so an
+interrupted build leaves the last good book whole.  ``locked`` runs ``make`` holding the
+checkout's lock: a second ``make book`` (or ``make sweep``) at the same time refuses in one line.
 
 Bad input (config or parameters): one line naming the file and the field, exit status 2.
 """
@@ -57,7 +66,8 @@ class BadInput(Exception):
 
 
 sys.path.insert(0, str(ROOT / "scripts"))
-from run_notebook import tag_for  # noqa: E402  (one definition of the run folder names)
+# one definition of the run folder names and of a run's manifest
+from run_notebook import MANIFEST, file_sha256, manifest_problem, tag_for  # noqa: E402
 
 
 # -- config ---------------------------------------------------------------------------------
@@ -243,7 +253,81 @@ def plan(src: Path, params: str, strict: bool, config: Path = CONFIG, priors: st
                     shutil.rmtree(run_dir)
             if not any(nb_dir.iterdir()):
                 nb_dir.rmdir()
+    # a run whose files are not the ones it wrote (changed, truncated, missing, added) is run
+    # again: its folder goes, so make sees its notebook missing
+    for r in runs:
+        run_dir = gen / r["notebook"] / r["tag"]
+        if run_dir.is_dir():
+            problem = manifest_problem(run_dir)
+            if problem:
+                print(f"[plan] rerunning {r['notebook']} {r['tag']}: {problem}", flush=True)
+                shutil.rmtree(run_dir)
     return 0
+
+
+def check_runs(src: Path, runs: list[dict]) -> set[str]:
+    """Every run's files as its manifest records them (else :class:`BadInput`, naming the run
+    and the file); returns the sha256 of every file the runs wrote."""
+    shas: set[str] = set()
+    for r in runs:
+        run_dir = src / "generated" / r["notebook"] / r["tag"]
+        problem = manifest_problem(run_dir)
+        if problem:
+            raise BadInput(f"{_rel(run_dir)}: {problem}; make book reruns it")
+        files = json.loads((run_dir / MANIFEST).read_text(encoding="utf-8"))["files"]
+        shas.update(f["sha256"] for f in files.values())
+    return shas
+
+
+def unwritten_downloads(html_dir: Path, shas: set[str]) -> list[str]:
+    """The data files a built book offers for download (``_downloads/``) that no run wrote (their
+    sha256 is in no run's manifest: a leftover of an earlier build in Sphinx's incremental
+    output), as paths relative to ``html_dir``."""
+    downloads = html_dir / "_downloads"
+    if not downloads.is_dir():
+        return []
+    return [f.relative_to(html_dir).as_posix() for f in sorted(downloads.rglob("*"))
+            if f.is_file() and file_sha256(f) not in shas]
+
+
+def publish(built: Path, out_html: Path, leave_out: list[str] = ()) -> Path:
+    """Publish a copy of the built book at ``out_html``, in one atomic step.
+
+    ``out_html`` is a symbolic link to a sibling folder ``.html-<n>``; the copy goes to a new
+    such folder and the link is replaced by one rename, so a reader (or a build interrupted at
+    any instant, even by SIGKILL) finds either the last good book or the new one, whole.  The
+    folders of older books are removed afterwards.  ``leave_out``: files (relative to
+    ``built``) not copied.
+    """
+    build = out_html.parent
+    new = build / f".html-{time.time_ns()}"
+    shutil.copytree(built, new, symlinks=False)
+    for name in leave_out:
+        (new / name).unlink(missing_ok=True)
+    (new / "index.html").touch()     # make's record of this build (copytree kept old mtimes)
+    link = build / ".html.link"
+    link.unlink(missing_ok=True)
+    link.symlink_to(new.name)
+    if out_html.is_dir() and not out_html.is_symlink():
+        # a book published by a build before the link (once per checkout): moved aside, then
+        # the link; Ctrl-C and SIGTERM wait for both steps (a SIGKILL between them leaves the
+        # old book in .html-<n>, and the next build publishes)
+        import signal
+        held = {signal.SIGINT, signal.SIGTERM}
+        signal.pthread_sigmask(signal.SIG_BLOCK, held)
+        try:
+            os.replace(out_html, build / f".html-{time.time_ns()}")
+            os.replace(link, out_html)
+        finally:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
+    else:
+        os.replace(link, out_html)   # the one step that publishes
+    for old in build.glob(".html-*"):
+        if old != new:
+            shutil.rmtree(old, ignore_errors=True)
+    for old in (build / ".html.new", build / ".html.old"):   # leftovers of the older swap
+        shutil.rmtree(old, ignore_errors=True)
+    return out_html
 
 
 # -- html -----------------------------------------------------------------------------------
@@ -346,6 +430,7 @@ def html(src: Path, params: str) -> int:
     missing = [r["ipynb"] for r in runs if not (src / r["ipynb"]).is_file()]
     if missing:
         raise BadInput(f"{_rel(src)}: run output missing: {missing[0]} (make book runs it)")
+    check_runs(src, runs)            # what the runs wrote, and nothing else, is published
     toc = write_toc(src, runs)
     write_build_info(src, params)
     write_sphinx_conf(src, toc)
@@ -372,24 +457,60 @@ def html(src: Path, params: str) -> int:
         sys.stderr.write(f"[book] FAILED: the Sphinx build had warnings or errors (see above and "
                          f"{_rel(log_path)}); the last good book is left in {_rel(out_html)}\n")
         return 1
-    # publish: copy the fresh build next to the old one, then swap them with renames
-    new, old = build / ".html.new", build / ".html.old"
-    for d in (new, old):
-        shutil.rmtree(d, ignore_errors=True)
-    shutil.copytree(work / "html", new, symlinks=False)
-    if out_html.exists():
-        os.replace(out_html, old)
-    os.replace(new, out_html)
-    shutil.rmtree(old, ignore_errors=True)
-    (out_html / "index.html").touch()   # make's record of this build (copytree kept old mtimes)
+    # publish a copy taken after the runs were checked again (nothing changed them meanwhile)
+    stale = unwritten_downloads(work / "html", check_runs(src, runs))
+    if stale:
+        print(f"[book] note: left out of the published book {len(stale)} download file(s) no "
+              f"run wrote (leftovers of an earlier build), e.g. {stale[0]}", flush=True)
+    publish(work / "html", out_html, stale)
     print(f"[book] built in {time.monotonic() - t0:.1f} s: {_rel(out_html / 'index.html')}",
           flush=True)
     return 0
 
 
+# -- one build at a time ------------------------------------------------------------------------
+LOCK = BOOK / "generated" / ".make" / "book.lock"
+
+
+def locked(cmd: list[str], lock: Path = LOCK) -> int:
+    """Run ``cmd`` holding the checkout's build lock; refuse in one line if another holds it.
+
+    The lock is an ``flock`` on ``lock``; ``cmd`` (make) and what it starts inherit it, so it is
+    held until the last process of the build ends, and released by the system when they do,
+    however they end (Ctrl-C, SIGTERM, SIGKILL).  A Ctrl-C reaches the whole foreground process
+    group: this process waits for ``cmd`` to stop and exits with its status; a SIGTERM sent to
+    this process alone is passed on to ``cmd``.
+    """
+    import fcntl
+    import signal
+
+    if not cmd:
+        raise BadInput("locked: no command given (build_book.py locked -- make ...)")
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o666)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.pread(fd, 200, 0).decode("utf-8", "replace").strip() or "a process"
+        os.close(fd)
+        raise BadInput(f"another make book or make sweep is running in this checkout ({holder}); "
+                       f"not started (wait for it to end; the lock is {_rel(lock)})") from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, f"pid {os.getpid()}, started {time.strftime('%H:%M:%S')}".encode(), 0)
+    os.set_inheritable(fd, True)
+    child = subprocess.Popen(cmd, close_fds=False)      # make's jobserver and the lock pass on
+    signal.signal(signal.SIGINT, lambda *_: None)       # the child got it too: wait for it
+    signal.signal(signal.SIGTERM, lambda *_: child.send_signal(signal.SIGTERM))
+    rc = child.wait()
+    return 128 - rc if rc < 0 else rc
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="trackride book build steps (see module docstring)")
     sub = ap.add_subparsers(dest="cmd", required=True)
+    lk = sub.add_parser("locked", help="run a command holding the checkout's build lock")
+    lk.add_argument("--lock", default=str(LOCK), help="the lock file (default: %(default)s)")
+    lk.add_argument("command", nargs=argparse.REMAINDER, help="-- make ...")
     for name in ("plan", "html"):
         sp = sub.add_parser(name)
         sp.add_argument("--src", default="book", help="book source folder (default: book)")
@@ -404,8 +525,11 @@ def main(argv: list[str] | None = None) -> int:
             sp.add_argument("--config", default=str(CONFIG),
                             help="the run configuration (default: config/speeds.toml)")
     a = ap.parse_args(argv)
-    src = Path(a.src)
     try:
+        if a.cmd == "locked":
+            cmd = a.command[1:] if a.command[:1] == ["--"] else a.command
+            return locked(cmd, Path(a.lock))
+        src = Path(a.src)
         if a.cmd == "plan":
             return plan(src, a.params, a.strict, Path(a.config).resolve(), a.priors)
         return html(src, a.params)

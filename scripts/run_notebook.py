@@ -18,11 +18,13 @@ What it does, in order:
    parameters that its ``parameters`` cell declares: ``speed_kmh`` (km/h), ``params`` and
    ``priors`` (empty unless ``--priors`` names a file or a shipped name: the notebook then
    chooses, :func:`trackmodel.uncertainty.default_priors`);
-4. on success replaces ``--out`` by the new folder in one rename; on failure removes the temporary
-   folder (the previous good run stays), names the notebook, the speed and the failing cell with
-   its line in the source, and exits with status 1.  A cell that runs longer than the cell
-   timeout (``--cell-timeout``, ``$CELL_TIMEOUT``, default 600 s; ``make book CELL_TIMEOUT=...``)
-   or a kernel that dies is reported the same way (the limit, the saved copy), exit status 2.
+4. on success records every file of the run (name, size, sha256) in ``_manifest.json``
+   (the book build checks it) and replaces ``--out`` by the new folder in one rename; on
+   failure removes the temporary folder (the previous good run stays), names the notebook, the
+   speed and the failing cell with its line in the source, and exits with status 1.  A cell that
+   runs longer than the cell timeout (``--cell-timeout``, ``$CELL_TIMEOUT``, default 600 s;
+   ``make book CELL_TIMEOUT=...``) or a kernel that dies is reported the same way (the limit,
+   the saved copy), exit status 2.
 
 The output folder is checked first (``--out``/``--out-root``: one line, exit 2, before any work).
 
@@ -48,6 +50,64 @@ CELL_TIMEOUT_S = 600
 EXIT_BAD_INPUT = 2
 EXIT_NOTEBOOK_FAILED = 1
 INPUT_DIR = "_input"     # a user's parameter file, copied into the run (not figure data)
+MANIFEST = "_manifest.json"   # every file the run wrote: size and sha256 (not figure data)
+
+
+def file_sha256(path: Path) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def run_files(run_dir: Path) -> list[str]:
+    """Every file of a run folder (relative POSIX paths, sorted), the manifest excluded."""
+    return sorted(q.relative_to(run_dir).as_posix() for q in run_dir.rglob("*")
+                  if q.is_file() and q.name != MANIFEST)
+
+
+def write_manifest(run_dir: Path) -> Path:
+    """Record every file of a finished run (name, size [bytes], sha256) in ``_manifest.json``:
+    the build checks it before it publishes the run (scripts/build_book.py)."""
+    files = {name: {"size": (run_dir / name).stat().st_size,
+                    "sha256": file_sha256(run_dir / name)} for name in run_files(run_dir)}
+    path = run_dir / MANIFEST
+    path.write_text(json.dumps({"files": files}, indent=1, sort_keys=True) + "\n",
+                    encoding="utf-8")
+    return path
+
+
+def manifest_problem(run_dir: Path) -> str | None:
+    """Why a run folder is not what its run wrote (a reason naming the file), or None."""
+    path = run_dir / MANIFEST
+    try:
+        files = json.loads(path.read_text(encoding="utf-8"))["files"]
+        if not isinstance(files, dict):
+            raise ValueError
+    except FileNotFoundError:
+        return f"no {MANIFEST} (a run of an older build, or interrupted)"
+    except (OSError, ValueError, KeyError, TypeError):
+        return f"its {MANIFEST} is unreadable"
+    present = set(run_files(run_dir))
+    for name in sorted(files):
+        if name not in present:
+            return f"{name} is missing"
+        f = run_dir / name
+        try:
+            if f.stat().st_size != files[name]["size"]:
+                return (f"{name} changed since the run ({f.stat().st_size} bytes, the run wrote "
+                        f"{files[name]['size']})")
+            if file_sha256(f) != files[name]["sha256"]:
+                return f"{name} changed since the run (sha256 differs)"
+        except (OSError, KeyError, TypeError):
+            return f"{name} is unreadable or not in the manifest's format"
+    extra = sorted(present - set(files))
+    if extra:
+        return f"{extra[0]} was not written by the run"
+    return None
 
 
 class BadInput(Exception):
@@ -339,6 +399,7 @@ def main(argv: list[str] | None = None) -> int:
         os.environ.update(env_backup)
 
     _strip_volatile(target)
+    write_manifest(tmp)                        # last: every file of the run, as written
     old = None
     if out.exists():
         old = out.parent / f".{out.name}.old-{os.getpid()}"

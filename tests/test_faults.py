@@ -344,3 +344,227 @@ def test_make_passes_cell_timeout_to_every_run():
                        cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr
     assert "scripts/run_notebook.py" in p.stdout and "--cell-timeout 7 " in p.stdout
+
+
+# -- 3. the build's integrity ----------------------------------------------------------------
+sys.path.insert(0, str(ROOT / "scripts"))
+
+
+def _sha(path: Path) -> str:
+    import hashlib
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+@needs_kernel
+def test_a_run_records_the_size_and_sha256_of_every_file_it_wrote(tmp_path):
+    nb = tmp_path / "demo.md"
+    nb.write_text(HANGING.replace("import time  # waits for ever\ntime.sleep(3600)",
+                                  "open('fig_a.csv', 'w').write('x,y\\n1,2\\n')"),
+                  encoding="utf-8")
+    out = tmp_path / "gen" / "demo" / "v30"
+    p = subprocess.run([sys.executable, str(RUNNER), str(nb), "--speed", "30", "--out", str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    import json
+    files = json.loads((out / "_manifest.json").read_text())["files"]
+    assert sorted(files) == ["demo.ipynb", "fig_a.csv"]
+    for name, entry in files.items():
+        assert entry == {"size": (out / name).stat().st_size, "sha256": _sha(out / name)}
+    assert files["fig_a.csv"]["size"] == len("x,y\n1,2\n")
+
+
+def _fake_book(tmp_path: Path, speeds=(25,)) -> tuple[Path, Path]:
+    """A book source with the runs of notebook hill already made (fake files, their manifest)."""
+    from run_notebook import write_manifest
+
+    config = tmp_path / "speeds.toml"
+    config.write_text(f'[hill]\nspeeds_kmh = {list(speeds)}\npart = "Demo"\n')
+    src = tmp_path / "book"
+    for v in speeds:
+        run = src / "generated" / "hill" / f"v{v}"
+        run.mkdir(parents=True)
+        (run / "hill.ipynb").write_text('{"cells": []}\n')
+        (run / "metrics.json").write_text('{"speed_kmh": %d, "hull_accel_max": 12.5}\n' % v)
+        (run / "fig_x.csv").write_text("t,y\n0,1\n1,2\n")
+        write_manifest(run)
+    return config, src
+
+
+def _plan(src: Path, config: Path):
+    return subprocess.run([sys.executable, str(BUILDER), "plan", "--src", str(src), "--config",
+                           str(config)], capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize("fault, said", [
+    (lambda run: (run / "metrics.json").write_bytes((run / "metrics.json").read_bytes()[:10]),
+     "metrics.json changed since the run (10 bytes, the run wrote"),
+    (lambda run: (run / "fig_x.csv").write_text("t,y\n0,1\n1,3\n"),
+     "fig_x.csv changed since the run (sha256 differs)"),
+    (lambda run: (run / "fig_x.csv").unlink(), "fig_x.csv is missing"),
+    (lambda run: (run / "fig_extra.csv").write_text("a\n1\n"),
+     "fig_extra.csv was not written by the run"),
+    (lambda run: (run / "_manifest.json").unlink(), "no _manifest.json"),
+])
+def test_make_book_reruns_a_run_whose_outputs_changed_saying_which(tmp_path, fault, said):
+    config, src = _fake_book(tmp_path, speeds=(25, 35))
+    good = src / "generated" / "hill" / "v35"
+    before = {f.name: f.read_bytes() for f in good.iterdir()}
+    bad = src / "generated" / "hill" / "v25"
+    fault(bad)
+    p = _plan(src, config)
+    assert p.returncode == 0, p.stderr
+    assert f"[plan] rerunning hill v25: {said}" in p.stdout, p.stdout
+    assert not bad.exists()                          # make sees its notebook missing: reruns it
+    assert {f.name: f.read_bytes() for f in good.iterdir()} == before   # an intact run stays
+    assert "v35" not in p.stdout
+
+
+def test_the_html_step_refuses_a_run_changed_after_the_plan(tmp_path):
+    import build_book
+
+    config, src = _fake_book(tmp_path)
+    runs = [{"notebook": "hill", "tag": "v25"}]
+    shas = build_book.check_runs(src, runs)
+    assert _sha(src / "generated" / "hill" / "v25" / "fig_x.csv") in shas
+    (src / "generated" / "hill" / "v25" / "metrics.json").write_text("{}")
+    with pytest.raises(build_book.BadInput, match="v25: metrics.json changed since the run"):
+        build_book.check_runs(src, runs)
+
+
+def test_the_published_book_offers_only_data_the_runs_wrote(tmp_path):
+    import build_book
+
+    html = tmp_path / "html"
+    (html / "_downloads" / "aa").mkdir(parents=True)
+    (html / "_downloads" / "bb").mkdir(parents=True)
+    (html / "_downloads" / "aa" / "fig_x.csv").write_text("t,y\n0,1\n")
+    (html / "_downloads" / "bb" / "metrics.json").write_text('{"trunc')   # no run wrote this
+    (html / "index.html").write_text("<p>new</p>")
+    shas = {_sha(html / "_downloads" / "aa" / "fig_x.csv")}
+    stale = build_book.unwritten_downloads(html, shas)
+    assert stale == ["_downloads/bb/metrics.json"]
+    out = tmp_path / "_build" / "html"
+    out.parent.mkdir()
+    build_book.publish(html, out, stale)
+    assert (out / "_downloads" / "aa" / "fig_x.csv").is_file()
+    assert not (out / "_downloads" / "bb" / "metrics.json").exists()
+
+
+KILL_AT = """
+import os, sys
+sys.path.insert(0, {scripts!r})
+import build_book
+calls = 0
+real = os.replace
+def replace(a, b):
+    global calls
+    real(a, b)
+    calls += 1
+    if calls == {k}:
+        os._exit(9)          # killed right after this rename
+os.replace = replace
+build_book.publish(build_book.Path({built!r}), build_book.Path({out!r}))
+"""
+
+
+@pytest.mark.parametrize("legacy", [False, True])
+def test_a_build_killed_while_publishing_leaves_a_whole_book(tmp_path, legacy):
+    """Killed (os._exit) after each rename of the publication in turn: ``_build/html`` is always
+    either the last good book or the new one, whole; the next publication completes."""
+    import build_book
+
+    def book(folder: Path, text: str) -> Path:
+        (folder / "sub").mkdir(parents=True, exist_ok=True)
+        (folder / "index.html").write_text(text)
+        (folder / "sub" / "page.html").write_text(text)
+        return folder
+
+    out = tmp_path / "_build" / "html"
+    for k in range(1, 4):
+        shutil_rm(tmp_path / "_build")
+        out.parent.mkdir(parents=True)
+        if legacy:
+            book(out, "old")                           # a real folder, as older builds left it
+        else:
+            build_book.publish(book(tmp_path / "b0", "old"), out)
+        new = book(tmp_path / f"b{k}", "new")
+        p = subprocess.run([sys.executable, "-c", KILL_AT.format(
+            scripts=str(ROOT / "scripts"), k=k, built=str(new), out=str(out))],
+            capture_output=True, text=True, timeout=60)
+        assert p.returncode in (0, 9), p.stderr
+        if legacy and k == 1 and p.returncode == 9:
+            # killed between the two renames of the one-time move to the link (Ctrl-C and
+            # SIGTERM wait for both): the old book is whole beside, the next build publishes
+            kept = [d for d in out.parent.glob(".html-*")
+                    if (d / "index.html").read_text() == "old"]
+            assert len(kept) == 1 and (kept[0] / "sub" / "page.html").read_text() == "old"
+            build_book.publish(new, out)
+            assert (out / "index.html").read_text() == "new"
+            continue
+        text = (out / "index.html").read_text()
+        assert text in ("old", "new") and (out / "sub" / "page.html").read_text() == text
+        build_book.publish(new, out)
+        assert (out / "index.html").read_text() == "new"
+        assert len(list(out.parent.glob(".html-*"))) == 1      # the old books are removed
+
+
+def shutil_rm(path: Path) -> None:
+    import shutil
+    shutil.rmtree(path, ignore_errors=True)
+
+
+def test_two_builds_in_one_checkout_never_interleave(tmp_path):
+    """The second build refuses in one line while the first holds the lock, even after the
+    first's wrapper is killed (make and its runs inherit the lock); then it may start."""
+    import signal
+
+    lock = tmp_path / "book.lock"
+    first = subprocess.Popen([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                              sys.executable, "-c", "import time; time.sleep(30)"])
+    try:
+        deadline = time.monotonic() + 60
+        while not (lock.exists() and lock.read_text().startswith("pid")):
+            assert time.monotonic() < deadline
+            time.sleep(0.1)
+        second = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock),
+                                 "--", "true"], capture_output=True, text=True, timeout=60)
+        assert second.returncode == 2
+        line = one_line(second.stderr)
+        assert "another make book or make sweep is running" in line
+        assert f"pid {first.pid}" in line
+        first.send_signal(signal.SIGKILL)            # the wrapper dies, its child (make) runs on
+        first.wait()
+        again = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock),
+                                "--", "true"], capture_output=True, text=True, timeout=60)
+        assert again.returncode == 2
+    finally:
+        import psutil
+        for c in psutil.process_iter(["cmdline"]):
+            if c.info["cmdline"] == [sys.executable, "-c", "import time; time.sleep(30)"]:
+                c.kill()
+                c.wait(10)
+        if first.poll() is None:
+            first.kill()
+    done = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                           "true"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+
+
+def test_sigint_to_the_build_group_passes_the_child_status_and_frees_the_lock(tmp_path):
+    import signal
+
+    lock = tmp_path / "book.lock"
+    first = subprocess.Popen([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                              sys.executable, "-c", "import time; time.sleep(30)"],
+                             start_new_session=True, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not (lock.exists() and lock.read_text().startswith("pid")):
+        assert time.monotonic() < deadline
+        time.sleep(0.1)
+    time.sleep(0.5)
+    os.killpg(first.pid, signal.SIGINT)               # Ctrl-C: the whole group
+    first.wait(timeout=60)
+    assert first.returncode == 128 + signal.SIGINT   # the child's status: stopped by SIGINT
+    done = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                           "true"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0
