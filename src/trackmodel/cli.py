@@ -10,16 +10,19 @@
     trackmodel uncertainty hill [--samples N] [--seed S] [--workers W] [--json]
                    [--params FILE|NAME] [--priors NAME|FILE.toml]
                    [--samples-out FILE.csv] [--contact linear|unilateral]
-                   [--envelope R | --bridging SPAN]
+                   [--envelope R | --bridging SPAN] [--scheduler ADDR] [--connect-timeout S]
     trackmodel sweep {hill,terrain} --speed-min KMH --speed-max KMH --n N --out CSV
                      [--params FILE|NAME] [--terrain CSV] [--workers N] [--scheduler ADDR]
+                     [--connect-timeout S]
 
     run, critical-speed and sweep over hill/terrain (and uncertainty) also take
         [--contact linear|unilateral] [--envelope R | --bridging SPAN]
     (the contact model of trackmodel.contact; what the wheels roll on, trackmodel.inputs).
 
 Bad input prints one line on stderr naming what is wrong and exits with status 2; nothing is
-written.
+written.  So do faults of the machine: an output that cannot be written (checked before any
+work; files are written to a temporary name and renamed), a scheduler that cannot be reached
+(within --connect-timeout, default 5 s) and a cluster left without workers.
 """
 from __future__ import annotations
 
