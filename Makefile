@@ -19,7 +19,8 @@ help:
 	@echo "make book   - set up .venv, run every notebook at every speed, build the book"
 	@echo "make test   - set up .venv, build the book, run the whole test suite"
 	@echo "make test-fast - the tests not marked slow (no book build): the inner loop while editing"
-	@echo "make run NOTEBOOK=hill SPEED=35, make book PARAMS=my.toml, make regen, make clean, make bench"
+	@echo "make run NOTEBOOK=hill SPEED=35, make book PARAMS=my.toml, make book CELL_TIMEOUT=1200 (s per cell),"
+	@echo "make regen, make clean, make bench (details: the comments of each section of this Makefile)"
 
 # ---- environment -------------------------------------------------------------------------
 $(STAMP): requirements.lock pyproject.toml
@@ -77,11 +78,21 @@ bench: $(STAMP)    # the solver on all the cores, as simulate's default (TRACKMO
 #                                  PRIORS (a file or a shipped name) sets the uncertainty page's
 #                                  priors; default: reference for the reference set, priors
 #                                  relative to the set (data/priors/relative.toml) for any other.
+# make book CELL_TIMEOUT=1200      the longest time [s] one notebook cell may run (default 600);
+#                                  a cell that passes it fails its run like a cell that raises:
+#                                  notebook, speed, cell and its first line, the limit, the saved
+#                                  copy of the executed notebook; exit status 2.  Also for make run.
+#                                  Integrity: each run records its files (sizes, sha256) in
+#                                  _manifest.json; make book reruns a run whose files changed or
+#                                  are missing (saying which), publishes a copy of the checked
+#                                  build in one step (an interrupted build leaves the last good
+#                                  book whole), and refuses in one line while another make book
+#                                  or make sweep runs in this checkout.
 # make sweep                       the runs only (what the figure-data regression reads)
 # make run NOTEBOOK=hill SPEED=35  one run outside the book, into runs/<notebook>/<tag>/
 # make clean                       remove every generated file (runs, executed notebooks, books)
 # Layout of the outputs (book/generated/<notebook>/<tag>/*.csv|*.json): book/LAYOUT.md.
-.PHONY: book sweep run clean _book-runs _book-html
+.PHONY: book sweep run clean _book-runs _book-html _book-locked _sweep-locked
 JOBS ?= 2
 KERNEL_SPEC := $(VENV)/share/jupyter/kernels/trackride/kernel.json
 ifeq ($(strip $(PARAMS)),)
@@ -103,7 +114,7 @@ GEN := $(BOOK_SRC)/generated
 # notebook that loads another set lists it under depends = [...] in config/speeds.toml)
 MODEL_SRC := $(shell find src/trackmodel -type f -not -path '*/__pycache__/*' -not -path '*/data/params/*' 2>/dev/null | sort)
 RUN_DEPS := $(MODEL_SRC) $(PARAMS_DEP) $(wildcard $(PRIORS)) scripts/run_notebook.py notebooks/booktools.py $(wildcard notebooks/pages/*.py) $(STAMP)
-RUN_NOTEBOOK := $(PY) scripts/run_notebook.py --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG))
+RUN_NOTEBOOK := $(PY) scripts/run_notebook.py --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(if $(strip $(CELL_TIMEOUT)),--cell-timeout $(strip $(CELL_TIMEOUT)))
 # in CI (CI=true) a notebook listed in config/speeds.toml but missing is an error, not a note
 STRICT := $(if $(filter-out 0 false no,$(CI)),--strict)
 BOOK_PAGES := $(wildcard book/*.md book/*.bib book/_config.yml book/_ext/*.py book/_static/*)
@@ -113,12 +124,20 @@ $(KERNEL_SPEC): $(STAMP)
 	@$(PY) -m ipykernel install --sys-prefix --name trackride --display-name "Python (trackride)" >/dev/null
 	@echo "[env] registered the Jupyter kernel 'trackride' in $(VENV)"
 
+# one build at a time in a checkout: the lock is held by make and everything it starts
+BOOK_LOCK := $(PY) scripts/build_book.py locked --
 book: $(STAMP) $(KERNEL_SPEC)
+	@$(BOOK_LOCK) $(MAKE) --no-print-directory _book-locked
+
+_book-locked:
 	@$(PY) scripts/build_book.py plan --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(STRICT)
 	@$(MAKE) --no-print-directory -j$(JOBS) _book-html BOOK_PHASE=1
 	@echo "[book] $(abspath $(HTML_INDEX))"
 
 sweep: $(STAMP) $(KERNEL_SPEC)
+	@$(BOOK_LOCK) $(MAKE) --no-print-directory _sweep-locked
+
+_sweep-locked:
 	@$(PY) scripts/build_book.py plan --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(STRICT)
 	@$(MAKE) --no-print-directory -j$(JOBS) _book-runs BOOK_PHASE=1
 	@echo "[sweep] figure data and metrics in $(GEN)/<notebook>/<tag>/ (see book/LAYOUT.md)"

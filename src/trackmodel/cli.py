@@ -10,16 +10,19 @@
     trackmodel uncertainty hill [--samples N] [--seed S] [--workers W] [--json]
                    [--params FILE|NAME] [--priors NAME|FILE.toml]
                    [--samples-out FILE.csv] [--contact linear|unilateral]
-                   [--envelope R | --bridging SPAN]
+                   [--envelope R | --bridging SPAN] [--scheduler ADDR] [--connect-timeout S]
     trackmodel sweep {hill,terrain} --speed-min KMH --speed-max KMH --n N --out CSV
                      [--params FILE|NAME] [--terrain CSV] [--workers N] [--scheduler ADDR]
+                     [--connect-timeout S]
 
     run, critical-speed and sweep over hill/terrain (and uncertainty) also take
         [--contact linear|unilateral] [--envelope R | --bridging SPAN]
     (the contact model of trackmodel.contact; what the wheels roll on, trackmodel.inputs).
 
 Bad input prints one line on stderr naming what is wrong and exits with status 2; nothing is
-written.
+written.  So do faults of the machine: an output that cannot be written (checked before any
+work; files are written to a temporary name and renamed), a scheduler that cannot be reached
+(within --connect-timeout, default 5 s) and a cluster left without workers.
 """
 from __future__ import annotations
 
@@ -33,7 +36,7 @@ from typing import Sequence
 import numpy as np
 
 from . import __version__
-from ._tools import atomic_write_text, check_int, check_number, field_error
+from ._tools import atomic_write_text, check_int, check_number, check_writable, field_error
 from .constants import MAX_SPEED_KMH, SAFE_ACCEL_G
 from .inputs import InputError, hill, wheel_path
 from .params import G, ParameterError, load_params
@@ -104,6 +107,29 @@ def _contact_options(parser: argparse.ArgumentParser) -> None:
                         "at most the first-to-last station length)")
 
 
+def _connect_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--connect-timeout", type=float, default=None, metavar="S",
+                        help="seconds to wait for the scheduler before reporting it unreachable "
+                             "(default 5); a cluster left without workers fails after 20 s; "
+                             "either way one line, exit 2, nothing written")
+
+
+def _cluster(a):
+    """The block in which the command's cluster (if any) waits --connect-timeout for its
+    scheduler.  Checks the value and reaches the scheduler first, before any work and before
+    the slow imports (a scheduler that is down is reported within the timeout)."""
+    from .parallel import (DEFAULT_CONNECT_TIMEOUT_S, check_scheduler, connect_timeout,
+                           scheduler_address)
+
+    if a.connect_timeout is not None:
+        check_number(a.connect_timeout, "--connect-timeout", lo=0.0, hi=3600.0, unit="s",
+                     error=InputError)
+    address = scheduler_address(a.scheduler)
+    if address is not None:
+        check_scheduler(address, a.connect_timeout or DEFAULT_CONNECT_TIMEOUT_S)
+    return connect_timeout(a.connect_timeout)
+
+
 def _build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="trackmodel", description="7-DOF tracked-vehicle ride model (trackride).")
     p.add_argument("--version", action="version", version=f"trackmodel {__version__}")
@@ -151,6 +177,7 @@ def _build_parser() -> argparse.ArgumentParser:
     pu.add_argument("--scheduler", default=None,
                     help="address of an existing dask scheduler, tcp://HOST:PORT (default "
                          "$DASK_SCHEDULER_ADDRESS; overrides --workers)")
+    _connect_option(pu)
     pu.add_argument("--samples-out", default=None,
                     help="write every sample's parameters and results to this CSV (a "
                          "censored speed: an empty cell, <name>_censored above|below and "
@@ -175,6 +202,7 @@ def _build_parser() -> argparse.ArgumentParser:
     ps.add_argument("--scheduler", default=None,
                     help="address of an existing dask scheduler, tcp://HOST:PORT (default "
                          "$DASK_SCHEDULER_ADDRESS; overrides --workers)")
+    _connect_option(ps)
     ps.add_argument("--chunk", type=int, default=None,
                     help="speeds per chunk, the unit of work (default 256; results do not "
                          "depend on the engine)")
@@ -205,6 +233,10 @@ def _cmd_run(a) -> int:
     if a.kind in ("hill", "terrain") and a.speed is None:
         raise InputError(f"--speed: required for {a.kind}; allowed: 0 < speed <= "
                          f"{MAX_SPEED_KMH:g} km/h")
+    if a.out:                                        # the destination first, before any work
+        check_writable(a.out, "--out", folder=True, error=InputError)
+        for name in ("timeseries.csv", "metrics.json"):
+            check_writable(Path(a.out) / name, "--out", error=InputError)
     uses_contact = a.contact != "linear" or a.envelope is not None or a.bridging is not None
     if uses_contact and a.kind not in ("hill", "terrain"):
         raise InputError(f"--contact, --envelope, --bridging: apply to hill and terrain; got "
@@ -274,6 +306,9 @@ def _cmd_critical(a) -> int:
 
 
 def _cmd_uncertainty(a) -> int:
+    if a.samples_out is not None and Path(a.samples_out).suffix.lower() == ".csv":
+        check_writable(a.samples_out, "--samples-out", error=InputError)
+    cluster = _cluster(a)                           # the scheduler first, before the imports
     from . import uncertainty as uq                  # lazy: see the note at the imports
 
     check_int(a.samples, "--samples", lo=1, hi=1_000_000, error=InputError)
@@ -285,8 +320,9 @@ def _cmd_uncertainty(a) -> int:
         if out.suffix.lower() != ".csv":
             raise field_error("--samples-out", a.samples_out, "a path ending in .csv",
                               error=InputError)
-        if not out.parent.is_dir():
+        if not out.parent.is_dir() and not out.parent.is_file():
             raise InputError(f"--samples-out: folder {str(out.parent)!r} does not exist")
+        check_writable(out, "--samples-out", error=InputError)
     base = load_params(a.params)
     try:
         priors = uq.load_priors(a.priors or uq.default_priors(base), base=base)
@@ -302,7 +338,9 @@ def _cmd_uncertainty(a) -> int:
                       max_span_m=priors.base.L[0] - priors.base.L[-1])
     settings = uq.UQSettings(road=road, model=a.contact)
     chunk = 1 if a.contact == "unilateral" else 100
-    mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn, chunk_size=chunk)
+    with cluster:
+        mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn,
+                            chunk_size=chunk)
     cq = {k: uq.censored_quantiles(k, v, settings) for k, v in mc.results.items()}
     if out is not None:
         frame = mc.frame()
@@ -360,6 +398,8 @@ def _dispatch(args) -> int:
 
 
 def _cmd_sweep(a) -> int:
+    check_writable(a.out, "--out", error=InputError)  # the destination first, before any work
+    cluster = _cluster(a)                           # the scheduler, before the imports
     from .contact import sweep as contact_sweep      # lazy: see the note at the imports
     from .pipeline import check_speed_kmh, format_frame, make_road
     from .sweep import DEFAULT_CHUNK, sweep
@@ -394,8 +434,9 @@ def _cmd_sweep(a) -> int:
                            "airborne_s_total": r["airborne_s"].sum(axis=1),
                            "t_end_s": r["t_end"]})
     else:
-        df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
-                   progress=not a.quiet)
+        with cluster:
+            df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers,
+                       scheduler=a.scheduler, progress=not a.quiet)
     df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
     atomic_write_text(Path(a.out), format_frame(df, "%.17g"))
     if not a.quiet:
@@ -430,6 +471,19 @@ def main(argv: Sequence[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
+    except OSError as exc:
+        # a fault of the machine (disk full, a folder removed meanwhile): one line;
+        # atomic_write_text has left no half-written file
+        where = f"{exc.filename}: " if exc.filename else ""
+        sys.stderr.write(f"trackmodel: error: {where}"
+                         f"{exc.strerror or str(exc).splitlines()[0]}\n")
+        return EXIT_USAGE
+    except Exception as exc:
+        from .parallel import ClusterError         # a fault of the cluster: one line, no file
+        if not isinstance(exc, ClusterError):
+            raise
+        sys.stderr.write(f"trackmodel: error: {str(exc).splitlines()[0]}; nothing written\n")
+        return EXIT_USAGE
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -1,0 +1,570 @@
+"""Faults of the machine around the model (issue 22): nothing lost, one line, exit status 2.
+
+* outputs that cannot be written are refused before any work, and a write that fails midway
+  leaves nothing half-written;
+* an unreachable scheduler is reported within seconds; a worker killed during a sweep changes
+  nothing; a cluster without workers fails in one line and writes nothing;
+* a cell that hangs is reported like a cell that raises (notebook, speed, cell, the limit);
+* the book's runs carry a manifest of their outputs, checked before the book is built.
+"""
+from __future__ import annotations
+
+import errno
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from trackmodel import _tools
+from trackmodel.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+RUNNER = ROOT / "scripts" / "run_notebook.py"
+BUILDER = ROOT / "scripts" / "build_book.py"
+
+
+def cli(*args, timeout=120):
+    p = subprocess.run([sys.executable, "-m", "trackmodel.cli", *args], capture_output=True,
+                       text=True, timeout=timeout)
+    return p.returncode, p.stdout, p.stderr
+
+
+def one_line(err: str) -> str:
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1, err
+    return lines[0]
+
+
+# -- 1. outputs ------------------------------------------------------------------------------
+@pytest.fixture
+def a_file(tmp_path):
+    f = tmp_path / "FILE"
+    f.write_text("not a folder\n")
+    return f
+
+
+@pytest.mark.parametrize("args", [
+    ["run", "hill", "--speed", "10", "--out", "{f}/x"],
+    ["run", "step", "--out", "{f}"],
+    ["sweep", "hill", "--n", "3", "--out", "{f}/s.csv"],
+    ["sweep", "hill", "--n", "3", "--out", "{f}/deeper/s.csv"],
+    ["uncertainty", "hill", "--samples", "2", "--samples-out", "{f}/s.csv"],
+])
+def test_an_output_that_cannot_be_written_is_one_line_exit_2(a_file, args):
+    rc, out, err = cli(*[x.format(f=a_file) for x in args])
+    line = one_line(err)
+    assert rc == 2 and "Traceback" not in err
+    opt = next(x for x in args if x.startswith("--") and "out" in x)
+    assert line.startswith(f"trackmodel: error: {opt}: cannot write "), line
+    assert "is a file" in line
+    assert a_file.read_text() == "not a folder\n"
+
+
+def test_the_parent_is_a_file_in_the_issue_words(a_file):
+    rc, _, err = cli("run", "hill", "--speed", "10", "--out", f"{a_file}/x")
+    assert rc == 2
+    assert one_line(err) == f"trackmodel: error: --out: cannot write {a_file}/x: its parent is a file"
+
+
+def test_a_folder_where_the_csv_should_go_is_refused(tmp_path):
+    rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path))
+    assert rc == 2 and "it is a folder, not a file" in one_line(err)
+
+
+@pytest.mark.parametrize("args", [
+    ["run", "hill", "--speed", "10", "--out", "{d}/o"],
+    ["sweep", "hill", "--n", "3", "--out", "{d}/s.csv"],
+    ["uncertainty", "hill", "--samples", "2", "--samples-out", "{d}/s.csv"],
+])
+def test_the_destination_is_checked_before_any_work(tmp_path, monkeypatch, capsys, args):
+    """A folder the user may not write (os.access says no: the tests may run as root, who may
+    write anywhere) is refused before the model runs: the work functions would raise."""
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    real = os.access
+    monkeypatch.setattr(_tools.os, "access",
+                        lambda p, mode, **kw: False if Path(p) == locked else real(p, mode, **kw))
+    import trackmodel.pipeline as pipeline
+    import trackmodel.sweep as sweep
+    import trackmodel.uncertainty as uq
+
+    def boom(*a, **k):
+        raise AssertionError("the work started before the destination was checked")
+    monkeypatch.setattr(pipeline, "run_case", boom)
+    monkeypatch.setattr(sweep, "sweep", boom)
+    monkeypatch.setattr(uq, "monte_carlo", boom)
+    rc = main([x.format(d=locked) for x in args])
+    err = capsys.readouterr().err
+    assert rc == 2
+    assert "cannot write" in one_line(err) and f"no permission to write {locked}" in err
+    assert list(locked.iterdir()) == []
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root may write a read-only folder")
+def test_a_read_only_folder_is_refused(tmp_path):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o500)
+    try:
+        rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(ro / "s.csv"))
+    finally:
+        ro.chmod(0o700)
+    assert rc == 2 and "no permission" in one_line(err)
+
+
+def test_a_write_that_fails_midway_is_one_line_and_leaves_nothing(tmp_path, monkeypatch, capsys):
+    """The disk fills while the CSV is written: one line, exit 2, no file, no temporary file."""
+    def full(src, dst):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(dst))
+    monkeypatch.setattr(_tools.os, "replace", full)
+    out = tmp_path / "s.csv"
+    rc = main(["sweep", "hill", "--n", "2", "--speed-min", "10", "--speed-max", "20",
+               "--out", str(out), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 2
+    assert one_line(err) == f"trackmodel: error: {out}: {os.strerror(errno.ENOSPC)}"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_make_run_output_root_that_is_a_file_is_one_line_exit_2(a_file):
+    p = subprocess.run([sys.executable, str(RUNNER), "hill", "--speed", "10", "--out-root",
+                        str(a_file)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2, p.stderr
+    line = one_line(p.stderr)
+    assert line.startswith("run_notebook: error: --out-root: cannot write ") and "is a file" in line
+    assert "[run" not in p.stdout        # refused before the run started
+
+
+def test_book_source_under_a_file_is_one_line_exit_2(a_file):
+    p = subprocess.run([sys.executable, str(BUILDER), "plan", "--src", f"{a_file}/book"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2, p.stderr
+    assert "--src: cannot write" in one_line(p.stderr) and "is a file" in p.stderr
+
+
+# -- 2. the cluster --------------------------------------------------------------------------
+def _free_port() -> int:
+    import socket
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.parametrize("command", [
+    ["sweep", "hill", "--n", "3", "--out", "{d}/s.csv"],
+    ["uncertainty", "hill", "--samples", "3", "--samples-out", "{d}/s.csv"],
+])
+def test_an_unreachable_scheduler_is_one_line_within_10_s(tmp_path, command):
+    address = f"tcp://127.0.0.1:{_free_port()}"      # nothing listens there
+    t0 = time.monotonic()
+    rc, _, err = cli(*[x.format(d=tmp_path) for x in command], "--scheduler", address,
+                     timeout=60)
+    elapsed = time.monotonic() - t0
+    assert rc == 2
+    line = one_line(err)
+    assert address in line and "connection refused" in line, line
+    assert elapsed < 10, f"{elapsed:.1f} s"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_unknown_scheduler_host_names_the_host(tmp_path):
+    rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path / "s.csv"),
+                     "--scheduler", "tcp://no-such-host.invalid:8786", timeout=60)
+    assert rc == 2 and "unknown host 'no-such-host.invalid'" in one_line(err)
+
+
+@pytest.mark.parametrize("value", ["0", "-1", "nan", "1e9"])
+def test_bad_connect_timeout_is_one_line(tmp_path, value):
+    rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path / "s.csv"),
+                     "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", value)
+    assert rc == 2 and one_line(err).startswith("trackmodel: error: --connect-timeout: got")
+
+
+def test_connect_timeout_is_documented():
+    rc, out, _ = cli("sweep", "--help")
+    assert rc == 0 and "--connect-timeout" in out
+
+
+def test_a_worker_killed_mid_sweep_changes_nothing(tmp_path):
+    """SIGKILL to one worker process of the sweep's LocalCluster while chunks are running: dask
+    reruns its chunks; the CSV is byte-identical to a one-process run."""
+    import signal
+
+    import psutil
+
+    import re
+    import threading
+
+    args = ["hill", "--speed-min", "5", "--speed-max", "60", "--n", "96", "--chunk", "4"]
+    one = tmp_path / "one.csv"
+    rc, _, err = cli("sweep", *args, "--quiet", "--out", str(one), timeout=600)
+    assert rc == 0, err
+    two = tmp_path / "two.csv"
+    proc = subprocess.Popen([sys.executable, "-m", "trackmodel.cli", "sweep", *args,
+                             "--workers", "2", "--out", str(two)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    err_chars: list[str] = []
+    reader = threading.Thread(target=lambda: err_chars.extend(iter(lambda: proc.stderr.read(1),
+                                                                    "")), daemon=True)
+    reader.start()
+    killed = None
+    deadline = time.monotonic() + 300
+    while killed is None and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.2)
+        done = [int(n) for n in re.findall(r"(\d+)/24", "".join(err_chars))]
+        if not done or not 1 <= max(done) <= 20:
+            continue                           # the cluster is starting: not mid-sweep yet
+        for c in psutil.Process(proc.pid).children(recursive=True):
+            try:                               # a worker process, running a chunk
+                if "resource_tracker" not in " ".join(c.cmdline()):
+                    killed = c.pid
+                    os.kill(killed, signal.SIGKILL)
+                    break
+            except psutil.Error:
+                pass
+    proc.wait(timeout=600)
+    reader.join(timeout=10)
+    err = "".join(err_chars)
+    assert killed is not None, "the sweep ended before a worker could be killed"
+    assert proc.returncode == 0, err
+    assert two.read_bytes() == one.read_bytes()
+
+
+def test_a_cluster_without_workers_fails_in_one_line_and_writes_nothing(tmp_path, monkeypatch,
+                                                                         capsys):
+    from distributed import LocalCluster
+
+    import trackmodel.parallel as parallel
+
+    monkeypatch.setattr(parallel, "NO_WORKER_GRACE_S", 2.0)
+    out = tmp_path / "s.csv"
+    with LocalCluster(n_workers=0, processes=True, host="127.0.0.1",
+                      dashboard_address=parallel.HTTP_ADDRESS) as cluster:
+        rc = main(["sweep", "hill", "--n", "3", "--out", str(out), "--quiet",
+                   "--scheduler", cluster.scheduler_address])
+    err = capsys.readouterr().err
+    assert rc == 2
+    line = one_line(err)
+    assert cluster.scheduler_address in line and "no worker left" in line
+    assert line.endswith("nothing written")
+    assert list(tmp_path.iterdir()) == []
+
+
+# -- 4. a cell that hangs --------------------------------------------------------------------
+HANGING = """\
+---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  name: trackride
+  display_name: Python (trackride)
+  language: python
+---
+# Hangs at {{speed_kmh}} km/h
+
+```{code-cell} ipython3
+:tags: [parameters]
+
+speed_kmh = 1.0
+```
+
+```{code-cell} ipython3
+x = 1
+```
+
+```{code-cell} ipython3
+import time  # waits for ever
+time.sleep(3600)
+```
+"""
+
+
+def _kernel_available() -> bool:
+    try:
+        from jupyter_client.kernelspec import KernelSpecManager
+        return "trackride" in KernelSpecManager().find_kernel_specs()
+    except Exception:
+        return False
+
+
+needs_kernel = pytest.mark.skipif(not _kernel_available(),
+                                  reason="the 'trackride' Jupyter kernel is not registered")
+
+
+@needs_kernel
+@pytest.mark.parametrize("how", ["option", "environment"])
+def test_a_hanging_cell_is_reported_like_a_raised_error(tmp_path, how):
+    nb = tmp_path / "hangs.md"
+    nb.write_text(HANGING, encoding="utf-8")
+    out = tmp_path / "gen" / "hangs" / "v30"
+    out.mkdir(parents=True)
+    (out / "fig_x.csv").write_text("t,y\n0,1\n")               # the last good run's output
+    env = dict(os.environ)
+    extra = []
+    if how == "option":
+        extra = ["--cell-timeout", "4"]
+    else:
+        env["CELL_TIMEOUT"] = "4"
+    t0 = time.monotonic()
+    p = subprocess.run([sys.executable, str(RUNNER), str(nb), "--speed", "30", "--out", str(out),
+                        *extra], capture_output=True, text=True, timeout=300, env=env)
+    assert time.monotonic() - t0 < 200
+    assert p.returncode == 2, p.stderr
+    err = p.stderr
+    assert "Traceback" not in err and len(err.splitlines()) == 3, err
+    line = HANGING.splitlines().index("import time  # waits for ever") + 1
+    first = err.splitlines()[0]
+    assert "notebook hangs at speed 30 km/h, code cell 3" in first
+    assert f"hangs.md:{line}: import time  # waits for ever" in first
+    assert "timed out after 4 s" in first and "CELL_TIMEOUT" in first
+    copy = Path(err.splitlines()[1].split(": ", 1)[1])
+    assert copy.is_file() and "time.sleep(3600)" in copy.read_text()
+    assert (out / "fig_x.csv").read_text() == "t,y\n0,1\n"       # untouched
+    assert sorted(q.name for q in out.parent.iterdir()) == ["v30"]
+
+
+@pytest.mark.parametrize("value", ["0", "-3", "soon"])
+def test_a_bad_cell_timeout_is_one_line_exit_2(tmp_path, value):
+    nb = tmp_path / "hangs.md"
+    nb.write_text(HANGING, encoding="utf-8")
+    p = subprocess.run([sys.executable, str(RUNNER), str(nb), "--speed", "30", "--out",
+                        str(tmp_path / "o"), "--cell-timeout", value],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2
+    assert one_line(p.stderr).startswith("run_notebook: error: cell timeout: got")
+
+
+def test_make_passes_cell_timeout_to_every_run():
+    p = subprocess.run(["make", "-n", "run", "NOTEBOOK=hill", "SPEED=10", "CELL_TIMEOUT=7"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert "scripts/run_notebook.py" in p.stdout and "--cell-timeout 7 " in p.stdout
+
+
+# -- 3. the build's integrity ----------------------------------------------------------------
+sys.path.insert(0, str(ROOT / "scripts"))
+
+
+def _sha(path: Path) -> str:
+    import hashlib
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+@needs_kernel
+def test_a_run_records_the_size_and_sha256_of_every_file_it_wrote(tmp_path):
+    nb = tmp_path / "demo.md"
+    nb.write_text(HANGING.replace("import time  # waits for ever\ntime.sleep(3600)",
+                                  "open('fig_a.csv', 'w').write('x,y\\n1,2\\n')"),
+                  encoding="utf-8")
+    out = tmp_path / "gen" / "demo" / "v30"
+    p = subprocess.run([sys.executable, str(RUNNER), str(nb), "--speed", "30", "--out", str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    import json
+    files = json.loads((out / "_manifest.json").read_text())["files"]
+    assert sorted(files) == ["demo.ipynb", "fig_a.csv"]
+    for name, entry in files.items():
+        assert entry == {"size": (out / name).stat().st_size, "sha256": _sha(out / name)}
+    assert files["fig_a.csv"]["size"] == len("x,y\n1,2\n")
+
+
+def _fake_book(tmp_path: Path, speeds=(25,)) -> tuple[Path, Path]:
+    """A book source with the runs of notebook hill already made (fake files, their manifest)."""
+    from run_notebook import write_manifest
+
+    config = tmp_path / "speeds.toml"
+    config.write_text(f'[hill]\nspeeds_kmh = {list(speeds)}\npart = "Demo"\n')
+    src = tmp_path / "book"
+    for v in speeds:
+        run = src / "generated" / "hill" / f"v{v}"
+        run.mkdir(parents=True)
+        (run / "hill.ipynb").write_text('{"cells": []}\n')
+        (run / "metrics.json").write_text('{"speed_kmh": %d, "hull_accel_max": 12.5}\n' % v)
+        (run / "fig_x.csv").write_text("t,y\n0,1\n1,2\n")
+        write_manifest(run)
+    return config, src
+
+
+def _plan(src: Path, config: Path):
+    return subprocess.run([sys.executable, str(BUILDER), "plan", "--src", str(src), "--config",
+                           str(config)], capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize("fault, said", [
+    (lambda run: (run / "metrics.json").write_bytes((run / "metrics.json").read_bytes()[:10]),
+     "metrics.json changed since the run (10 bytes, the run wrote"),
+    (lambda run: (run / "fig_x.csv").write_text("t,y\n0,1\n1,3\n"),
+     "fig_x.csv changed since the run (sha256 differs)"),
+    (lambda run: (run / "fig_x.csv").unlink(), "fig_x.csv is missing"),
+    (lambda run: (run / "fig_extra.csv").write_text("a\n1\n"),
+     "fig_extra.csv was not written by the run"),
+    (lambda run: (run / "_manifest.json").unlink(), "no _manifest.json"),
+])
+def test_make_book_reruns_a_run_whose_outputs_changed_saying_which(tmp_path, fault, said):
+    config, src = _fake_book(tmp_path, speeds=(25, 35))
+    good = src / "generated" / "hill" / "v35"
+    before = {f.name: f.read_bytes() for f in good.iterdir()}
+    bad = src / "generated" / "hill" / "v25"
+    fault(bad)
+    p = _plan(src, config)
+    assert p.returncode == 0, p.stderr
+    assert f"[plan] rerunning hill v25: {said}" in p.stdout, p.stdout
+    assert not bad.exists()                          # make sees its notebook missing: reruns it
+    assert {f.name: f.read_bytes() for f in good.iterdir()} == before   # an intact run stays
+    assert "v35" not in p.stdout
+
+
+def test_the_html_step_refuses_a_run_changed_after_the_plan(tmp_path):
+    import build_book
+
+    config, src = _fake_book(tmp_path)
+    runs = [{"notebook": "hill", "tag": "v25"}]
+    shas = build_book.check_runs(src, runs)
+    assert _sha(src / "generated" / "hill" / "v25" / "fig_x.csv") in shas
+    (src / "generated" / "hill" / "v25" / "metrics.json").write_text("{}")
+    with pytest.raises(build_book.BadInput, match="v25: metrics.json changed since the run"):
+        build_book.check_runs(src, runs)
+
+
+def test_the_published_book_offers_only_data_the_runs_wrote(tmp_path):
+    import build_book
+
+    html = tmp_path / "html"
+    (html / "_downloads" / "aa").mkdir(parents=True)
+    (html / "_downloads" / "bb").mkdir(parents=True)
+    (html / "_downloads" / "aa" / "fig_x.csv").write_text("t,y\n0,1\n")
+    (html / "_downloads" / "bb" / "metrics.json").write_text('{"trunc')   # no run wrote this
+    (html / "index.html").write_text("<p>new</p>")
+    shas = {_sha(html / "_downloads" / "aa" / "fig_x.csv")}
+    stale = build_book.unwritten_downloads(html, shas)
+    assert stale == ["_downloads/bb/metrics.json"]
+    out = tmp_path / "_build" / "html"
+    out.parent.mkdir()
+    build_book.publish(html, out, stale)
+    assert (out / "_downloads" / "aa" / "fig_x.csv").is_file()
+    assert not (out / "_downloads" / "bb" / "metrics.json").exists()
+
+
+KILL_AT = """
+import os, sys
+sys.path.insert(0, {scripts!r})
+import build_book
+calls = 0
+real = os.replace
+def replace(a, b):
+    global calls
+    real(a, b)
+    calls += 1
+    if calls == {k}:
+        os._exit(9)          # killed right after this rename
+os.replace = replace
+build_book.publish(build_book.Path({built!r}), build_book.Path({out!r}))
+"""
+
+
+@pytest.mark.parametrize("legacy", [False, True])
+def test_a_build_killed_while_publishing_leaves_a_whole_book(tmp_path, legacy):
+    """Killed (os._exit) after each rename of the publication in turn: ``_build/html`` is always
+    either the last good book or the new one, whole; the next publication completes."""
+    import build_book
+
+    def book(folder: Path, text: str) -> Path:
+        (folder / "sub").mkdir(parents=True, exist_ok=True)
+        (folder / "index.html").write_text(text)
+        (folder / "sub" / "page.html").write_text(text)
+        return folder
+
+    out = tmp_path / "_build" / "html"
+    for k in range(1, 4):
+        shutil_rm(tmp_path / "_build")
+        out.parent.mkdir(parents=True)
+        if legacy:
+            book(out, "old")                           # a real folder, as older builds left it
+        else:
+            build_book.publish(book(tmp_path / "b0", "old"), out)
+        new = book(tmp_path / f"b{k}", "new")
+        p = subprocess.run([sys.executable, "-c", KILL_AT.format(
+            scripts=str(ROOT / "scripts"), k=k, built=str(new), out=str(out))],
+            capture_output=True, text=True, timeout=60)
+        assert p.returncode in (0, 9), p.stderr
+        if legacy and k == 1 and p.returncode == 9:
+            # killed between the two renames of the one-time move to the link (Ctrl-C and
+            # SIGTERM wait for both): the old book is whole beside, the next build publishes
+            kept = [d for d in out.parent.glob(".html-*")
+                    if (d / "index.html").read_text() == "old"]
+            assert len(kept) == 1 and (kept[0] / "sub" / "page.html").read_text() == "old"
+            build_book.publish(new, out)
+            assert (out / "index.html").read_text() == "new"
+            continue
+        text = (out / "index.html").read_text()
+        assert text in ("old", "new") and (out / "sub" / "page.html").read_text() == text
+        build_book.publish(new, out)
+        assert (out / "index.html").read_text() == "new"
+        assert len(list(out.parent.glob(".html-*"))) == 1      # the old books are removed
+
+
+def shutil_rm(path: Path) -> None:
+    import shutil
+    shutil.rmtree(path, ignore_errors=True)
+
+
+def test_two_builds_in_one_checkout_never_interleave(tmp_path):
+    """The second build refuses in one line while the first holds the lock, even after the
+    first's wrapper is killed (make and its runs inherit the lock); then it may start."""
+    import signal
+
+    lock = tmp_path / "book.lock"
+    first = subprocess.Popen([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                              sys.executable, "-c", "import time; time.sleep(30)"])
+    try:
+        deadline = time.monotonic() + 60
+        while not (lock.exists() and lock.read_text().startswith("pid")):
+            assert time.monotonic() < deadline
+            time.sleep(0.1)
+        second = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock),
+                                 "--", "true"], capture_output=True, text=True, timeout=60)
+        assert second.returncode == 2
+        line = one_line(second.stderr)
+        assert "another make book or make sweep is running" in line
+        assert f"pid {first.pid}" in line
+        first.send_signal(signal.SIGKILL)            # the wrapper dies, its child (make) runs on
+        first.wait()
+        again = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock),
+                                "--", "true"], capture_output=True, text=True, timeout=60)
+        assert again.returncode == 2
+    finally:
+        import psutil
+        for c in psutil.process_iter(["cmdline"]):
+            if c.info["cmdline"] == [sys.executable, "-c", "import time; time.sleep(30)"]:
+                c.kill()
+                c.wait(10)
+        if first.poll() is None:
+            first.kill()
+    done = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                           "true"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+
+
+def test_sigint_to_the_build_group_passes_the_child_status_and_frees_the_lock(tmp_path):
+    import signal
+
+    lock = tmp_path / "book.lock"
+    first = subprocess.Popen([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                              sys.executable, "-c", "import time; time.sleep(30)"],
+                             start_new_session=True, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not (lock.exists() and lock.read_text().startswith("pid")):
+        assert time.monotonic() < deadline
+        time.sleep(0.1)
+    time.sleep(0.5)
+    os.killpg(first.pid, signal.SIGINT)               # Ctrl-C: the whole group
+    first.wait(timeout=60)
+    assert first.returncode == 128 + signal.SIGINT   # the child's status: stopped by SIGINT
+    done = subprocess.run([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
+                           "true"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0
