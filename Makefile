@@ -133,3 +133,12 @@ clean:
 	rm -rf book/generated book/_build build/params-* runs
 	find . -path ./.venv -prune -o \( -name __pycache__ -o -name .ipynb_checkpoints -o -name .pytest_cache \) -type d -prune -exec rm -rf {} +
 
+
+# make diff [REF=<git rev>|<folder>]
+#                                  the largest change of every figure-data column of the last
+#                                  sweep ($(GEN)) against tests/reference/ (or the references
+#                                  committed at REF, or another build's generated/ folder), as a
+#                                  Markdown table sorted by size; a bad REF is one line, exit 2.
+.PHONY: diff
+diff: $(STAMP)
+	@$(PY) scripts/diff_figdata.py --new $(GEN) $(if $(REF),--ref $(REF))

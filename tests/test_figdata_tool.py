@@ -125,3 +125,129 @@ def test_overrides_apply_to_matching_columns_only():
     assert figdata.tolerances(ref, "other.csv", is_json=False)["M_o_wald_low"]["rtol"] == figdata.RTOL
     for o in figdata.OVERRIDES.values():
         assert o["reason"]
+
+
+# -- make diff: the largest change per column -------------------------------------------------
+DIFF = ROOT / "scripts" / "diff_figdata.py"
+
+
+def _by_column(changes):
+    return {(c["file"], c["column"]): c for c in changes}
+
+
+def test_identical_trees_have_no_changes(tmp_path, ref_tree):
+    _tree(tmp_path / "new")
+    assert figdata.tree_changes(tmp_path / "new", ref_tree) == []
+
+
+def test_one_percent_change_is_measured_where_it_is(tmp_path, ref_tree):
+    # a = s sin(7 t) on t = 0, 0.005, ..., 1: a 1 % change of s moves a by 0.01 |sin(7 t)|, most
+    # at the grid point nearest 7 t = pi/2 (t = 0.225), 1 % of the column's largest value; the
+    # JSON peak 12.5 moves by 0.125 (1 %); b, the text and the list do not change
+    _tree(tmp_path / "new", scale=1.01)
+    c = _by_column(figdata.tree_changes(tmp_path / "new", ref_tree))
+    assert set(c) == {("hill/v10/fig.csv", "a"), ("hill/v10/metrics.json", "value")}
+    a = c[("hill/v10/fig.csv", "a")]
+    assert a["abs"] == pytest.approx(0.01 * np.sin(7 * 0.225), rel=1e-6)
+    assert a["rel"] == pytest.approx(0.01, rel=1e-6)
+    assert a["row"] == "46 (t = 0.225)" and a["beyond"]
+    v = c[("hill/v10/metrics.json", "value")]
+    assert v["abs"] == pytest.approx(0.125) and v["rel"] == pytest.approx(0.01)
+    assert v["row"] == "6 (key = peak)"   # keys sorted: flag, list/0, list/1, name, none, peak
+    assert v["beyond"]
+
+
+def test_round_off_is_listed_but_within_tolerance(tmp_path, ref_tree):
+    _tree(tmp_path / "new", scale=1 + 1e-9, zero_noise=1e-15)
+    changes = figdata.tree_changes(tmp_path / "new", ref_tree)
+    assert changes and not any(c["beyond"] for c in changes)
+
+
+def test_text_shape_column_and_file_changes_are_named(tmp_path, ref_tree):
+    _tree(tmp_path / "new", extra={"name": "terrain"})
+    run = tmp_path / "new" / "hill" / "v10"
+    df = pd.read_csv(run / "fig.csv")
+    df["c"] = 1.0
+    df.to_csv(run / "fig.csv", index=False)
+    (run / "more.csv").write_text("x,y\n0,1\n")
+    c = _by_column(figdata.tree_changes(tmp_path / "new", ref_tree))
+    assert c[("hill/v10/metrics.json", "text")]["note"] == "text changed in 1 row(s)"
+    assert c[("hill/v10/metrics.json", "text")]["row"] == "4 (key = name)"
+    assert c[("hill/v10/fig.csv", "c")]["note"] == "column added"
+    assert c[("hill/v10/more.csv", "(file)")]["note"] == "file added"
+    df.iloc[:-1].to_csv(run / "fig.csv", index=False)
+    c = _by_column(figdata.tree_changes(tmp_path / "new", ref_tree))
+    assert c[("hill/v10/fig.csv", "(rows)")]["note"] == "201 rows -> 200 rows"
+
+
+def test_table_is_sorted_beyond_tolerance_first_then_by_size():
+    ch = [{"file": "f.csv", "column": "small", "abs": 1.0, "rel": 0.001, "row": "1 (t = 0)",
+           "beyond": True, "note": ""},
+          {"file": "f.csv", "column": "big", "abs": 1e-12, "rel": 0.5, "row": "2 (t = 1)",
+           "beyond": False, "note": ""},
+          {"file": "f.csv", "column": "large", "abs": 2.0, "rel": 0.02, "row": "3 (t = 2)",
+           "beyond": True, "note": ""},
+          {"file": "g.json", "column": "text", "abs": None, "rel": None, "row": "1 (key = k)",
+           "beyond": True, "note": "text changed in 1 row(s)"}]
+    lines = figdata.change_table(ch).splitlines()
+    assert lines[0].startswith("| file | column | largest absolute change")
+    assert [ln.split("|")[2].strip() for ln in lines[2:]] == ["`text`", "`large`", "`small`",
+                                                             "`big`"]
+    assert "| 2 | 2 % | 3 (t = 2) | yes |" in lines[3]
+    assert lines[5].endswith("| no |")
+    assert figdata.change_table([]).count("\n") == 1          # header only
+
+
+def test_regression_failure_prints_the_change_table(tmp_path, ref_tree, dataframe_regression):
+    _tree(tmp_path / "new", scale=1.01)
+    d = _diffs(dataframe_regression, tmp_path / "new", ref_tree)
+    csv = next(x for x in d if "fig.csv" in x)
+    assert "largest absolute change" in csv and "| `a` |" in csv and "46 (t = 0.225)" in csv
+    assert csv.index("| `a` |") < csv.index("platform difference")
+
+
+def _diff(*args):
+    return subprocess.run([sys.executable, str(DIFF), *map(str, args)], capture_output=True,
+                          text=True, cwd=ROOT)
+
+
+def test_diff_cli_writes_the_report(tmp_path, ref_tree):
+    _tree(tmp_path / "new", scale=1.01)
+    out = tmp_path / "page" / "what_changed.md"
+    r = _diff("--new", tmp_path / "new", "--ref", ref_tree, "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("2 column(s) of 2 of 2 files differ from the figure data in ref/; "
+                               "2 beyond the regression's tolerances")
+    assert "| `hill/v10/fig.csv` | `a` |" in r.stdout and out.read_text() == r.stdout
+    _tree(tmp_path / "same")
+    r = _diff("--new", tmp_path / "same", "--ref", ref_tree)
+    assert r.returncode == 0 and r.stdout.startswith("No figure data changed: 2 files")
+
+
+@pytest.mark.parametrize("ref", ["no-such-revision-xyz", "0" * 40, "empty-dir", "root"])
+def test_diff_bad_ref_is_one_line_exit_2(tmp_path, ref):
+    _tree(tmp_path / "new")
+    if ref == "empty-dir":
+        (tmp_path / "empty-dir").mkdir()
+        ref = tmp_path / "empty-dir"
+    elif ref == "root":                       # the first commit, before any reference existed
+        p = subprocess.run(["git", "rev-list", "--max-parents=0", "HEAD"], capture_output=True,
+                           text=True, cwd=ROOT)
+        if p.returncode != 0 or not p.stdout.strip():
+            pytest.skip("not a git checkout")
+        ref = p.stdout.split()[0]
+    out = tmp_path / "o.md"
+    r = _diff("--new", tmp_path / "new", "--ref", ref, "--out", out)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert "REF=" in r.stderr and r.stdout == "" and not out.exists()
+
+
+def test_diff_reads_a_revisions_committed_references(tmp_path):
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import diff_figdata
+    rel = "tests/reference/hill/v10/fig_road.csv"
+    p = subprocess.run(["git", "show", f"HEAD:{rel}"], capture_output=True, cwd=ROOT)
+    if p.returncode != 0:
+        pytest.skip("no committed hill/v10 reference")
+    top = diff_figdata.revision_references("HEAD", tmp_path)
+    assert (top / "hill" / "v10" / "fig_road.csv").read_bytes() == p.stdout

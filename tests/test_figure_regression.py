@@ -35,18 +35,26 @@ def check_data_file(dataframe_regression, rel: Path, generated: Path, reference:
     ref_path = figdata.reference_path(rel, reference)
     new = figdata.frame_of(generated / rel)
     tol = {}
+    ref = None
     if ref_path.is_file():
         ref = figdata.read_reference(ref_path)
         tol = figdata.tolerances(ref, Path(rel).name, Path(rel).suffix == ".json")
         have, want = list(new.reset_index().columns), list(ref.columns)
         if have != want and not regen:
             raise AssertionError(f"{rel}: columns changed: {want} -> {have}\n"
-                                 + figdata.PLATFORM_HINT)
+                                 + _change_table(new, ref, rel) + figdata.PLATFORM_HINT)
     try:
         dataframe_regression.check(new, fullpath=ref_path, tolerances=tol)
     except AssertionError as exc:
-        raise AssertionError(f"figure data changed: {rel}\n{figdata.PLATFORM_HINT}\n\n{exc}") \
-            from None
+        table = _change_table(new, ref, rel) if ref is not None else ""
+        raise AssertionError(f"figure data changed: {rel}\n{table}{figdata.PLATFORM_HINT}\n\n"
+                             f"{exc}") from None
+
+
+def _change_table(new, ref, rel) -> str:
+    """The largest change per column, the table of `make diff`, for a failure message."""
+    return ("Largest change per column (as `make diff` prints it):\n"
+            + figdata.change_table(figdata.column_changes(new, ref, str(rel))) + "\n\n")
 
 
 def _generated_files():
