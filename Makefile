@@ -108,6 +108,7 @@ $(KERNEL_SPEC): $(STAMP)
 	@echo "[env] registered the Jupyter kernel 'trackride' in $(VENV)"
 
 book: $(STAMP) $(KERNEL_SPEC)
+	@$(if $(DIFF),$(PY) scripts/diff_figdata.py --check --label DIFF --ref $(DIFF))
 	@$(PY) scripts/build_book.py plan --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(STRICT)
 	@$(MAKE) --no-print-directory -j$(JOBS) _book-html BOOK_PHASE=1
 	@echo "[book] $(abspath $(HTML_INDEX))"
@@ -121,8 +122,8 @@ ifdef BOOK_PHASE
 include $(GEN)/.make/runs.mk
 _book-runs: $(BOOK_RUNS)
 _book-html: $(HTML_INDEX)
-$(HTML_INDEX): $(BOOK_RUNS) $(BOOK_PAGES) $(GEN)/.make/runs.json scripts/build_book.py
-	@$(PY) scripts/build_book.py html --src $(BOOK_SRC) --params $(PARAMS_ARG)
+$(HTML_INDEX): $(BOOK_RUNS) $(BOOK_PAGES) $(GEN)/.make/runs.json scripts/build_book.py scripts/edition.py CITATION.cff $(if $(DIFF),FORCE)
+	@$(PY) scripts/build_book.py html --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(DIFF),--diff $(DIFF))
 endif
 
 run: $(STAMP) $(KERNEL_SPEC)
@@ -134,11 +135,13 @@ clean:
 	find . -path ./.venv -prune -o \( -name __pycache__ -o -name .ipynb_checkpoints -o -name .pytest_cache \) -type d -prune -exec rm -rf {} +
 
 
+# make book DIFF=<git rev>|<folder>  the book with a "What changed" page: the same table
 # make diff [REF=<git rev>|<folder>]
 #                                  the largest change of every figure-data column of the last
 #                                  sweep ($(GEN)) against tests/reference/ (or the references
 #                                  committed at REF, or another build's generated/ folder), as a
 #                                  Markdown table sorted by size; a bad REF is one line, exit 2.
-.PHONY: diff
+.PHONY: diff FORCE
+FORCE:
 diff: $(STAMP)
 	@$(PY) scripts/diff_figdata.py --new $(GEN) $(if $(REF),--ref $(REF))

@@ -43,6 +43,7 @@ latex:
 sphinx:
   local_extensions:
     offline_assets: _ext
+    edition_footer: _ext            # the edition's version and commit on every page's footer
   extra_extensions:                 # the API reference page (api.md), from the docstrings
     - sphinx.ext.autodoc
     - sphinx.ext.autosummary

@@ -40,25 +40,43 @@ def _git(*args: str, **kw) -> subprocess.CompletedProcess:
     return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, **kw)
 
 
-def revision_references(rev: str, into: Path) -> Path:
+def revision_references(rev: str, into: Path, label: str = "REF") -> Path:
     """Extract ``tests/reference/`` as committed at ``rev`` into ``into``; return its folder."""
     p = _git("rev-parse", "--verify", "--quiet", f"{rev}^{{commit}}", text=True)
     if p.returncode != 0 or not p.stdout.strip():
-        raise BadInput(f"REF={rev}: no such git revision")
+        raise BadInput(f"{label}={rev}: no such git revision")
     sha = p.stdout.strip()
     tree = _git("ls-tree", "-d", "--name-only", sha, REF_DIR, text=True)
     if not tree.stdout.strip():
-        raise BadInput(f"REF={rev}: revision {sha[:12]} has no build to compare with (no "
+        raise BadInput(f"{label}={rev}: revision {sha[:12]} has no build to compare with (no "
                        f"{REF_DIR}/)")
     archive = into / "ref.tar"
     with open(archive, "wb") as f:
         a = subprocess.run(["git", "archive", "--format=tar", sha, REF_DIR], cwd=ROOT,
                            stdout=f, stderr=subprocess.PIPE)
     if a.returncode != 0:
-        raise BadInput(f"REF={rev}: git archive failed: {a.stderr.decode().strip()[:200]}")
+        raise BadInput(f"{label}={rev}: git archive failed: {a.stderr.decode().strip()[:200]}")
     with tarfile.open(archive) as t:
         t.extractall(into, filter="data")
     return into / REF_DIR
+
+
+def resolve_ref(ref: str, tmp: Path, label: str = "REF") -> tuple[Path, str]:
+    """The reference tree named by ``REF`` and how the report names it.
+
+    ``""``: ``tests/reference/`` of the working tree; a folder: that folder (another build's
+    ``generated/`` or a reference tree); anything else: a git revision, whose committed
+    references are extracted into ``tmp``.  Raises :class:`BadInput` (one line).
+    """
+    if not ref:
+        return figdata.REFERENCE, f"the references ({REF_DIR}/)"
+    if Path(ref).is_dir():
+        if not figdata.data_files(Path(ref)):
+            raise BadInput(f"{label}={ref}: a folder without figure data")
+        name = Path(ref).resolve().name
+        return Path(ref), (f"the references ({REF_DIR}/)" if Path(ref).resolve() ==
+                           figdata.REFERENCE else f"the figure data in {name}/")
+    return revision_references(ref, tmp, label), f"the references of revision {ref}"
 
 
 def summary(changes: list[dict], n_files: int, against: str) -> str:
@@ -93,21 +111,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--new", default=str(figdata.GENERATED),
                     help="the build's figure data (default: book/generated)")
     ap.add_argument("--out", default="", help="also write the report to this Markdown file")
+    ap.add_argument("--label", default="REF", help="the make variable named in an error")
+    ap.add_argument("--check", action="store_true",
+                    help="only check --ref (exit 2 if bad), e.g. before a long build")
     a = ap.parse_args(argv)
     try:
         new = Path(a.new)
-        if not figdata.data_files(new):
+        if not a.check and not figdata.data_files(new):
             raise BadInput(f"new={a.new}: no figure data (run make sweep first)")
         with tempfile.TemporaryDirectory() as tmp:
-            if not a.ref:
-                ref, against = figdata.REFERENCE, f"the references ({REF_DIR}/)"
-            elif Path(a.ref).is_dir():
-                ref, against = Path(a.ref), f"the figure data in {Path(a.ref).name}/"
-                if not figdata.data_files(ref):
-                    raise BadInput(f"REF={a.ref}: a folder without figure data")
-            else:
-                ref = revision_references(a.ref, Path(tmp))
-                against = f"the references of revision {a.ref}"
+            ref, against = resolve_ref(a.ref, Path(tmp), a.label)
+            if a.check:
+                return 0
             text = report(new, ref, against)
     except BadInput as exc:
         sys.stderr.write(f"diff: error: {exc}\n")

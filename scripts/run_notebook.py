@@ -305,6 +305,12 @@ def main(argv: list[str] | None = None) -> int:
         os.environ.clear()
         os.environ.update(env_backup)
 
+    # the run's own record, _run.json (status, time, versions, BLAS kernel): scripts/edition.py
+    import edition
+    edition.write_run_record(tmp, edition.run_record(
+        name, tag, speed, {"name": build_set.name, "digest": build_set.digest(),
+                           "file": params_file.name if params_file else "shipped"},
+        time.monotonic() - t0))
     _strip_volatile(target)
     old = None
     if out.exists():
