@@ -145,3 +145,11 @@ clean:
 FORCE:
 diff: $(STAMP)
 	@$(PY) scripts/diff_figdata.py --new $(GEN) $(if $(REF),--ref $(REF))
+
+# make pdf [PARAMS=...]            the whole book as one PDF, $(BOOK_SRC)/_build/trackride.pdf,
+#                                  offline: Sphinx's single-page build printed by Debian's
+#                                  Chromium (figures, tables, MathJax equations); prints its page
+#                                  count and size and checks that it opens with the first heading
+.PHONY: pdf
+pdf: book
+	@$(PY) scripts/make_pdf.py --src $(BOOK_SRC)

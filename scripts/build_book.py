@@ -17,8 +17,10 @@ It also removes run folders that are no longer configured and leftovers of inter
 a ``--src`` other than ``book`` (``make book PARAMS=...``) it first lays out that source tree: links
 to the committed pages of ``book/`` plus its own ``generated/`` folder.
 
-``html`` writes the table of contents (``generated/_toc.yml``) and the build record
-(``generated/build_info.inc``: git commit, versions, parameter set), then builds by the public
+``html`` writes the table of contents (``generated/_toc.yml``), the build record
+(``generated/build_info.inc``: git commit, versions, parameter set) and the edition's records
+(``scripts/edition.py``: how to cite, the footer's version and commit, the execution report from
+the runs' ``_run.json``, and with ``--diff REV`` a "What changed" page), then builds by the public
 route: ``jupyter-book config sphinx`` writes ``<src>/conf.py`` from ``_config.yml`` (plus the few
 lines of ``CONF_EXTRA``), and ``sphinx-build -W --keep-going`` builds into
 ``<src>/_build/.work/html`` (incremental); only when that succeeds is ``<src>/_build/html``

@@ -31,6 +31,13 @@ A point passes when ``|new - ref| <= atol + RTOL |ref|`` (numpy's ``isclose``) w
   verdict instead of its residual);
 * :data:`OVERRIDES` lists the columns with tolerances of their own, each with its reason.
 
+What changed (``make diff``, a regression failure)
+--------------------------------------------------
+:func:`column_changes` measures, per column, the largest absolute and relative change and where
+it is, and whether it is beyond the tolerances above (the test's own rule, ``numpy.isclose``
+with :func:`tolerances`); :func:`change_table` prints it as a Markdown table sorted by size;
+:func:`tree_changes` does it for every file of a tree (``scripts/diff_figdata.py``).
+
 Text, integer and boolean columns must match exactly; they are never derived from round-off
 (mode names list coordinates in coordinate order, mode shapes are normalised by a documented
 rule, :func:`trackmodel.model.canonical_shape`).
