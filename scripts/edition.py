@@ -41,28 +41,35 @@ class BadInput(Exception):
 
 
 # -- a run's record -------------------------------------------------------------------------------
-def blas_kernel() -> dict:
-    """The BLAS library numpy uses in this process, as :mod:`threadpoolctl` reports it.
+def blas_kernel() -> list[dict]:
+    """The BLAS libraries of numpy and scipy in this process, as :mod:`threadpoolctl` reports
+    them (each wheel ships its own OpenBLAS; the model calls both).
 
     Returns
     -------
-    dict
-        ``library`` (e.g. ``openblas``), ``version``, ``kernel`` (the CPU kernel it chose, e.g.
-        ``Haswell``; set by ``OPENBLAS_CORETYPE``), ``threading`` and ``threads``; the values
-        ``threadpoolctl`` does not know are ``"unknown"``.
+    list of dict
+        One per library, sorted by owner: ``owner`` (``numpy``, ``scipy``, or the library's
+        file name), ``library`` (e.g. ``openblas``), ``version``, ``kernel`` (the CPU kernel it
+        chose, e.g. ``Haswell``; ``OPENBLAS_CORETYPE`` forces one), ``threading`` and
+        ``threads``; what ``threadpoolctl`` does not know is ``"unknown"``.
     """
-    import numpy  # noqa: F401  (loads the BLAS library)
+    import numpy  # noqa: F401  (loads numpy's BLAS)
+    import scipy.linalg  # noqa: F401  (loads scipy's)
     from threadpoolctl import threadpool_info
 
-    blas = [i for i in threadpool_info() if i.get("user_api") == "blas"]
-    if not blas:
-        return {"library": "unknown", "version": "unknown", "kernel": "unknown",
-                "threading": "unknown", "threads": "unknown"}
-    i = blas[0]
-    return {"library": i.get("internal_api", "unknown"), "version": i.get("version") or "unknown",
-            "kernel": i.get("architecture") or "unknown",
-            "threading": i.get("threading_layer") or "unknown",
-            "threads": i.get("num_threads", "unknown")}
+    out = []
+    for i in threadpool_info():
+        if i.get("user_api") != "blas":
+            continue
+        path = Path(i.get("filepath") or "unknown")
+        owner = next((p.name[: -len(".libs")] for p in path.parents
+                      if p.name.endswith(".libs")), path.name)
+        out.append({"owner": owner, "library": i.get("internal_api") or "unknown",
+                    "version": i.get("version") or "unknown",
+                    "kernel": i.get("architecture") or "unknown",
+                    "threading": i.get("threading_layer") or "unknown",
+                    "threads": i.get("num_threads", "unknown")})
+    return sorted(out, key=lambda b: b["owner"])
 
 
 def run_record(notebook: str, tag: str, speed_kmh: float | None, params: dict, seconds: float,
@@ -108,15 +115,16 @@ def write_run_record(folder: Path, record: dict) -> None:
 
 # -- the execution report ------------------------------------------------------------------------
 def environment_text(rec: dict) -> str:
-    """One line: the versions and BLAS kernel of a run's record."""
-    v, b = rec.get("versions", {}), rec.get("blas", {})
-    threads = b.get("threads", "unknown")
-    thread_word = "thread" if threads == 1 else "threads"
+    """One line: the versions and BLAS kernels of a run's record."""
+    v = rec.get("versions", {})
+    blas = []
+    for b in rec.get("blas", []):
+        threads = b.get("threads", "unknown")
+        blas.append(f"{b['owner']}'s {b['library']} {b['version']} (kernel {b['kernel']}, "
+                    f"{b['threading']}, {threads} thread{'' if threads == 1 else 's'})")
     return (f"Python {rec.get('python', 'unknown')}, numpy {v.get('numpy', 'unknown')}, "
-            f"scipy {v.get('scipy', 'unknown')}, numba {v.get('numba', 'unknown')}; BLAS "
-            f"{b.get('library', 'unknown')} {b.get('version', 'unknown')}, kernel "
-            f"{b.get('kernel', 'unknown')} ({b.get('threading', 'unknown')}, {threads} "
-            f"{thread_word})")
+            f"scipy {v.get('scipy', 'unknown')}, numba {v.get('numba', 'unknown')}; BLAS: "
+            + ("; ".join(blas) if blas else "unknown"))
 
 
 def _duration(seconds: float) -> str:
@@ -181,8 +189,8 @@ def execution_report(runs: list[dict], records: list[dict | None]) -> tuple[str,
     n = len(runs)
     done = n - missing
     status_text = ", ".join(f"{k} {v}" for k, v in sorted(statuses.items())) or "none"
-    summary = (f"{n} runs: {done} with a record (status: {status_text}), {_duration(total)} of "
-               "run time in all" + (f"; {missing} made before runs kept a record "
+    summary = (f"{n} run{'' if n == 1 else 's'}: {done} with a record (status: {status_text}), "
+               f"{_duration(total)} of run time in all" + (f"; {missing} made before runs kept a record "
                                     "(rerun them to record them)" if missing else "")
                + ". Every run's page, speed, parameter set, status, time and versions are in the "
                "{ref}`execution report <execution-report>`.")
@@ -227,7 +235,7 @@ def _bib_escape(s: str) -> str:
     return re.sub(r"([&%$#_])", r"\\\1", s)
 
 
-def edition_bibtex(cff: dict, version: str, commit: str, year: str) -> str:
+def edition_bibtex(cff: dict, version: str, commit: str, year: str, dirty: bool = False) -> str:
     """The edition's BibTeX entry (``@misc``, readable by every BibTeX style).
 
     Parameters
@@ -236,6 +244,8 @@ def edition_bibtex(cff: dict, version: str, commit: str, year: str) -> str:
         ``CITATION.cff`` (title, authors: persons or entities).
     version, commit, year : str
         The package's version, the build's git commit and the commit's year.
+    dirty : bool
+        Whether the build's sources differ from that commit (said in the note).
     """
     names = []
     for a in cff["authors"]:
@@ -243,7 +253,8 @@ def edition_bibtex(cff: dict, version: str, commit: str, year: str) -> str:
             names.append("{" + a["name"] + "}")
         else:
             names.append(f"{a['family-names']}, {a.get('given-names', '')}".rstrip(", "))
-    note = f"Version {version}, git commit {commit}"
+    note = f"Version {version}, git commit {commit}" + (" with uncommitted changes" if dirty
+                                                         else "")
     if cff.get("references"):
         note += "; an executable edition of " + cff["references"][0]["title"]
     lines = ["@misc{trackride_edition,",
@@ -256,10 +267,10 @@ def edition_bibtex(cff: dict, version: str, commit: str, year: str) -> str:
     return "\n".join(lines)
 
 
-def cite_include(cff: dict, version: str, commit: str, year: str) -> str:
+def cite_include(cff: dict, version: str, commit: str, year: str, dirty: bool = False) -> str:
     """The introduction's "How to cite" blocks: the edition's and the article's BibTeX."""
     return ("The edition (this version, built from this commit):\n\n```bibtex\n"
-            + edition_bibtex(cff, version, commit, year) + "\n```\n\n"
+            + edition_bibtex(cff, version, commit, year, dirty) + "\n```\n\n"
             "The article it re-runs:\n\n```bibtex\n" + bib_entry(ARTICLE_KEY) + "\n```\n")
 
 
@@ -309,7 +320,7 @@ def write_pages(src: Path, runs: list[dict], commit: str, dirty: bool, year: str
     _write(gen / EDITION, json.dumps({"version": version, "commit": commit, "dirty": dirty,
                                       "footer": footer_text(version, commit, dirty)},
                                      indent=1) + "\n")
-    _write(gen / "cite.inc", cite_include(citation(), version, commit, year))
+    _write(gen / "cite.inc", cite_include(citation(), version, commit, year, dirty))
     page, summary = execution_report(runs, read_records(src, runs))
     _write(gen / "execution.md", page)
     _write(gen / "execution_summary.inc", summary + "\n")

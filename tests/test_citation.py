@@ -124,7 +124,9 @@ def test_edition_bibtex_carries_title_version_commit_and_year():
     assert "author  = {{the trackride project}}," in b           # an entity, not "project, the"
     assert f"title   = {{{CFF['title']}}}," in b
     assert "year    = {2026}," in b and "version = {0.1.0}," in b
-    assert f"git commit {'a' * 40}" in b
+    assert f"git commit {'a' * 40}" in b and "uncommitted" not in b
+    assert f"git commit {'a' * 40} with uncommitted changes" in edition.edition_bibtex(
+        CFF, "0.1.0", "a" * 40, "2026", dirty=True)
     assert b.count("{") == b.count("}")
     person = {"authors": [{"family-names": "Doe", "given-names": "J."}, {"name": "Lab & Co"}],
               "title": "50% of a_b"}
@@ -185,8 +187,10 @@ def _record(nb, tag, speed, seconds, kernel="Haswell", threads=1, status="ok"):
             "params": {"name": "m113", "digest": "0123abcd", "file": "shipped"},
             "seconds": seconds, "python": "3.11.7",
             "versions": {"numpy": "2.4.6", "scipy": "1.17.1", "numba": "0.68.1"},
-            "blas": {"library": "openblas", "version": "0.3.30", "kernel": kernel,
-                     "threading": "pthreads", "threads": threads}}
+            "blas": [{"owner": "numpy", "library": "openblas", "version": "0.3.31",
+                      "kernel": kernel, "threading": "pthreads", "threads": threads},
+                     {"owner": "scipy", "library": "openblas", "version": "0.3.30",
+                      "kernel": kernel, "threading": "pthreads", "threads": threads}]}
 
 
 RUNS = [{"notebook": "hill", "tag": "v10", "speed_kmh": 10.0, "ipynb": "generated/hill/v10/hill.ipynb"},
@@ -207,9 +211,10 @@ def test_report_lists_every_run_with_its_environment():
         "| {doc}`hill <hill/v10/hill>` | 10 km/h | m113 (`0123abcd`) | ok | 3.2 s | A |",
         "| {doc}`hill <hill/v8p05/hill>` | 8.05 km/h | m113 (`0123abcd`) | ok | 42 s | B |",
         "| {doc}`results <results/once/results>` | once | m113 (`0123abcd`) | ok | 12 min | A |"]
-    assert ("* **A**: Python 3.11.7, numpy 2.4.6, scipy 1.17.1, numba 0.68.1; BLAS openblas "
-            "0.3.30, kernel Haswell (pthreads, 1 thread)") in page
-    assert "kernel SkylakeX (pthreads, 2 threads)" in page
+    assert ("* **A**: Python 3.11.7, numpy 2.4.6, scipy 1.17.1, numba 0.68.1; BLAS: numpy's "
+            "openblas 0.3.31 (kernel Haswell, pthreads, 1 thread); scipy's openblas 0.3.30 "
+            "(kernel Haswell, pthreads, 1 thread)") in page
+    assert "scipy's openblas 0.3.30 (kernel SkylakeX, pthreads, 2 threads)" in page
     # 3.24 + 42 + 700 s = 745.24 s, over 600 s: in minutes
     assert summary.startswith("3 runs: 3 with a record (status: ok 3), 12 min of run time in all.")
     assert "{ref}`execution report <execution-report>`" in summary
@@ -238,7 +243,10 @@ def test_run_record_has_the_versions_and_the_blas_kernel(tmp_path):
     assert rec["versions"]["scipy"] == scipy.__version__
     assert rec["versions"]["numba"] == metadata.version("numba")
     assert rec["python"] == ".".join(map(str, sys.version_info[:3]))
-    assert set(rec["blas"]) == {"library", "version", "kernel", "threading", "threads"}
+    owners = [b["owner"] for b in rec["blas"]]
+    assert owners == sorted(owners) and {"numpy", "scipy"} <= set(owners)   # both wheels' BLAS
+    assert all(set(b) == {"owner", "library", "version", "kernel", "threading", "threads"}
+               for b in rec["blas"])
     assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", rec["finished_utc"])
     edition.write_run_record(tmp_path, rec)
     assert json.loads((tmp_path / "_run.json").read_text()) == rec
@@ -248,7 +256,7 @@ def test_blas_kernel_follows_openblas_coretype():
     # OpenBLAS picks its kernel at load time; OPENBLAS_CORETYPE forces one (the portability
     # test's switch): the record must report the forced one, not a constant
     code = ("import sys; sys.path.insert(0, 'scripts'); import edition; "
-            "print(edition.blas_kernel()['library'], edition.blas_kernel()['kernel'])")
+            "b = edition.blas_kernel()[0]; print(b['library'], b['kernel'])")
     out = {}
     for core in ("Sandybridge", "Haswell"):
         p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
@@ -274,7 +282,7 @@ def test_write_pages_writes_every_record(tmp_path):
     assert rec["footer"] == f"trackride edition {rec['version']}, git commit ffffffffffff."
     assert "@misc{trackride_edition," in (gen / "cite.inc").read_text()
     assert "| ok | 2.0 s | A |" in (gen / "execution.md").read_text()
-    assert (gen / "execution_summary.inc").read_text().startswith("1 runs: 1 with a record")
+    assert (gen / "execution_summary.inc").read_text().startswith("1 run: 1 with a record")
     with pytest.raises(edition.BadInput, match="^DIFF=no-such-rev-xyz: no such git revision$"):
         edition.write_pages(src, RUNS[:1], "f" * 40, False, "2026", diff="no-such-rev-xyz")
 
