@@ -67,6 +67,13 @@ def pdf_titles(pdf: bytes) -> list[str]:
             re.finditer(rb"/Title\s*(\((?:\\.|[^\\)])*\)|<[0-9A-Fa-f\s]*>)", pdf)]
 
 
+def images_and_math(pdf: bytes) -> tuple[int, bool]:
+    """The number of image objects of a PDF, and whether it embeds a MathJax font (the
+    equations were typeset before printing, not left as TeX source)."""
+    return (len(re.findall(rb"/Subtype\s*/Image", pdf)),
+            re.search(rb"/FontName\s*/[A-Z]{6}\+MathJax_", pdf) is not None)
+
+
 def first_heading(src: Path) -> str:
     """The text of the book's first heading (the introduction's title)."""
     for line in (src / "intro.md").read_text(encoding="utf-8").splitlines():
@@ -84,7 +91,7 @@ def _chromium(arg: str) -> str:
 
 
 def singlehtml(src: Path) -> Path:
-    """Build the book as one HTML page (``<src>/_build/singlehtml/index.html``)."""
+    """Build the book as one HTML page (``<src>/_build/singlehtml/<root page>.html``)."""
     if not (src / "conf.py").is_file() or not (src / "_build" / "html" / "index.html").is_file():
         raise BadInput(f"src={src}: no built book (run make book first)")
     out = src / "_build" / "singlehtml"
@@ -93,10 +100,11 @@ def singlehtml(src: Path) -> Path:
            "-d", str((src / "_build" / ".work" / ".doctrees").resolve()),
            str(src.resolve()), str(out.resolve())]
     p = subprocess.run(cmd, cwd=src.resolve(), capture_output=True, text=True)
-    if p.returncode != 0 or not (out / "index.html").is_file():
+    pages = sorted(out.glob("*.html"), key=lambda f: f.stat().st_size)
+    if p.returncode != 0 or not pages:
         sys.stderr.write(p.stderr[-3000:])
         raise RuntimeError("sphinx-build -b singlehtml failed (see above)")
-    return out / "index.html"
+    return pages[-1]          # the root page holds the book (index.html only redirects to it)
 
 
 def print_pdf(chromium: str, page: Path, pdf: Path) -> None:
@@ -131,18 +139,26 @@ def main(argv: list[str] | None = None) -> int:
     tmp = out.with_name(out.name + ".tmp.pdf")
     print_pdf(chromium, page, tmp)
     data = tmp.read_bytes()
-    n, titles, heading = page_count(data), pdf_titles(data), first_heading(src)
+    n, heading = page_count(data), first_heading(src)
+    # Chromium's outline drops the space at a heading's line break: compare without spaces
+    titles = {re.sub(r"\s+", "", t) for t in pdf_titles(data)}
+    html = page.read_text(encoding="utf-8")
+    n_img, typeset = images_and_math(data)
     problem = ("Chromium's output is not a PDF" if not data.startswith(b"%PDF-") else
                "the PDF has no pages" if n == 0 else
                f"the PDF's outline lacks the first heading {heading!r}"
-               if heading not in titles else "")
+               if re.sub(r"\s+", "", heading) not in titles else
+               "the book has figures but the PDF no image" if "<img" in html and not n_img else
+               "the equations were not typeset (no MathJax font in the PDF)"
+               if 'class="math' in html and not typeset else "")
     if problem:
         tmp.unlink()
         sys.stderr.write(f"make_pdf: error: {problem}\n")
         return 1
     shutil.move(tmp, out)
     rel = out.resolve().relative_to(ROOT) if out.resolve().is_relative_to(ROOT) else out
-    print(f"[pdf] {rel}: {n} pages, {len(data) / 1e6:.1f} MB; first heading {heading!r}")
+    print(f"[pdf] {rel}: {n} pages, {len(data) / 1e6:.1f} MB; first heading {heading!r}, "
+          f"{n_img} images, equations typeset")
     return 0
 
 

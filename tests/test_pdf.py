@@ -56,3 +56,10 @@ def test_no_built_book_is_one_line_exit_2(tmp_path):
     assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1
     assert "no built book" in p.stderr or "chromium" in p.stderr
     assert not list(tmp_path.iterdir())
+
+
+def test_images_and_typeset_math_are_recognised():
+    pdf = (b"<</Type /XObject /Subtype /Image /Width 2>> <</Subtype/Image>> "
+           b"<</Type /FontDescriptor /FontName /EAAAAA+MathJax_Math-Italic>>")
+    assert make_pdf.images_and_math(pdf) == (2, True)
+    assert make_pdf.images_and_math(b"<</FontName /AAAAAA+DejaVuSans>>") == (0, False)
