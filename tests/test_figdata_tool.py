@@ -251,3 +251,10 @@ def test_diff_reads_a_revisions_committed_references(tmp_path):
         pytest.skip("no committed hill/v10 reference")
     top = diff_figdata.revision_references("HEAD", tmp_path)
     assert (top / "hill" / "v10" / "fig_road.csv").read_bytes() == p.stdout
+
+
+def test_make_diff_and_book_diff_are_wired():
+    text = (ROOT / "Makefile").read_text()
+    assert "scripts/diff_figdata.py --new $(GEN) $(if $(REF),--ref $(REF))" in text
+    assert "--check --label DIFF --ref $(DIFF)" in text          # a bad DIFF before the sweep
+    assert "$(if $(DIFF),--diff $(DIFF))" in text

@@ -63,3 +63,8 @@ def test_images_and_typeset_math_are_recognised():
            b"<</Type /FontDescriptor /FontName /EAAAAA+MathJax_Math-Italic>>")
     assert make_pdf.images_and_math(pdf) == (2, True)
     assert make_pdf.images_and_math(b"<</FontName /AAAAAA+DejaVuSans>>") == (0, False)
+
+
+def test_make_pdf_is_wired():
+    text = (ROOT / "Makefile").read_text()
+    assert "pdf: book\n\t@$(PY) scripts/make_pdf.py --src $(BOOK_SRC)" in text
