@@ -315,8 +315,10 @@ def write_pages(src: Path, runs: list[dict], commit: str, dirty: bool, year: str
                + f"{against}: the largest change of every column, largest first (`make diff` "
                "with the same `REF` prints the same table).\n\n" + text)
         pages.append("generated/what_changed")
-    else:
-        what.unlink(missing_ok=True)
+    else:                # dropped: the page, and its HTML (Sphinx keeps a removed page's output
+        what.unlink(missing_ok=True)            # in build_book's work folder, then publishes it)
+        (Path(src) / "_build" / ".work" / "html" / "generated" / "what_changed.html").unlink(
+            missing_ok=True)
     _write(gen / EDITION, json.dumps({"version": version, "commit": commit, "dirty": dirty,
                                       "footer": footer_text(version, commit, dirty)},
                                      indent=1) + "\n")

@@ -302,5 +302,8 @@ def test_write_pages_with_diff_adds_the_what_changed_page(tmp_path):
     # a: 2.5 -> 2, 0.5 absolute, 20 % of the column's largest value 2.5, at row 2 (t = 1)
     assert "| `hill/v10/fig.csv` | `a` | 0.5 | 20 % | 2 (t = 1) | yes |" in text
     assert str(tmp_path) not in text                         # no path of the machine on a page
+    built = src / "_build" / ".work" / "html" / "generated" / "what_changed.html"
+    built.parent.mkdir(parents=True)
+    built.write_text("old")
     edition.write_pages(src, [], "f" * 40, True, "2026")
-    assert not (src / "generated" / "what_changed.md").exists()
+    assert not (src / "generated" / "what_changed.md").exists() and not built.exists()
