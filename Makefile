@@ -122,7 +122,7 @@ ifdef BOOK_PHASE
 include $(GEN)/.make/runs.mk
 _book-runs: $(BOOK_RUNS)
 _book-html: $(HTML_INDEX)
-$(HTML_INDEX): $(BOOK_RUNS) $(BOOK_PAGES) $(GEN)/.make/runs.json scripts/build_book.py scripts/edition.py CITATION.cff $(if $(DIFF),FORCE)
+$(HTML_INDEX): $(BOOK_RUNS) $(BOOK_PAGES) $(GEN)/.make/runs.json scripts/build_book.py scripts/edition.py CITATION.cff $(GEN)/.make/diff.arg $(if $(DIFF),FORCE)
 	@$(PY) scripts/build_book.py html --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(DIFF),--diff $(DIFF))
 endif
 
@@ -143,6 +143,9 @@ clean:
 #                                  Markdown table sorted by size; a bad REF is one line, exit 2.
 .PHONY: diff FORCE
 FORCE:
+# the DIFF of the last book build: a change of it (e.g. none after one) rebuilds the pages
+$(GEN)/.make/diff.arg: FORCE
+	@mkdir -p $(@D); echo '$(DIFF)' | cmp -s - $@ 2>/dev/null || echo '$(DIFF)' > $@
 diff: $(STAMP)
 	@$(PY) scripts/diff_figdata.py --new $(GEN) $(if $(REF),--ref $(REF))
 
