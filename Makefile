@@ -127,6 +127,7 @@ $(KERNEL_SPEC): $(STAMP)
 # one build at a time in a checkout: the lock is held by make and everything it starts
 BOOK_LOCK := $(PY) scripts/build_book.py locked --
 book: $(STAMP) $(KERNEL_SPEC)
+	@$(if $(DIFF),$(PY) scripts/diff_figdata.py --check --label DIFF --ref $(DIFF))
 	@$(BOOK_LOCK) $(MAKE) --no-print-directory _book-locked
 
 _book-locked:
@@ -146,8 +147,8 @@ ifdef BOOK_PHASE
 include $(GEN)/.make/runs.mk
 _book-runs: $(BOOK_RUNS)
 _book-html: $(HTML_INDEX)
-$(HTML_INDEX): $(BOOK_RUNS) $(BOOK_PAGES) $(GEN)/.make/runs.json scripts/build_book.py
-	@$(PY) scripts/build_book.py html --src $(BOOK_SRC) --params $(PARAMS_ARG)
+$(HTML_INDEX): $(BOOK_RUNS) $(BOOK_PAGES) $(GEN)/.make/runs.json scripts/build_book.py scripts/edition.py CITATION.cff $(GEN)/.make/diff.arg $(if $(DIFF),FORCE)
+	@$(PY) scripts/build_book.py html --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(DIFF),--diff $(DIFF))
 endif
 
 run: $(STAMP) $(KERNEL_SPEC)
@@ -158,3 +159,25 @@ clean:
 	rm -rf book/generated book/_build build/params-* runs
 	find . -path ./.venv -prune -o \( -name __pycache__ -o -name .ipynb_checkpoints -o -name .pytest_cache \) -type d -prune -exec rm -rf {} +
 
+
+# make book DIFF=<git rev>|<folder>  the book with a "What changed" page: the same table
+# make diff [REF=<git rev>|<folder>]
+#                                  the largest change of every figure-data column of the last
+#                                  sweep ($(GEN)) against tests/reference/ (or the references
+#                                  committed at REF, or another build's generated/ folder), as a
+#                                  Markdown table sorted by size; a bad REF is one line, exit 2.
+.PHONY: diff FORCE
+FORCE:
+# the DIFF of the last book build: a change of it (e.g. none after one) rebuilds the pages
+$(GEN)/.make/diff.arg: FORCE
+	@mkdir -p $(@D); echo '$(DIFF)' | cmp -s - $@ 2>/dev/null || echo '$(DIFF)' > $@
+diff: $(STAMP)
+	@$(PY) scripts/diff_figdata.py --new $(GEN) $(if $(REF),--ref $(REF))
+
+# make pdf [PARAMS=...]            the whole book as one PDF, $(BOOK_SRC)/_build/trackride.pdf,
+#                                  offline: Sphinx's single-page build printed by Debian's
+#                                  Chromium (figures, tables, MathJax equations); prints its page
+#                                  count and size and checks that it opens with the first heading
+.PHONY: pdf
+pdf: book
+	@$(PY) scripts/make_pdf.py --src $(BOOK_SRC)

@@ -44,6 +44,7 @@ sphinx:
   local_extensions:
     offline_assets: _ext
     figure_alt: _ext                # alt text from the caption where a figure has none
+    edition_footer: _ext            # the edition's version and commit on every page's footer
   extra_extensions:                 # the API reference page (api.md), from the docstrings
     - sphinx.ext.autodoc
     - sphinx.ext.autosummary
