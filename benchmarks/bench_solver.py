@@ -8,10 +8,8 @@ sides alike); the sweep (3) runs first, while this process is still small (see `
    trackmodel's batched exact solver **with the exact extrema** of the hull acceleration,
    against a loop of ``scipy.signal.lsim`` (first-order hold, one call per speed, which gives
    grid values only); a ``solve_ivp`` loop (RK45, broken at the corners) on a subset, scaled.
-   Checks that they agree; prints the ratios (target: lsim loop / batched >= 100).  The
-   batched solver uses ``--threads`` threads (default: what ``simulate`` uses, the cores of
-   the machine); it is also timed on one thread, side by side, and both ratios are printed,
-   with the ratio of CPU times (the comparison core for core).
+   Checks that they agree; prints the ratios (target: lsim loop / batched >= 100), with the
+   ratio of CPU times (the comparison core for core; both run in one thread).
 2. The numpy arithmetic floor of (1): the same number of complex multiply-adds (the modal
    recurrence) and real flops (the outputs) done as a few large numpy calls, no Python loop;
    the batched solver's distance from it (the compiled kernel, which fuses them, is below it).
@@ -34,7 +32,7 @@ machine the times are upper bounds of what the code does alone.  Each target is 
 "met" or "not met" computed from this run.  Not a test: nothing is asserted.
 
 Usage: python benchmarks/bench_solver.py [--n-speeds 200] [--repeat 3] [--sweep-n 10000]
-                                         [--workers 2] [--threads N] [--skip-sweep]
+                                         [--workers 2] [--skip-sweep]
                                          [--skip-maps] [--sweep-numpy]
 """
 from __future__ import annotations
@@ -177,16 +175,10 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--skip-sweep", action="store_true")
     ap.add_argument("--skip-maps", action="store_true")
-    ap.add_argument("--threads", type=int, default=None,
-                    help="threads of the batched solver (default: simulate's, the cores)")
     ap.add_argument("--sweep-numpy", action="store_true",
                     help="also time the 1-process sweep on the numpy path (side by side)")
     a = ap.parse_args()
-    from trackmodel import _tools
-    n_threads = _tools.resolve_threads(a.threads)
     print(f"[before] {load()}")
-    print(f"solver threads: {n_threads} ({_tools.available_cores()} cores available; "
-          f"TRACKMODEL_THREADS={os.environ.get(_tools.THREADS_ENV, 'unset')})")
     from trackmodel import _kernel
     print(f"\nkernel: {_kernel.backend()} (TRACKMODEL_KERNEL="
           f"{os.environ.get('TRACKMODEL_KERNEL', 'auto')})")
@@ -215,7 +207,7 @@ def main() -> None:
         print(f"  (warm-up: a 200-speed sweep in a fresh process, {time.perf_counter() - t0:.2f} s, "
               "fills numba's cache; excluded)")
         w1, own1, _, hwm1 = run_sweep(a.sweep_n, 1)
-        print(f"  1 process, {n_threads} thread(s)      {w1:8.2f} s   peak RSS {own1:5.0f} MiB "
+        print(f"  1 process                  {w1:8.2f} s   peak RSS {own1:5.0f} MiB "
               f"(VmHWM {hwm1:.0f} MiB)")
         if a.sweep_numpy:
             wnp, ownnp, _, _ = run_sweep(a.sweep_n, 1, "numpy")
@@ -240,18 +232,14 @@ def main() -> None:
 
     # (1) batched exact solver, outputs and exact extrema (best of --repeat)
     def batched():
-        r = tm.simulate(p, road, V, t_end=t_end, dt=dt, outputs=OUTS, threads=n_threads)
-        return r, r.extrema("y_o_ddot")
-
-    def batched_1t():
-        r = tm.simulate(p, road, V, t_end=t_end, dt=dt, outputs=OUTS, threads=1)
+        r = tm.simulate(p, road, V, t_end=t_end, dt=dt, outputs=OUTS)
         return r, r.extrema("y_o_ddot")
 
     tm.simulate(p, road, V[:2], t_end=0.1, dt=dt, outputs=OUTS)     # warm the modal cache
     red = tm.solver.Reduction(extrema=("y_o_ddot",))
 
     def stream():
-        return tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red, threads=n_threads)
+        return tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red)
 
     # the kernel and the numpy path alternate, so that a change of the machine's load hits both
     def batched_numpy():
@@ -260,11 +248,9 @@ def main() -> None:
     def stream_numpy():
         return stream()
 
-    t_batch = t_batch_np = t_stream = t_stream_np = t_batch_1 = np.inf
+    t_batch = t_batch_np = t_stream = t_stream_np = np.inf
     for _ in range(a.repeat):
         tb, (resp, ext) = best_of(batched, 1)
-        tb1, (_, ext_1) = best_of(batched_1t, 1)
-        t_batch_1 = min(t_batch_1, tb1)
         ts, rr = best_of(stream, 1)
         with kernel("numpy"):
             tbn, (resp_np, ext_np) = best_of(batched_numpy, 1)
@@ -340,12 +326,7 @@ def main() -> None:
     err_lsim = np.abs(y_lsim - y_batch).max() / np.abs(y_batch).max()
     print(f"\nhill sweep: {V.size} speeds, {t_end:g} s each, dt = {dt * 1e3:g} ms, "
           f"{len(OUTS)} outputs; best of {a.repeat}")
-    same = all(np.array_equal(ext[k], ext_1[k]) for k in ext)
-    print(f"  batched exact + exact extrema   {t_batch:8.3f} s   ({_kernel.backend()} kernel, "
-          f"{resp._threads} thread(s))")
-    print(f"  the same on one thread          {t_batch_1:8.3f} s   (extrema "
-          f"{'identical, bit for bit' if same else 'DIFFERENT'}; one / {resp._threads} threads "
-          f"{t_batch_1 / t_batch:.2f} x)")
+    print(f"  batched exact + exact extrema   {t_batch:8.3f} s   ({_kernel.backend()} kernel)")
     print(f"  streaming exact extrema only    {t_stream:8.3f} s   (reduce=; same extrema to "
           f"{d_stream:.0e})")
     print(f"  the same, numpy reference path  {t_batch_np:8.3f} s   (streaming {t_stream_np:.3f} s;"
@@ -360,9 +341,8 @@ def main() -> None:
     note = ("; lsim's CPU time exceeds its wall time: its BLAS calls ran on more than one "
             "thread, so this ratio flatters the batched solver" if CPU["lsim_loop"] > t_lsim
             else "")
-    print(f"  the same, solver on one thread  {t_lsim / t_batch_1:8.1f} x   (for information)")
     print(f"  the same in CPU time            {c_ratio:8.1f} x   (lsim {CPU['lsim_loop']:.3f} s, "
-          f"batched {CPU['batched']:.3f} s, all its threads: core for core; for information, "
+          f"batched {CPU['batched']:.3f} s: core for core; for information, "
           f"the target is on wall time{note})")
     print(f"  ratio lsim / streaming          {t_lsim / t_stream:8.1f} x")
     print(f"  ratio solve_ivp / batched       {t_ivp / t_batch:8.1f} x")

@@ -113,19 +113,3 @@ def test_pwl_eval_value_and_right_slope_with_a_jump():
     np.testing.assert_allclose(slope, [0.0, 2.0, 2.0, -2.0, -2.0, 0.0, 0.0], atol=1e-15)
     v1, s1 = tl.pwl_eval(np.array([2.0]), np.array([7.0]), t)
     assert np.all(v1 == 7.0) and np.all(s1 == 0.0)
-
-
-def test_fresh_array():
-    # a large array in its own mapping: writable, C-contiguous, of the shape asked, zero
-    # (fresh anonymous memory); it survives pickling as an ordinary array
-    import pickle
-    from trackmodel._tools import FRESH_MIN_BYTES, fresh_array
-    shape = (3, FRESH_MIN_BYTES // 8 // 3 + 5, 2)
-    a = fresh_array(shape)
-    assert a.shape == shape and a.dtype == float and a.flags.c_contiguous and a.flags.writeable
-    assert not a.any()
-    a[1, 7, 1] = 2.5
-    b = pickle.loads(pickle.dumps(a))
-    assert b[1, 7, 1] == 2.5 and b.sum() == 2.5
-    small = fresh_array((4, 5), np.int64)
-    assert small.shape == (4, 5) and small.dtype == np.int64 and small.flags.writeable

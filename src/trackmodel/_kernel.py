@@ -24,18 +24,14 @@ and the ``nc`` largest grid local maxima per case are tracked in the same loop.
 ``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
 refinement of :func:`trackmodel.solver._zoom`) are compiled as well.
 
-The kernels release the GIL (``nogil``): :func:`trackmodel.simulate` runs the chunks of a
-large call on threads, each chunk its own arrays.  The unit of work below is a context variable,
-so that it travels with those threads (they run in copies of the caller's context).
-
 Results equal the numpy path's to round-off (the sums run in another order); the tests compare
 them (``tests/test_kernel.py``).
 
 Which path runs (:func:`backend`): ``TRACKMODEL_KERNEL=numpy`` (environment) forces the
 pure-numpy reference path; ``numba`` uses this kernel whenever numba can be imported; ``auto``
 (default) uses it for calls large enough to pay for loading numba (:data:`AUTO_MIN_WORK`, a
-rule on the call alone, so results never depend on what a process ran before; or once for a
-unit of many small calls, :func:`unit_of_work`).  Without numba,
+rule on the call alone, so results never depend on what a process ran before; a call of many
+chunks decides once, for all of them).  Without numba,
 the numpy path runs, silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
 Compilation is cached on disk (``cache=True``): in ``NUMBA_CACHE_DIR`` if set, else in
@@ -45,15 +41,11 @@ can be written it compiles in memory on each process's first call (4-17 s measur
 """
 from __future__ import annotations
 
-import contextlib
-import contextvars
 import os
-import threading
 
 import numpy as np
 
-__all__ = ["backend", "call_unit", "peaks", "recur_outputs", "restate", "ride_power",
-           "unit_of_work", "zoom"]
+__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power", "zoom"]
 
 _STATE: dict = {}
 FLUSH = 1e-250
@@ -598,39 +590,6 @@ before it (the dask runs are compared bit for bit with the single-process ones).
 compiled code from the cache costs about 1 s, more than such a run takes on the numpy path."""
 
 
-_UNIT: contextvars.ContextVar = contextvars.ContextVar("trackmodel_unit_of_work", default=None)
-"""Whether the unit of work around the caller is large (True), small (False) or absent (None):
-a context variable, so that it travels with the pieces of a call run on threads
-(:func:`trackmodel._tools.thread_map` runs each in a copy of the caller's context)."""
-_BUILD_LOCK = threading.Lock()
-
-
-@contextlib.contextmanager
-def unit_of_work(work: float):
-    """Within the block, ``auto`` decides once for the whole unit of work (e.g. a chunk of a
-    design map, many small solver calls) instead of call by call: every call takes the
-    compiled path if ``work`` (the unit's estimated case-steps) reaches :data:`AUTO_MIN_WORK`.
-    Still a rule on the unit alone (its own content, never the process's history), so the
-    unit's numbers are the same, bit for bit, in any process."""
-    token = _UNIT.set(work >= AUTO_MIN_WORK)
-    try:
-        yield
-    finally:
-        _UNIT.reset(token)
-
-
-@contextlib.contextmanager
-def call_unit(work: float):
-    """:func:`unit_of_work` for one call of many chunks (:func:`trackmodel.simulate`), unless
-    a unit of work is already active around it (a design-map chunk decides for all its calls),
-    so that the call's chunks take the same path, whatever their number and sizes."""
-    if _UNIT.get() is not None:
-        yield
-        return
-    with unit_of_work(work):
-        yield
-
-
 def backend(work: float | None = None) -> str:
     """``'numba'`` or ``'numpy'``: the path :func:`trackmodel.simulate` takes.
 
@@ -652,16 +611,10 @@ def backend(work: float | None = None) -> str:
     choice = os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower()
     if choice == "numpy":
         return "numpy"
-    unit = _UNIT.get()
-    if unit is not None and choice != "numba":
-        if not unit:
-            return "numpy"
-    elif choice != "numba" and work is not None and work < AUTO_MIN_WORK:
+    if choice != "numba" and work is not None and work < AUTO_MIN_WORK:
         return "numpy"
     if "recur" not in _STATE:
-        with _BUILD_LOCK:         # two threads of one call must not both compile
-            if "recur" not in _STATE:
-                _STATE["recur"] = _build()
+        _STATE["recur"] = _build()
     return "numpy" if _STATE["recur"] is None else "numba"
 
 

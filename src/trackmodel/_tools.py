@@ -20,25 +20,13 @@ pvlib-python ``tools`` pattern); the public modules re-export what users call:
   :mod:`trackmodel.inputs`, and by :mod:`trackmodel.contact` under its old name
   ``trackmodel.inputs._pwl_eval``).
 * **Files** -- :func:`atomic_write_text`, :func:`current_umask`.
-* **Threads** -- :func:`resolve_threads` and :func:`thread_map`: independent pieces of one call
-  (chunks of cases of :func:`trackmodel.simulate`) on the standard library's
-  :class:`concurrent.futures.ThreadPoolExecutor`, for compiled code that releases the GIL.
-  Each piece runs in a copy of the caller's context (:mod:`contextvars`: the solver's unit of
-  work travels with it) and may not start threads of its own; :func:`single_threaded` holds a
-  block (a dask task) to one thread.  :func:`fresh_array`: a large output array for several
-  threads to fill, mapped without numpy's huge-page advice.
 """
 from __future__ import annotations
 
-import contextlib
-import contextvars
 import math
-import mmap
 import numbers
 import os
 import tempfile
-import threading
-from concurrent.futures import ThreadPoolExecutor, wait
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
@@ -46,7 +34,7 @@ import numpy as np
 
 __all__ = ["atomic_write_text", "current_umask", "field_error", "check_number", "check_int",
            "check_range", "check_choice", "first_crossing", "first_crossing_sampled",
-           "pwl_eval", "fresh_array", "resolve_threads", "single_threaded", "thread_map"]
+           "pwl_eval"]
 
 
 def current_umask() -> int:
@@ -486,157 +474,3 @@ def pwl_eval(tk: np.ndarray, zk: np.ndarray, t: np.ndarray) -> tuple[np.ndarray,
     slope = np.where(inside, slope, 0.0)
     val = np.where(inside, zk[jj] + slope * (t - tk[jj]), np.where(j < 0, zk[0], zk[-1]))
     return val, slope
-
-
-# -- threads ---------------------------------------------------------------------------------
-THREADS_ENV = "TRACKMODEL_THREADS"
-"""Environment variable: the default number of threads of one solver call (an integer >= 1;
-unset: the cores this process may run on)."""
-
-_THREAD_CAP: contextvars.ContextVar = contextvars.ContextVar("trackmodel_thread_cap",
-                                                              default=None)
-_POOLS: dict = {}
-_POOLS_LOCK = threading.Lock()
-
-
-def available_cores() -> int:
-    """The number of CPUs this process may run on (its affinity mask where the system has one)."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:       # not Linux
-        return max(1, os.cpu_count() or 1)
-
-
-def resolve_threads(threads: "int | None", exc: type = ValueError) -> int:
-    """The number of threads a call may use.
-
-    Parameters
-    ----------
-    threads : int or None
-        Asked for (an integer >= 1); ``None``: ``$TRACKMODEL_THREADS`` if set, else
-        :func:`available_cores`.
-    exc : type
-        Exception class raised for a bad value (one line naming the field).
-
-    Returns
-    -------
-    int
-        ``threads``, at most 1 inside :func:`single_threaded` (a dask task, a piece of
-        :func:`thread_map`).
-    """
-    if threads is None:
-        env = os.environ.get(THREADS_ENV, "").strip()
-        if env:
-            try:
-                threads = int(env)
-            except ValueError:
-                raise field_error(THREADS_ENV, env, "an integer >= 1", error=exc) from None
-            if threads < 1:
-                raise field_error(THREADS_ENV, env, "an integer >= 1", error=exc)
-        else:
-            threads = available_cores()
-    else:
-        threads = check_int(threads, "threads", lo=1, error=exc, integral_float=False)
-    cap = _THREAD_CAP.get()
-    return int(threads if cap is None else min(threads, cap))
-
-
-@contextlib.contextmanager
-def single_threaded():
-    """Within the block, :func:`resolve_threads` gives 1: for work that already runs beside
-    other work (a dask task on a worker, a piece of :func:`thread_map`).
-
-    Yields
-    ------
-    None
-    """
-    token = _THREAD_CAP.set(1)
-    try:
-        yield
-    finally:
-        _THREAD_CAP.reset(token)
-
-
-FRESH_MIN_BYTES = 1 << 22
-"""From this size [bytes] (numpy's own threshold for the huge-page advice), :func:`fresh_array`
-maps fresh memory itself."""
-
-
-def fresh_array(shape: tuple, dtype=float) -> np.ndarray:
-    """An uninitialised C-contiguous array for several threads to fill: a large one in fresh
-    anonymous memory of its own, with no huge-page advice.
-
-    numpy advises the kernel to back an array of 4 MiB or more with huge pages
-    (``madvise(MADV_HUGEPAGE)``).  Measured on a 2-core KVM machine (Linux 6.18, THP
-    ``enabled=madvise``): when two threads of one process first write such an array, one of
-    them often stalls in the page faults (52 ms instead of 16 for one half of the 200-speed
-    solver call; never in one thread alone, nor in two processes).  An array mapped here
-    (:class:`mmap.mmap`) takes ordinary pages: a steady cost, spread over the threads that
-    first write it.
-
-    Parameters
-    ----------
-    shape : tuple of int
-        The shape.
-    dtype : data-type
-        The element type (default float).
-
-    Returns
-    -------
-    ndarray
-        Writable, uninitialised (zero for a mapped one); its memory is released with it.
-    """
-    dtype = np.dtype(dtype)
-    count = int(np.prod(shape, dtype=np.int64))
-    if count * dtype.itemsize < FRESH_MIN_BYTES:
-        return np.empty(shape, dtype)
-    buf = mmap.mmap(-1, count * dtype.itemsize)
-    return np.frombuffer(buf, dtype=dtype, count=count).reshape(shape)
-
-
-def _pool(threads: int) -> ThreadPoolExecutor:
-    # one pool per process and size: a child made by fork inherits the pool but not its
-    # threads (work given to it would wait forever), so it makes its own
-    key = (os.getpid(), threads)
-    with _POOLS_LOCK:
-        pool = _POOLS.get(key)
-        if pool is None:
-            pool = _POOLS[key] = ThreadPoolExecutor(threads, thread_name_prefix="trackmodel")
-        return pool
-
-
-def _piece(fn: Callable, item):
-    _THREAD_CAP.set(1)           # in the piece's own copy of the caller's context
-    return fn(item)
-
-
-def thread_map(fn: Callable, items: Iterable, threads: int) -> list:
-    """``[fn(x) for x in items]``, on up to ``threads`` threads, in order.
-
-    Threads pay only where ``fn`` spends its time in code that releases the GIL (the compiled
-    kernel, ``nogil``); the results are those of the loop whatever ``threads`` is, as long as
-    each ``fn(x)`` depends on ``x`` only.
-
-    Parameters
-    ----------
-    fn : callable
-        A function of one item.  Each call runs in a copy of the caller's context
-        (:func:`contextvars.copy_context`), with :func:`resolve_threads` capped at 1.
-    items : iterable
-        The items.
-    threads : int
-        Threads at most (1: a plain loop in this thread).
-
-    Returns
-    -------
-    list
-        ``fn(x)`` for each item, in order; an exception raised by a call is re-raised (the
-        first in the order of the items) once every call has ended.
-    """
-    items = list(items)
-    if threads <= 1 or len(items) <= 1:
-        return [fn(x) for x in items]
-    pool = _pool(min(int(threads), len(items)))
-    futures = [pool.submit(contextvars.copy_context().run, _piece, fn, x) for x in items]
-    wait(futures)                # none still running when this returns or raises
-    return [f.result() for f in futures]

@@ -169,9 +169,8 @@ def _build_parser() -> argparse.ArgumentParser:
     ps.add_argument("--terrain", default=None, help="terrain CSV with columns x_m,z_m")
     _hill_options(ps)
     ps.add_argument("--workers", type=int, default=1,
-                    help="local worker processes (a dask LocalCluster when > 1, one solver "
-                         "thread each; default 1: this process, with $TRACKMODEL_THREADS "
-                         "solver threads, default the cores)")
+                    help="local worker processes (a dask LocalCluster when > 1; default 1: "
+                         "this process)")
     ps.add_argument("--scheduler", default=None,
                     help="address of an existing dask scheduler, tcp://HOST:PORT (default "
                          "$DASK_SCHEDULER_ADDRESS; overrides --workers)")

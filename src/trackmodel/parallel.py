@@ -14,13 +14,10 @@ Engines
   the chunks go to an existing cluster (``dask scheduler`` and ``dask worker`` on any number of
   machines, each with ``trackmodel`` installed); ``workers`` is then ignored.
 
-On a dask worker each chunk runs with one solver thread (:func:`trackmodel._tools.single_threaded`:
-the cluster already runs chunks side by side); in this process a chunk's solver calls may use
-the threads of :func:`trackmodel.simulate`.  Neither changes a bit of the results.
+The parallelism is processes only (the workers, or make's jobs): a chunk runs in one thread.
 """
 from __future__ import annotations
 
-import functools
 import logging
 import os
 import sys
@@ -28,7 +25,7 @@ from typing import Callable, Sequence
 
 from tqdm import tqdm
 
-from ._tools import check_int, field_error, single_threaded
+from ._tools import check_int, field_error
 
 __all__ = ["run_chunks", "scheduler_address"]
 
@@ -130,14 +127,8 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
             bar.close()
 
 
-def _one_thread(func: Callable, chunk):
-    """``func(chunk)`` with one solver thread (a dask task: the workers are the parallelism)."""
-    with single_threaded():
-        return func(chunk)
-
-
 def _gather(client, func, chunks, bar, as_completed) -> list:
-    futures = client.map(functools.partial(_one_thread, func), chunks, pure=False)
+    futures = client.map(func, chunks, pure=False)
     index = {f.key: i for i, f in enumerate(futures)}
     out = [None] * len(chunks)
     for fut in as_completed(futures, loop=client.loop):

@@ -42,11 +42,11 @@ itself and keeps the modal states only every :data:`CHECKPOINT_EVERY` grid indic
 at the candidates are rebuilt from them (bit for bit).  A full response on that path keeps the
 same checkpoints instead of the state at every grid point.
 
-Threads: on the compiled path the chunks of a large call run side by side on ``threads``
-threads (:func:`trackmodel._tools.thread_map`; the kernel releases the GIL), the call cut into
-at least that many chunks (:func:`_split_cases`), and :meth:`Response.extrema` refines chunk by
-chunk the same way.  A case's numbers do not depend on the other cases of its chunk, so the
-results are the same, bit for bit, on any number of threads.
+One call runs in one thread, its chunks one after the other; the path (compiled or numpy) is
+decided once for all of them from the call's work, so a case's numbers do not depend on how the
+cases are chunked.  Parallelism comes from processes (make's jobs, dask workers:
+:mod:`trackmodel.parallel`); threads in one process paid less than 2x on every user's path
+measured (``benchmarks/bench_threads.py``, ``benchmarks/RESULTS-threads.md``).
 
 The article's "rectangular pulse series" (section 7: the input held constant over each step, a
 zero-order hold) is ``method="zoh"``; it is not exact and is offered for comparison.
@@ -61,7 +61,6 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import _kernel
-from ._tools import fresh_array, resolve_threads, thread_map
 from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
@@ -293,7 +292,6 @@ class Response(OutputTable):
     _chunk: int = field(repr=False)
     _corners: _Corners = field(repr=False)
     _include_rate: np.ndarray = field(repr=False)
-    _threads: int = field(default=1, repr=False)   # threads for extrema, chunk by chunk
     _extrema_cache: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -341,12 +339,11 @@ class Response(OutputTable):
         n = self.n_cases
         out = {lab: np.empty(n) for lab in ("max", "t_max", "min", "t_min")}
         compiled = _kernel.backend(n * self.t.size) == "numba"
-        # case by case independent: on the compiled path chunk by chunk, on threads
+        # case by case independent: on the compiled path chunk by chunk
         ranges = [(c, min(c + self._chunk, n)) for c in range(0, n, self._chunk)] \
             if compiled else [(0, n)]
-        thread_map(lambda r: self._extrema_cases(k, r[0], r[1], n_candidates, margin,
-                                                 compiled, out), ranges,
-                   self._threads if compiled else 1)
+        for c0, c1 in ranges:
+            self._extrema_cases(k, c0, c1, n_candidates, margin, compiled, out)
         self._extrema_cache[key] = out
         return out
 
@@ -833,7 +830,7 @@ class _Engine:
     """
 
     def __init__(self, md: _Modal, knots: _Knots, corners: _Corners, include_rate, t, x0,
-                 method: str, shared: bool, compiled_ok: bool = True):
+                 method: str, shared: bool, compiled: bool = False):
         n, nx = md.lam.shape
         self.md, self.knots, self.corners = md, knots, corners
         self.t, self.method, self.n, self.nx = t, method, n, nx
@@ -851,8 +848,8 @@ class _Engine:
         if np.any(at0):   # a jump at t = 0: its rate impulse acts on x0
             np.add.at(q, cc[at0], BvE[cc[at0], :, ss[at0]] * jc[at0][:, None])
         h0, s0 = knots.at(np.arange(n), np.zeros(n, int))
-        self.compiled = (compiled_ok and method == "exact"
-                         and _kernel.backend(n * t.size) == "numba")
+        # the call's decision (simulate: _kernel.backend of the call's work), for every chunk
+        self.compiled = compiled and method == "exact"
         if method == "exact":
             # x = x_p + x_h: x_p follows the local linear input (polynomial), x_h decays freely
             # between corners and is kicked at each corner so that x stays continuous.
@@ -1156,8 +1153,8 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
              x0: np.ndarray | None = None, method: str = "exact",
              outputs: Sequence[str] | None = None, chunk: int = 256,
              reduce: "Reduction | None" = None, contact: str = "linear",
-             envelope: float | None = None, bridging: float | None = None,
-             threads: int | None = None) -> "Response | ReducedResponse | OutputTable":
+             envelope: float | None = None, bridging: float | None = None
+             ) -> "Response | ReducedResponse | OutputTable":
     """Simulate the model for one or many cases.
 
     Parameters
@@ -1209,14 +1206,6 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
     bridging : float, optional
         Roll on the track-bridging average of the road over this span [m] (0 < span <=
         ``L_1 - L_5``, :meth:`trackmodel.inputs.RoadProfile.bridged`); not with ``envelope``.
-    threads : int, optional
-        Threads for the compiled kernel (an integer >= 1; default ``$TRACKMODEL_THREADS``, else
-        the cores this process may run on; 1 inside a dask task of
-        :func:`trackmodel.parallel.run_chunks`).  A large call is cut into at least this many
-        chunks of cases, run side by side (:meth:`Response.extrema` too); each case's numbers
-        are the same, bit for bit, whatever the number of threads.  The numpy path, and calls
-        of fewer than ``threads`` x :data:`trackmodel._kernel.AUTO_MIN_WORK` case-steps, use
-        fewer threads.
 
     Returns
     -------
@@ -1305,52 +1294,33 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
 
     md_all = _modal(plist, rows)
     # the compiled path or the numpy one, decided once for all the call's chunks from the
-    # call's work (unless a unit of work around the call decides): a case's numbers then do
-    # not depend on how the cases are chunked (a small last chunk used to take the numpy
-    # path on its own, and differ by round-off)
-    nthreads = resolve_threads(threads, SolverError)
-    work = float(np.sum(nt_case))
-    with _kernel.call_unit(work):
-        if nthreads > 1 and not (method == "exact" and _kernel.backend(work) == "numba"):
-            nthreads = 1     # threads pay for the compiled kernel only (it releases the GIL)
-        chunk, nthreads = _split_cases(n, int(chunk), nthreads, work)
-        if reduce is not None:
-            return _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0,
-                                     include_rate, names, chunk, reduce, nthreads)
-        return _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate,
-                              names, rows, chunk, method, inputs, nthreads)
-
-
-def _split_cases(n: int, chunk: int, threads: int, work: float) -> tuple[int, int]:
-    """(cases per chunk, threads to use) for ``n`` cases of ``work`` case-steps in all, at most
-    ``chunk`` cases per chunk: with threads, at least ``threads`` chunks (a multiple of it) of
-    at least :data:`trackmodel._kernel.AUTO_MIN_WORK` case-steps each where the work allows.
-    Only the speed depends on it: a case's numbers do not depend on its chunk."""
-    n_chunks = -(-n // chunk)
-    if threads > 1:
-        most = max(1, min(n, int(work // _kernel.AUTO_MIN_WORK)))
-        n_chunks = max(n_chunks, min(threads * -(-n_chunks // threads), most))
-    size = -(-n // n_chunks)
-    return size, max(1, min(threads, -(-n // size)))
+    # call's work: a case's numbers then do not depend on how the cases are chunked (a small
+    # last chunk used to take the numpy path on its own, and differ by round-off)
+    compiled = _kernel.backend(float(np.sum(nt_case))) == "numba"
+    chunk = -(-n // -(-n // int(chunk)))       # equal chunks of at most `chunk` cases
+    if reduce is not None:
+        return _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0,
+                                 include_rate, names, chunk, reduce, compiled)
+    return _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate,
+                          names, rows, chunk, method, inputs, compiled)
 
 
 def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate, names, rows,
-                   chunk, method, inputs, threads) -> "Response":
+                   chunk, method, inputs, compiled) -> "Response":
     """The full response of :func:`simulate` (every output at every grid point), chunk by
-    chunk of cases (the chunks on ``threads`` threads)."""
+    chunk of cases (the compiled kernel if ``compiled``)."""
     n = len(plist)
     n_t = int(nt_case[0])
     t = dt * np.arange(n_t)
     ny = rows.size
-    # written by several threads: see fresh_array (no stall in the first writes)
-    Y = fresh_array((n, n_t, ny)) if threads > 1 else np.empty((n, n_t, ny))
+    Y = np.empty((n, n_t, ny))
 
     def piece(s: int) -> tuple:
         sl = slice(s, min(s + chunk, n))
         pl = plist[sl]
         knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
         eng = _Engine(md_all.take(sl), knots, corners, include_rate[sl], t,
-                      None if x0 is None else x0[sl], method, _shared_modal(pl))
+                      None if x0 is None else x0[sl], method, _shared_modal(pl), compiled)
         # blocks of the time loop small enough to stay in cache while their outputs are formed
         B = max(8, _BLOCK_CASE_STEPS // len(pl))
         if eng.compiled:   # one call, all grid points; states kept as checkpoints only
@@ -1372,15 +1342,14 @@ def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rat
         return (Q, np.ascontiguousarray(np.broadcast_to(H, Q.shape[:2] + (N_STATIONS,))), S,
                 corners)
 
-    # the chunks are independent (each writes its own rows of Y): on threads when compiled
-    parts = thread_map(piece, range(0, n, chunk), threads)
+    # the chunks are independent (each writes its own rows of Y)
+    parts = [piece(s) for s in range(0, n, chunk)]
     Qs, Hs, Ss, crs = (list(x) for x in zip(*parts))
     corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
                          for f in ("case", "station", "t", "ds", "jump", "step")))
     return Response(t=t, y=Y, output_names=names, speed_mps=speeds, params=plist,
                     method=method, inputs=inputs, _modal=md_all, _q=Qs, _h=Hs, _s=Ss,
-                    _chunk=chunk, _corners=corners, _include_rate=include_rate,
-                    _threads=threads)
+                    _chunk=chunk, _corners=corners, _include_rate=include_rate)
 
 
 class _Extremum:
@@ -1437,7 +1406,7 @@ class _Extremum:
 
 
 def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, include_rate,
-                      names, chunk, red: Reduction, threads: int = 1) -> ReducedResponse:
+                      names, chunk, red: Reduction, compiled: bool) -> ReducedResponse:
     n = len(plist)
     nx = md_all.lam.shape[1]
     signs = {nm: ((1.0, "max"), (-1.0, "min")) for nm in red.extrema}
@@ -1458,7 +1427,7 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         knots, corners = _chunk_knots(road, pl, speeds[sl], t, t0)
         ir = include_rate[sl]
         eng = _Engine(md, knots, corners, ir, t, None if x0 is None else x0[sl], "exact",
-                      _shared_modal(pl))
+                      _shared_modal(pl), compiled)
         B = int(red.block) if red.block else max(16, 4 * _BLOCK_CASE_STEPS // nc_cases)
         trk = {}
         for nm, sg in signs.items():
@@ -1559,8 +1528,9 @@ def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, 
         for nm in red.rms:
             rms_out[nm][sl] = np.sqrt(sumsq[nm] / ntc)
 
-    # the chunks are independent: on threads when compiled
-    thread_map(piece, range(0, n, chunk), threads)
+    # the chunks are independent
+    for s in range(0, n, chunk):
+        piece(s)
     return ReducedResponse(speed_mps=speeds, params=plist, t_end=np.asarray(t_case, float),
                            dt=float(dt), extrema=ext_out, rms=rms_out)
 
@@ -1684,7 +1654,7 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
     include_rate = np.array([float(road.include_rate) if road is not None else 1.0])
     knots, corners = _chunk_knots(road, [None], np.array([speed]), t, t0)
     # the numpy path (states, outputs) whatever the length: this function drives it itself
-    eng = _Engine(md, knots, corners, include_rate, t, x0, "exact", True, compiled_ok=False)
+    eng = _Engine(md, knots, corners, include_rate, t, x0, "exact", True, compiled=False)
     H, S, has = knots.fill(0, n_t)
     Q = np.empty((n_t, 1, md.lam.shape[1]), complex)
     eng.states(Q, 0, None, H, S, None, None)
