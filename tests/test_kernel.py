@@ -261,12 +261,17 @@ def test_results_do_not_depend_on_the_chunk_size(monkeypatch, ref):
     assert np.array_equal(ra.rms["y_o_ddot"], rb.rms["y_o_ddot"])
 
 
-def test_auto_decides_on_the_call(monkeypatch):
-    # auto: a call of at least AUTO_MIN_WORK takes the compiled path, a smaller one numpy,
-    # whatever ran before in the process; numpy forces the reference path for every call
+def test_unit_of_work_decides_once(monkeypatch):
+    # auto: a unit of work large enough takes the compiled path for all its calls, however
+    # small; a small unit stays on numpy for all, however large a call; outside, call by call
     monkeypatch.setenv("TRACKMODEL_KERNEL", "auto")
     small, large = 10, 10 * _kernel.AUTO_MIN_WORK
     assert _kernel.backend(small) == "numpy" and _kernel.backend(large) == "numba"
+    with _kernel.unit_of_work(large):
+        assert _kernel.backend(small) == "numba"
+    with _kernel.unit_of_work(small):
+        assert _kernel.backend(large) == "numpy"
     assert _kernel.backend(small) == "numpy"
     monkeypatch.setenv("TRACKMODEL_KERNEL", "numpy")
-    assert _kernel.backend(large) == "numpy"
+    with _kernel.unit_of_work(large):
+        assert _kernel.backend(small) == "numpy"

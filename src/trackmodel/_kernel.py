@@ -31,7 +31,8 @@ Which path runs (:func:`backend`): ``TRACKMODEL_KERNEL=numpy`` (environment) for
 pure-numpy reference path; ``numba`` uses this kernel whenever numba can be imported; ``auto``
 (default) uses it for calls large enough to pay for loading numba (:data:`AUTO_MIN_WORK`, a
 rule on the call alone, so results never depend on what a process ran before; a call of many
-chunks decides once, for all of them).  Without numba,
+chunks decides once, for all of them; or once for a unit of many small calls,
+:func:`unit_of_work`).  Without numba,
 the numpy path runs, silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
 Compilation is cached on disk (``cache=True``): in ``NUMBA_CACHE_DIR`` if set, else in
@@ -41,11 +42,14 @@ can be written it compiles in memory on each process's first call (4-17 s measur
 """
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import os
 
 import numpy as np
 
-__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power", "zoom"]
+__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power", "unit_of_work",
+           "zoom"]
 
 _STATE: dict = {}
 FLUSH = 1e-250
@@ -590,13 +594,44 @@ before it (the dask runs are compared bit for bit with the single-process ones).
 compiled code from the cache costs about 1 s, more than such a run takes on the numpy path."""
 
 
+_UNIT: contextvars.ContextVar = contextvars.ContextVar("trackmodel_unit_of_work", default=None)
+"""Whether the unit of work around the caller is large (True), small (False) or absent (None).
+Kept because it pays (``benchmarks/bench_threads.py --unit``: the book's hill map 2.1x faster
+with it, its many small refinement calls on the compiled path; ``benchmarks/RESULTS-threads.md``);
+a context variable, so that a unit entered in one of the caller's own threads is that thread's."""
+
+
+@contextlib.contextmanager
+def unit_of_work(work: float):
+    """Within the block, ``auto`` decides once for the whole unit of work (e.g. a chunk of a
+    design map, many small solver calls) instead of call by call: every call takes the
+    compiled path if ``work`` (the unit's estimated case-steps) reaches :data:`AUTO_MIN_WORK`.
+    Still a rule on the unit alone (its own content, never the process's history), so the
+    unit's numbers are the same, bit for bit, in any process.
+
+    Parameters
+    ----------
+    work : float
+        The unit's estimated work [case-steps].
+
+    Yields
+    ------
+    None
+    """
+    token = _UNIT.set(work >= AUTO_MIN_WORK)
+    try:
+        yield
+    finally:
+        _UNIT.reset(token)
+
+
 def backend(work: float | None = None) -> str:
     """``'numba'`` or ``'numpy'``: the path :func:`trackmodel.simulate` takes.
 
     Chosen by the environment variable ``TRACKMODEL_KERNEL``: ``numpy`` forces the reference
     path; ``numba`` uses the kernel whenever numba can be imported; ``auto`` (the default) uses
-    it for calls of at least :data:`AUTO_MIN_WORK` (a rule on the call only).  Without numba,
-    numpy, silently.
+    it for calls of at least :data:`AUTO_MIN_WORK` (a rule on the call only), or as decided
+    for the :func:`unit_of_work` around the call.  Without numba, numpy, silently.
 
     Parameters
     ----------
@@ -611,7 +646,11 @@ def backend(work: float | None = None) -> str:
     choice = os.environ.get("TRACKMODEL_KERNEL", "auto").strip().lower()
     if choice == "numpy":
         return "numpy"
-    if choice != "numba" and work is not None and work < AUTO_MIN_WORK:
+    unit = _UNIT.get()
+    if unit is not None and choice != "numba":
+        if not unit:
+            return "numpy"
+    elif choice != "numba" and work is not None and work < AUTO_MIN_WORK:
         return "numpy"
     if "recur" not in _STATE:
         _STATE["recur"] = _build()
