@@ -1186,8 +1186,8 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
     chunk : int
         At most this many cases are simulated together (memory of a chunk: about
         ``chunk * n_t * (14 * 8 + 8 n_outputs + 80)`` bytes for a full response, with
-        ``reduce`` a block of the time loop only; one chunk per thread at work).  The results
-        do not depend on it, bit for bit.
+        ``reduce`` a block of the time loop only), in ``ceil(n / chunk)`` chunks of nearly
+        equal size.  The results do not depend on it, bit for bit.
     reduce : Reduction, optional
         Stream the time loop block by block and keep only the reductions (exact extrema with
         their times, RMS) of each case, never the histories: memory bounded by ``chunk``, not
