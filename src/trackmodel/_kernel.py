@@ -30,10 +30,6 @@ and the ``nc`` largest grid local maxima per case are tracked in the same loop.
 ``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
 refinement of :func:`trackmodel.solver._zoom`) are compiled as well.
 
-The kernels release the GIL (``nogil``): :func:`trackmodel.simulate` runs the chunks of a
-large call on threads, each chunk its own arrays.  The unit of work below is a context variable,
-so that it travels with those threads (they run in copies of the caller's context).
-
 Results equal the numpy path's to round-off (the sums run in another order); the tests compare
 them (``tests/test_kernel.py``: both paths agree to 1e-12 of each output's scale on the hill,
 the terrain, an initial condition, a step input, the streaming reductions, the spectral ride
@@ -44,11 +40,9 @@ are in ``benchmarks/RESULTS.md``.
 Which path runs (:func:`backend`): ``TRACKMODEL_KERNEL=numpy`` (environment) forces the
 pure-numpy reference path; ``numba`` uses this kernel whenever numba can be imported; ``auto``
 (default) uses it for calls large enough to pay for loading numba (:data:`AUTO_MIN_WORK`, a
-rule on the call alone, so results never depend on what a process ran before; or once for a
-unit of many small calls, :func:`unit_of_work`: a design-map chunk decides once for all its
-solver calls, most of them small refinement iterations; and one decision for all the chunks of
-a :func:`trackmodel.simulate` call, :func:`call_unit`, so that the numbers do not depend on the
-chunk size either).  Without numba,
+rule on the call alone, so results never depend on what a process ran before; a call of many
+chunks decides once, for all of them; or once for a unit of many small calls,
+:func:`unit_of_work`).  Without numba,
 the numpy path runs, silently.  numba is imported lazily, so importing trackmodel does not pay for it.
 
 Compilation is cached on disk (``cache=True``): in ``NUMBA_CACHE_DIR`` if set, else in
@@ -61,12 +55,11 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import os
-import threading
 
 import numpy as np
 
-__all__ = ["backend", "call_unit", "peaks", "recur_outputs", "restate", "ride_power",
-           "unit_of_work", "zoom"]
+__all__ = ["backend", "peaks", "recur_outputs", "restate", "ride_power", "unit_of_work",
+           "zoom"]
 
 _STATE: dict = {}
 FLUSH = 1e-250
@@ -612,10 +605,10 @@ compiled code from the cache costs about 1 s, more than such a run takes on the 
 
 
 _UNIT: contextvars.ContextVar = contextvars.ContextVar("trackmodel_unit_of_work", default=None)
-"""Whether the unit of work around the caller is large (True), small (False) or absent (None):
-a context variable, so that it travels with the pieces of a call run on threads
-(:func:`trackmodel._tools.thread_map` runs each in a copy of the caller's context)."""
-_BUILD_LOCK = threading.Lock()
+"""Whether the unit of work around the caller is large (True), small (False) or absent (None).
+Kept because it pays (``benchmarks/bench_threads.py --unit``: the book's hill map 2.1x faster
+with it, its many small refinement calls on the compiled path; ``benchmarks/RESULTS-threads.md``);
+a context variable, so that a unit entered in one of the caller's own threads is that thread's."""
 
 
 @contextlib.contextmanager
@@ -624,7 +617,17 @@ def unit_of_work(work: float):
     design map, many small solver calls) instead of call by call: every call takes the
     compiled path if ``work`` (the unit's estimated case-steps) reaches :data:`AUTO_MIN_WORK`.
     Still a rule on the unit alone (its own content, never the process's history), so the
-    unit's numbers are the same, bit for bit, in any process."""
+    unit's numbers are the same, bit for bit, in any process.
+
+    Parameters
+    ----------
+    work : float
+        The unit's estimated work [case-steps].
+
+    Yields
+    ------
+    None
+    """
     token = _UNIT.set(work >= AUTO_MIN_WORK)
     try:
         yield
@@ -632,25 +635,13 @@ def unit_of_work(work: float):
         _UNIT.reset(token)
 
 
-@contextlib.contextmanager
-def call_unit(work: float):
-    """:func:`unit_of_work` for one call of many chunks (:func:`trackmodel.simulate`), unless
-    a unit of work is already active around it (a design-map chunk decides for all its calls),
-    so that the call's chunks take the same path, whatever their number and sizes."""
-    if _UNIT.get() is not None:
-        yield
-        return
-    with unit_of_work(work):
-        yield
-
-
 def backend(work: float | None = None) -> str:
     """``'numba'`` or ``'numpy'``: the path :func:`trackmodel.simulate` takes.
 
     Chosen by the environment variable ``TRACKMODEL_KERNEL``: ``numpy`` forces the reference
     path; ``numba`` uses the kernel whenever numba can be imported; ``auto`` (the default) uses
-    it for calls of at least :data:`AUTO_MIN_WORK` (a rule on the call only).  Without numba,
-    numpy, silently.
+    it for calls of at least :data:`AUTO_MIN_WORK` (a rule on the call only), or as decided
+    for the :func:`unit_of_work` around the call.  Without numba, numpy, silently.
 
     Parameters
     ----------
@@ -672,9 +663,7 @@ def backend(work: float | None = None) -> str:
     elif choice != "numba" and work is not None and work < AUTO_MIN_WORK:
         return "numpy"
     if "recur" not in _STATE:
-        with _BUILD_LOCK:         # two threads of one call must not both compile
-            if "recur" not in _STATE:
-                _STATE["recur"] = _build()
+        _STATE["recur"] = _build()
     return "numpy" if _STATE["recur"] is None else "numba"
 
 

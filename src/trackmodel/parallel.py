@@ -26,15 +26,12 @@ Faults of a cluster
   every worker it ran on, dask's ``distributed.scheduler.allowed-failures``) raises
   :class:`ClusterError`: the caller writes nothing.
 
-On a dask worker each chunk runs with one solver thread (:func:`trackmodel._tools.single_threaded`:
-the cluster already runs chunks side by side); in this process a chunk's solver calls may use
-the threads of :func:`trackmodel.simulate`.  Neither changes a bit of the results.
+The parallelism is processes only (the workers, or make's jobs): a chunk runs in one thread.
 """
 from __future__ import annotations
 
 import contextlib
 import contextvars
-import functools
 import logging
 import os
 import socket
@@ -45,7 +42,7 @@ from urllib.parse import urlsplit
 
 from tqdm import tqdm
 
-from ._tools import check_int, field_error, single_threaded
+from ._tools import check_int, field_error
 
 __all__ = ["run_chunks", "scheduler_address", "check_scheduler", "ClusterError",
            "connect_timeout",
@@ -254,18 +251,12 @@ def run_chunks(func: Callable, chunks: Sequence, *, workers: int = 1,
             bar.close()
 
 
-def _one_thread(func: Callable, chunk):
-    """``func(chunk)`` with one solver thread (a dask task: the workers are the parallelism)."""
-    with single_threaded():
-        return func(chunk)
-
-
 def _gather(client, func, chunks, bar, where: str) -> list:
     """The chunks' results in order; :class:`ClusterError` when the cluster has had no worker
     for :data:`NO_WORKER_GRACE_S`, or a chunk killed every worker it was given."""
     from distributed import KilledWorker, as_completed
 
-    futures = client.map(functools.partial(_one_thread, func), chunks, pure=False)
+    futures = client.map(func, chunks, pure=False)
     index = {f.key: i for i, f in enumerate(futures)}
     out = [None] * len(chunks)
     pending = as_completed(futures, loop=client.loop)
