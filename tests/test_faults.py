@@ -367,7 +367,7 @@ def test_a_run_records_the_size_and_sha256_of_every_file_it_wrote(tmp_path):
     assert p.returncode == 0, p.stderr
     import json
     files = json.loads((out / "_manifest.json").read_text())["files"]
-    assert sorted(files) == ["demo.ipynb", "fig_a.csv"]
+    assert sorted(files) == ["_run.json", "demo.ipynb", "fig_a.csv"]   # its record included
     for name, entry in files.items():
         assert entry == {"size": (out / name).stat().st_size, "sha256": _sha(out / name)}
     assert files["fig_a.csv"]["size"] == len("x,y\n1,2\n")
