@@ -61,7 +61,7 @@ def scalar_loop(priors, values, s: uq.UQSettings) -> dict:
         out["lift_off_kmh"].append(lo.speed_kmh[0])
         r = ride_limited_speed(p, s.ride_class, s.ride_limit_w, None, s.ride_v[0] / 3.6,
                                s.ride_v[1] / 3.6)
-        out["ride_limited_kmh"].append(r["speed_mps"][0] * 3.6)
+        out["ride_limited_kmh"].append(r.speed_mps[0] * 3.6)
     return {k: np.array(v, float) for k, v in out.items()}
 
 
@@ -132,7 +132,7 @@ def contact_part(pr, a, t_linear_per_draw: float) -> None:
 
     from trackmodel.contact import simulate_contact
 
-    cs = uq.UQSettings(model="unilateral", xtol_kmh=0.25, gtol=2e-3)
+    cs = uq.UQSettings(model="unilateral", xtol_kmh=0.25)
     runs = [("from the linear answer", cs)]
     if a.contact_full:
         runs.append(("full grid search", dataclasses.replace(cs, bracket_kmh=None)))

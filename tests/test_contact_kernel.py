@@ -3,13 +3,11 @@
 * the closed-form propagator of the modes with one wheel or none on the ground (Jordan chains
   of the rigid-body modes) against ``scipy.linalg.expm`` of the augmented matrix;
 * the compiled time loop (numba) against the numpy reference path, case by case, switch by
-  switch (each is verified against solve_ivp in tests/test_contact.py);
-* Brent's method started from known end values against :func:`scipy.optimize.brentq`.
+  switch (each is verified against solve_ivp in tests/test_contact.py).
 """
 import numpy as np
 import pytest
 from scipy.linalg import expm
-from scipy.optimize import brentq
 
 import trackmodel as tm
 from trackmodel import contact as ct
@@ -62,23 +60,3 @@ def test_compiled_loop_equals_the_numpy_path(ref, monkeypatch, change, speeds_km
     ef, es = fast.extrema("y_o_ddot"), slow.extrema("y_o_ddot")
     for key in ("min", "max"):
         np.testing.assert_allclose(ef[key], es[key], rtol=1e-10)
-
-
-@pytest.mark.parametrize("f, a, b", [
-    (lambda x: x ** 3 - 2 * x - 5, 2.0, 3.0),
-    (lambda x: np.cos(x) - x, 0.0, 1.0),
-    (lambda x: np.tanh(20 * (x - 0.3)) + 0.1, -1.0, 2.0),
-])
-@pytest.mark.parametrize("xtol", [1e-4, 1e-12])
-def test_brent_from_known_ends_is_scipys_brentq(f, a, b, xtol):
-    calls = []
-
-    def g(x):
-        calls.append(x)
-        return float(f(x))
-
-    want = brentq(g, a, b, xtol=xtol)
-    n_scipy = len(calls)
-    calls.clear()
-    got = ct._brentq_known(g, a, b, float(f(a)), float(f(b)), xtol=xtol)
-    assert got == want and len(calls) == n_scipy - 2

@@ -1,7 +1,8 @@
 """Design maps: grid convention, agreement with the scalar routes, engine independence.
 
-Independent methods: the scalar critical speed of ``trackmodel.metrics`` (Brent's method on
-the solver's default run length at 1 ms, not the batched Illinois search at 4 ms) and the
+Independent methods: scipy's Brent root of the scalar peak of ``trackmodel.metrics`` inside the
+bracket of its own 150-speed sweep (the solver's default run length at 1 ms, not the map's
+batched Illinois search at 4 ms) and the
 spectral ride-limited speed of ``trackmodel.frequency`` at the finer frequency grid.
 """
 import pickle
@@ -35,10 +36,14 @@ def test_map_critical_speed_matches_the_scalar_critical_speed(k, D):
     # (300 kN/m, 5.4 kN s/m) is lightly damped: peak(V) crosses 3.2 g near 61 km/h, falls back
     # below near 70 km/h and crosses again above 120 km/h; the map must report the first one
     m = de.design_map([k], [D], progress=False, design_point=None)
-    cs = metrics.critical_speed(de.grid_params(k, D), hill(), LIMIT, v_min=3 / 3.6,
-                                v_max=150 / 3.6, n_sweep=150)
+    from scipy.optimize import brentq
+
+    p = de.grid_params(k, D)
+    cs = metrics.critical_speed(p, hill(), LIMIT, v_min=3 / 3.6, v_max=150 / 3.6, n_sweep=150)
     assert m.found[0, 0] and cs.found
-    assert m.speed_kmh[0, 0] == pytest.approx(cs.speed_kmh, abs=0.02)
+    want = brentq(lambda v: metrics.peak_abs_accel(p, hill(), [v])[0] - LIMIT, *cs.bracket,
+                  xtol=1e-6)
+    assert m.speed_kmh[0, 0] == pytest.approx(want * 3.6, abs=0.02)
 
 
 def test_design_point_of_the_map_is_its_own_evaluation():
@@ -153,7 +158,7 @@ def test_ride_limited_map_matches_the_spectral_route_at_the_finer_grid():
         for j, kk in enumerate(k):
             r = fr.ride_limited_speed(de.grid_params(kk, d), "D", n_per_decade=400,
                                       xtol=1e-5)
-            assert m.speed_mps[i, j] == pytest.approx(r["speed_mps"][0], rel=1e-3)
+            assert m.speed_mps[i, j] == pytest.approx(r.speed_mps[0], rel=1e-3)
 
 
 def test_result_does_not_depend_on_the_engine_or_the_chunking():

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from trackmodel import comfort, frequency as fr, roughness as ro
+from trackmodel.censored import above
 from trackmodel.inputs import RoadProfile
 from trackmodel.model import OUTPUT_NAMES, state_space
 from trackmodel.params import reference_params
@@ -114,14 +115,14 @@ def test_spectral_metrics_scale_with_the_class():
 
 def test_ride_limited_speed_is_a_root_of_the_absorbed_power():
     r = fr.ride_limited_speed([P, P.replace(D=[5e3, 0, 0, 0, 5e3])], "D")
-    assert np.all(r["found"]) and np.all(r["below_at_v_min"])
+    assert np.all(r.found) and np.all(r.below_at_v_min)
     for i, p in enumerate([P, P.replace(D=[5e3, 0, 0, 0, 5e3])]):
-        v = r["speed_mps"][i]
+        v = r.speed_mps[i]
         assert fr.spectral_ride(p, v, "D")[0, 0] == pytest.approx(6.0, rel=1e-3)
         sweep = np.geomspace(1 / 3.6, v, 50)[:-1]
         assert np.all(fr.spectral_ride(p, sweep, "D")[0] < 6.0)
     # a smooth road is never limited below 150 km/h
-    assert not fr.ride_limited_speed(P, "A")["found"][0]
+    assert fr.ride_limited_speed(P, "A").outcome() == above(fr.MAX_SPEED_MPS)
 
 
 def test_hat_weights_integrate_linear_functions_exactly():

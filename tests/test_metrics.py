@@ -63,27 +63,25 @@ def test_critical_speed_earliest_crossing_of_a_non_monotonic_peak(monkeypatch, r
 
 # ---- the critical speed's outcome as a censored value (issue 24) ------------------------------
 
-def test_from_sweep_three_outcomes_hand_worked():
+def test_from_crossing_three_outcomes_hand_worked():
+    """peak(V) = V on the sweep 1, 2, 3 m/s: the search of g = peak - limit, by hand."""
+    from trackmodel._tools import first_crossing
     from trackmodel.censored import above, below, exact
     from trackmodel.metrics import CriticalSpeed
 
-    V = np.array([1.0, 2.0, 3.0])
-    calls = []
+    def cs(limit):
+        r = first_crossing(lambda i, v: v - limit, 1, 1.0, 3.0, n_sweep=3, xtol=1e-12)
+        return CriticalSpeed.from_crossing(r, 0, limit)
 
-    def solve(i):
-        calls.append(i)
-        return 1.5
-
-    # never reaches 10: not reached up to V[-1] = 3 m/s, and no root is sought
-    cs = CriticalSpeed.from_sweep(V, [1.0, 2.0, 3.0], 10.0, solve)
-    assert cs.outcome == above(3.0) and not calls
+    # never reaches 10: not reached up to V[-1] = 3 m/s
+    assert cs(10.0).outcome == above(3.0)
     # already over 0.5 at V[0]: at or below 1 m/s
-    cs = CriticalSpeed.from_sweep(V, [1.0, 2.0, 3.0], 0.5, solve)
-    assert cs.outcome == below(1.0) and not calls
-    # first over 1.8 at V[1] = 2: the root is sought in [V[0], V[1]] (index 1)
-    cs = CriticalSpeed.from_sweep(V, [1.0, 2.0, 3.0], 1.8, solve)
-    assert calls == [1] and cs.outcome == exact(1.5) and cs.bracket == (1.0, 2.0)
-    assert cs.outcome_kmh == exact(1.5 * 3.6)
+    assert cs(0.5).outcome == below(1.0)
+    # first over 1.8 at V[1] = 2: the root in [V[0], V[1]], exact for a linear g
+    c = cs(1.8)
+    assert c.outcome == exact(1.8) and c.bracket == (1.0, 2.0)
+    assert c.outcome_kmh == exact(1.8 * 3.6)
+    np.testing.assert_allclose(c.sweep_peak, [1.0, 2.0, 3.0], rtol=0, atol=1e-15)
 
 
 def test_critical_speed_outcomes_and_strict_json(ref):

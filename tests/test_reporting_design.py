@@ -173,7 +173,7 @@ def test_contact_search_text():
                                   0.5) == (
         "The contact map's grid is 2 × 2: k = 40, 300 kN/m, D = 4, 60 kN s/m. At each point a "
         "sweep of 30 speeds from 5 to 100 km/h (a spacing of 3.3 km/h) with exact peaks, "
-        "refined between output steps of 1 ms, then Brent's method to 0.1 km/h, with 0.5 s "
+        "refined between output steps of 1 ms, then false position to 0.1 km/h, with 0.5 s "
         "simulated after the last wheel leaves the block. A window of speeds above 3.2 g "
         "narrower than the sweep's spacing is missed (as on the linear maps), so a cell's value "
         "is the first crossing that sweep sees.")

@@ -96,6 +96,24 @@ def test_sampled_crossing_edges_first_of_several_never_and_at_once():
     assert tl.first_crossing_sampled(v, y, 2.0) == 1.0     # reached exactly at a sample
 
 
+@pytest.mark.parametrize("f, a, b", [
+    (lambda x: x ** 3 - 2 * x - 5, 2.0, 3.0),
+    (lambda x: x - np.cos(x), 0.1, 1.0),
+    (lambda x: np.tanh(20 * (x - 0.3)) + 0.1, 0.05, 2.0),
+])
+@pytest.mark.parametrize("xtol", [1e-4, 1e-12])
+def test_first_crossing_is_within_xtol_of_scipys_brentq(f, a, b, xtol):
+    """The one search's tolerance rule: within ``xtol`` of the root (scipy's Brent to 1e-15,
+    an independent method), in fewer iterations than bisection would need."""
+    from scipy.optimize import brentq
+
+    want = brentq(f, a, b, xtol=1e-15)
+    r = tl.first_crossing(lambda i, v: f(v), 1, a, b, n_sweep=2, xtol=xtol)
+    assert abs(r.speed_mps[0] - want) <= xtol + 4e-16
+    assert r.iterations[0] <= math.ceil(math.log2((b - a) / xtol))
+    assert r.outcome().flag == "exact"
+
+
 def test_the_crossing_finders_are_the_ones_the_modules_export():
     from trackmodel import inputs, metrics, validity
     assert validity.first_crossing is tl.first_crossing

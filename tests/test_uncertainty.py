@@ -75,7 +75,7 @@ def test_bad_priors_name():
 # -- propagation against the library's scalar routines ---------------------------------------
 def test_reference_values_match_scalar_routines(priors):
     """The batched chunk evaluation of the reference set agrees with the scalar routines
-    (metrics.critical_speed: sweep + Brent at 1 ms; validity.validity_limit_speed)."""
+    (metrics.critical_speed: sweep + false position at 1 ms; validity.validity_limit_speed)."""
     from trackmodel.metrics import critical_speed
     from trackmodel.validity import validity_limit_speed
 
@@ -153,20 +153,6 @@ def test_cli_bad_input_one_line_exit_2(tmp_path, capsys, argv, field, monkeypatc
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and field in err
     assert list(tmp_path.iterdir()) == []
-
-
-def test_first_crossing_gtol_stops_early_at_a_root():
-    """g(v) = (v - 3.3)^3 + 0.1 (v - 3.3): closed-form root 3.3, slow near it."""
-    from trackmodel.validity import first_crossing
-
-    def g(idx, v):
-        return (v - 3.3) ** 3 + 0.1 * (v - 3.3)
-
-    a = first_crossing(g, 3, 1.0, 10.0, n_sweep=10, xtol=1e-9)
-    b = first_crossing(g, 3, 1.0, 10.0, n_sweep=10, xtol=1e-9, gtol=1e-6)
-    np.testing.assert_allclose(a["speed_mps"], 3.3, atol=1e-8)
-    np.testing.assert_allclose(b["speed_mps"], 3.3, atol=2e-5)      # |g| <= 1e-6 -> 1e-5
-    assert b["iterations"].max() <= a["iterations"].max()
 
 
 def test_param_columns_are_the_params_json_keys_per_station():
@@ -270,11 +256,10 @@ def test_bracketed_search_matches_the_full_search(priors, monkeypatch, factor, b
     to the search tolerance."""
     monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(factor))
     vals = priors.sample(3, np.random.default_rng(4))
-    s = uq.UQSettings(model="scaled", xtol_kmh=0.25, gtol=2e-3)
+    s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
     diag = {}
     got = uq.evaluate(vals, priors, s, chunk_size=3, diagnostics=diag)
-    lin = uq.UQSettings(limits_g=tuple(g / factor for g in s.limits_g), xtol_kmh=0.01,
-                        gtol=1e-5)
+    lin = uq.UQSettings(limits_g=tuple(g / factor for g in s.limits_g), xtol_kmh=0.01)
     want = uq.evaluate(vals, priors, lin, chunk_size=3)
     want_keys = [k for k in want if k.startswith("critical_speed_")]   # in limit order
     vlin = uq.linear_critical_speeds(priors.to_params(vals), s)
@@ -293,7 +278,7 @@ def test_bracketed_search_keeps_the_first_crossing(priors, monkeypatch):
     the Table 1 speed below the bracket sends it to the full search, which reports 10 km/h."""
     monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(1.0005, low_boost=5.0))
     vals = priors.sample(2, np.random.default_rng(4))
-    s = uq.UQSettings(model="scaled", xtol_kmh=0.25, gtol=2e-3)
+    s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
     diag = {}
     got = uq.evaluate(vals, priors, s, chunk_size=1, diagnostics=diag)
     pk10 = np.maximum(np.abs(got["hull_accel_min_v10"]), got["hull_accel_max_v10"]) / 9.80665
@@ -305,8 +290,7 @@ def test_bracketed_search_keeps_the_first_crossing(priors, monkeypatch):
 
 def _cheap_contact_settings():
     # two Table 1 speeds keep the test short (each contact case costs about a second)
-    return uq.UQSettings(model="unilateral", speeds_kmh=(10.0, 25.0), xtol_kmh=0.25,
-                         gtol=2e-3)
+    return uq.UQSettings(model="unilateral", speeds_kmh=(10.0, 25.0), xtol_kmh=0.25)
 
 
 @pytest.fixture(scope="module")
@@ -368,7 +352,7 @@ def test_critical_on_a_prefix_of_the_draws(priors, monkeypatch):
     the run over all three; the peaks of all three (a draw's chunk is split where needed)."""
     monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(1.0005))
     vals = priors.sample(3, np.random.default_rng(4))
-    s = uq.UQSettings(model="scaled", xtol_kmh=0.25, gtol=2e-3)
+    s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
     full = uq.evaluate(vals, priors, s, chunk_size=2)
     part = uq.evaluate(vals, priors, s, chunk_size=2, critical_on=2)
     for k in full:

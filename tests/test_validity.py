@@ -141,8 +141,8 @@ def test_lift_off_speed_does_not_depend_on_the_output_step():
 def test_first_crossing_finds_linear_roots_exactly():
     c = np.array([1.3, 2.7, 4.05, 9.5])
     r = va.first_crossing(lambda i, v: v - c[i], 4, 0.5, 8.0, n_sweep=6, xtol=1e-10)
-    np.testing.assert_allclose(r["speed_mps"][:3], c[:3], rtol=1e-12)
-    assert list(r["found"]) == [True, True, True, False] and np.isnan(r["speed_mps"][3])
+    np.testing.assert_allclose(r.speed_mps[:3], c[:3], rtol=1e-12)
+    assert list(r.found) == [True, True, True, False] and np.isnan(r.speed_mps[3])
 
 
 def test_first_crossing_takes_the_earliest_of_several_crossings():
@@ -150,12 +150,12 @@ def test_first_crossing_takes_the_earliest_of_several_crossings():
     def g(i, v):
         return np.sin(v + 0.0 * i) - 0.5
     r = va.first_crossing(g, 1, 0.1, 20.0, n_sweep=60, xtol=1e-9)
-    assert r["speed_mps"][0] == pytest.approx(np.pi / 6, rel=1e-7)
+    assert r.speed_mps[0] == pytest.approx(np.pi / 6, rel=1e-7)
 
 
 def test_first_crossing_over_at_v_min_and_progressive_sweep():
     r = va.first_crossing(lambda i, v: v - 0.2, 1, 1.0, 2.0)
-    assert r["found"][0] and not r["below_at_v_min"][0] and r["speed_mps"][0] == 1.0
+    assert r.found[0] and not r.below_at_v_min[0] and r.speed_mps[0] == 1.0
     c = np.array([2.0, 5.0])
     calls = []
 
@@ -165,9 +165,9 @@ def test_first_crossing_over_at_v_min_and_progressive_sweep():
 
     r = va.first_crossing(g, 2, 1.0, 10.0, n_sweep=10, xtol=1e-9, progressive=True,
                           max_step=0.5)
-    np.testing.assert_allclose(r["speed_mps"], c, rtol=1e-9)
-    assert np.all(np.diff(r["sweep_v"]) <= 0.5 + 1e-12)
-    assert sum(calls[:len(r["sweep_v"])]) < 2 * len(r["sweep_v"])   # crossed ones dropped
+    np.testing.assert_allclose(r.speed_mps, c, rtol=1e-9)
+    assert np.all(np.diff(r.sweep_v) <= 0.5 + 1e-12)
+    assert sum(calls[:len(r.sweep_v)]) < 2 * len(r.sweep_v)   # crossed ones dropped
 
 
 @pytest.mark.parametrize("call,match", [

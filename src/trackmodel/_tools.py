@@ -39,13 +39,14 @@ import os
 import tempfile
 import threading
 from concurrent.futures import ThreadPoolExecutor, wait
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
 import numpy as np
 
 __all__ = ["atomic_write_text", "current_umask", "field_error", "check_number", "check_int",
-           "check_range", "check_choice", "first_crossing", "first_crossing_sampled",
+           "check_range", "check_choice", "Crossing", "first_crossing", "first_crossing_sampled",
            "pwl_eval", "fresh_array", "resolve_threads", "single_threaded", "thread_map"]
 
 
@@ -292,18 +293,77 @@ def check_choice(value: Any, field: str, choices: Iterable, *,
 
 
 # -- the first speed that crosses a limit ---------------------------------------------------
+@dataclass
+class Crossing:
+    """Result of :func:`first_crossing`, the one speed search of the package (arrays over the
+    problems searched together).
+
+    ``speed_mps`` the crossing (NaN where not reached up to ``v_max``; ``v_min`` where already
+    reached there, with ``below_at_v_min`` False); ``found``; ``bracket_lo``, ``bracket_hi`` the
+    sweep interval holding it [unit of ``v``] (``(v_max, inf)`` where not found, ``(0,
+    v_min)`` where reached at once); ``iterations`` of the refinement; ``sweep_v`` the sweep
+    points, (n_sweep,) or (n_problems, n) with per-problem ``extra`` points, and ``sweep_g``
+    (n_problems, n) ``g`` there (NaN where a progressive sweep did not evaluate); ``v_min``,
+    ``v_max`` the searched range.  :meth:`outcome` is one problem's result as a
+    :class:`trackmodel.censored.Censored` value (:func:`trackmodel.censored.from_search`).
+    """
+
+    speed_mps: np.ndarray
+    found: np.ndarray
+    below_at_v_min: np.ndarray
+    bracket_lo: np.ndarray
+    bracket_hi: np.ndarray
+    iterations: np.ndarray
+    sweep_v: np.ndarray
+    sweep_g: np.ndarray
+    v_min: float
+    v_max: float
+
+    @property
+    def speed_kmh(self) -> np.ndarray:
+        """``speed_mps`` in km/h (NaN where not reached: prefer :meth:`outcome`)."""
+        return self.speed_mps * 3.6
+
+    def outcome(self, j: int = 0):
+        """Problem ``j``'s result as a censored value [unit of ``v``].
+
+        Parameters
+        ----------
+        j : int
+            Index of the problem (default the first).
+
+        Returns
+        -------
+        trackmodel.censored.Censored
+            ``exact(speed)`` where the crossing lies inside the range; ``below(v_min)`` where
+            ``g >= 0`` already at the lowest point searched; ``above(v_max)`` where ``g < 0``
+            over the whole sweep.
+        """
+        from .censored import from_search      # censored imports this module
+        return from_search(bool(self.found[j]), bool(self.below_at_v_min[j]),
+                           float(self.speed_mps[j]), self.v_min, self.v_max)
+
+
 def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems: int,
                    v_min: float, v_max: float, n_sweep: int = 40, xtol: float = 1e-3,
-                   max_iter: int = 40, spacing: str = "linear", progressive: bool = False,
-                   max_step: float | None = None, gtol: float | None = None) -> dict:
+                   max_iter: int = 60, spacing: str = "linear", progressive: bool = False,
+                   max_step: float | None = None, extra: np.ndarray | None = None) -> Crossing:
     """Lowest ``v`` in ``[v_min, v_max]`` with ``g(v) >= 0``, for many problems at once.
+
+    The one speed search of the package (critical speeds of both models, design maps, the
+    uncertainty study, validity and ride limits).  A sweep brackets each problem's first
+    crossing between the last sweep point with ``g < 0`` and the first with ``g >= 0``;
+    Illinois false position then shrinks the bracket until it is at most ``xtol`` wide (the one
+    tolerance rule: the result lies within ``xtol`` of a crossing inside the sweep bracket).
+    A crossing of the limit and back between two sweep points is missed.
 
     Parameters
     ----------
     g : callable
         ``g(idx, v) -> values``: ``idx`` (m,) problem indices and ``v`` (m,) points, one value
         per pair; evaluated in batches (one call per sweep and one per refinement iteration).
-        ``g`` must be continuous in ``v`` for the refinement to converge to a crossing.
+        ``g`` must be continuous in ``v`` for the refinement to converge to a crossing (at a
+        jump it converges to the jump).
     n_problems : int
         Number of problems (``idx`` runs over ``0 .. n_problems - 1``).
     v_min, v_max : float
@@ -313,7 +373,7 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
     spacing : {'linear', 'geometric'}
         Spacing of the sweep points (default uniform).
     xtol : float
-        Width of the final bracket (unit of ``v``).
+        Largest width of the final bracket (unit of ``v``).
     max_iter : int
         Cap on refinement iterations (Illinois false position; bisection when a false-position
         point would fall outside the middle 98 % of the bracket).
@@ -322,21 +382,17 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         ``n_sweep`` ones wherever they are further apart (so a geometric sweep stays dense at
         high speed, where a narrow excursion over the limit could otherwise be missed).
     progressive : bool
-        Evaluate the sweep one speed at a time (one ``g`` call per sweep point), dropping the
+        Evaluate the sweep one point at a time (one ``g`` call per sweep point), dropping the
         problems that have already crossed; cheaper when ``g`` is expensive and most crossings
         are early.  Otherwise the whole sweep is one ``g`` call.
-    gtol : float, optional
-        Also stop refining a problem as soon as a refinement point has ``|g| <= gtol`` (unit
-        of ``g``), and return that point (default None: the bracket width ``xtol`` alone).
+    extra : array (n_problems, j), optional
+        Further sweep points of each problem inside ``(v_min, v_max)`` (unit of ``v``; NaN:
+        none), merged into its sweep: a warm start (points near an expected crossing, or where
+        ``g`` is already known) that narrows the bracket without changing the rule.
 
     Returns
     -------
-    dict of arrays (n_problems,)
-        ``speed_mps`` the crossing (NaN if ``g < 0`` over the whole sweep; ``v_min`` if
-        ``g >= 0`` already at ``v_min``), ``found``, ``below_at_v_min``, ``bracket_lo``,
-        ``bracket_hi`` (the sweep interval that contains the crossing), ``iterations``, and
-        ``sweep_v`` (n_sweep,), ``sweep_g`` (n_problems, n_sweep; NaN where a progressive sweep
-        did not evaluate).
+    Crossing
     """
     check_range(v_min, v_max, "v_min, v_max")
     check_int(n_sweep, "n_sweep", lo=2)
@@ -354,33 +410,41 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
             pts.append(np.linspace(a, b, max(m, 1) + 1)[1:])
         V = np.concatenate(pts)
     n = int(n_problems)
+    rows = np.arange(n)
+    VV = np.broadcast_to(V, (n, V.size))
+    if extra is not None:
+        ex = np.asarray(extra, float)
+        ex = ex[:, None] if ex.ndim == 1 else ex
+        if np.any(~np.isnan(ex) & ((ex <= v_min) | (ex >= v_max))):
+            raise field_error("extra", "a point outside the range", "inside (v_min, v_max)",
+                              fmt="s")
+        VV = np.sort(np.concatenate([VV, np.where(np.isnan(ex), v_max, ex)], axis=1), axis=1)
     if progressive:
-        G = np.full((n, V.size), np.nan)
-        todo = np.arange(n)
-        for j, v in enumerate(V):
+        G = np.full(VV.shape, np.nan)
+        todo = rows
+        for j in range(VV.shape[1]):
             if todo.size == 0:
                 break
-            G[todo, j] = np.asarray(g(todo, np.full(todo.size, v)), float)
+            G[todo, j] = np.asarray(g(todo, VV[todo, j]), float)
             todo = todo[G[todo, j] < 0]
     else:
-        idx = np.repeat(np.arange(n), V.size)
-        G = np.asarray(g(idx, np.tile(V, n)), float).reshape(n, V.size)
+        G = np.asarray(g(np.repeat(rows, VV.shape[1]), VV.ravel()), float).reshape(VV.shape)
     over = G >= 0
     found = over.any(axis=1)
     first = np.argmax(over, axis=1)
     below = ~over[:, 0]
     speed = np.full(n, np.nan)
-    lo_b = np.where(found, V[np.maximum(first - 1, 0)], V[-1])
-    hi_b = np.where(found, V[first], np.inf)
+    lo_b = np.where(found, VV[rows, np.maximum(first - 1, 0)], v_max)
+    hi_b = np.where(found, VV[rows, first], np.inf)
     lo_b = np.where(found & ~below, 0.0, lo_b)
     speed[found & ~below] = v_min
     act = np.nonzero(found & below)[0]
-    lo, hi = V[first[act] - 1], V[first[act]]
+    lo, hi = VV[act, first[act] - 1], VV[act, first[act]]
     glo, ghi = G[act, first[act] - 1], G[act, first[act]]
     side = np.zeros(act.size, int)                 # +1: last step replaced hi, -1: lo
     iters = np.zeros(n, int)
     for _ in range(int(max_iter)):
-        live = (hi - lo) > xtol
+        live = (hi - lo) > xtol * (1.0 + 1e-12)        # a bracket of xtol made by a sum: done
         if not np.any(live):
             break
         a, b, ga, gb = lo[live], hi[live], glo[live], ghi[live]
@@ -394,11 +458,6 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         up = gx >= 0
         li = np.nonzero(live)[0]
         s = side[li]
-        if gtol is not None:
-            hit = np.abs(gx) <= gtol
-            lo[li[hit]], hi[li[hit]] = x[hit], x[hit]
-            glo[li[hit]], ghi[li[hit]] = gx[hit] - 1.0, gx[hit]   # x comes back out below
-            up, s, li, x, gx = up[~hit], s[~hit], li[~hit], x[~hit], gx[~hit]
         # replace hi where up, lo otherwise; Illinois: halve the retained end's value when the
         # same end is replaced twice in a row
         hi[li[up]], ghi[li[up]] = x[up], gx[up]
@@ -410,8 +469,8 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         x = (lo * ghi - hi * glo) / (ghi - glo)
     x = np.where(np.isfinite(x) & (x >= lo) & (x <= hi), x, 0.5 * (lo + hi))
     speed[act] = x
-    return {"speed_mps": speed, "found": found, "below_at_v_min": below, "bracket_lo": lo_b,
-            "bracket_hi": hi_b, "iterations": iters, "sweep_v": V, "sweep_g": G}
+    return Crossing(speed, found, below, lo_b, hi_b, iters, V if extra is None else VV, G,
+                    float(v_min), float(v_max))
 
 
 def first_crossing_sampled(x, y, limit: float, scale: str = "linear") -> float:

@@ -89,7 +89,7 @@ import pandas as pd
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from ._tools import pwl_eval
+from ._tools import first_crossing, pwl_eval
 from .inputs import InputError, RoadProfile, wheel_path
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
@@ -1143,15 +1143,16 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
                    xtol: float = 1e-4, dt: float = 1e-3, settle: float = 1.5):
     """Lowest speed at which the contact model's peak ``|hull acceleration|`` reaches a limit.
 
-    As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then Brent's
-    method on the refined peak inside that sweep interval), with a coarser default sweep (30
-    speeds from 5 to 100 km/h, a spacing of 3.3 km/h: the contact runs cost more, and the slow
+    As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then false
+    position on the refined peak inside that sweep interval: the package's one speed search,
+    :func:`trackmodel._tools.first_crossing`, for all limits at once), with a coarser default
+    sweep (30 speeds from 5 to 100 km/h, a spacing of 3.3 km/h: the contact runs cost more, and the slow
     speeds most, since a run lasts the time to cross the road; on the reference set this takes
     a seventh of the time of 50 speeds from 2 km/h and moves the critical speeds by less than
     1e-4 km/h).  A crossing of the limit and back between two sweep speeds is missed, as in
     :func:`trackmodel.metrics.critical_speed`.  Returns a
     :class:`trackmodel.metrics.CriticalSpeed` (the same result type and search rule,
-    :meth:`~trackmodel.metrics.CriticalSpeed.from_sweep`: its ``outcome`` is the crossing speed,
+    :meth:`~trackmodel.metrics.CriticalSpeed.from_crossing`: its ``outcome`` is the crossing speed,
     ``above(v_max)`` or ``below(v_min)``), or a list of them if ``limit_mps2`` is a sequence
     (one sweep shared by all limits).
 
@@ -1168,7 +1169,7 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
     n_sweep : int
         Number of sweep speeds (evenly spaced).
     xtol : float
-        Tolerance of Brent's method on the speed [m/s].
+        Largest width of the final bracket of the speed [m/s].
     dt : float
         Output step [s].
     settle : float
@@ -1185,74 +1186,16 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
         raise InputError(f"limit: got {limit_mps2!r} m/s^2; allowed: finite and > 0")
     if not (0 < v_min < v_max):
         raise InputError(f"speed range: got [{v_min!r}, {v_max!r}] m/s; allowed: 0 < v_min < v_max")
-    Vs = np.linspace(v_min, v_max, int(n_sweep))
-    peaks = sweep(p, road, Vs, dt=dt, refine=True, settle=settle)["peak"]
-    out = [_critical_from_sweep(p, road, float(lim), Vs, peaks, xtol, dt, settle)
-           for lim in lims]
-    return out if np.ndim(limit_mps2) else out[0]
-
-
-def _critical_from_sweep(p, road, limit_mps2, Vs, peaks, xtol, dt, settle=1.5):
     from .metrics import CriticalSpeed
 
-    def f(v):
-        return float(sweep(p, road, [v], dt=dt, refine=True, settle=settle)["peak"][0]) \
-            - limit_mps2
+    def g(idx, v):          # one contact run per distinct speed, shared by the limits
+        u, inv = np.unique(v, return_inverse=True)
+        peak = sweep(p, road, u, dt=dt, refine=True, settle=settle)["peak"]
+        return peak[inv] - lims[idx]
 
-    # the sweep's peaks at the bracket's ends are f there (each case of a sweep is solved on
-    # its own; a group's longer record only adds settling time): Brent starts from them
-    def solve(i):
-        return _brentq_known(f, float(Vs[i - 1]), float(Vs[i]),
-                             float(peaks[i - 1]) - limit_mps2, float(peaks[i]) - limit_mps2,
-                             xtol=xtol)
-
-    return CriticalSpeed.from_sweep(Vs, peaks, limit_mps2, solve)
-
-
-def _brentq_known(f, xa: float, xb: float, fa: float, fb: float, xtol: float,
-                  rtol: float = 4 * np.finfo(float).eps, maxiter: int = 100) -> float:
-    """Root of ``f`` in ``[xa, xb]`` by Brent's method, given ``f(xa)``, ``f(xb)``.
-
-    The algorithm of :func:`scipy.optimize.brentq` (scipy's ``brentq.c``, Brent 1973, same
-    ``xtol``, ``rtol`` and iteration limit), line by line, without its two evaluations at the
-    ends (known here from a sweep): the same iterates as ``brentq(f, xa, xb)``.
-    """
-    xpre, xcur, fpre, fcur = xa, xb, fa, fb
-    xblk = fblk = spre = scur = 0.0
-    if fpre == 0:
-        return xpre
-    if fcur == 0:
-        return xcur
-    if (fpre < 0) == (fcur < 0):
-        raise ValueError("f(a) and f(b) must have different signs")
-    for _ in range(maxiter):
-        if fpre != 0 and fcur != 0 and (fpre < 0) != (fcur < 0):
-            xblk, fblk = xpre, fpre
-            spre = scur = xcur - xpre
-        if abs(fblk) < abs(fcur):
-            xpre, xcur, xblk = xcur, xblk, xcur
-            fpre, fcur, fblk = fcur, fblk, fcur
-        delta = (xtol + rtol * abs(xcur)) / 2
-        sbis = (xblk - xcur) / 2
-        if fcur == 0 or abs(sbis) < delta:
-            return xcur
-        if abs(spre) > delta and abs(fcur) < abs(fpre):
-            if xpre == xblk:
-                stry = -fcur * (xcur - xpre) / (fcur - fpre)
-            else:
-                dpre = (fpre - fcur) / (xpre - xcur)
-                dblk = (fblk - fcur) / (xblk - xcur)
-                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
-            if 2 * abs(stry) < min(abs(spre), 3 * abs(sbis) - delta):
-                spre, scur = scur, stry
-            else:
-                spre = scur = sbis
-        else:
-            spre = scur = sbis
-        xpre, fpre = xcur, fcur
-        xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
-        fcur = f(xcur)
-    raise RuntimeError(f"Brent's method: no convergence in {maxiter} iterations")
+    r = first_crossing(g, lims.size, v_min, v_max, n_sweep=int(n_sweep), xtol=xtol)
+    out = [CriticalSpeed.from_crossing(r, j, float(lim)) for j, lim in enumerate(lims)]
+    return out if np.ndim(limit_mps2) else out[0]
 
 
 # -- the library entry: trackmodel.simulate(..., contact=, envelope=, bridging=) ---------------

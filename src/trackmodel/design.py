@@ -38,7 +38,7 @@ Algorithm (critical speed), all grid points of a chunk together
    speed share one call, :func:`trackmodel.validity.simulate_reduce`); the exact peak of each
    response from :meth:`~trackmodel.solver.Response.extrema`.
 2. Bracket: the first sweep interval whose upper end reaches the limit.
-3. Refine: batched Illinois false position (:func:`trackmodel.validity.first_crossing`): one
+3. Refine: batched Illinois false position (:func:`trackmodel._tools.first_crossing`): one
    solver call per iteration for all unconverged grid points, each at its own speed, until the
    bracket is narrower than ``xtol`` (default 0.05 km/h), typically 3-5 iterations.
 
@@ -218,7 +218,7 @@ def design_critical_speed(base: "VehicleParams | str | None" = None,
     """The set's own critical speed, searched as the results page does.
 
     :func:`trackmodel.metrics.critical_speed` with :data:`RESULTS_SEARCH` (5 to 150 km/h, 30
-    sweep speeds, Brent's method), on the set itself.
+    sweep speeds, then false position), on the set itself.
 
     Parameters
     ----------
@@ -414,10 +414,9 @@ def _evaluate_chunk(chunk: MapChunk, plist: list) -> dict:
                                n_per_decade=chunk.n_per_decade)
     else:
         raise ValueError(f"quantity: got {chunk.quantity!r}; allowed: {', '.join(QUANTITIES)}")
-    sweep = chunk.limit * np.exp(r["sweep_g"])   # g = log(value/limit): peaks [m/s^2] or W
-    return {"speed_mps": r["speed_mps"], "found": r["found"],
-            "below_at_v_min": r["below_at_v_min"], "sweep_v": r["sweep_v"],
-            "sweep_value": sweep}
+    sweep = chunk.limit * np.exp(r.sweep_g)   # g = log(value/limit): peaks [m/s^2] or W
+    return {"speed_mps": r.speed_mps, "found": r.found, "below_at_v_min": r.below_at_v_min,
+            "sweep_v": r.sweep_v, "sweep_value": sweep}
 
 
 def make_chunks(k_values, D_values, quantity: str, chunk_size: int = 100, **settings
@@ -733,7 +732,7 @@ def evaluate_contact_chunk(chunk: ContactMapChunk) -> dict:
 
     Each point is :func:`trackmodel.contact.critical_speed` of :func:`grid_params` with the
     chunk's settings: a sweep of ``n_sweep`` evenly spaced speeds (exact peaks, refined between
-    grid points), then Brent's method inside the first sweep interval that reaches the limit.
+    grid points), then false position inside the first sweep interval that reaches the limit.
 
     Parameters
     ----------
@@ -794,7 +793,7 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
         narrower than the spacing is missed: where the peak over speed has such windows, a
         finer sweep finds a lower first crossing.
     xtol : float
-        Tolerance of Brent's method on the speed [m/s] (default 0.1 km/h).
+        Largest width of the final bracket of the speed [m/s] (default 0.1 km/h).
     dt : float
         Output step of the contact solver [s] (default 1 ms; switches are located exactly,
         a switching function crossing zero twice within one step is not seen).

@@ -594,9 +594,10 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
 
     Returns
     -------
-    dict of arrays (n_params,)
-        ``speed_mps`` (NaN where not reached by ``v_max``), ``found``, ``below_at_v_min``
-        (already over the limit at ``v_min``), ``bracket_lo``, ``bracket_hi`` [m/s].
+    trackmodel._tools.Crossing
+        Arrays (n_params,): ``speed_mps`` [m/s] (NaN where not reached by ``v_max``),
+        ``found``, ``below_at_v_min`` (False: already over the limit at ``v_min``),
+        ``bracket_lo``, ``bracket_hi`` [m/s]; ``outcome(j)`` the censored value [m/s].
     """
     plist = _plist(params)
     if not (math.isfinite(limit_w) and limit_w > 0):

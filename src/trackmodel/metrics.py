@@ -4,22 +4,20 @@ The article reports the minimum and maximum hull vertical acceleration and a "se
 (Tables 1-2) without defining the latter, and critical speeds at 3.2 g and 4 g (section 9).
 The definitions used here are stated in each docstring and are parameters.
 
-:func:`critical_speed` solves ``peak(V) = limit`` on the model itself (a sweep, then Brent's
-method); :func:`first_crossing_sampled` (from :mod:`trackmodel._tools`, the one home of the rule)
-finds the first crossing of values already computed at sampled speeds, by interpolation between
-the two bracketing samples.
+:func:`critical_speed` solves ``peak(V) = limit`` on the model itself (the package's one speed
+search, :func:`trackmodel._tools.first_crossing`: a sweep, then false position);
+:func:`first_crossing_sampled` (from :mod:`trackmodel._tools`, the one home of the rule) finds
+the first crossing of values already computed at sampled speeds, by interpolation between the
+two bracketing samples.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Sequence
 
 import numpy as np
-from scipy.optimize import brentq
-
 from .censored import Censored, from_search
-from ._tools import check_number, check_range, first_crossing_sampled
+from ._tools import Crossing, check_number, check_range, first_crossing, first_crossing_sampled
 from .inputs import InputError, RoadProfile
 from .params import G, VehicleParams, load_params
 from .solver import simulate
@@ -165,38 +163,27 @@ class CriticalSpeed:
                 "limit_mps2": float(self.limit)}
 
     @classmethod
-    def from_sweep(cls, V, peaks, limit_mps2: float, solve) -> "CriticalSpeed":
-        """The search's rule, shared by the linear and the contact model.
-
-        The first sweep speed whose peak reaches the limit decides: none -> not reached up to
-        ``V[-1]``; the first one -> already reached at ``V[0]``; otherwise the crossing is
-        ``solve(i)``, a root inside ``[V[i-1], V[i]]``.
+    def from_crossing(cls, r: Crossing, j: int, limit_mps2: float) -> "CriticalSpeed":
+        """Problem ``j`` of the one speed search (:func:`trackmodel._tools.first_crossing` of
+        ``g = peak - limit``), the rule shared by the linear and the contact model.
 
         Parameters
         ----------
-        V : array (n,)
-            Sweep speeds [m/s], increasing.
-        peaks : array (n,)
-            Peak value at each sweep speed, in the unit of the limit.
+        r : Crossing
+            The search's result.
+        j : int
+            The problem (one limit of the search).
         limit_mps2 : float
-            The limit [m/s^2, or the output's unit].
-        solve : callable
-            ``solve(i) -> float``: the crossing speed [m/s] inside ``[V[i-1], V[i]]``.
+            Its limit [m/s^2, or the output's unit].
 
         Returns
         -------
         CriticalSpeed
         """
-        V = np.asarray(V, float)
-        peaks = np.asarray(peaks, float)
-        over = np.nonzero(peaks >= limit_mps2)[0]
-        if over.size == 0:
-            return cls(math.nan, (float(V[-1]), math.inf), limit_mps2, False, True, V, peaks)
-        i = int(over[0])
-        if i == 0:
-            return cls(float(V[0]), (0.0, float(V[0])), limit_mps2, True, False, V, peaks)
-        return cls(float(solve(i)), (float(V[i - 1]), float(V[i])), limit_mps2, True, True,
-                   V, peaks)
+        V = np.asarray(r.sweep_v, float)
+        return cls(float(r.speed_mps[j]), (float(r.bracket_lo[j]), float(r.bracket_hi[j])),
+                   float(limit_mps2), bool(r.found[j]), bool(r.below_at_v_min[j]), V,
+                   np.asarray(r.sweep_g[j], float) + limit_mps2)
 
 
 def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
@@ -206,8 +193,9 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
     """Lowest speed at which the exact peak ``|output|`` reaches ``limit_mps2``.
 
     A batched sweep of ``n_sweep`` speeds (uniform in ``[v_min, v_max]``, m/s) finds the first
-    sweep interval whose end exceeds the limit; Brent's method then solves
-    ``peak(V) = limit`` inside it.  Because the *first* exceeding sweep point is used, an earlier
+    sweep interval whose end exceeds the limit; false position then solves
+    ``peak(V) = limit`` inside it to ``xtol`` (the package's one speed search,
+    :func:`trackmodel._tools.first_crossing`).  Because the *first* exceeding sweep point is used, an earlier
     crossing is missed only if ``peak(V)`` rises above the limit and falls back below it between
     two sweep points; refine ``n_sweep`` to rule that out.
 
@@ -229,7 +217,7 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
         Output name, one of :data:`trackmodel.model.OUTPUT_NAMES` (default ``'y_o_ddot'``,
         hull vertical acceleration [m/s^2]).
     xtol : float
-        Absolute tolerance of Brent's method on the speed [m/s] (default 1e-6).
+        Largest width of the final bracket of the speed [m/s] (default 1e-6).
     **sim_kw
         Further keyword arguments of :func:`trackmodel.solver.simulate` (``t_end`` [s],
         ``dt`` [s], ``method``, ...).
@@ -243,11 +231,8 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
     p = load_params(params)
     check_number(limit_mps2, "limit", lo=0.0, unit="m/s^2", error=InputError)
     check_range(v_min, v_max, "v_min, v_max", unit="m/s", error=InputError)
-    V = np.linspace(v_min, v_max, int(n_sweep))
-    peaks = peak_abs_accel(p, road, V, output, **sim_kw)
+    def g(idx, v):
+        return peak_abs_accel(p, road, v, output, **sim_kw) - limit_mps2
 
-    def f(v: float) -> float:
-        return float(peak_abs_accel(p, road, [v], output, **sim_kw)[0]) - limit_mps2
-
-    return CriticalSpeed.from_sweep(V, peaks, limit_mps2,
-                                    lambda i: brentq(f, V[i - 1], V[i], xtol=xtol))
+    r = first_crossing(g, 1, v_min, v_max, n_sweep=int(n_sweep), xtol=xtol)
+    return CriticalSpeed.from_crossing(r, 0, limit_mps2)

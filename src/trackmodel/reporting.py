@@ -2292,7 +2292,7 @@ def contact_search_text(n_D: int, n_k: int, k_kn: Sequence[float], D_kns: Sequen
     dt_ms : float
         Output step [ms].
     xtol_kmh : float
-        Brent's tolerance [km/h].
+        The search's tolerance, the final bracket's largest width [km/h].
     settle_s : float
         Time simulated after the last wheel leaves the block [s].
 
@@ -2307,7 +2307,7 @@ def contact_search_text(n_D: int, n_k: int, k_kn: Sequence[float], D_kns: Sequen
             + ", ".join(_num_text(v, 1) for v in D_kns) + " kN s/m. At each point a sweep of "
             f"{n_sweep} speeds from {_num_text(v_min_kmh, 1)} to {_num_text(v_max_kmh, 1)} km/h "
             f"(a spacing of {spacing:.1f} km/h) with exact peaks, refined between output steps "
-            f"of {dt_ms:g} ms, then Brent's method to {xtol_kmh:g} km/h, with {settle_s:g} s "
+            f"of {dt_ms:g} ms, then false position to {xtol_kmh:g} km/h, with {settle_s:g} s "
             "simulated after the last wheel leaves the block. A window of speeds above 3.2 g "
             "narrower than the sweep's spacing is missed (as on the linear maps), so a cell's "
             "value is the first crossing that sweep sees.")

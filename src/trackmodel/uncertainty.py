@@ -35,8 +35,8 @@ splits the samples into chunks and hands them to ``map_fn`` (default the built-i
    the article speeds, whose peaks are reused from step 1; a draw already over a limit at 10 km/h
    is reported at 10 km/h) for all sets at once, each set leaving
    the grid once it has crossed the higher limit; both limits share the grid; then a batched
-   Illinois refinement of each set's crossing (:func:`trackmodel._tools.first_crossing`), one
-   solver call per iteration for all unconverged sets.
+   Illinois refinement of each set's crossing (:func:`trackmodel._tools.first_crossing`, the
+   package's one speed search), one solver call per iteration for all unconverged sets.
 3. Lift-off speed: the same scheme on the track-force margin.
 4. Ride-limited speed: the spectral evaluator, batched over the chunk's sets.
 
@@ -52,7 +52,8 @@ it on the first draws of the same seeded sample (:func:`paired_changes`), its cr
 fewer of them (``critical_on`` of :func:`evaluate`).  Its cost is per simulated case (the
 switches of each run), so a draw is one contact run of its set at the Table 1 speeds and at
 both ends of a bracket around the linear model's critical speeds of the same draw
-(``UQSettings.bracket_kmh``); further runs are needed only where the contact model moves a
+(``UQSettings.bracket_kmh``), which join the draw's speed grid; the grid speeds below the
+bracket are run too, and refinement runs are needed only where the contact model moves a
 critical speed out of its bracket (:func:`evaluate_chunk`).  Another model plugs in by
 registering an object with :class:`LinearModel`'s methods.
 """
@@ -547,15 +548,13 @@ class UQSettings:
     ``settle`` [s] simulated after station 5 leaves the hill (the peaks occur while a wheel is on
     it); ``crit_v`` the critical-speed grid [km/h] (must hold ``speeds_kmh`` to reuse their
     peaks); ``lift_v`` the lift-off grid [km/h] and ``dt_force`` its step (the force's grid
-    minimum is used); ``xtol_kmh`` the final bracket width of every refinement, which also
-    stops where ``|g| <= gtol`` (``g = ln(peak/limit)`` for the critical speeds, the force
-    margin for lift-off: 2e-4 is a 0.02 % peak, within about 0.05 km/h of the scalar routines
-    where the peak rises slowly with speed); ``ride_class``,
+    minimum is used); ``xtol_kmh`` the largest final bracket width of every search (each
+    speed lies within it of a crossing); ``ride_class``,
     ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`;
     ``contact_dt`` [s]: the output step of the contact model's exact solution;
-    ``bracket_kmh`` [km/h]: for a model other than the linear one, each draw's critical speed
-    is first searched in ``[v_lin - bracket_kmh, v_lin + bracket_kmh]`` around the linear
-    model's critical speed ``v_lin`` of the same draw (None: the full grid search only; see
+    ``bracket_kmh`` [km/h]: for a model other than the linear one, ``v_lin - bracket_kmh`` and
+    ``v_lin + bracket_kmh`` around the linear model's critical speed ``v_lin`` of the same
+    draw join that draw's speed grid (None: the grid ``crit_v`` alone; see
     :func:`evaluate_chunk`).
     """
 
@@ -568,7 +567,6 @@ class UQSettings:
     lift_v: tuple = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0)
     dt_force: float = 2e-3
     xtol_kmh: float = 0.05
-    gtol: float = 2e-4
     ride_class: str = "D"
     ride_limit_w: float = 6.0
     ride_v: tuple = (1.0, 150.0)
@@ -676,7 +674,7 @@ class LinearModel:
         r = ride_limited_speed(plist, s.ride_class, s.ride_limit_w, None, s.ride_v[0] / 3.6,
                                s.ride_v[1] / 3.6, n_sweep=s.ride_n_sweep,
                                xtol=s.xtol_kmh / 3.6, n_per_decade=s.ride_n_per_decade)
-        return np.asarray(r["speed_mps"], float)
+        return np.asarray(r.speed_mps, float)
 
 
 class ContactModel:
@@ -759,11 +757,13 @@ class SampleChunk:
     settings: UQSettings
 
 
-def _crossings(g, n, grid_kmh, xtol_kmh, gtol):
-    """Batched first crossing on a fixed grid [km/h] via _tools.first_crossing (m/s)."""
+def _crossings(g, n, grid_kmh, xtol_kmh, extra=None):
+    """The package's one speed search (:func:`trackmodel._tools.first_crossing`, progressive)
+    on the uniform grid ``grid_kmh`` [km/h], to ``xtol_kmh``; ``extra`` (n, j) further sweep
+    points of each problem [m/s]."""
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
-                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, gtol=gtol)
+                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, extra=extra)
 
 
 def _vkey(i, v) -> tuple[int, float]:
@@ -798,87 +798,14 @@ class _Peaks:
         return np.abs(self.extrema(idx, v)).max(axis=1)
 
 
-def _critical_search(pk: _Peaks, problems: np.ndarray, m: int, lims: np.ndarray,
-                     s: UQSettings, xtol_kmh: float, gtol: float) -> np.ndarray:
-    """The full search (progressive grid ``s.crit_v``, then Illinois) of the critical speeds
-    [m/s] of ``problems`` (problem ``j m + i``: set ``i``, limit ``lims[j]`` [m/s^2])."""
-    problems = np.asarray(problems, int)
-    if problems.size == 0:
-        return np.empty(0)
-
+def _over_limit(pk: _Peaks, m: int, lims: np.ndarray):
+    """``g(idx, v) = ln(peak / limit)`` of problems ``j m + i`` (set ``i``, limit ``lims[j]``
+    [m/s^2]) at speeds ``v`` [m/s], the function the critical-speed search brackets."""
     def g(idx, v):
-        pr = problems[np.asarray(idx, int)]
-        return np.log(pk.peak(pr % m, v) / lims[pr // m])
+        idx = np.asarray(idx, int)
+        return np.log(pk.peak(idx % m, v) / lims[idx // m])
 
-    return _crossings(g, problems.size, s.crit_v, xtol_kmh, gtol)["speed_mps"]
-
-
-def _search_from_known(pk: _Peaks, m: int, lims: np.ndarray, grid: np.ndarray,
-                       extra: Mapping[int, Sequence[float]], s: UQSettings) -> np.ndarray:
-    """First crossings [m/s] of problems ``j m + i`` (set ``i``, limit ``lims[j]`` [m/s^2])
-    on the speed grid ``grid`` [m/s] merged with each problem's ``extra`` speeds [m/s], using
-    every peak already known (``pk``) before simulating anything.
-
-    Per problem: ``f`` is the lowest known speed where the limit is reached and ``a`` the
-    highest known speed below it (where it is not); the unknown grid speeds between ``a``
-    and ``f`` are evaluated upwards (one solver call per step for all problems, per set),
-    each replacing ``a`` or ``f``; unknown grid speeds below ``a`` are not evaluated (the
-    known speeds below the crossing are its evidence).  The bracket ``(a, f)`` is then
-    refined by false position (:func:`trackmodel._tools.first_crossing`) to ``s.xtol_kmh``
-    or ``|g| <= s.gtol``.  NaN: not reached on the grid; the grid's lowest speed: reached
-    there.
-    """
-    n = lims.size * m
-    cand = [np.unique(np.concatenate([grid, np.asarray(extra.get(p, ()), float)]))
-            for p in range(n)]
-
-    def g1(p, v):
-        return np.log(pk.peak(np.full(len(v), p % m), v) / lims[p // m])
-
-    a = np.full(n, -np.inf)
-    f = np.full(n, np.inf)
-    known = []
-    for p in range(n):
-        kn = np.array([_vkey(p % m, v) in pk.rows for v in cand[p]])
-        gk = np.full(cand[p].size, np.nan)
-        gk[kn] = g1(p, cand[p][kn])
-        known.append(gk)
-    while True:
-        nxt = np.full(n, np.nan)
-        for p in range(n):
-            c, gk = cand[p], known[p]
-            over = np.nonzero(gk >= 0)[0]
-            f[p] = c[over[0]] if over.size else np.inf
-            under = np.nonzero((gk < 0) & (c < f[p]))[0]
-            a[p] = c[under[-1]] if under.size else -np.inf
-            todo = np.nonzero(np.isnan(gk) & (c > a[p]) & (c < f[p]))[0]
-            if todo.size:
-                nxt[p] = c[todo[0]]
-        act = np.nonzero(np.isfinite(nxt))[0]
-        if act.size == 0:
-            break
-        pk.fill(act % m, nxt[act])                  # one call per set for this step
-        for p in act:
-            known[p][np.searchsorted(cand[p], nxt[p])] = g1(p, nxt[p:p + 1])[0]
-    out = np.full(n, np.nan)
-    bottom = np.isfinite(f) & ~np.isfinite(a)
-    out[bottom] = f[bottom]                          # reached at the lowest grid speed
-    br = np.nonzero(np.isfinite(a) & np.isfinite(f))[0]
-    if br.size:
-        w = f[br] - a[br]
-
-        def gu(idx, u):
-            idx = np.asarray(idx, int)
-            pr = br[idx]
-            v = a[br][idx] + (np.asarray(u) - 1.0) * w[idx]
-            v = np.where(u == 2.0, f[pr], v)        # the bracket's top exactly (its key)
-            return np.log(pk.peak(pr % m, v) / lims[pr // m])
-
-        r = first_crossing(gu, br.size, 1.0, 2.0, n_sweep=2,
-                           xtol=float(np.min(s.xtol_kmh / 3.6 / w)), spacing="linear",
-                           gtol=s.gtol)
-        out[br] = a[br] + (r["speed_mps"] - 1.0) * w
-    return out
+    return g
 
 
 def linear_critical_speeds(plist: Sequence[VehicleParams], s: UQSettings) -> np.ndarray:
@@ -894,9 +821,8 @@ def linear_critical_speeds(plist: Sequence[VehicleParams], s: UQSettings) -> np.
         Parameter sets (SI units).
     s : UQSettings
         The settings; used: ``road``, ``limits_g`` [g], ``crit_v`` [km/h], ``dt``, ``settle``
-        [s], ``n_candidates``, and ``xtol_kmh``, ``gtol`` capped at 0.05 km/h and 2e-4 (the
-        linear search is cheap: its answer is a centre, so it is kept finer than the other
-        model's tolerance).
+        [s], ``n_candidates``, and ``xtol_kmh`` capped at 0.05 km/h (the linear search is
+        cheap: its answer is a centre, so it is kept finer than the other model's tolerance).
 
     Returns
     -------
@@ -909,9 +835,9 @@ def linear_critical_speeds(plist: Sequence[VehicleParams], s: UQSettings) -> np.
     out = np.empty((lims.size, len(plist)))
     lin = MODELS["linear"]
     for i, p in enumerate(plist):
-        pk = _Peaks(lin, [p], s.road, s)
-        out[:, i] = _critical_search(pk, np.arange(lims.size), 1, lims, s,
-                                     min(s.xtol_kmh, 0.05), min(s.gtol, 2e-4))
+        r = _crossings(_over_limit(_Peaks(lin, [p], s.road, s), 1, lims), lims.size, s.crit_v,
+                       min(s.xtol_kmh, 0.05))
+        out[:, i] = r.speed_mps
     return out
 
 
@@ -922,19 +848,17 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     None) start from the linear model's critical speed ``v_lin`` of the same draw
     (:func:`linear_critical_speeds`, milliseconds): the two ends of the bracket
     ``v_lin +- bracket_kmh`` of each limit go into the same solver call as the Table 1 speeds
-    (one contact run of the set at all those speeds).  Then :func:`_search_from_known`: the
-    lowest known speed that reaches the limit and the highest known one below it that does not
-    bracket the crossing; unknown grid speeds (``crit_v``) between them are run upwards, one
-    call per step, and the bracket is refined by false position to ``xtol_kmh``.  Where the
-    contact model barely moves the linear speed (most draws), the bracket around it holds and
-    nothing more is run; where it moves it further, or the linear model never reaches the limit
-    on the grid, the grid speeds above the highest known speed below the crossing are run.
-    Unknown grid speeds below that speed are not run: the known speeds below the crossing (the
-    Table 1 speeds and the bracket's lower end) are the evidence that it is the first one, as
-    the grid's speeds are for the linear model's search (``crit_v``: a crossing and back between
-    two of them is missed either way; where the contact peak crosses a limit, falls back and
-    crosses again within a km/h, the two searches can return different crossings, measured:
-    24.8 against 24.1 km/h on one of six draws, ``benchmarks/bench_uncertainty.py``).
+    (one contact run of the set at all those speeds), and join that problem's speed grid
+    (``crit_v``, the ``extra`` points of :func:`trackmodel._tools.first_crossing`).  The search
+    is then the same as without them: the grid speeds are run upwards (one call per step for
+    all problems; a speed already run is not run again) to the first one that reaches the
+    limit, and the bracket is refined by false position to ``xtol_kmh``.  Where the contact
+    model barely moves the linear speed (most draws), the bracket is the one around it, already
+    narrower than ``xtol_kmh``, and no refinement is run; elsewhere the two points only narrow
+    the bracket.  Either way the answer lies within ``xtol_kmh`` of a crossing inside the same
+    grid interval as the search without them (a crossing and back between two grid speeds is
+    missed by both; where the contact peak crosses a limit and falls back inside one grid
+    interval, as it does on some draws, the two may still pick different crossings of it).
 
     Parameters
     ----------
@@ -948,7 +872,8 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
         Hull acceleration extrema [m/s^2]; critical, lift-off and ride-limited speeds [km/h]
         (NaN where the limit is not reached on the grid; the grid's lowest speed where it is
         already reached there).  With the bracketed search, also ``critical_bracketed_<limit>g``
-        (bool: the bracket around the linear speed held, so no other run was needed), not a
+        (bool: the search ended inside the bracket around the linear speed, so no refinement
+        run was needed), not a
         quantity (not in :attr:`UQSettings.names`).
     """
     s = chunk.settings
@@ -964,31 +889,19 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     idx0 = np.tile(np.arange(m), V.size)
     v0 = np.repeat(V, m)
     bracketed = s.model != "linear" and s.bracket_kmh is not None
-    crit = np.full(n_l * m, np.nan)
+    extra = None
     if bracketed:
         h = float(s.bracket_kmh) / 3.6
         vlin = linear_critical_speeds(plist, s).ravel()          # problem j m + i
         v_bot, v_top = s.crit_v[0] / 3.6, s.crit_v[-1] / 3.6
-        tr = np.nonzero(np.isfinite(vlin) & (vlin - h > v_bot) & (vlin + h <= v_top))[0]
-        lo = vlin[tr] - h
-        hi = vlin[tr] + h
+        tr = np.nonzero(np.isfinite(vlin) & (vlin - h > v_bot) & (vlin + h < v_top))[0]
+        extra = np.full((n_l * m, 2), np.nan)
+        extra[tr, 0], extra[tr, 1] = vlin[tr] - h, vlin[tr] + h
         # the Table 1 speeds and both ends of every bracket in one call per set
-        pk.fill(np.concatenate([idx0, tr % m, tr % m]), np.concatenate([v0, lo, hi]))
-        extra = {int(p): (float(x), float(y)) for p, x, y in zip(tr, lo, hi)}
-        grid = np.unique(np.concatenate([np.asarray(s.crit_v, float) / 3.6, V]))
-        # which brackets hold: the limit not reached at lo nor at any known speed below it,
-        # reached at hi (read from the peaks already computed, before any other run)
-        ok = np.zeros(n_l * m, bool)
-        for p, x, y in zip(tr, lo, hi):
-            i, lim = p % m, lims[p // m]
-            below = [v for v in V if v < x] + [x]
-            ok[p] = (np.all(pk.peak(np.full(len(below), i), np.array(below)) < lim)
-                     and pk.peak([i], [y])[0] >= lim)
-        crit[:] = _search_from_known(pk, m, lims, grid, extra, s)
-        rest = np.empty(0, int)
+        pk.fill(np.concatenate([idx0, tr % m, tr % m]),
+                np.concatenate([v0, extra[tr, 0], extra[tr, 1]]))
     else:
         pk.fill(idx0, v0)
-        rest = np.arange(n_l * m)
     # 1. Table 1 peaks: all sets at each article speed
     ex = pk.extrema(idx0, v0).reshape(V.size, m, 2)
     for j, v in enumerate(s.speeds_kmh):
@@ -997,8 +910,10 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
     #    so each grid step and each refinement iteration is one solver batch for all limits;
     #    the peaks are kept, so a speed is simulated once per sample whatever the limits
-    if rest.size:
-        crit[rest] = _critical_search(pk, rest, m, lims, s, s.xtol_kmh, s.gtol)
+    r = _crossings(_over_limit(pk, m, lims), n_l * m, s.crit_v, s.xtol_kmh, extra)
+    crit = r.speed_mps
+    if bracketed:      # the bracket around the linear speed held: the search ended inside it
+        ok = (r.bracket_lo >= extra[:, 0]) & (r.bracket_hi <= extra[:, 1])
     for j, lg in enumerate(s.limits_g):
         out[f"critical_speed_{_gtag(lg)}g_kmh"] = crit[j * m:(j + 1) * m] * 3.6
         if bracketed:
@@ -1007,8 +922,8 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     # 3. lift-off speed
     if "lift_off_kmh" in names:
         r = _crossings(lambda idx, v: -model.force_margin([plist[i] for i in idx], road, v, s),
-                       m, s.lift_v, s.xtol_kmh, s.gtol)
-        out["lift_off_kmh"] = r["speed_mps"] * 3.6
+                       m, s.lift_v, s.xtol_kmh)
+        out["lift_off_kmh"] = r.speed_mps * 3.6
     # 4. ride-limited speed
     if "ride_limited_kmh" in names:
         out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6

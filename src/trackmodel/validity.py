@@ -42,8 +42,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ._tools import check_choice, check_number, field_error, first_crossing
-from .censored import Censored, from_search
+from ._tools import Crossing, check_choice, check_number, field_error, first_crossing
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
@@ -332,51 +331,20 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
 
 
 @dataclass
-class LimitSpeed:
-    """Result of :func:`validity_limit_speed` (arrays over the parameter sets given).
-
-    ``speed_mps`` lowest speed at which the criterion fails (NaN: not within ``[v_min, v_max]``;
-    ``v_min`` if it already fails there, with ``below_at_v_min`` False); ``bracket_lo``,
-    ``bracket_hi`` the sweep interval containing it [m/s]; ``sweep_v`` and ``sweep_margin`` the
-    sweep (margin < 0 means the criterion fails); ``v_min``, ``v_max`` the searched range [m/s].
-    :meth:`outcome` gives each set's result as a :class:`~trackmodel.censored.Censored` value.
+class LimitSpeed(Crossing):
+    """Result of :func:`validity_limit_speed` (arrays over the parameter sets given): the one
+    speed search's :class:`~trackmodel._tools.Crossing` (``speed_mps``, the sweep bracket, the
+    censored :meth:`~trackmodel._tools.Crossing.outcome`) with the criterion, each set's
+    ``travel_m`` (n_sets, 5) [m], and the sweep's margin (< 0: the criterion fails).
     """
 
-    criterion: str
-    speed_mps: np.ndarray
-    found: np.ndarray
-    below_at_v_min: np.ndarray
-    bracket_lo: np.ndarray
-    bracket_hi: np.ndarray
-    sweep_v: np.ndarray
-    sweep_margin: np.ndarray
-    travel_m: np.ndarray
-    v_min: float | None = None
-    v_max: float | None = None
+    criterion: str = "lift_off"
+    travel_m: np.ndarray | None = None
 
     @property
-    def speed_kmh(self) -> np.ndarray:
-        return self.speed_mps * 3.6
-
-    def outcome(self, j: int = 0) -> Censored:
-        """The limit speed of set ``j`` as a censored value [m/s].
-
-        Parameters
-        ----------
-        j : int
-            Index of the parameter set (default the first).
-
-        Returns
-        -------
-        Censored
-            ``exact(speed)`` where the crossing lies inside the range; ``below(v_min)`` where
-            the criterion already fails at the lowest speed searched (the onset is at or below
-            it); ``above(v_max)`` where it never fails up to the top of the range.
-        """
-        return from_search(bool(self.found[j]), bool(self.below_at_v_min[j]),
-                           float(self.speed_mps[j]),
-                           self.v_min if self.v_min is not None else float(self.sweep_v[0]),
-                           self.v_max if self.v_max is not None else float(self.sweep_v[-1]))
+    def sweep_margin(self) -> np.ndarray:
+        """The margin at the sweep speeds, ``-sweep_g`` (< 0 where the criterion fails)."""
+        return -self.sweep_g
 
 
 def validity_limit_speed(params, road: RoadProfile, criterion: str = "lift_off",
@@ -425,9 +393,7 @@ def validity_limit_speed(params, road: RoadProfile, criterion: str = "lift_off",
         return {"lift_off": fl, "bump_stop": bs, "either": np.maximum(fl, bs)}[criterion]
 
     r = first_crossing(g, len(plist), v_min, v_max, n_sweep=n_sweep, xtol=xtol)
-    return LimitSpeed(criterion, r["speed_mps"], r["found"], r["below_at_v_min"],
-                      r["bracket_lo"], r["bracket_hi"], r["sweep_v"], -r["sweep_g"], travel,
-                      float(v_min), float(v_max))
+    return LimitSpeed(**vars(r), criterion=criterion, travel_m=travel)
 
 
 # -- what unloads the first wheel: the quasi-static and the dynamic part ---------------------

@@ -643,7 +643,7 @@ def critical_speed_check(sets: Mapping[str, tuple[VehicleParams, RoadProfile]],
                          v_max_kmh: float = 80.0, n_sweep: int = 76, chunk: int = 32):
     """Critical speeds from the model for several (set, road) pairs and limits.
 
-    Uses :func:`trackmodel.metrics.critical_speed` (sweep + Brent, exact peaks).
+    Uses :func:`trackmodel.metrics.critical_speed` (sweep + false position, exact peaks).
 
     Parameters
     ----------
