@@ -17,14 +17,14 @@ on the 2-core machine.
 
 The contact part: the first ``--contact`` of the same draws through the contact model
 (``UQSettings(model="unilateral")``, the settings of the uncertainty page: Table 1 peaks and
-critical speeds refined to 0.25 km/h), one draw per chunk on the same engine, twice side by
-side: with the critical speeds searched from the linear draw's answer (``bracket_kmh``, the
-default) and with the full grid search (``bracket_kmh=None``, the search before it); prints
-each one's time, draws per second, the ratio between them, their largest difference, how many
-brackets held, the ratio of the time per draw to the linear study's, and how much the peaks of
-the first draw (refined between grid points, ``ContactResponse.extrema``, as the study takes
-them) exceed the 1 ms grid values.  ``--contact-full 0`` skips the full search.  Not a test; nothing is
-asserted.
+critical speeds refined to 0.25 km/h by the same search as the linear model's), one draw per
+chunk on the same engine; prints the time, draws per second, the ratio of the time per draw to
+the linear study's, and how much the peaks of the first draw (refined between grid points,
+``ContactResponse.extrema``, as the study takes them) exceed the 1 ms grid values.  (A second
+search of the contact critical speeds, started from the linear draw's answer, was removed: it
+saved no contact runs, 84 against 83 on 8 draws, and on draws whose peak crosses a limit, falls
+back and crosses again inside one grid interval it returned another crossing, 24.80 against
+24.10 km/h on draw 1.)  Not a test; nothing is asserted.
 """
 from __future__ import annotations
 
@@ -73,9 +73,6 @@ def main(argv=None) -> int:
     ap.add_argument("--chunk", type=int, default=100, help="samples per chunk")
     ap.add_argument("--contact", type=int, default=4,
                     help="draws through the contact model (0: skip)")
-    ap.add_argument("--contact-full", type=int, default=1,
-                    help="also time the contact draws with the full critical-speed search "
-                         "(1, default) or not (0)")
     a = ap.parse_args(argv)
     if a.samples < 1 or a.workers < 1 or a.scalar < 0 or a.chunk < 1 or a.contact < 0:
         print("bench_uncertainty: samples, workers, chunk >= 1 and scalar, contact >= 0",
@@ -128,42 +125,17 @@ def main(argv=None) -> int:
 
 
 def contact_part(pr, a, t_linear_per_draw: float) -> None:
-    import dataclasses
-
     from trackmodel.contact import simulate_contact
 
     cs = uq.UQSettings(model="unilateral", xtol_kmh=0.25)
-    runs = [("from the linear answer", cs)]
-    if a.contact_full:
-        runs.append(("full grid search", dataclasses.replace(cs, bracket_kmh=None)))
-    got = {}
-    for label, st in runs:
-        print(f"contact model, critical speeds {label}: load average "
-              f"{os.getloadavg()[0]:.1f}", flush=True)
-        t0 = time.perf_counter()
-        mcc = uq.monte_carlo(a.contact, 0, pr, st, chunk_size=1,
-                             map_fn=uq.chunk_map(a.workers, progress=True))
-        t_c = time.perf_counter() - t0
-        got[label] = (mcc, t_c)
-        held = {k.removeprefix("critical_bracketed_"): int(v.sum())
-                for k, v in mcc.diagnostics.items()}
-        print(f"  {a.contact} draws, chunks of 1, {a.workers} worker(s): {t_c:8.2f} s  "
-              f"{a.contact / t_c:8.3f} draws/s  ({t_c / a.contact:.1f} s per draw, "
-              f"{t_c / a.contact / t_linear_per_draw:.0f}x the linear study's time per draw)"
-              + (f"; brackets held: {held}" if held else ""))
-    if len(got) == 2:
-        (m1, t1), (m2, t2) = got.values()
-        diff = {k: float(np.nanmax(np.abs(m1.results[k] - m2.results[k])))
-                for k in m1.results if k.startswith("critical")}
-        same = all(np.array_equal(np.isnan(m1.results[k]), np.isnan(m2.results[k]))
-                   for k in m1.results)
-        dpk = max(float(np.max(np.abs(m1.results[k] - m2.results[k])))
-                  for k in m1.results if k.startswith("hull"))
-        print(f"  ratio full / from the linear answer: {t2 / t1:.2f}x; largest difference of "
-              f"the critical speeds {max(diff.values()):.3f} km/h (tolerance "
-              f"{cs.xtol_kmh:g} km/h); same draws not reached: {same}; peaks differ by at "
-              f"most {dpk:.1e} m/s^2")
-    mcc = got[runs[0][0]][0]
+    print(f"contact model: load average {os.getloadavg()[0]:.1f}", flush=True)
+    t0 = time.perf_counter()
+    mcc = uq.monte_carlo(a.contact, 0, pr, cs, chunk_size=1,
+                         map_fn=uq.chunk_map(a.workers, progress=True))
+    t_c = time.perf_counter() - t0
+    print(f"  {a.contact} draws, chunks of 1, {a.workers} worker(s): {t_c:8.2f} s  "
+          f"{a.contact / t_c:8.3f} draws/s  ({t_c / a.contact:.1f} s per draw, "
+          f"{t_c / a.contact / t_linear_per_draw:.0f}x the linear study's time per draw)")
     p = pr.to_params(mcc.values[:1])[0]
     V = np.asarray(cs.speeds_kmh) / 3.6
     r = simulate_contact(p, cs.road, V, dt=cs.contact_dt, outputs=["y_o_ddot"])

@@ -229,11 +229,11 @@ def test_cli_contact_model(tmp_path, capsys):
     assert row["hull_accel_min_v25"] == pytest.approx(e["min"][0], rel=1e-9)
 
 
-# -- the bracketed critical-speed search of a non-linear model ------------------------------
+# -- the critical-speed search of a non-linear model ------------------------------------------
 class _Scaled:
     """A stand-in model whose peaks are the linear model's times a factor (times ``low_boost``
     below 12 km/h): its critical speeds are the linear model's at the limit divided by the
-    factor, a closed-form relation to check the bracketed search and its fallback."""
+    factor, a closed-form relation to check the search through another model."""
 
     computes = ("peaks", "critical")
 
@@ -246,46 +246,36 @@ class _Scaled:
         return r * f[:, None]
 
 
-@pytest.mark.parametrize("factor, bracketed", [(1.0005, True), (0.9, False), (1.3, False)])
-def test_bracketed_search_matches_the_full_search(priors, monkeypatch, factor, bracketed):
-    """A model 0.05 % above the linear one is found inside the bracket around the linear
-    speed (where the linear model reaches the limit on the grid); one 10 % below or 30 % above
-    it is not (its speeds are km/h away) and gets the grid speeds above the highest known
-    miss; all agree with the linear model's full search at the limit divided by the factor
-    (peak_model(v) = factor peak_linear(v) reaches L where peak_linear reaches L / factor),
-    to the search tolerance."""
+@pytest.mark.parametrize("factor", [1.0005, 0.9, 1.3])
+def test_another_models_critical_speed_is_the_linear_one_at_the_scaled_limit(priors, monkeypatch,
+                                                                             factor):
+    """peak_model(v) = factor peak_linear(v) reaches L where peak_linear reaches L / factor:
+    the model's search agrees with the linear model's at the limits divided by the factor (a
+    finer tolerance), to the model's tolerance."""
     monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(factor))
     vals = priors.sample(3, np.random.default_rng(4))
     s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
-    diag = {}
-    got = uq.evaluate(vals, priors, s, chunk_size=3, diagnostics=diag)
+    got = uq.evaluate(vals, priors, s, chunk_size=3)
     lin = uq.UQSettings(limits_g=tuple(g / factor for g in s.limits_g), xtol_kmh=0.01)
     want = uq.evaluate(vals, priors, lin, chunk_size=3)
     want_keys = [k for k in want if k.startswith("critical_speed_")]   # in limit order
-    vlin = uq.linear_critical_speeds(priors.to_params(vals), s)
-    assert np.isfinite(vlin).sum() >= 4             # most draws reach both limits on the grid
-    for j, (lg, wk) in enumerate(zip(s.limits_g, want_keys)):
+    assert np.isfinite(want[want_keys[0]]).sum() >= 2     # most draws reach the limit
+    for lg, wk in zip(s.limits_g, want_keys):
         tag = f"{lg:g}".replace(".", "p")
-        # a draw whose linear speed is off the grid (NaN) has no bracket: full search
-        assert diag[f"critical_bracketed_{tag}g"].tolist() == (
-            np.isfinite(vlin[j]) & bracketed).tolist()
         np.testing.assert_allclose(got[f"critical_speed_{tag}g_kmh"], want[wk], atol=0.25)
 
 
-def test_bracketed_search_keeps_the_first_crossing(priors, monkeypatch):
+def test_search_keeps_the_first_crossing(priors, monkeypatch):
     """A model whose 10 km/h peak is 5x the linear one reaches 3.2 g already at 10 km/h (the
-    grid's lowest speed), far below the bracket around the linear speed, which holds there:
-    the Table 1 speed below the bracket sends it to the full search, which reports 10 km/h."""
+    grid's lowest speed), far below the linear speed: the search reports 10 km/h."""
     monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(1.0005, low_boost=5.0))
     vals = priors.sample(2, np.random.default_rng(4))
     s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
-    diag = {}
-    got = uq.evaluate(vals, priors, s, chunk_size=1, diagnostics=diag)
+    got = uq.evaluate(vals, priors, s, chunk_size=1)
     pk10 = np.maximum(np.abs(got["hull_accel_min_v10"]), got["hull_accel_max_v10"]) / 9.80665
     assert np.all(pk10 > 4.0)                       # both limits reached at 10 km/h
     np.testing.assert_array_equal(got["critical_speed_3p2g_kmh"], 10.0)
     np.testing.assert_array_equal(got["critical_speed_4g_kmh"], 10.0)
-    assert not diag["critical_bracketed_3p2g"].any()
 
 
 def _cheap_contact_settings():
@@ -300,8 +290,8 @@ def contact_mc(priors):
 
 def test_contact_monte_carlo_reproducible_any_chunking_and_workers(priors, contact_mc):
     """Same seed, same numbers, bit for bit: in one chunk of two draws, and one draw per
-    chunk on a two-worker dask LocalCluster (each draw's contact runs and its linear bracket
-    depend on that draw only)."""
+    chunk on a two-worker dask LocalCluster (each draw's contact runs depend on that draw
+    only)."""
     s = _cheap_contact_settings()
     b = uq.monte_carlo(2, 31, priors, s, chunk_size=2)
     c = uq.monte_carlo(2, 31, priors, s, chunk_size=1, map_fn=uq.chunk_map(2))
@@ -310,8 +300,6 @@ def test_contact_monte_carlo_reproducible_any_chunking_and_workers(priors, conta
         assert other.results.keys() == contact_mc.results.keys()
         for k in contact_mc.results:
             np.testing.assert_array_equal(other.results[k], contact_mc.results[k], err_msg=k)
-        for k in contact_mc.diagnostics:
-            np.testing.assert_array_equal(other.diagnostics[k], contact_mc.diagnostics[k])
 
 
 def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
@@ -337,7 +325,6 @@ def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
     assert row["hull_accel_min_v25"] == pytest.approx(lo, rel=1e-9)
     assert row["hull_accel_max_v25"] == pytest.approx(hi, rel=1e-9)
     got = row["critical_speed_3p2g_kmh"]
-    assert contact_mc.diagnostics["critical_bracketed_3p2g"][1]
 
     def g(v):
         return max(-peak(v)[0], peak(v)[1]) - lim

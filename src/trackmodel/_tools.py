@@ -301,11 +301,11 @@ class Crossing:
     ``speed_mps`` the crossing (NaN where not reached up to ``v_max``; ``v_min`` where already
     reached there, with ``below_at_v_min`` False); ``found``; ``bracket_lo``, ``bracket_hi`` the
     sweep interval holding it [unit of ``v``] (``(v_max, inf)`` where not found, ``(0,
-    v_min)`` where reached at once); ``iterations`` of the refinement; ``sweep_v`` the sweep
-    points, (n_sweep,) or (n_problems, n) with per-problem ``extra`` points, and ``sweep_g``
-    (n_problems, n) ``g`` there (NaN where a progressive sweep did not evaluate); ``v_min``,
-    ``v_max`` the searched range.  :meth:`outcome` is one problem's result as a
-    :class:`trackmodel.censored.Censored` value (:func:`trackmodel.censored.from_search`).
+    v_min)`` where reached at once); ``iterations`` of the refinement; ``sweep_v`` (n_sweep,)
+    the sweep points and ``sweep_g`` (n_problems, n_sweep) ``g`` there (NaN where a progressive
+    sweep did not evaluate); ``v_min``, ``v_max`` the searched range.  :meth:`outcome` is one
+    problem's result as a :class:`trackmodel.censored.Censored` value
+    (:func:`trackmodel.censored.from_search`).
     """
 
     speed_mps: np.ndarray
@@ -347,7 +347,7 @@ class Crossing:
 def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems: int,
                    v_min: float, v_max: float, n_sweep: int = 40, xtol: float = 1e-3,
                    max_iter: int = 60, spacing: str = "linear", progressive: bool = False,
-                   max_step: float | None = None, extra: np.ndarray | None = None) -> Crossing:
+                   max_step: float | None = None) -> Crossing:
     """Lowest ``v`` in ``[v_min, v_max]`` with ``g(v) >= 0``, for many problems at once.
 
     The one speed search of the package (critical speeds of both models, design maps, the
@@ -385,10 +385,6 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         Evaluate the sweep one point at a time (one ``g`` call per sweep point), dropping the
         problems that have already crossed; cheaper when ``g`` is expensive and most crossings
         are early.  Otherwise the whole sweep is one ``g`` call.
-    extra : array (n_problems, j), optional
-        Further sweep points of each problem inside ``(v_min, v_max)`` (unit of ``v``; NaN:
-        none), merged into its sweep: a warm start (points near an expected crossing, or where
-        ``g`` is already known) that narrows the bracket without changing the rule.
 
     Returns
     -------
@@ -410,41 +406,33 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
             pts.append(np.linspace(a, b, max(m, 1) + 1)[1:])
         V = np.concatenate(pts)
     n = int(n_problems)
-    rows = np.arange(n)
-    VV = np.broadcast_to(V, (n, V.size))
-    if extra is not None:
-        ex = np.asarray(extra, float)
-        ex = ex[:, None] if ex.ndim == 1 else ex
-        if np.any(~np.isnan(ex) & ((ex <= v_min) | (ex >= v_max))):
-            raise field_error("extra", "a point outside the range", "inside (v_min, v_max)",
-                              fmt="s")
-        VV = np.sort(np.concatenate([VV, np.where(np.isnan(ex), v_max, ex)], axis=1), axis=1)
     if progressive:
-        G = np.full(VV.shape, np.nan)
-        todo = rows
-        for j in range(VV.shape[1]):
+        G = np.full((n, V.size), np.nan)
+        todo = np.arange(n)
+        for j, v in enumerate(V):
             if todo.size == 0:
                 break
-            G[todo, j] = np.asarray(g(todo, VV[todo, j]), float)
+            G[todo, j] = np.asarray(g(todo, np.full(todo.size, v)), float)
             todo = todo[G[todo, j] < 0]
     else:
-        G = np.asarray(g(np.repeat(rows, VV.shape[1]), VV.ravel()), float).reshape(VV.shape)
+        idx = np.repeat(np.arange(n), V.size)
+        G = np.asarray(g(idx, np.tile(V, n)), float).reshape(n, V.size)
     over = G >= 0
     found = over.any(axis=1)
     first = np.argmax(over, axis=1)
     below = ~over[:, 0]
     speed = np.full(n, np.nan)
-    lo_b = np.where(found, VV[rows, np.maximum(first - 1, 0)], v_max)
-    hi_b = np.where(found, VV[rows, first], np.inf)
+    lo_b = np.where(found, V[np.maximum(first - 1, 0)], V[-1])
+    hi_b = np.where(found, V[first], np.inf)
     lo_b = np.where(found & ~below, 0.0, lo_b)
     speed[found & ~below] = v_min
     act = np.nonzero(found & below)[0]
-    lo, hi = VV[act, first[act] - 1], VV[act, first[act]]
+    lo, hi = V[first[act] - 1], V[first[act]]
     glo, ghi = G[act, first[act] - 1], G[act, first[act]]
     side = np.zeros(act.size, int)                 # +1: last step replaced hi, -1: lo
     iters = np.zeros(n, int)
     for _ in range(int(max_iter)):
-        live = (hi - lo) > xtol * (1.0 + 1e-12)        # a bracket of xtol made by a sum: done
+        live = (hi - lo) > xtol
         if not np.any(live):
             break
         a, b, ga, gb = lo[live], hi[live], glo[live], ghi[live]
@@ -469,8 +457,7 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         x = (lo * ghi - hi * glo) / (ghi - glo)
     x = np.where(np.isfinite(x) & (x >= lo) & (x <= hi), x, 0.5 * (lo + hi))
     speed[act] = x
-    return Crossing(speed, found, below, lo_b, hi_b, iters, V if extra is None else VV, G,
-                    float(v_min), float(v_max))
+    return Crossing(speed, found, below, lo_b, hi_b, iters, V, G, float(v_min), float(v_max))
 
 
 def first_crossing_sampled(x, y, limit: float, scale: str = "linear") -> float:

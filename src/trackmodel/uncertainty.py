@@ -50,11 +50,9 @@ may leave the ground, bump stops), which computes the Table 1 peaks and the crit
 instead of milliseconds (``benchmarks/bench_uncertainty.py`` prints the ratio), so the book runs
 it on the first draws of the same seeded sample (:func:`paired_changes`), its critical speeds on
 fewer of them (``critical_on`` of :func:`evaluate`).  Its cost is per simulated case (the
-switches of each run), so a draw is one contact run of its set at the Table 1 speeds and at
-both ends of a bracket around the linear model's critical speeds of the same draw
-(``UQSettings.bracket_kmh``), which join the draw's speed grid; the grid speeds below the
-bracket are run too, and refinement runs are needed only where the contact model moves a
-critical speed out of its bracket (:func:`evaluate_chunk`).  Another model plugs in by
+switches of each run): a draw is one contact run of its set at the Table 1 speeds, then one
+per step of the critical-speed search, the same search as the linear model's
+(:func:`evaluate_chunk`).  Another model plugs in by
 registering an object with :class:`LinearModel`'s methods.
 """
 from __future__ import annotations
@@ -91,7 +89,7 @@ __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", 
            "sobol_indices", "quantile_table", "convergence", "reference_values",
            "param_columns", "params_from_row", "quantity_names", "QUANTITY_LABELS",
            "sample_frame", "MCResult", "SobolResult", "salib_problem", "chunk_map",
-           "paired_changes", "linear_critical_speeds"]
+           "paired_changes"]
 
 _DATA = "trackmodel.data.priors"
 DISTRIBUTIONS = ("uniform", "triangular", "loguniform")
@@ -551,11 +549,7 @@ class UQSettings:
     minimum is used); ``xtol_kmh`` the largest final bracket width of every search (each
     speed lies within it of a crossing); ``ride_class``,
     ``ride_limit_w``, ``ride_*``: the ride-limited speed; ``model``: a key of :data:`MODELS`;
-    ``contact_dt`` [s]: the output step of the contact model's exact solution;
-    ``bracket_kmh`` [km/h]: for a model other than the linear one, ``v_lin - bracket_kmh`` and
-    ``v_lin + bracket_kmh`` around the linear model's critical speed ``v_lin`` of the same
-    draw join that draw's speed grid (None: the grid ``crit_v`` alone; see
-    :func:`evaluate_chunk`).
+    ``contact_dt`` [s]: the output step of the contact model's exact solution.
     """
 
     road: RoadProfile = field(default_factory=hill)
@@ -575,7 +569,6 @@ class UQSettings:
     model: str = "linear"
     n_candidates: int = 2
     contact_dt: float = 1e-3
-    bracket_kmh: float | None = 0.125
 
     @property
     def names(self) -> list[str]:
@@ -757,13 +750,12 @@ class SampleChunk:
     settings: UQSettings
 
 
-def _crossings(g, n, grid_kmh, xtol_kmh, extra=None):
+def _crossings(g, n, grid_kmh, xtol_kmh):
     """The package's one speed search (:func:`trackmodel._tools.first_crossing`, progressive)
-    on the uniform grid ``grid_kmh`` [km/h], to ``xtol_kmh``; ``extra`` (n, j) further sweep
-    points of each problem [m/s]."""
+    on the uniform grid ``grid_kmh`` [km/h], to ``xtol_kmh``."""
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
-                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True, extra=extra)
+                          xtol=xtol_kmh / 3.6, spacing="linear", progressive=True)
 
 
 def _vkey(i, v) -> tuple[int, float]:
@@ -808,57 +800,13 @@ def _over_limit(pk: _Peaks, m: int, lims: np.ndarray):
     return g
 
 
-def linear_critical_speeds(plist: Sequence[VehicleParams], s: UQSettings) -> np.ndarray:
-    """The linear model's critical speeds [m/s] of each set, one set at a time.
-
-    The starting point of the bracketed search of another model (:func:`evaluate_chunk`).
-    Each set is searched alone (its own solver calls), so its value does not depend on which
-    other sets share its chunk.
-
-    Parameters
-    ----------
-    plist : sequence of VehicleParams, length m
-        Parameter sets (SI units).
-    s : UQSettings
-        The settings; used: ``road``, ``limits_g`` [g], ``crit_v`` [km/h], ``dt``, ``settle``
-        [s], ``n_candidates``, and ``xtol_kmh`` capped at 0.05 km/h (the linear search is
-        cheap: its answer is a centre, so it is kept finer than the other model's tolerance).
-
-    Returns
-    -------
-    numpy.ndarray, shape (len(limits_g), m)
-        Row ``j``: the lowest speed at which the exact linear peak ``|hull acceleration|``
-        reaches ``limits_g[j]`` [m/s]; NaN where not reached on the grid, the grid's lowest
-        speed where already reached there.
-    """
-    lims = np.array([lg * G for lg in s.limits_g])
-    out = np.empty((lims.size, len(plist)))
-    lin = MODELS["linear"]
-    for i, p in enumerate(plist):
-        r = _crossings(_over_limit(_Peaks(lin, [p], s.road, s), 1, lims), lims.size, s.crit_v,
-                       min(s.xtol_kmh, 0.05))
-        out[:, i] = r.speed_mps
-    return out
-
-
 def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     """Every quantity of :func:`quantity_names` for each sample of a chunk (pure function).
 
-    The critical speeds of a model other than the linear one (``settings.bracket_kmh`` not
-    None) start from the linear model's critical speed ``v_lin`` of the same draw
-    (:func:`linear_critical_speeds`, milliseconds): the two ends of the bracket
-    ``v_lin +- bracket_kmh`` of each limit go into the same solver call as the Table 1 speeds
-    (one contact run of the set at all those speeds), and join that problem's speed grid
-    (``crit_v``, the ``extra`` points of :func:`trackmodel._tools.first_crossing`).  The search
-    is then the same as without them: the grid speeds are run upwards (one call per step for
-    all problems; a speed already run is not run again) to the first one that reaches the
-    limit, and the bracket is refined by false position to ``xtol_kmh``.  Where the contact
-    model barely moves the linear speed (most draws), the bracket is the one around it, already
-    narrower than ``xtol_kmh``, and no refinement is run; elsewhere the two points only narrow
-    the bracket.  Either way the answer lies within ``xtol_kmh`` of a crossing inside the same
-    grid interval as the search without them (a crossing and back between two grid speeds is
-    missed by both; where the contact peak crosses a limit and falls back inside one grid
-    interval, as it does on some draws, the two may still pick different crossings of it).
+    The critical speeds of every model are one search (:func:`_crossings`, the package's
+    :func:`trackmodel._tools.first_crossing`): the grid ``crit_v`` upwards for all problems of
+    the chunk (one model call per step; the Table 1 speeds on it are not run again), then false
+    position to ``xtol_kmh``.
 
     Parameters
     ----------
@@ -871,10 +819,7 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     dict of arrays (m,)
         Hull acceleration extrema [m/s^2]; critical, lift-off and ride-limited speeds [km/h]
         (NaN where the limit is not reached on the grid; the grid's lowest speed where it is
-        already reached there).  With the bracketed search, also ``critical_bracketed_<limit>g``
-        (bool: the search ended inside the bracket around the linear speed, so no refinement
-        run was needed), not a
-        quantity (not in :attr:`UQSettings.names`).
+        already reached there).
     """
     s = chunk.settings
     model = MODELS[s.model]
@@ -885,23 +830,9 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     pk = _Peaks(model, plist, road, s)
     V = np.asarray(s.speeds_kmh, float) / 3.6
     lims = np.array([lg * G for lg in s.limits_g])
-    n_l = lims.size
     idx0 = np.tile(np.arange(m), V.size)
     v0 = np.repeat(V, m)
-    bracketed = s.model != "linear" and s.bracket_kmh is not None
-    extra = None
-    if bracketed:
-        h = float(s.bracket_kmh) / 3.6
-        vlin = linear_critical_speeds(plist, s).ravel()          # problem j m + i
-        v_bot, v_top = s.crit_v[0] / 3.6, s.crit_v[-1] / 3.6
-        tr = np.nonzero(np.isfinite(vlin) & (vlin - h > v_bot) & (vlin + h < v_top))[0]
-        extra = np.full((n_l * m, 2), np.nan)
-        extra[tr, 0], extra[tr, 1] = vlin[tr] - h, vlin[tr] + h
-        # the Table 1 speeds and both ends of every bracket in one call per set
-        pk.fill(np.concatenate([idx0, tr % m, tr % m]),
-                np.concatenate([v0, extra[tr, 0], extra[tr, 1]]))
-    else:
-        pk.fill(idx0, v0)
+    pk.fill(idx0, v0)
     # 1. Table 1 peaks: all sets at each article speed
     ex = pk.extrema(idx0, v0).reshape(V.size, m, 2)
     for j, v in enumerate(s.speeds_kmh):
@@ -910,14 +841,9 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     # 2. critical speeds: every (sample, limit) pair is one problem of a single batched search,
     #    so each grid step and each refinement iteration is one solver batch for all limits;
     #    the peaks are kept, so a speed is simulated once per sample whatever the limits
-    r = _crossings(_over_limit(pk, m, lims), n_l * m, s.crit_v, s.xtol_kmh, extra)
-    crit = r.speed_mps
-    if bracketed:      # the bracket around the linear speed held: the search ended inside it
-        ok = (r.bracket_lo >= extra[:, 0]) & (r.bracket_hi <= extra[:, 1])
+    crit = _crossings(_over_limit(pk, m, lims), lims.size * m, s.crit_v, s.xtol_kmh).speed_mps
     for j, lg in enumerate(s.limits_g):
         out[f"critical_speed_{_gtag(lg)}g_kmh"] = crit[j * m:(j + 1) * m] * 3.6
-        if bracketed:
-            out[f"critical_bracketed_{_gtag(lg)}g"] = ok[j * m:(j + 1) * m]
     names = s.names
     # 3. lift-off speed
     if "lift_off_kmh" in names:
@@ -927,14 +853,12 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     # 4. ride-limited speed
     if "ride_limited_kmh" in names:
         out["ride_limited_kmh"] = model.ride_limited_speed(plist, s) * 3.6
-    keep = list(names) + [k for k in out if k.startswith("critical_bracketed_")]
-    return {k: out[k] for k in keep}
+    return {k: out[k] for k in names}
 
 
 def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = None,
              chunk_size: int = 100, map_fn: Callable = map, progress: bool = False,
-             diagnostics: dict | None = None, critical_on: int | None = None
-             ) -> dict[str, np.ndarray]:
+             critical_on: int | None = None) -> dict[str, np.ndarray]:
     """Evaluate factor vectors (n, d) in chunks through ``map_fn`` (results in input order).
 
     Parameters
@@ -954,10 +878,6 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
         ``chunks`` (default the built-in ``map``; e.g. ``ProcessPoolExecutor().map``).
     progress : bool
         Show a progress bar (tqdm, on stdout, one step per chunk; default False).
-    diagnostics : dict, optional
-        If given, filled with the chunks' outputs that are not quantities, in input order
-        (``critical_bracketed_<limit>g`` of :func:`evaluate_chunk`: bool, one per sample
-        that has critical speeds).
     critical_on : int, optional
         Compute the critical speeds on the first ``critical_on`` samples only (0 <= .. <= n;
         default all): a chunk is split at that sample, and the later ones run with
@@ -996,9 +916,6 @@ def evaluate(values: np.ndarray, priors: Priors, settings: UQSettings | None = N
         results = tqdm(results, total=len(chunks), unit="chunk", file=sys.stdout,
                        desc=f"{values.shape[0]} samples", mininterval=1.0)
     parts = list(results)
-    if diagnostics is not None:
-        diagnostics.update({k: np.concatenate([p[k] for p in parts if k in p])
-                            for k in parts[0] if k not in s.names})
     return {k: np.concatenate([p[k] for p in parts if k in p]) for k in s.names}
 
 
@@ -1092,8 +1009,7 @@ def sample_frame(values: np.ndarray, priors: Priors, results: Mapping[str, np.nd
 # -- Monte Carlo and Sobol -----------------------------------------------------------------
 @dataclass
 class MCResult:
-    """A Monte Carlo run: ``values`` (n, d) factor draws, ``results`` quantity -> (n,),
-    ``diagnostics`` how each was found (see :func:`evaluate`'s ``diagnostics``)."""
+    """A Monte Carlo run: ``values`` (n, d) factor draws, ``results`` quantity -> (n,)."""
 
     priors: Priors
     settings: UQSettings
@@ -1101,7 +1017,6 @@ class MCResult:
     values: np.ndarray
     results: dict
     elapsed_s: float = math.nan
-    diagnostics: dict = field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -1156,9 +1071,8 @@ def monte_carlo(n: int, seed: int = 0, priors: Priors | None = None,
     s = UQSettings() if settings is None else settings
     t0 = time.perf_counter()
     vals = pr.sample(n, np.random.default_rng(seed))
-    diag: dict = {}
-    res = evaluate(vals, pr, s, diagnostics=diag, **kw)
-    return MCResult(pr, s, int(seed), vals, res, time.perf_counter() - t0, diag)
+    res = evaluate(vals, pr, s, **kw)
+    return MCResult(pr, s, int(seed), vals, res, time.perf_counter() - t0)
 
 
 def _quantiles(v: np.ndarray, q) -> list[float]:
