@@ -35,6 +35,7 @@ MODULES = [
     "trackmodel.metrics",
     "trackmodel.reporting",
     "trackmodel.censored",
+    "trackmodel.search",
     "trackmodel.uncertainty",
     "trackmodel.article.identify_intervals",
     "trackmodel.article.numerics",

@@ -65,7 +65,7 @@ def test_critical_speed_earliest_crossing_of_a_non_monotonic_peak(monkeypatch, r
 
 def test_from_crossing_three_outcomes_hand_worked():
     """peak(V) = V on the sweep 1, 2, 3 m/s: the search of g = peak - limit, by hand."""
-    from trackmodel._tools import first_crossing
+    from trackmodel.search import first_crossing
     from trackmodel.censored import above, below, exact
     from trackmodel.metrics import CriticalSpeed
 

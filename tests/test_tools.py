@@ -108,15 +108,17 @@ def test_first_crossing_is_within_xtol_of_scipys_brentq(f, a, b, xtol):
     from scipy.optimize import brentq
 
     want = brentq(f, a, b, xtol=1e-15)
-    r = tl.first_crossing(lambda i, v: f(v), 1, a, b, n_sweep=2, xtol=xtol)
+    from trackmodel.search import first_crossing
+
+    r = first_crossing(lambda i, v: f(v), 1, a, b, n_sweep=2, xtol=xtol)
     assert abs(r.speed_mps[0] - want) <= xtol + 4e-16
     assert r.iterations[0] <= math.ceil(math.log2((b - a) / xtol))
     assert r.outcome().flag == "exact"
 
 
 def test_the_crossing_finders_are_the_ones_the_modules_export():
-    from trackmodel import inputs, metrics, validity
-    assert validity.first_crossing is tl.first_crossing
+    from trackmodel import inputs, metrics, search, validity
+    assert validity.first_crossing is search.first_crossing
     assert metrics.first_crossing_sampled is tl.first_crossing_sampled
     assert inputs._pwl_eval is tl.pwl_eval
 

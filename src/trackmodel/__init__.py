@@ -30,9 +30,11 @@ Metrics and the study pipeline
 - :mod:`trackmodel.pipeline`  - one study case in, response and metrics out
 - :mod:`trackmodel.reporting` - comparison words computed from numbers
 - :mod:`trackmodel.cli`       - the ``trackmodel`` command line
+- :mod:`trackmodel.search`    - the one speed search (critical, validity and ride-limited
+  speeds): a sweep, then false position to one tolerance; the censored result
 - :mod:`trackmodel._tools`    - private helpers shared by the modules: the field validator of the
-  one-line bad-input messages, the first-crossing finders, piecewise-linear evaluation, atomic
-  file writes
+  one-line bad-input messages, the first crossing of sampled values, piecewise-linear
+  evaluation, atomic file writes
 
 Beyond the article
 

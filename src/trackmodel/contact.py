@@ -89,12 +89,13 @@ import pandas as pd
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from ._tools import first_crossing, pwl_eval
+from ._tools import pwl_eval
 from .inputs import InputError, RoadProfile, wheel_path
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
 from .reporting import pct_diff
+from .search import first_crossing
 from .solver import OutputTable, SolverError, default_t_end
 
 __all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "ContactResponse",
@@ -1145,7 +1146,7 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
 
     As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then false
     position on the refined peak inside that sweep interval: the package's one speed search,
-    :func:`trackmodel._tools.first_crossing`, for all limits at once), with a coarser default
+    :func:`trackmodel.search.first_crossing`, for all limits at once), with a coarser default
     sweep (30 speeds from 5 to 100 km/h, a spacing of 3.3 km/h: the contact runs cost more, and the slow
     speeds most, since a run lasts the time to cross the road; on the reference set this takes
     a seventh of the time of 50 speeds from 2 km/h and moves the critical speeds by less than

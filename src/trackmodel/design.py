@@ -38,7 +38,7 @@ Algorithm (critical speed), all grid points of a chunk together
    speed share one call, :func:`trackmodel.validity.simulate_reduce`); the exact peak of each
    response from :meth:`~trackmodel.solver.Response.extrema`.
 2. Bracket: the first sweep interval whose upper end reaches the limit.
-3. Refine: batched Illinois false position (:func:`trackmodel._tools.first_crossing`): one
+3. Refine: batched Illinois false position (:func:`trackmodel.search.first_crossing`): one
    solver call per iteration for all unconverged grid points, each at its own speed, until the
    bracket is narrower than ``xtol`` (default 0.05 km/h), typically 3-5 iterations.
 
@@ -74,7 +74,8 @@ from .metrics import critical_speed as linear_critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction
-from ._tools import field_error, first_crossing
+from ._tools import field_error
+from .search import first_crossing
 from .validity import simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "RESULTS_SEARCH", "grid_params",

@@ -45,11 +45,11 @@ import numpy as np
 import pandas as pd
 
 from . import _kernel, comfort
-from ._tools import first_crossing
 from .constants import MAX_SPEED_MPS
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 from .roughness import N_BAND, gd_n0, road_psd
+from .search import first_crossing
 
 __all__ = ["modes", "mode_table", "mode_shape_on_vehicle", "overdamped_stations",
            "station_responses", "transmissibility",
@@ -563,7 +563,7 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
     Spectral route on an ISO 8608 road.  A geometric sweep of ``n_sweep`` speeds in
     ``[v_min, v_max]`` brackets the first crossing for every parameter set at once; a batched
     Illinois (safeguarded false position) iteration then refines each to ``xtol`` m/s
-    (:func:`trackmodel._tools.first_crossing`).
+    (:func:`trackmodel.search.first_crossing`).
 
     Parameters
     ----------
@@ -594,7 +594,7 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
 
     Returns
     -------
-    trackmodel._tools.Crossing
+    trackmodel.search.Crossing
         Arrays (n_params,): ``speed_mps`` [m/s] (NaN where not reached by ``v_max``),
         ``found``, ``below_at_v_min`` (False: already over the limit at ``v_min``),
         ``bracket_lo``, ``bracket_hi`` [m/s]; ``outcome(j)`` the censored value [m/s].

@@ -5,7 +5,7 @@ The article reports the minimum and maximum hull vertical acceleration and a "se
 The definitions used here are stated in each docstring and are parameters.
 
 :func:`critical_speed` solves ``peak(V) = limit`` on the model itself (the package's one speed
-search, :func:`trackmodel._tools.first_crossing`: a sweep, then false position);
+search, :func:`trackmodel.search.first_crossing`: a sweep, then false position);
 :func:`first_crossing_sampled` (from :mod:`trackmodel._tools`, the one home of the rule) finds
 the first crossing of values already computed at sampled speeds, by interpolation between the
 two bracketing samples.
@@ -17,9 +17,10 @@ from typing import Sequence
 
 import numpy as np
 from .censored import Censored, from_search
-from ._tools import Crossing, check_number, check_range, first_crossing, first_crossing_sampled
+from ._tools import check_number, check_range, first_crossing_sampled
 from .inputs import InputError, RoadProfile
 from .params import G, VehicleParams, load_params
+from .search import Crossing, first_crossing
 from .solver import simulate
 
 __all__ = ["G", "settling_time", "CriticalSpeed", "critical_speed",
@@ -164,7 +165,7 @@ class CriticalSpeed:
 
     @classmethod
     def from_crossing(cls, r: Crossing, j: int, limit_mps2: float) -> "CriticalSpeed":
-        """Problem ``j`` of the one speed search (:func:`trackmodel._tools.first_crossing` of
+        """Problem ``j`` of the one speed search (:func:`trackmodel.search.first_crossing` of
         ``g = peak - limit``), the rule shared by the linear and the contact model.
 
         Parameters
@@ -195,7 +196,7 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
     A batched sweep of ``n_sweep`` speeds (uniform in ``[v_min, v_max]``, m/s) finds the first
     sweep interval whose end exceeds the limit; false position then solves
     ``peak(V) = limit`` inside it to ``xtol`` (the package's one speed search,
-    :func:`trackmodel._tools.first_crossing`).  Because the *first* exceeding sweep point is used, an earlier
+    :func:`trackmodel.search.first_crossing`).  Because the *first* exceeding sweep point is used, an earlier
     crossing is missed only if ``peak(V)`` rises above the limit and falls back below it between
     two sweep points; refine ``n_sweep`` to rule that out.
 

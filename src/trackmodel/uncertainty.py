@@ -35,7 +35,7 @@ splits the samples into chunks and hands them to ``map_fn`` (default the built-i
    the article speeds, whose peaks are reused from step 1; a draw already over a limit at 10 km/h
    is reported at 10 km/h) for all sets at once, each set leaving
    the grid once it has crossed the higher limit; both limits share the grid; then a batched
-   Illinois refinement of each set's crossing (:func:`trackmodel._tools.first_crossing`, the
+   Illinois refinement of each set's crossing (:func:`trackmodel.search.first_crossing`, the
    package's one speed search), one solver call per iteration for all unconverged sets.
 3. Lift-off speed: the same scheme on the track-force margin.
 4. Ride-limited speed: the spectral evaluator, batched over the chunk's sets.
@@ -79,7 +79,8 @@ from .model import static_equilibrium
 from .parallel import run_chunks
 from .params import (FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams, load_params,
                      params_from_dict, reference_params)
-from ._tools import field_error, first_crossing
+from ._tools import field_error
+from .search import first_crossing
 from .validity import FORCE_OUTPUTS, simulate_reduce
 
 __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "default_priors",
@@ -751,7 +752,7 @@ class SampleChunk:
 
 
 def _crossings(g, n, grid_kmh, xtol_kmh):
-    """The package's one speed search (:func:`trackmodel._tools.first_crossing`, progressive)
+    """The package's one speed search (:func:`trackmodel.search.first_crossing`, progressive)
     on the uniform grid ``grid_kmh`` [km/h], to ``xtol_kmh``."""
     V = np.asarray(grid_kmh, float) / 3.6
     return first_crossing(g, n, float(V[0]), float(V[-1]), n_sweep=V.size,
@@ -804,7 +805,7 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     """Every quantity of :func:`quantity_names` for each sample of a chunk (pure function).
 
     The critical speeds of every model are one search (:func:`_crossings`, the package's
-    :func:`trackmodel._tools.first_crossing`): the grid ``crit_v`` upwards for all problems of
+    :func:`trackmodel.search.first_crossing`): the grid ``crit_v`` upwards for all problems of
     the chunk (one model call per step; the Table 1 speeds on it are not run again), then false
     position to ``xtol_kmh``.
 

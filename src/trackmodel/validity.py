@@ -42,10 +42,11 @@ from typing import Sequence
 
 import numpy as np
 
-from ._tools import Crossing, check_choice, check_number, field_error, first_crossing
+from ._tools import check_choice, check_number, field_error
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
+from .search import Crossing, first_crossing
 from .solver import broadcast_cases, simulate
 
 __all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
@@ -333,8 +334,8 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
 @dataclass
 class LimitSpeed(Crossing):
     """Result of :func:`validity_limit_speed` (arrays over the parameter sets given): the one
-    speed search's :class:`~trackmodel._tools.Crossing` (``speed_mps``, the sweep bracket, the
-    censored :meth:`~trackmodel._tools.Crossing.outcome`) with the criterion, each set's
+    speed search's :class:`~trackmodel.search.Crossing` (``speed_mps``, the sweep bracket, the
+    censored :meth:`~trackmodel.search.Crossing.outcome`) with the criterion, each set's
     ``travel_m`` (n_sets, 5) [m], and the sweep's margin (< 0: the criterion fails).
     """
 
