@@ -1147,15 +1147,15 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile, limi
     As :func:`trackmodel.metrics.critical_speed` (first sweep point over the limit, then false
     position on the refined peak inside that sweep interval: the package's one speed search,
     :func:`trackmodel.search.first_crossing`, for all limits at once), with a coarser default
-    sweep (30 speeds from 5 to 100 km/h, a spacing of 3.3 km/h: the contact runs cost more, and the slow
-    speeds most, since a run lasts the time to cross the road; on the reference set this takes
-    a seventh of the time of 50 speeds from 2 km/h and moves the critical speeds by less than
-    1e-4 km/h).  A crossing of the limit and back between two sweep speeds is missed, as in
-    :func:`trackmodel.metrics.critical_speed`.  Returns a
+    sweep (30 speeds from 5 to 100 km/h, a spacing of 3.3 km/h: the contact runs cost more, and
+    the slow speeds most, since a run lasts the time to cross the road; on the reference set
+    this takes a seventh of the time of 50 speeds from 2 km/h and moves the critical speeds by
+    less than 1e-4 km/h).  A crossing of the limit and back between two sweep speeds is missed,
+    as in :func:`trackmodel.metrics.critical_speed`.  Returns a
     :class:`trackmodel.metrics.CriticalSpeed` (the same result type and search rule,
-    :meth:`~trackmodel.metrics.CriticalSpeed.from_crossing`: its ``outcome`` is the crossing speed,
-    ``above(v_max)`` or ``below(v_min)``), or a list of them if ``limit_mps2`` is a sequence
-    (one sweep shared by all limits).
+    :meth:`~trackmodel.metrics.CriticalSpeed.from_crossing`: its ``outcome`` is the crossing
+    speed, ``above(v_max)`` or ``below(v_min)``), or a list of them if ``limit_mps2`` is a
+    sequence (one sweep shared by all limits).
 
     Parameters
     ----------

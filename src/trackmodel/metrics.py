@@ -194,11 +194,11 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
     """Lowest speed at which the exact peak ``|output|`` reaches ``limit_mps2``.
 
     A batched sweep of ``n_sweep`` speeds (uniform in ``[v_min, v_max]``, m/s) finds the first
-    sweep interval whose end exceeds the limit; false position then solves
-    ``peak(V) = limit`` inside it to ``xtol`` (the package's one speed search,
-    :func:`trackmodel.search.first_crossing`).  Because the *first* exceeding sweep point is used, an earlier
-    crossing is missed only if ``peak(V)`` rises above the limit and falls back below it between
-    two sweep points; refine ``n_sweep`` to rule that out.
+    sweep interval whose end exceeds the limit; false position then solves ``peak(V) = limit``
+    inside it to ``xtol`` (the package's one speed search,
+    :func:`trackmodel.search.first_crossing`).  Because the *first* exceeding sweep point is
+    used, an earlier crossing is missed only if ``peak(V)`` rises above the limit and falls back
+    below it between two sweep points; refine ``n_sweep`` to rule that out.
 
     Parameters
     ----------
