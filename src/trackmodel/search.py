@@ -106,7 +106,8 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         Largest width of the final bracket (unit of ``v``).
     max_iter : int
         Cap on refinement iterations (Illinois false position; bisection when a false-position
-        point would fall outside the middle 98 % of the bracket).
+        point would fall outside the middle 98 % of the bracket; a point within ``xtol / 2`` of
+        an end moves ``xtol / 2`` past it, so that a bracket closing on one side ends).
     max_step : float, optional
         Largest allowed gap between sweep points (unit of ``v``): points are added to the
         ``n_sweep`` ones wherever they are further apart (so a geometric sweep stays dense at
@@ -171,6 +172,10 @@ def first_crossing(g: Callable[[np.ndarray, np.ndarray], np.ndarray], n_problems
         w = b - a
         bad = ~np.isfinite(x) | (x <= a + 0.01 * w) | (x >= b - 0.01 * w)
         x = np.where(bad, 0.5 * (a + b), x)
+        # within xtol/2 of an end: step xtol/2 past it, which closes the bracket if the
+        # crossing is there (false position otherwise creeps up on it from one side)
+        h = 0.5 * xtol
+        x = np.where(x - a < h, a + h, np.where(b - x < h, b - h, x))
         gx = np.asarray(g(act[live], x), float)
         iters[act[live]] += 1
         up = gx >= 0
