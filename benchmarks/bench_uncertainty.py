@@ -22,9 +22,9 @@ chunk on the same engine; prints the time, draws per second, the ratio of the ti
 the linear study's, and how much the peaks of the first draw (refined between grid points,
 ``ContactResponse.extrema``, as the study takes them) exceed the 1 ms grid values.  (A second
 search of the contact critical speeds, started from the linear draw's answer, was removed: it
-saved no contact runs, 84 against 83 on 8 draws, and on draws whose peak crosses a limit, falls
-back and crosses again inside one grid interval it returned another crossing, 24.80 against
-24.10 km/h on draw 1.)  Not a test; nothing is asserted.
+saved no contact runs, 84 against 83 on 8 draws when measured, and where a draw's peak crosses
+a limit, falls back and crosses again inside one grid interval it returned another crossing:
+24.80 against 24.10 km/h at 4 g on draw 1, the 0.696 km/h it printed.)  Not a test; nothing is asserted.
 """
 from __future__ import annotations
 
