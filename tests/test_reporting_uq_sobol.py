@@ -76,14 +76,12 @@ def test_article_speed_text_inside_or_outside():
     assert "is below that interval" in t and "does not depend" in t and "below 3.2 g" in t
 
 
-def test_contact_counts_text_same_or_fewer_draws_and_brackets():
-    lim = {"3p2g": "3.2 g", "4g": "4 g"}
-    t = rp.uq_contact_counts_text(100, 100, {"3p2g": 100, "4g": 100}, lim)
-    assert "and its critical speeds on the same 100 draws" in t
-    assert t.endswith("3.2 g: 100 of 100 draws; 4 g: 100 of 100 draws.")
-    t = rp.uq_contact_counts_text(100, 40, {"3p2g": 31, "4g": 40}, lim)
+def test_contact_counts_text_same_or_fewer_draws():
+    t = rp.uq_contact_counts_text(100, 100)
+    assert t == ("The contact model's Table 1 peaks are computed on all 100 draws, and its "
+                 "critical speeds on the same 100 draws.")
+    t = rp.uq_contact_counts_text(100, 40)
     assert "on the first 40 only, so their intervals below rest on fewer draws" in t
-    assert "3.2 g: 31 of 40 draws" in t and t.endswith("below the limit.")
 
 
 def test_settled_texts():

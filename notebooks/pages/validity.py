@@ -182,7 +182,7 @@ def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
                   step_kmh: float = FINE_STEP_KMH, n_geometric: int = 16, xtol_mps: float = 1e-3):
     """The lowest lift-off speed of each set on a sweep from near zero (one batched search).
 
-    The sweep is :func:`trackmodel._tools.first_crossing`'s geometric grid of ``n_geometric``
+    The sweep is :func:`trackmodel.search.first_crossing`'s geometric grid of ``n_geometric``
     speeds from ``floor_kmh`` to ``top_kmh`` with points added wherever two are more than
     ``step_kmh`` apart; the criterion is that of :func:`trackmodel.validity.validity_limit_speed`
     (the smallest track force over its static share below zero). Returns a namespace:
@@ -192,8 +192,7 @@ def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
     of the first crossing), ``margin`` (sets x speeds, the force margin [-]), ``xtol_kmh``,
     ``floor_kmh``, ``top_kmh``."""
     from trackmodel import reporting as rp, validity as va
-    from trackmodel._tools import first_crossing
-    from trackmodel.censored import from_search
+    from trackmodel.search import first_crossing
 
     def g(idx, v):
         return -va.validity_margins([sets[i] for i in idx], road, v)["force_margin"]
@@ -201,13 +200,12 @@ def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
     lo, hi = floor_kmh / 3.6, top_kmh / 3.6
     r = first_crossing(g, len(sets), lo, hi, n_sweep=n_geometric, spacing="geometric",
                        max_step=step_kmh / 3.6, xtol=xtol_mps)
-    V = r["sweep_v"] * 3.6
-    fails = r["sweep_g"] >= 0
-    outs = [from_search(bool(r["found"][j]), bool(r["below_at_v_min"][j]),
-                        float(r["speed_mps"][j]), lo, hi).scaled(3.6) for j in range(len(sets))]
-    return SimpleNamespace(sweep_kmh=V, fails=fails, outcome=outs, margin=-r["sweep_g"],
+    V = r.sweep_v * 3.6
+    fails = r.sweep_g >= 0
+    outs = [r.outcome(j).scaled(3.6) for j in range(len(sets))]
+    return SimpleNamespace(sweep_kmh=V, fails=fails, outcome=outs, margin=-r.sweep_g,
                            windows=[rp.lift_windows(V, f) for f in fails],
-                           bracket_kmh=list(zip(r["bracket_lo"] * 3.6, r["bracket_hi"] * 3.6)),
+                           bracket_kmh=list(zip(r.bracket_lo * 3.6, r.bracket_hi * 3.6)),
                            xtol_kmh=xtol_mps * 3.6, floor_kmh=floor_kmh, top_kmh=top_kmh)
 
 

@@ -38,7 +38,7 @@ Algorithm (critical speed), all grid points of a chunk together
    speed share one call, :func:`trackmodel.validity.simulate_reduce`); the exact peak of each
    response from :meth:`~trackmodel.solver.Response.extrema`.
 2. Bracket: the first sweep interval whose upper end reaches the limit.
-3. Refine: batched Illinois false position (:func:`trackmodel._tools.first_crossing`): one
+3. Refine: batched Illinois false position (:func:`trackmodel.search.first_crossing`): one
    solver call per iteration for all unconverged grid points, each at its own speed, until the
    bracket is narrower than ``xtol`` (default 0.05 km/h), typically 3-5 iterations.
 
@@ -74,7 +74,8 @@ from .metrics import critical_speed as linear_critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
 from .solver import Reduction
-from ._tools import check_number, field_error, first_crossing, rule_error
+from ._tools import check_number, field_error, rule_error
+from .search import first_crossing
 from .validity import simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "RESULTS_SEARCH", "grid_params",
@@ -218,7 +219,7 @@ def design_critical_speed(base: "VehicleParams | str | None" = None,
     """The set's own critical speed, searched as the results page does.
 
     :func:`trackmodel.metrics.critical_speed` with :data:`RESULTS_SEARCH` (5 to 150 km/h, 30
-    sweep speeds, Brent's method), on the set itself.
+    sweep speeds, then false position), on the set itself.
 
     Parameters
     ----------
@@ -414,10 +415,9 @@ def _evaluate_chunk(chunk: MapChunk, plist: list) -> dict:
                                n_per_decade=chunk.n_per_decade)
     else:
         raise field_error("quantity", chunk.quantity, ', '.join(QUANTITIES))
-    sweep = chunk.limit * np.exp(r["sweep_g"])   # g = log(value/limit): peaks [m/s^2] or W
-    return {"speed_mps": r["speed_mps"], "found": r["found"],
-            "below_at_v_min": r["below_at_v_min"], "sweep_v": r["sweep_v"],
-            "sweep_value": sweep}
+    sweep = chunk.limit * np.exp(r.sweep_g)   # g = log(value/limit): peaks [m/s^2] or W
+    return {"speed_mps": r.speed_mps, "found": r.found, "below_at_v_min": r.below_at_v_min,
+            "sweep_v": r.sweep_v, "sweep_value": sweep}
 
 
 def make_chunks(k_values, D_values, quantity: str, chunk_size: int = 100, **settings
@@ -732,7 +732,7 @@ def evaluate_contact_chunk(chunk: ContactMapChunk) -> dict:
 
     Each point is :func:`trackmodel.contact.critical_speed` of :func:`grid_params` with the
     chunk's settings: a sweep of ``n_sweep`` evenly spaced speeds (exact peaks, refined between
-    grid points), then Brent's method inside the first sweep interval that reaches the limit.
+    grid points), then false position inside the first sweep interval that reaches the limit.
 
     Parameters
     ----------
@@ -793,7 +793,7 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
         narrower than the spacing is missed: where the peak over speed has such windows, a
         finer sweep finds a lower first crossing.
     xtol : float
-        Tolerance of Brent's method on the speed [m/s] (default 0.1 km/h).
+        Largest width of the final bracket of the speed [m/s] (default 0.1 km/h).
     dt : float
         Output step of the contact solver [s] (default 1 ms; switches are located exactly,
         a switching function crossing zero twice within one step is not seen).

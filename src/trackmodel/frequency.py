@@ -45,11 +45,12 @@ import numpy as np
 import pandas as pd
 
 from . import _kernel, comfort
-from ._tools import check_number, field_error, first_crossing, rule_error
+from ._tools import check_number, field_error, rule_error
 from .constants import MAX_SPEED_MPS
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 from .roughness import N_BAND, gd_n0, road_psd
+from .search import first_crossing
 
 __all__ = ["modes", "mode_table", "mode_shape_on_vehicle", "overdamped_stations",
            "station_responses", "transmissibility",
@@ -561,7 +562,7 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
     Spectral route on an ISO 8608 road.  A geometric sweep of ``n_sweep`` speeds in
     ``[v_min, v_max]`` brackets the first crossing for every parameter set at once; a batched
     Illinois (safeguarded false position) iteration then refines each to ``xtol`` m/s
-    (:func:`trackmodel._tools.first_crossing`).
+    (:func:`trackmodel.search.first_crossing`).
 
     Parameters
     ----------
@@ -592,9 +593,10 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
 
     Returns
     -------
-    dict of arrays (n_params,)
-        ``speed_mps`` (NaN where not reached by ``v_max``), ``found``, ``below_at_v_min``
-        (already over the limit at ``v_min``), ``bracket_lo``, ``bracket_hi`` [m/s].
+    trackmodel.search.Crossing
+        Arrays (n_params,): ``speed_mps`` [m/s] (NaN where not reached by ``v_max``),
+        ``found``, ``below_at_v_min`` (False: already over the limit at ``v_min``),
+        ``bracket_lo``, ``bracket_hi`` [m/s]; ``outcome(j)`` the censored value [m/s].
     """
     plist = _plist(params)
     check_number(limit_w, "limit_w", lo=0.0, unit="W")

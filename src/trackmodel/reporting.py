@@ -2294,7 +2294,7 @@ def contact_search_text(n_D: int, n_k: int, k_kn: Sequence[float], D_kns: Sequen
     dt_ms : float
         Output step [ms].
     xtol_kmh : float
-        Brent's tolerance [km/h].
+        The search's tolerance, the final bracket's largest width [km/h].
     settle_s : float
         Time simulated after the last wheel leaves the block [s].
 
@@ -2309,7 +2309,7 @@ def contact_search_text(n_D: int, n_k: int, k_kn: Sequence[float], D_kns: Sequen
             + ", ".join(_num_text(v, 1) for v in D_kns) + " kN s/m. At each point a sweep of "
             f"{n_sweep} speeds from {_num_text(v_min_kmh, 1)} to {_num_text(v_max_kmh, 1)} km/h "
             f"(a spacing of {spacing:.1f} km/h) with exact peaks, refined between output steps "
-            f"of {dt_ms:g} ms, then Brent's method to {xtol_kmh:g} km/h, with {settle_s:g} s "
+            f"of {dt_ms:g} ms, then false position to {xtol_kmh:g} km/h, with {settle_s:g} s "
             "simulated after the last wheel leaves the block. A window of speeds above 3.2 g "
             "narrower than the sweep's spacing is missed (as on the linear maps), so a cell's "
             "value is the first crossing that sweep sees.")
@@ -4665,9 +4665,8 @@ def uq_article_speed_text(art_kmh: float, where: str, frac_below: float, table1_
             "settles the question alone.")
 
 
-def uq_contact_counts_text(n: int, n_crit: int, n_bracketed: Mapping[str, int],
-                           limit_text: Mapping[str, str]) -> str:
-    """On how many contact draws the page computed what, and how many brackets held.
+def uq_contact_counts_text(n: int, n_crit: int) -> str:
+    """On how many contact draws the page computed what.
 
     Parameters
     ----------
@@ -4675,25 +4674,16 @@ def uq_contact_counts_text(n: int, n_crit: int, n_bracketed: Mapping[str, int],
         Draws through the contact model (Table 1 peaks).
     n_crit : int
         Those of them with critical speeds.
-    n_bracketed : mapping of str to int
-        Per limit tag (``'3p2g'``), the draws whose bracket around the linear draw's critical
-        speed held.
-    limit_text : mapping of str to str
-        Per limit tag, its name in the text (``'3.2 g'``).
 
     Returns
     -------
     str
-        Two or three sentences.
+        One sentence.
     """
     return (f"The contact model's Table 1 peaks are computed on all {n} draws, "
             + (f"and its critical speeds on the same {n_crit} draws" if n_crit == n else
                f"its critical speeds on the first {n_crit} only, so their intervals below rest "
-               "on fewer draws") + ". Critical speeds whose "
-            "bracket around the linear draw's held (no other contact run needed): "
-            + "; ".join(f"{limit_text[k]}: {v} of {n_crit} draws" for k, v in n_bracketed.items())
-            + (". The others ran the grid speeds above their highest known speed below the "
-               "limit." if min(n_bracketed.values()) < n_crit else "."))
+               "on fewer draws") + ".")
 
 
 def uq_settled_text(worst: float, n_from: int, n_to: int) -> str:
