@@ -16,7 +16,8 @@ import booktools as bt
 
 __all__ = ["save_crossings", "crossing_figure", "hull_accel_figure", "airborne_table",
            "crossings_words", "table1_both_models", "table1_wide", "critical_both_models",
-           "critical_wide", "table1_words"]
+           "critical_wide", "table1_words", "envelope_radii", "envelope_radii_wide",
+           "envelope_radii_json"]
 
 
 def save_crossings(R, LIN, speeds_kmh) -> list[SimpleNamespace]:
@@ -218,3 +219,53 @@ def table1_words(t1, crit, speeds_kmh) -> str:
     return ("On the point-contact road, " + "; ".join(lines) + ". "
             + rp.contact_effects_text(shallower, before, longer, len(speeds_kmh)) + " "
             + crit_txt[0].upper() + crit_txt[1:] + ".")
+
+
+def envelope_radii(p, road, radii_m, crit):
+    """The critical speeds of both models on the wheel envelope at the set's own radius and at
+    each other radius of ``radii_m`` [m] (the set with its ``wheel_radius`` replaced,
+    ``road.envelope(wheel_radius)``, searched by :func:`critical_both_models`); the own radius's
+    rows are taken from ``crit`` (that function's result on this page, its ``'envelope'``
+    road), not searched again.
+
+    Returns
+    -------
+    tuple
+        The radii [m], increasing, and a DataFrame of :func:`critical_both_models`' rows with a
+        ``radius_m`` column [m] in place of ``road``.
+    """
+    import pandas as pd
+
+    own = crit[crit.road == "envelope"].assign(radius_m=p.wheel_radius)
+    parts = [own]
+    for r in sorted(set(map(float, radii_m)) - {float(p.wheel_radius)}):
+        q = p.replace(wheel_radius=float(r), name=p.name)
+        parts.append(critical_both_models(q, {"envelope": road.envelope(q.wheel_radius)})
+                     .assign(radius_m=float(r)))
+    env = pd.concat(parts, ignore_index=True).drop(columns="road").sort_values(
+        "radius_m", kind="stable", ignore_index=True)      # linear, then contact, per radius
+    cols = ["radius_m"] + [c for c in env.columns if c != "radius_m"]
+    return sorted({float(r) for r in env.radius_m}), env[cols]
+
+
+def envelope_radii_wide(env):
+    """:func:`envelope_radii`' rows as one row per radius and model, each limit's critical speed
+    in words (:func:`trackmodel.reporting.censored_text`)."""
+    from trackmodel import reporting as rp
+
+    cw = env.assign(text=[rp.censored_text(c, digits=2) for c in env.c]).pivot_table(
+        index=["radius_m", "model"], columns="limit_g", values="text", aggfunc="first",
+        sort=False)
+    cw.columns = [f"critical speed at {c:g} g" for c in cw.columns]
+    cw.index.names = ["wheel radius [m]", "model"]
+    return cw
+
+
+def envelope_radii_json(radii, env, claim_kmh: float, verdict: str) -> dict:
+    """The radius study for ``metrics.json``: the radii [m], the claim [km/h] and its verdict,
+    and each critical speed as ``{"value", "bound", "censored"}`` [km/h], keyed
+    ``R<radius>_<model>_<limit>g_kmh``."""
+    return {"radii_m": list(radii), "claim_kmh": claim_kmh, "verdict": verdict,
+            "critical_speed_kmh": {f"R{r:g}_{m}_{lim:g}g_kmh": c.to_json()
+                                   for r, m, lim, c in env[["radius_m", "model", "limit_g", "c"]]
+                                   .itertuples(index=False)}}
