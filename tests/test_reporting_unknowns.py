@@ -138,13 +138,16 @@ def test_alternative_text_at_least_and_no_width():
             _alt("critical_speed_3p2g_kmh", exact(30.0), exact(35.0), exact(25.0), above(60.0))]
     t = rp.uq_alternative_text("x", rows)
     assert "by up to at least 0.67 times" in t and "to not reached up to 60 km/h" in t
-    assert "(the 3.2 g critical speed, whose interval reaches beyond its search" in t
-    assert "1 of the 2 lie outside" in t
+    assert ("not reached up to 60 km/h); the 3.2 g critical speed moves too, but its interval "
+            "reaches beyond the search, with no finite width to compare; none moves by more "
+            "than that width and 1 of the 2 lie outside") in t
+    two = rp.uq_alternative_text("x", rows + [
+        _alt("critical_speed_4g_kmh", exact(30.0), exact(31.0), exact(25.0), above(60.0))])
+    assert "; the 3.2 g critical speed and the 4 g critical speed move too, but their intervals reach" in two
     only = rp.uq_alternative_text("x", rows[1:])
-    assert only == ("Read x, 1 of the 1 headline numbers move, none with an interval of finite "
-                    "width to compare (the 3.2 g critical speed, whose interval reaches beyond "
-                    "its search and has no finite width, moved as well); none lies outside its "
-                    "interval: the intervals over the priors cover it.")
+    assert only == ("Read x, 1 of the 1 headline numbers moves, none with an interval of finite "
+                    "width to compare; none lies outside its interval: the intervals over the "
+                    "priors cover it.")
 
 
 # ---- the envelope radius -------------------------------------------------------------------------

@@ -15,7 +15,9 @@ import booktools as bt
 
 __all__ = ["uq_intervals_table", "uq_figure_rows", "uq_intervals_figure", "sobol_figure",
            "uq_sobol_summary", "uq_contact_table", "convergence_figure", "uq_quantiles_json",
-           "uq_contact_json", "uq_paired_convergence", "uq_paired", "uq_shift", "uq_paired_frame"]
+           "uq_contact_json", "uq_paired_convergence", "uq_paired", "uq_shift", "uq_paired_frame",
+           "READINGS", "uq_alternatives", "uq_alternatives_table", "uq_alternatives_frame",
+           "uq_alternatives_json"]
 
 
 def _speed_or_accel(keys) -> list[str]:
@@ -117,24 +119,24 @@ def sobol_figure(key: str, si, show: list[str], names: list[str]):
     bt.show(key, fig)
 
 
-def uq_sobol_summary(si, show: list[str], results: dict, counts: dict, settings) -> str:
-    """The Sobol summary's bullets (:func:`trackmodel.reporting.uq_sobol_censored_line`): per
-    quantity of ``show`` its two largest total indices and, for a searched speed, how many of its
-    Sobol evaluations are censored (``counts``: per searched quantity its
+def uq_sobol_summary(si, show: list[str], results: dict, counts: dict, settings,
+                     names: list[str]) -> str:
+    """The Sobol summary's bullets (:func:`trackmodel.reporting.sobol_rank_line`): per quantity
+    of ``show`` the ranks of its total indices that their bootstrap intervals separate (at most
+    two; factors not separated named in the order ``names`` of the priors) and, for a searched
+    speed, how many of its Sobol evaluations are censored (``counts``: per searched quantity its
     :func:`trackmodel.uncertainty.censored_quantiles` over the evaluations ``results``), with no
     ranking where most are."""
     from trackmodel import reporting as rp
     from trackmodel import uncertainty as uq
 
-    top = (si[si.quantity.isin(show)].sort_values("ST", ascending=False)
-           .groupby("quantity", sort=False).head(2))
     lines = []
     for k in show:
         c = uq.censor(k, results[k], settings)
         const = rp.censored_text(c[0]) if len({x.number for x in c}) == 1 else None
-        lines.append(rp.uq_sobol_censored_line(
-            k, *top[top.quantity == k].iloc[:2].to_dict("records"), qs=counts.get(k),
-            constant=const))
+        rows = si[si.quantity == k].set_index("factor").loc[names].reset_index()
+        lines.append(rp.sobol_rank_line(k, rows.to_dict("records"), qs=counts.get(k),
+                                        constant=const))
     return "\n".join(lines)
 
 
@@ -269,3 +271,103 @@ def uq_paired_frame(paired: dict):
     return pd.DataFrame({k: {"n_both": pc["n_exact"], "n_contact_only": pc["other_only"],
                              "n_linear_only": pc["linear_only"], "n_neither": pc["neither"],
                              "n_changed_1pct": pc["n_changed"]} for k, pc in paired.items()}).T
+
+
+READINGS = {"hill45": "on the 45-degree hill",
+            "down": "down-positive",
+            "hill45_down": "on the 45-degree hill and down-positive"}
+"""The discrete alternatives the priors leave out, and how a sentence names each: the hill's
+fall at 45 degrees (``x3 = h``, :data:`trackmodel.article.identify.GEOMETRIES`) instead of the
+printed ``x3 = 0.375 m``, the article's accelerations read down-positive
+(:data:`trackmodel.article.identify.SIGNS`) instead of up-positive, and both."""
+
+
+def uq_alternatives(p, pr, settings, ref: dict) -> dict:
+    """The build's set's headline numbers under each reading of :data:`READINGS`.
+
+    The 45-degree hill: :func:`trackmodel.uncertainty.reference_values` with the settings'
+    road replaced by :func:`trackmodel.article.identify.candidate_road` ``('beta45')`` (the
+    same searches as the single value). Down-positive: the Table 1 extrema of
+    :func:`trackmodel.article.identify.model_peaks` ``(sign='down')`` (the article's minimum is
+    our maximum negated) on that reading's hill; the critical speeds are those of the peak
+    magnitude, which the sign does not change, so they are the up-positive reading's.
+
+    Returns
+    -------
+    dict
+        Per key of :data:`READINGS`, per quantity of ``ref`` a value as
+        :func:`trackmodel.uncertainty.evaluate` gives it ([m/s^2]; [km/h], NaN not reached).
+    """
+    from dataclasses import replace
+    from trackmodel import uncertainty as uq
+    from trackmodel.article.identify import candidate_road, model_peaks
+
+    road45 = candidate_road("beta45")
+    up = {"": ref, "hill45": uq.reference_values(pr, replace(settings, road=road45))}
+    out = {"hill45": up["hill45"]}
+    keys = uq.quantity_names(settings.speeds_kmh, ())[:2 * len(settings.speeds_kmh)]
+    for name, road, base in (("down", settings.road, up[""]), ("hill45_down", road45, up["hill45"])):
+        pk = model_peaks([p], road, settings.speeds_kmh, sign="down")[0]   # (2, n): min, max
+        d = dict(base)
+        d.update({k: float(pk[j % 2, j // 2]) for j, k in enumerate(keys)})  # min, max per speed
+        out[name] = d
+    return out
+
+
+def _headline(keys) -> list[str]:
+    return [k for k in keys if k.startswith(("hull_accel", "critical_speed"))]
+
+
+def uq_alternatives_frame(alts: dict, ref_c: dict, settings):
+    """The alternatives' data file: one row per headline quantity and reading (``'single'``
+    for the single value, the keys of :data:`READINGS`), its value and, for a censored
+    speed, an empty value beside its bound and flag (:class:`trackmodel.censored.Censored`)."""
+    import pandas as pd
+    from trackmodel import uncertainty as uq
+
+    rows = []
+    for k in _headline(ref_c):
+        for reading, c in [("single", ref_c[k])] + [(r, uq.censor(k, [alts[r][k]], settings)[0])
+                                                     for r in READINGS]:
+            rows.append({"quantity": k, "reading": reading, "value": c.value,
+                         "bound": c.bound, "censored": c.flag if c.censored else ""})
+    return pd.DataFrame(rows)
+
+
+def uq_alternatives_table(alts: dict, ref_c: dict, cq: dict, settings):
+    """The alternatives' table: per headline quantity its single value, its 5-95 % interval
+    over the priors (:func:`trackmodel.reporting.uq_interval_cell`) and its value under each
+    reading of :data:`READINGS` (:func:`trackmodel.reporting.uq_quantile_cell`); also the rows
+    :func:`trackmodel.reporting.uq_alternative_text` reads, per reading.
+
+    Returns
+    -------
+    tuple
+        The table (pandas.DataFrame) and ``{reading: [row, ...]}``.
+    """
+    import pandas as pd
+    from trackmodel import reporting as rp
+    from trackmodel import uncertainty as uq
+
+    keys = _headline(ref_c)
+    alt_c = {r: {k: uq.censor(k, [alts[r][k]], settings)[0] for k in keys} for r in READINGS}
+    disp = pd.DataFrame({"quantity": keys, "unit": _speed_or_accel(keys),
+                         "single value": [rp.uq_quantile_cell(k, ref_c[k], bt.G) for k in keys],
+                         "5-95 % over the priors": [rp.uq_interval_cell(k, cq[k], bt.G)
+                                                    for k in keys]})
+    for r, label in READINGS.items():
+        disp[label] = [rp.uq_quantile_cell(k, alt_c[r][k], bt.G) for k in keys]
+    rows = {r: [{"key": k, "ref": ref_c[k], "alt": alt_c[r][k],
+                 "lo": cq[k]["quantiles"][0.05], "hi": cq[k]["quantiles"][0.95]} for k in keys]
+            for r in READINGS}
+    return disp, rows
+
+
+def uq_alternatives_json(alts: dict, settings) -> dict:
+    """The alternatives for ``metrics.json``: per reading of :data:`READINGS`, per headline
+    quantity ``{"value", "bound", "censored"}`` (:meth:`trackmodel.censored.Censored.to_json`,
+    [m/s^2] or [km/h])."""
+    from trackmodel import uncertainty as uq
+
+    return {r: {k: uq.censor(k, [v], settings)[0].to_json() for k, v in alts[r].items()
+                if k in _headline(alts[r])} for r in READINGS}

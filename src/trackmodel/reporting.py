@@ -5556,8 +5556,9 @@ def uq_alternative_text(reading: str, rows: Sequence[Mapping], digits: int = 2) 
         from 23.6 km/h to 18.1 km/h); 3 of the 10 move by more than that width and 4 of the 10
         lie outside the interval: the intervals over the priors leave this alternative out.'``,
         ``'... none lies outside its interval: ...'``, or ``'Read <reading>, none of the 10
-        headline numbers moves.'``; a quantity whose interval has no finite width is counted
-        apart.
+        headline numbers moves.'``; a quantity that moves but whose interval has no finite
+        width is named apart (``'; the 4 g critical speed moves too, but its interval reaches
+        beyond the search, with no finite width to compare'``).
     """
     n = len(rows)
     mv = [(r, alternative_move(r["ref"], r["alt"], r["lo"], r["hi"])) for r in rows]
@@ -5575,11 +5576,14 @@ def uq_alternative_text(reading: str, rows: Sequence[Mapping], digits: int = 2) 
            "this alternative out" if n_out else
            "none lies outside its interval: the intervals over the priors cover it")
     no_w = [r for r, m in moved if m["width"] is None]
-    apart = (f" ({_names_text([uq_quantity_label(r['key']) for r in no_w])}, whose interval "
-             f"reaches beyond its search and has no finite width, moved as well)" if no_w else "")
+    one = len(no_w) == 1
+    apart = (f"; {_names_text([uq_quantity_label(r['key']) for r in no_w])} "
+             f"{'moves' if one else 'move'} too, but {'its interval reaches' if one else 'their intervals reach'} "
+             f"beyond the search, with no finite width to compare" if no_w else "")
     if not ranked:
-        return (f"Read {reading}, {len(moved)} of the {n} headline numbers move, none with an "
-                f"interval of finite width to compare{apart}; {out}.")
+        return (f"Read {reading}, {len(moved)} of the {n} headline numbers "
+                f"{'moves' if len(moved) == 1 else 'move'}, none with an interval of finite "
+                f"width to compare; {out}.")
     r, m = max(ranked, key=lambda x: x[1]["ratio"])
     n_more = sum(mm["ratio"] > 1 for _, mm in ranked)
     more = (f"{n_more} of the {n} move by more than that width" if n_more
