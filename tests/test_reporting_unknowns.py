@@ -70,6 +70,22 @@ def test_constant_and_censored_counts():
         "entering the estimate at 60 km/h): its ranking is not meaningful.")
 
 
+def test_half_censored_still_ranked_all_censored_constant_not():
+    rows = _rows(("A", 0.9, 0.05), ("B", 0.1, 0.05))
+    half = {"n": 288, "n_above": 144, "n_below": 0, "above_bound": 60.0, "below_bound": None}
+    t = rp.sobol_rank_line("v", rows, qs=half)               # 144 of 288 is half, not most
+    assert t.startswith("* v: first A (ST 0.90 ± 0.05), second B") and "144 of its 288" in t
+    every = {"n": 288, "n_above": 288, "n_below": 0, "above_bound": 60.0, "below_bound": None}
+    t = rp.sobol_rank_line("v", rows, qs=every, constant="not reached up to 60 km/h")
+    assert t.endswith("its ranking is not meaningful.") and "no unknown" not in t
+    split = {"n": 10, "n_above": 2, "n_below": 4, "above_bound": 60.0, "below_bound": 1.0}
+    assert rp.sobol_rank_line("v", rows, qs=split).endswith("not meaningful.")    # 6 of 10
+    none = {"n": 8, "n_above": 0, "n_below": 0, "above_bound": None, "below_bound": None}
+    assert rp.sobol_rank_line("v", rows, qs=none, constant="25 km/h") == (
+        "* v: the same in every draw (25 km/h), so no unknown moves it; none of its 8 "
+        "evaluations is censored.")
+
+
 def test_ranks_out_of_range():
     with pytest.raises(Exception, match="ranks"):
         rp.sobol_rank_line("q", _rows(("A", 0.9, 0.05)), ranks=0)

@@ -88,20 +88,6 @@ def test_quantile_cell(key, c, text):
     assert rp.uq_quantile_cell(key, c) == text
 
 
-def test_sobol_line_separated_overlapping_and_constant():
-    a = {"factor": "K_w", "ST": 0.82, "ST_conf": 0.30}
-    b = {"factor": "M_o", "ST": 0.10, "ST_conf": 0.05}       # 0.52 > 0.15: apart
-    assert rp.uq_sobol_line("x", a, b) == ("* x: largest total index K_w (0.82 ± 0.30), then "
-                                           "M_o (0.10 ± 0.05).")
-    b = {"factor": "M_o", "ST": 0.41, "ST_conf": 0.28}       # 0.52 < 0.69: overlap
-    assert rp.uq_sobol_line("x", a, b).endswith("; their confidence intervals overlap at this "
-                                                "sample size.")
-    t = rp.uq_sobol_line("lift_off_kmh", a, b, constant="at or below 1 km/h (the lowest "
-                                                          "speed searched)")
-    assert t == ("* lift_off_kmh: the same in every draw (at or below 1 km/h (the lowest speed "
-                 "searched)), so no unknown moves it.")
-
-
 def test_interval_cell_quotes_bounds():
     assert rp.uq_interval_cell("critical_speed_4g_kmh", _qs(exact(24.31), above(60.0))) == \
         "[24.3, not reached up to 60]"

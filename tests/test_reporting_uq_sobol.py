@@ -7,9 +7,6 @@ import pytest
 
 from trackmodel import reporting as rp
 
-A = {"factor": "M_o", "ST": 0.80, "ST_conf": 0.10}
-B = {"factor": "x_c", "ST": 0.20, "ST_conf": 0.05}
-
 
 def _counts(n, n_above=0, n_below=0, top=60.0, bottom=1.0):
     return {"n": n, "n_above": n_above, "n_below": n_below,
@@ -29,43 +26,6 @@ def test_sobol_censored_text_counts_each_side_and_its_bound():
     t = rp.sobol_censored_text(_counts(32, n_below=3, bottom=0.5))
     assert t == ("3 of its 32 evaluations are censored (3 at or below 0.5 km/h (the lowest speed "
                  "searched), each entering the estimate at 0.5 km/h)")
-
-
-def test_sobol_line_ranks_a_minority_censored_quantity_and_counts_its_censored():
-    # an extremum is not searched: the plain ranking line, no count
-    t = rp.uq_sobol_censored_line("hull_accel_max_v25", A, B)
-    assert t == rp.uq_sobol_line("hull_accel_max_v25", A, B)
-    assert "censored" not in t
-    # no evaluation censored: ranked, and says so; 0.80 - 0.10 > 0.20 + 0.05: separated
-    t = rp.uq_sobol_censored_line("ride_limited_kmh", A, B, _counts(288))
-    assert t.startswith("* ride_limited_kmh: largest total index M_o (0.80 ± 0.10), then x_c")
-    assert "overlap" not in t
-    assert t.endswith("; none of its 288 evaluations is censored.")
-    # 144 of 288 censored is exactly half, not most: still ranked
-    t = rp.uq_sobol_censored_line("critical_speed_3p2g_kmh", A, B, _counts(288, n_above=144))
-    assert "largest total index M_o" in t and "not meaningful" not in t
-    assert "144 of its 288 evaluations are censored" in t
-
-
-def test_sobol_line_gives_no_ranking_where_most_evaluations_are_censored():
-    t = rp.uq_sobol_censored_line("critical_speed_3p2g_kmh", A, B, _counts(288, n_above=145))
-    assert t == ("* critical_speed_3p2g_kmh: 145 of its 288 evaluations are censored (145 not "
-                 "reached up to 60 km/h, each entering the estimate at 60 km/h): its ranking is "
-                 "not meaningful.")
-    assert "M_o" not in t and "largest" not in t
-    # mostly at the floor (lift-off at the lowest speed searched), split over both sides
-    t = rp.uq_sobol_censored_line("lift_off_kmh", A, B, _counts(10, n_above=2, n_below=4))
-    assert "6 of its 10 evaluations are censored" in t and t.endswith("not meaningful.")
-    # every evaluation censored, so the quantity is constant: still no ranking
-    t = rp.uq_sobol_censored_line("critical_speed_4g_kmh", A, B, _counts(288, n_above=288),
-                                  constant="not reached up to 60 km/h")
-    assert "288 of its 288" in t and t.endswith("not meaningful.") and "no unknown" not in t
-
-
-def test_sobol_line_constant_uncensored_keeps_the_constant_sentence():
-    t = rp.uq_sobol_censored_line("ride_limited_kmh", A, B, _counts(8), constant="25 km/h")
-    assert t.startswith("* ride_limited_kmh: the same in every draw (25 km/h), so no unknown")
-    assert t.endswith("; none of its 8 evaluations is censored.")
 
 
 def test_article_speed_text_inside_or_outside():

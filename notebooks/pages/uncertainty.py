@@ -337,7 +337,8 @@ def uq_alternatives_frame(alts: dict, ref_c: dict, settings):
 def uq_alternatives_table(alts: dict, ref_c: dict, cq: dict, settings):
     """The alternatives' table: per headline quantity its single value, its 5-95 % interval
     over the priors (:func:`trackmodel.reporting.uq_interval_cell`) and its value under each
-    reading of :data:`READINGS` (:func:`trackmodel.reporting.uq_quantile_cell`); also the rows
+    reading of :data:`READINGS` (:func:`trackmodel.reporting.uq_quantile_cell`; columns ``45°
+    hill``, ``down-positive`` and ``both``, the 45-degree hill read down-positive); also the rows
     :func:`trackmodel.reporting.uq_alternative_text` reads, per reading.
 
     Returns
@@ -355,7 +356,7 @@ def uq_alternatives_table(alts: dict, ref_c: dict, cq: dict, settings):
                          "single value": [rp.uq_quantile_cell(k, ref_c[k], bt.G) for k in keys],
                          "5-95 % over the priors": [rp.uq_interval_cell(k, cq[k], bt.G)
                                                     for k in keys]})
-    for r, label in READINGS.items():
+    for r, label in {"hill45": "45° hill", "down": "down-positive", "hill45_down": "both"}.items():
         disp[label] = [rp.uq_quantile_cell(k, alt_c[r][k], bt.G) for k in keys]
     rows = {r: [{"key": k, "ref": ref_c[k], "alt": alt_c[r][k],
                  "lo": cq[k]["quantiles"][0.05], "hi": cq[k]["quantiles"][0.95]} for k in keys]

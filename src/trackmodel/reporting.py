@@ -2975,7 +2975,7 @@ def uq_brackets(q: Mapping | None, digits: int = 1) -> str:
 # The uncertainty page's sentences about the build's set and its priors (notebooks/uncertainty.md)
 
 __all__ += ["uq_priors_choice", "uq_fixed_text", "uq_factors_inside", "uq_reference_position",
-            "uq_lift_off_text", "uq_quantile_cell", "uq_sobol_line", "uq_interval_cell"]
+            "uq_lift_off_text", "uq_quantile_cell", "uq_interval_cell"]
 
 
 def uq_priors_choice(file_name: str, named: bool, set_name: str, relative: bool) -> str:
@@ -3192,36 +3192,6 @@ def uq_interval_cell(key: str, qs: Mapping, g: float = 9.80665) -> str:
     ends = [uq_quantile_cell(key, qs["quantiles"][x], g).split(" (")[0] if "kmh" not in key
             else uq_quantile_cell(key, qs["quantiles"][x], g) for x in (0.05, 0.95)]
     return f"[{ends[0]}, {ends[1]}]"
-
-
-def uq_sobol_line(key: str, first: Mapping, second: Mapping, constant: str | None = None) -> str:
-    """One bullet of the Sobol summary: the two largest total indices of a quantity.
-
-    Parameters
-    ----------
-    key : str
-        The quantity.
-    first, second : mapping
-        The two factors with the largest total index: ``factor``, ``ST`` and ``ST_conf``
-        (bootstrap 95 % half-width) [-].
-    constant : str, optional
-        The quantity's value as text where it is the same in every draw (then it has no
-        index); None otherwise.
-
-    Returns
-    -------
-    str
-        ``'* key: largest total index M_o (0.41 ± 0.28), then K_w (...)'``, with ``'; their
-        confidence intervals overlap at this sample size'`` where they do, or ``'* key: the
-        same in every draw (...), so no unknown moves it'``.
-    """
-    if constant is not None:
-        return f"* {key}: the same in every draw ({constant}), so no unknown moves it."
-    sep = first["ST"] - first["ST_conf"] > second["ST"] + second["ST_conf"]
-    return (f"* {key}: largest total index {first['factor']} ({first['ST']:.2f} ± "
-            f"{first['ST_conf']:.2f}), then {second['factor']} ({second['ST']:.2f} ± "
-            f"{second['ST_conf']:.2f})"
-            + ("" if sep else "; their confidence intervals overlap at this sample size") + ".")
 
 
 # ---- vehicle and response words (model pages) ---------------------------------------------------
@@ -4546,7 +4516,7 @@ def numerics_text(sampled_10ms: float, sampled_5ms: float, zoh_1ms: Sequence[flo
 # contact draws and the sample size, and the validity page's words on where the stations are at
 # the lift-off onset (notebooks/uncertainty.md, notebooks/validity.md).
 
-__all__ += ["SOBOL_MOSTLY_CENSORED", "sobol_censored_text", "uq_sobol_censored_line",
+__all__ += ["SOBOL_MOSTLY_CENSORED", "sobol_censored_text",
             "uq_article_speed_text", "uq_contact_counts_text",
             "uq_settled_text", "uq_contact_settled_text", "block_position_word",
             "onset_where_text", "onset_positions_text"]
@@ -4589,47 +4559,6 @@ def sobol_censored_text(qs: Mapping, unit: str = "km/h", digits: int = 1) -> str
                      f"{c.removeprefix('at or below ').split(' (')[0]}")
     verb = "is" if na + nb == 1 else "are"
     return f"{na + nb} of its {n} evaluations {verb} censored ({'; '.join(parts)})"
-
-
-def uq_sobol_censored_line(key: str, first: Mapping, second: Mapping, qs: Mapping | None = None,
-                           constant: str | None = None, unit: str = "km/h") -> str:
-    """One bullet of the Sobol summary, with the quantity's censored evaluations counted.
-
-    A searched quantity (a speed) whose evaluations are mostly censored
-    (:data:`SOBOL_MOSTLY_CENSORED`) gets no ranking: most of its evaluations are a bound of
-    the search, so its indices say which unknown decides whether the search range is left, not
-    how the quantity depends on it.
-
-    Parameters
-    ----------
-    key : str
-        The quantity.
-    first, second : mapping
-        The two factors with the largest total index: ``factor``, ``ST``, ``ST_conf`` [-]
-        (:func:`uq_sobol_line`).
-    qs : mapping, optional
-        The censored counts of its Sobol evaluations (:func:`sobol_censored_text`); None for a
-        quantity that is not searched (a hull acceleration extremum [m/s^2]).
-    constant : str, optional
-        Its value as text where it is the same in every evaluation; None otherwise.
-    unit : str
-        Unit of the bounds (text only).
-
-    Returns
-    -------
-    str
-        :func:`uq_sobol_line`, followed for a searched quantity by its censored count
-        (``'... overlap at this sample size; 3 of its 288 evaluations are censored (...).'``),
-        or ``'* key: 250 of its 288 evaluations are censored (...): its ranking is not
-        meaningful.'``.
-    """
-    if qs is None:
-        return uq_sobol_line(key, first, second, constant)
-    n_c = int(qs["n_above"]) + int(qs["n_below"])
-    count = sobol_censored_text(qs, unit)
-    if n_c > SOBOL_MOSTLY_CENSORED * int(qs["n"]):
-        return f"* {key}: {count}: its ranking is not meaningful."
-    return uq_sobol_line(key, first, second, constant).removesuffix(".") + f"; {count}."
 
 
 def uq_article_speed_text(art_kmh: float, where: str, frac_below: float, table1_g: float,
@@ -5415,7 +5344,7 @@ def sobol_rank_line(key: str, rows: Sequence[Mapping], qs: Mapping | None = None
     reaches its interval's lower end are named in the order of ``rows`` (not by their index),
     as not separated: no order between them is stated.  A searched quantity (a speed) whose
     evaluations are mostly censored (:data:`SOBOL_MOSTLY_CENSORED`) gets no ranking at all
-    (:func:`uq_sobol_censored_line`).
+    (as :func:`sobol_censored_text` counts them).
 
     Parameters
     ----------
@@ -5576,10 +5505,10 @@ def uq_alternative_text(reading: str, rows: Sequence[Mapping], digits: int = 2) 
            "this alternative out" if n_out else
            "none lies outside its interval: the intervals over the priors cover it")
     no_w = [r for r, m in moved if m["width"] is None]
-    one = len(no_w) == 1
-    apart = (f"; {_names_text([uq_quantity_label(r['key']) for r in no_w])} "
-             f"{'moves' if one else 'move'} too, but {'its interval reaches' if one else 'their intervals reach'} "
-             f"beyond the search, with no finite width to compare" if no_w else "")
+    verb, whose = (("moves", "its interval reaches") if len(no_w) == 1
+                   else ("move", "their intervals reach"))
+    apart = (f"; {_names_text([uq_quantity_label(r['key']) for r in no_w])} {verb} too, but "
+             f"{whose} beyond the search, with no finite width to compare" if no_w else "")
     if not ranked:
         return (f"Read {reading}, {len(moved)} of the {n} headline numbers "
                 f"{'moves' if len(moved) == 1 else 'move'}, none with an interval of finite "
