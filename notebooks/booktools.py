@@ -175,13 +175,55 @@ def md_escape(text) -> str:
     return s
 
 
-def md_table(df: pd.DataFrame, index: bool = True, floatfmt: str = "g", escape: bool = True):
-    """A DataFrame shown as a markdown table (the book renders it with its own table style)."""
+UNIT_SUFFIXES = {"kmh": "km/h", "pct": "%", "mps2": "m/s²", "s": "s", "g": "g", "Hz": "Hz",
+                 "W": "W", "m": "m", "N": "N", "t": "t", "kg": "kg"}
+"""A column name's last ``_<suffix>`` and the unit it stands for (see :func:`label_words`)."""
+
+_SYMBOL = re.compile(r"^[A-Za-z]{1,2}_[a-z0-9]{1,2}$")      # M_o, K_w, f_n, y_o: kept as written
+
+
+def _token_words(tok: str) -> str:
+    if "_" not in tok or _SYMBOL.match(tok):
+        return tok
+    unit = ""
+    stem, _, last = tok.rpartition("_")
+    if last in UNIT_SUFFIXES and stem:
+        tok, unit = stem, f" [{UNIT_SUFFIXES[last]}]"
+    tail = ""
+    at = re.match(r"^(.+)_v(\d+(?:p\d+)?)$", tok)          # hull_accel_min_v10: at 10 km/h
+    if at and not unit:
+        tok, tail = at.group(1), f" at {at.group(2).replace('p', '.')} km/h"
+    if tok.endswith("_bound") and _SYMBOL.match(tok[:-6]):
+        tok, tail = tok[:-6], " bound"
+    if not _SYMBOL.match(tok):
+        tok = re.sub(r"(?<=\d)(ms|pct)\b", lambda m: " ms" if m.group(1) == "ms" else " %",
+                     tok.replace("_", " "))
+    return tok + tail + unit
+
+
+def label_words(name) -> str:
+    """A table column name in words with its unit: ``speed_kmh`` -> ``speed [km/h]``,
+    ``10 km/h settling_s`` -> ``10 km/h settling [s]``, ``n_within_10pct`` -> ``n within 10 %``,
+    ``zoh_5ms`` -> ``zoh 5 ms``, ``hull_accel_min_v10`` -> ``hull accel min at 10 km/h``; the
+    symbols (``M_o``, ``K_w``, ``f_n``) stay as written (``M_o_bound`` -> ``M_o bound``,
+    ``f_d_Hz`` -> ``f_d [Hz]``). Only the shown label changes:
+    the CSV beside the table keeps the code name."""
+    return " ".join(_token_words(t) for t in str(name).split(" "))
+
+
+def md_table(df: pd.DataFrame, index: bool = True, floatfmt: str = "g", escape: bool = True,
+             words: bool = True):
+    """A DataFrame shown as a markdown table (the book renders it with its own table style).
+
+    ``words``: column labels in words with units (:func:`label_words`); the data are unchanged.
+    """
     from IPython.display import Markdown
 
     d = df.copy()
     if index and (isinstance(d.index, pd.MultiIndex) or d.index.name):
         d, index = d.reset_index(), False       # index levels become ordinary columns
+    if words and not isinstance(d.columns, pd.MultiIndex):
+        d.columns = [label_words(c) for c in d.columns]
     if escape:
         d = d.map(lambda v: md_escape(v) if isinstance(v, str) else v)
         d.columns = [md_escape(c) for c in d.columns]
