@@ -191,3 +191,16 @@ def test_envelope_text_undecided_and_bad():
     assert "(the set's own)" not in t and "not reached up to 100 km/h for R = 0.35 m" in t
     with pytest.raises(Exception, match="speeds"):
         rp.envelope_radius_text([0.25, 0.35], [exact(24.0)], 0.3, 25.0)
+
+
+def test_envelope_radii_clause_every_branch():
+    """Hand-worked clauses of the results page's envelope claim over the contact page's radii."""
+    own = " at the set's own wheel radius"
+    assert rp.envelope_radii_clause("supported", [0.25, 0.305, 0.35]) == (
+        own + "; over radii of 0.25-0.35 m the contact page finds it supported at every radius")
+    assert rp.envelope_radii_clause("contradicted", [0.35, 0.25]) == (
+        own + "; over radii of 0.25-0.35 m the contact page finds it contradicted at every radius")
+    assert rp.envelope_radii_clause("undecided", [0.25, 0.35]).endswith(
+        "finds it undecided (it depends on the radius, or a censored value leaves it open)")
+    assert rp.envelope_radii_clause(None, None) == own + " (no other radius was tried)"
+    assert rp.envelope_radii_clause("supported", []) == own + " (no other radius was tried)"

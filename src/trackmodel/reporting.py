@@ -5576,3 +5576,38 @@ def envelope_radius_text(radii_m: Sequence[float], speeds: Sequence[Censored], o
     each = "; ".join(f"{safe_verdict(c, claim_kmh)} at R = {r:g} m"
                      for r, c in zip(radii_m, speeds))
     return head + f"undecided over {span} ({each}): the radius, which no source gives, decides it."
+
+
+# ---- results page: the envelope claim over the radii the contact page tried ----------------
+def envelope_radii_clause(verdict: str | None, radii_m: Sequence[float] | None) -> str:
+    """How the wheel-envelope claim fares over the road-wheel radii of the contact page, as a
+    clause after the claim judged at the set's own radius.
+
+    Parameters
+    ----------
+    verdict : str or None
+        :func:`envelope_radius_verdict` over those radii (the contact page's
+        ``envelope_radius/verdict``), or None where that page did not vary the radius.
+    radii_m : sequence of float or None
+        The radii [m].
+
+    Returns
+    -------
+    str
+        ``' at the set's own wheel radius; over radii of 0.25-0.35 m the contact page finds it
+        supported at every radius'``, ``'... finds it undecided (it depends on the radius, or a
+        censored value leaves it open)'``, or ``' at the set's own wheel radius (no other radius
+        was tried)'``.
+    """
+    if not verdict or not radii_m:
+        return " at the set's own wheel radius (no other radius was tried)"
+    span = f"{min(radii_m):g}-{max(radii_m):g} m"
+    if verdict == "undecided":
+        return (f" at the set's own wheel radius; over radii of {span} the contact page finds it "
+                "undecided (it depends on the radius, or a censored value leaves it open)")
+    return (f" at the set's own wheel radius; over radii of {span} the contact page finds it "
+            f"{verdict} at every radius")
+
+
+__all__ += ["envelope_radii_clause"]
+
