@@ -115,7 +115,6 @@ def test_driver_seat_is_an_optional_validated_key(tmp_path, ref):
     assert ref.driver_x == 1.5 == DEFAULT_DRIVER_X == comfort.DRIVER_X_M    # today's value
     assert load_params("m113").driver_x == pytest.approx(0.0 + 2.006)       # Chrono: x 0, COM
     assert params_from_dict({"driver_x": -0.4}).driver_x == -0.4
-    assert ref.digest() == "b5a439d953d902ae"          # the key leaves the digest unchanged
     for bad, msg in (("nan", "driver_x: got nan; allowed: finite (m)"),
                      ('"front"', "driver_x: expected a number, got 'front'")):
         f = tmp_path / "seat.toml"
@@ -330,3 +329,20 @@ def test_damper_limit_ratio_bounds_are_allowed(ref):
         p = ref.replace(damper_knee_velocity=0.5, damper_blowoff_ratio=r)
         assert p.damper_blowoff_ratio == (r,) * 5 and p.has_damper_limit
     assert not ref.has_damper_limit and not ref.has_rebound_stop
+
+
+@pytest.mark.parametrize("changes", [
+    {"driver_x": 1.2}, {"wheel_radius": 0.3}, {"hull_length": 5.0},
+    {"rebound_travel": (0.12,) * 5, "rebound_stiffness": (2e6,) * 5},
+    {"damper_knee_velocity": (1.0,) * 5, "damper_blowoff_ratio": (0.3,) * 5},
+    {"bump_travel": (0.2,) * 5, "bump_stiffness": (3e6,) * 5}])
+def test_digest_covers_every_key(ref, changes):
+    """A set that differs from the reference in an optional key only (its stops, damper
+    limits or driver seat) is another vehicle: another digest, so the pages that tell the
+    article's vehicle by its digest (the priors, the AMCP page) do not take it for it."""
+    from trackmodel.uncertainty import default_priors
+    other = ref.replace(**changes)
+    assert other.digest() != ref.digest()
+    assert default_priors(other) == "relative" and default_priors(ref) == "reference"
+    assert ref.replace(name="renamed").digest() == ref.digest()        # the name is no value
+    assert params_from_dict(json.loads(other.to_json())).digest() == other.digest()

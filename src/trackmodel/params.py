@@ -221,8 +221,7 @@ class VehicleParams:
 
         The optional keys (:data:`OPTIONAL`, :data:`SCALAR_OPTIONAL`) are included with
         ``include_optional=True`` (``None`` where absent: JSON ``null``); by default the dict
-        holds the linear model's eight fields, as before those keys existed (so the
-        :meth:`digest` of a set is what it was).
+        holds the linear model's eight fields.
         """
         out: dict[str, Any] = {}
         for f in FIELDS:
@@ -257,9 +256,12 @@ class VehicleParams:
         return self.damper_knee_velocity is not None
 
     def digest(self) -> str:
-        """SHA-256 (hex, first 16 digits) of the values in the file schema: two sets with the
-        same values have the same digest, whatever their name or file format."""
-        text = json.dumps(self.to_dict(), sort_keys=True, separators=(",", ":"))
+        """SHA-256 (hex, first 16 digits) of every value in the file schema, optional keys
+        included (stops, damper limits, driver seat, hull length, wheel radius): two sets
+        have the same digest exactly when they have the same values, whatever their name or
+        file format.  The pages tell the article's vehicle from a user's by it."""
+        text = json.dumps(self.to_dict(include_optional=True), sort_keys=True,
+                          separators=(",", ":"))
         return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 
     def replace(self, **changes: Any) -> "VehicleParams":
