@@ -15,15 +15,16 @@ from scipy.linalg import expm
 
 import trackmodel as tm
 from trackmodel import _contact_kernel as kc
-from trackmodel import contact as ct
+from trackmodel import contact as ct, contact_modes as cm, modal
 
 
 @pytest.mark.parametrize("mode", [0, 1, 4, 16, 0b1000000000 | 2, 0b0010000000, 0b1111100100])
 def test_rigid_body_modes_propagate_like_expm(ref, mode):
-    # with one wheel or none on the ground the mode's A has no eigen-decomposition
-    assert ct._modal(ref, mode) is None
-    md = ct._modal_jordan(ref, mode)
-    assert md is not None and md[4].shape[0] == (2 if mode & 0b11111 == 0 else 1)
+    # with one wheel or none on the ground the mode's A has no accurate eigen-decomposition
+    with pytest.raises(tm.SolverError, match="no accurate modal basis"):
+        modal.decompose(ct.mode_matrices(ref, mode)[0])
+    md = cm.mode_basis(ref, mode)
+    assert md[4].shape[0] == (2 if mode & 0b11111 == 0 else 1)
     lam, V, Vinv, VG, pairs = md
     JP = np.zeros((2, 2), np.int64)
     JP[:pairs.shape[0]] = pairs
@@ -33,7 +34,7 @@ def test_rigid_body_modes_propagate_like_expm(ref, mode):
     w = np.concatenate([a, s, [1.0]])
     qx, g0, g1, q = (np.empty(ct.NX, complex) for _ in range(4))
     kc.prep(Vinv, VG, x, a, s, qx, g0, g1)
-    Z = ct._aug(ref, mode)
+    Z = cm._aug(ref, mode)
     for tau in (1e-6, 3e-4, 1e-3, 0.02):
         E = expm(Z * tau)
         want = E[:ct.NX, :ct.NX] @ x + E[:ct.NX, ct.NX:] @ w
@@ -46,7 +47,7 @@ def test_rigid_body_modes_propagate_like_expm(ref, mode):
 def test_mode_table_finds_every_mode_after_growing(ref):
     p = ref.replace(rebound_travel=0.1, rebound_stiffness=1e6, damper_knee_velocity=1.0,
                     damper_blowoff_ratio=0.5)
-    tab = ct._Tables(p, 1e-3, capacity=1)
+    tab = cm._Tables(p, 1e-3, capacity=1)
     rng = np.random.default_rng(3)
     modes = sorted({int(m) for m in rng.integers(1, 1 << 25, size=40)} | {ct.ALL_ON})
     want = {}
@@ -59,13 +60,13 @@ def test_mode_table_finds_every_mode_after_growing(ref):
     assert tab.PHI.shape[0] >= len(want) and tab.n == len(want)
     for m, slot in want.items():
         assert kc.find(tab.keys, tab.slots, m) == slot
-        np.testing.assert_array_equal(tab.PHI[slot], ct._step_mats(p, m, 1e-3)[0])
+        np.testing.assert_array_equal(tab.PHI[slot], cm._step_mats(p, m, 1e-3)[0])
     assert kc.find(tab.keys, tab.slots, 0b11 | (1 << 24) | (1 << 23) | 4) in (
         -1, want.get(0b11 | (1 << 24) | (1 << 23) | 4))
 
 
 def test_a_mode_without_modal_basis_is_one_line(ref, monkeypatch):
-    monkeypatch.setattr(ct, "_modal_jordan", lambda p, m: None)
+    monkeypatch.setattr(modal, "CONDITION_MAX", 0.0)   # no basis passes the test
     p = ref.replace(D_w=[2001.0] * 5)          # a set whose tables are not cached yet
     with pytest.raises(tm.TrackmodelError) as exc:
         ct.simulate_contact(p, tm.hill(), 10 / 3.6, t_end=0.1)

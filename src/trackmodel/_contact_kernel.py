@@ -24,9 +24,9 @@ Compilation is cached on disk (``cache=True``) as for :mod:`trackmodel._kernel`.
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
+
+from . import modal as _modal
 
 NEED_LOG = -1
 """Status: the case's switch log is full (the caller enlarges it and calls again)."""
@@ -141,12 +141,8 @@ def any_bad(x, a, s, sd, mode):
             return True
     return False
 
-@_jit
-def expm1c(z):
-    x = z.real
-    y = z.imag
-    sh = math.sin(0.5 * y)
-    return complex(math.expm1(x) * math.cos(y) - 2.0 * sh * sh, math.exp(x) * math.sin(y))
+phi012 = _jit_inline(_modal.phi012)
+"""The functions phi_0, phi_1, phi_2 (:func:`trackmodel.modal.phi012`, compiled here)."""
 
 @_jit
 def prep(VI, VG, x, a, s, qx, g0, g1):
@@ -173,17 +169,7 @@ def prop(lam, VV, JP, nj, x, qx, g0, g1, tau, q, out):
             out[k] = x[k]
         return
     for k in range(NX):
-        z = lam[k] * tau
-        if abs(z) < 0.05:
-            p1 = 1 + z * (0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z / 720))))
-            p2 = 0.5 + z * (1 / 6 + z * (1 / 24 + z * (1 / 120 + z * (
-                1 / 720 + z * (1 / 5040 + z / 40320)))))
-            e = expm1c(z) + 1.0
-        else:
-            em1 = expm1c(z)
-            e = em1 + 1.0
-            p1 = em1 / z
-            p2 = (em1 - z) / (z * z)
+        e, p1, p2 = phi012(lam[k] * tau)
         q[k] = e * qx[k] + tau * p1 * g0[k] + tau * tau * p2 * g1[k]
     for u in range(nj):
         ia = JP[u, 0]

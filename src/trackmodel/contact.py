@@ -51,16 +51,16 @@ Within a mode the model is LTI, :math:`\dot x = A_m x + G_m w`, with the road ve
 (:math:`\dot w = N w`).  So the state is propagated exactly:
 
 * over an output step ``dt`` by the cached blocks of :math:`\exp([[A_m, G_m],[0, N]]\,dt)`
-  (:func:`scipy.linalg.expm`), batched over the cases that share a mode and have no road corner
-  inside the step;
+  (:func:`trackmodel.modal.step_matrices`, Van Loan's augmented matrix), batched over the cases
+  that share a mode and have no road corner inside the step;
 * inside a step (to a corner, to a switching instant, or to evaluate a switching function) by
-  the cached eigen-decomposition of :math:`A_m`,
+  the cached modal basis of :math:`A_m` (:func:`trackmodel.contact_modes.mode_basis`),
   :math:`q(\tau) = e^{\Lambda\tau}q_0 + \tau\varphi_1(\Lambda\tau)g_0
-  + \tau^2\varphi_2(\Lambda\tau)g_1`,
-  or, for a defective :math:`A_m` (one wheel or none on the ground: a rigid-body mode), by
-  the same formula on a basis that completes the eigenvectors with the Jordan chains of the
-  rigid-body modes (:func:`_modal_jordan`, closed form), ``expm`` of the augmented matrix only
-  where that basis fails its check.
+  + \tau^2\varphi_2(\Lambda\tau)g_1` (:func:`trackmodel.modal.phi012`), or, for a defective
+  :math:`A_m` (one wheel or none on the ground: a rigid-body mode), the same formula on a basis
+  that completes the eigenvectors with the Jordan chains of the rigid-body modes
+  (:func:`trackmodel.modal.decompose` with ``jordan=True``); a mode whose basis fails the one
+  accuracy test there stops the run with a one-line error.
 
 The switching functions are, per station,
 :math:`\sigma_i = \min(c_i, c_i + (D_{w,i}/K_{w,i})\dot c_i)` [m] (contact iff > 0),
@@ -77,8 +77,8 @@ exact root, i.e. to round-off.  At a road corner the rate
 input jumps, so the contact function of a station can jump; the mode is re-checked there.
 
 The time loop is written once, compiled with numba (:mod:`trackmodel._contact_kernel`, case
-by case).  The per-mode tables are built here, for the modes a run meets, once per parameter
-set and output step, with BLAS limited to one thread (:func:`_one_blas_thread`).
+by case).  The per-mode tables (:mod:`trackmodel.contact_modes`) are built for the modes a run
+meets, once per parameter set and output step, with BLAS limited to one thread.
 
 Like the grid check of :func:`trackmodel.metrics.critical_speed`, a switching function that
 crosses zero twice within one output step (1 ms by default) is not seen; the wheel-hop period of
@@ -97,13 +97,13 @@ from typing import Iterable, Sequence
 
 import numpy as np
 import pandas as pd
-from scipy.linalg import expm
 
 from ._tools import check_number, field_error, pwl_eval, rule_error
 from .inputs import InputError, RoadProfile, wheel_path
-from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
-    static_equilibrium
-from .params import N_STATIONS, VehicleParams, load_params
+from .contact_modes import ALL_ON, NS, NX, SIGMA_TOL, SWITCH_KINDS, _base, _limits, _mode_bits, \
+    _sigma_data, _tables, mode_matrices
+from .model import OUTPUT_NAMES
+from .params import VehicleParams, load_params
 from .reporting import pct_diff
 from .timeresp import OutputTable, SolverError, default_t_end
 
@@ -119,23 +119,6 @@ one."""
 MODEL_TEXT = {"linear": "the article's linear model (every wheel held on the ground)",
               "unilateral": "the contact model (wheels may leave the ground, bump stops act)"}
 """How the book names each model of :data:`CONTACT_MODELS`."""
-NS = N_STATIONS
-NX = 2 * (2 + NS)
-NW = 2 * NS + 1
-SWITCH_KINDS = ("track contact", "bump stop", "rebound stop", "damper limit (jounce)",
-                "damper limit (rebound)")
-"""What each kind of switch is (the ``kind`` column of :attr:`ContactResponse.switches`: bit
-``b`` of a mode is station ``b % 5 + 1``, kind ``b // 5``)."""
-NB = len(SWITCH_KINDS) * NS
-ALL_ON = (1 << NS) - 1
-"""Mode of every wheel on the ground and no stop or limit engaged (bits 0-4: contact)."""
-SIGMA_TOL = 1e-13
-"""Threshold of the switching functions of the contacts and stops [m] (module docstring)."""
-SIGMA_TOL_VELOCITY = 1e-10
-"""Threshold of the damper limits' switching functions [m/s]: a damper velocity is the
-difference of rates of up to some 20 m/s, which the exact propagation carries to about 1e-13
-m/s, so that the threshold of the stops (1e-13) would let round-off switch a limit on and off
-without end; 1e-10 m/s changes the damper force by at most 1e-10 D (2e-6 N at 20 kN s/m)."""
 _ST = range(1, NS + 1)
 EXTRA_OUTPUTS: tuple[str, ...] = (tuple(f"a_{i}" for i in _ST) + tuple(f"c_{i}" for i in _ST)
                                   + tuple(f"F_bump_{i}" for i in _ST)
@@ -148,237 +131,12 @@ positive in compression) and contact state (1 on the ground, 0 off) of each stat
 ALL_OUTPUTS = OUTPUT_NAMES + EXTRA_OUTPUTS
 
 
-# -- mode matrices ---------------------------------------------------------------------------
+# -- the time loop ----------------------------------------------------------------------------
 @functools.lru_cache(maxsize=256)
 def _chattering() -> SolverError:
     """The error of a contact problem that switches without end within one output step."""
     return rule_error("contact", "more than 10000 switches within one output step (chattering)",
                       "a well-posed contact problem", error=SolverError)
-
-
-def _base(p: VehicleParams):
-    """Second-order matrices without the track (suspension only) and the static loads."""
-    n = 2 + NS
-    M, C, K = mass_damping_stiffness(p)
-    for i in range(NS):  # remove the track terms: they depend on the mode
-        K[2 + i, 2 + i] -= p.K_w[i]
-        C[2 + i, 2 + i] -= p.D_w[i]
-    E = np.zeros((NS, n))  # suspension compression d_i = E[i] . q
-    for i in range(NS):
-        E[i, 0], E[i, 1], E[i, 2 + i] = -1.0, -p.L[i], 1.0
-    Fs = static_equilibrium(p)["track_load_N"]
-    return M, C, K, E, Fs
-
-
-@functools.lru_cache(maxsize=256)
-def _limits(p: VehicleParams):
-    """The stops and damper limits of a set as switched terms, one per bit ``b >= 5``.
-
-    Returns ``(LV, LS, LT, LC, ACT)``: ``LV[b]`` 1 where the term acts on the compression's
-    rate, 0 on the compression; switching function ``LS[b] u - LT[b]``; the term adds
-    ``LC[b] (u - LS[b] LT[b])`` to the suspension force where it is engaged; ``ACT`` the bits
-    that are checked (the contacts, and the terms the set defines with ``LC != 0``).
-    """
-    LV = np.zeros(NB, np.int64)
-    LS = np.zeros(NB)
-    LT = np.zeros(NB)
-    LC = np.zeros(NB)
-    act = list(range(NS))
-    D = np.asarray(p.D)
-    terms = []
-    if p.has_bump_stop:
-        terms.append((1, 0, 1.0, np.asarray(p.bump_travel), np.asarray(p.bump_stiffness)))
-    if p.has_rebound_stop:
-        terms.append((2, 0, -1.0, np.asarray(p.rebound_travel),
-                      np.asarray(p.rebound_stiffness)))
-    if p.has_damper_limit:
-        vk = np.asarray(p.damper_knee_velocity)
-        coef = (np.asarray(p.damper_blowoff_ratio) - 1.0) * D
-        terms += [(3, 1, 1.0, vk, coef), (4, 1, -1.0, vk, coef)]
-    for kind, vel, sign, thr, coef in terms:
-        for i in range(NS):
-            b = kind * NS + i
-            if coef[i] != 0.0:
-                LV[b], LS[b], LT[b], LC[b] = vel, sign, thr[i], coef[i]
-                act.append(b)
-    out = (LV, LS, LT, LC, np.array(sorted(act), np.int64))
-    for arr in out:
-        arr.setflags(write=False)
-    return out
-
-
-@functools.lru_cache(maxsize=8192)
-def mode_matrices(p: VehicleParams, mode: int) -> tuple[np.ndarray, np.ndarray]:
-    """``(A, G)`` of one mode: ``x' = A x + G w``, ``w = [a_1..a_5, a_1'..a_5', 1]``.
-
-    Parameters
-    ----------
-    p : VehicleParams
-        Parameter set (its bump stops included).
-    mode : int
-        Mode: bit ``i`` (0-4) set means station ``i+1`` on the ground, bit ``5 k + i`` the
-        switched term of kind ``k`` of :data:`SWITCH_KINDS` engaged at that station
-        (:data:`ALL_ON`: every wheel down, nothing engaged).
-
-    Returns
-    -------
-    A : ndarray (14, 14)
-        State matrix [1/s, 1/s^2] of the states of :data:`trackmodel.model.STATE_NAMES`.
-    G : ndarray (14, 11)
-        Input matrix of ``w``: road heights [m], their rates [m/s] and the constant 1 (the
-        off-ground static load and the stop's preload, as accelerations [m/s^2]).
-    """
-    M, C, K, E, Fs = _base(p)
-    n = M.shape[0]
-    K = K.copy()
-    C = C.copy()
-    Fa = np.zeros((n, NS))
-    Fv = np.zeros((n, NS))
-    f = np.zeros(n)
-    for i in range(NS):
-        if mode >> i & 1:
-            K[2 + i, 2 + i] += p.K_w[i]
-            C[2 + i, 2 + i] += p.D_w[i]
-            Fa[2 + i, i] = p.K_w[i]
-            Fv[2 + i, i] = p.D_w[i]
-        else:
-            f[2 + i] -= Fs[i]
-    LV, LS, LT, LC, ACT = _limits(p)
-    for b in ACT[ACT >= NS]:
-        if mode >> int(b) & 1:
-            e = E[b % NS]
-            if LV[b]:
-                C += LC[b] * np.outer(e, e)
-            else:
-                K += LC[b] * np.outer(e, e)
-            f += LC[b] * LS[b] * LT[b] * e
-    A, B = _second_order_to_states(M, C, K, Fa, Fv)
-    Gm = np.zeros((NX, NW))
-    Gm[:, :NS] = B[:, 0::2]
-    Gm[:, NS:2 * NS] = B[:, 1::2]
-    Gm[1::2, -1] = f / np.diag(M)
-    A.setflags(write=False)
-    Gm.setflags(write=False)
-    return A, Gm
-
-
-def _aug(p, mode):
-    A, Gm = mode_matrices(p, mode)
-    Z = np.zeros((NX + NW, NX + NW))
-    Z[:NX, :NX] = A
-    Z[:NX, NX:] = Gm
-    Z[NX + np.arange(NS), NX + NS + np.arange(NS)] = 1.0  # a' = rate
-    return Z
-
-
-@functools.lru_cache(maxsize=8192)
-def _step_mats(p: VehicleParams, mode: int, dt: float):
-    E = expm(_aug(p, mode) * dt)
-    Phi, Gam = E[:NX, :NX].copy(), E[:NX, NX:].copy()
-    Phi.setflags(write=False)
-    Gam.setflags(write=False)
-    return Phi, Gam
-
-
-@functools.lru_cache(maxsize=8192)
-def _modal(p: VehicleParams, mode: int):
-    """Eigen-decomposition of a mode's A, or None where A is (nearly) defective."""
-    A, Gm = mode_matrices(p, mode)
-    lam, V = np.linalg.eig(A)
-    try:
-        Vinv = np.linalg.inv(V)
-    except np.linalg.LinAlgError:
-        return None
-    err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / np.abs(A).max()
-    if not (err < 1e-13 and np.linalg.cond(V) < 1e5):
-        return None
-    return lam, V, Vinv, Vinv @ Gm
-
-
-@functools.lru_cache(maxsize=8192)
-def _modal_jordan(p: VehicleParams, mode: int):
-    """Modal data ``(lam, V, Vinv, Vinv G, pairs)`` of a mode's A, with the Jordan pairs of its
-    rigid-body modes, or None where that fails its check.
-
-    With one wheel or none on the ground, A has a zero eigenvalue of algebraic multiplicity
-    ``2 r`` and geometric ``r`` (``r`` = 1 or 2 rigid-body motions ``u`` of the hull and wheels
-    on the suspension springs, ``K u = 0``; then ``C u = 0`` too, since every damper is in
-    parallel with a spring).  In the states of :data:`trackmodel.model.STATE_NAMES`
-    (displacement, rate interleaved) ``x_a = [u; 0]`` has ``A x_a = 0`` and ``x_b = [0; u]``
-    has ``A x_b = x_a``: a Jordan chain.  ``V`` holds the eigenvectors of the ``14 - 2 r``
-    largest eigenvalues and the chains; ``A = V J Vinv`` with ``J`` diagonal except
-    ``J[a, b] = 1`` for each pair ``(a, b)``.  Then, with the modal inputs ``g0 + tau g1``,
-    coordinate ``a`` gains ``tau q_b + tau^2/2 g0_b + tau^3/6 g1_b`` over the diagonal formula
-    (integrate ``q_a' = q_b + g0_a + tau g1_a``).  Checked: ``|V J Vinv - A| < 1e-12 |A|`` and
-    ``cond(V) < 1e6``.  A mode without rigid-body motion whose eigenvectors failed
-    :func:`_modal`'s check by round-off only is accepted here with a looser one (below).
-    """
-    md = _modal(p, mode)
-    no_pairs = np.zeros((0, 2), np.int64)
-    if md is not None:
-        return (*md, no_pairs)
-    A, Gm = mode_matrices(p, mode)
-    lam, V = np.linalg.eig(A)
-    _, sv, Vt = np.linalg.svd(A)
-    r = int((sv < 1e-9 * sv.max()).sum())
-    if r == 0:
-        # no rigid-body mode: :func:`_modal`'s check (1e-13) failed by round-off only, e.g. a
-        # reconstruction error of 2e-13 with cond(V) 2e3 (two close real eigenvalues); a
-        # basis with cond(V) < 1e5 and error < 1e-11 is accurate to far below the outputs'
-        # tolerances
-        try:
-            Vinv = np.linalg.inv(V)
-        except np.linalg.LinAlgError:
-            return None
-        err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / np.abs(A).max()
-        if err < 1e-11 and np.linalg.cond(V) < 1e5:
-            return lam, V, Vinv, Vinv @ Gm, no_pairs
-        return None
-    if 2 * r > NX:
-        return None
-    keep = np.argsort(-np.abs(lam), kind="stable")[:NX - 2 * r]
-    cols = [V[:, keep]]
-    pairs = []
-    for k in range(r):
-        xa = Vt[NX - 1 - k].copy()
-        xa[1::2] = 0.0
-        xb = np.zeros(NX)
-        xb[1::2] = xa[0::2]
-        cols += [xa[:, None], xb[:, None]]
-        pairs.append((NX - 2 * r + 2 * k, NX - 2 * r + 2 * k + 1))
-    VV = np.concatenate(cols, axis=1).astype(complex)
-    lam = np.concatenate([lam[keep], np.zeros(2 * r)])
-    J = np.diag(lam)
-    for ia, ib in pairs:
-        J[ia, ib] = 1.0
-    try:
-        Vinv = np.linalg.inv(VV)
-    except np.linalg.LinAlgError:
-        return None
-    err = np.abs(VV @ J @ Vinv - A).max() / np.abs(A).max()
-    if not (err < 1e-12 and np.linalg.cond(VV) < 1e6):
-        return None
-    return lam, VV, Vinv, Vinv @ Gm, np.array(pairs, np.int64)
-
-
-# -- switching functions ---------------------------------------------------------------------
-@functools.lru_cache(maxsize=256)
-def _sigma_data(p: VehicleParams):
-    """The kernel's switching data ``(c0, r, L, LV, LS, LT, ACT, TB)``: static track
-    compression ``F_s/K_w`` [m], ``D_w/K_w`` [s], station positions [m], :func:`_limits` and
-    each bit's threshold (:data:`SIGMA_TOL`, :data:`SIGMA_TOL_VELOCITY` for a damper limit)."""
-    Fs = static_equilibrium(p)["track_load_N"]
-    Kw = np.asarray(p.K_w)
-    LV, LS, LT, LC, ACT = _limits(p)
-    TB = np.where(LV == 1, SIGMA_TOL_VELOCITY, SIGMA_TOL)
-    # writable copies: numba compiles read-only arrays as another type (and slower code)
-    return (Fs / Kw, np.asarray(p.D_w) / Kw, np.array(p.L, float), LV.copy(), LS.copy(),
-            LT.copy(), ACT.copy(), TB)
-
-
-def _mode_bits(mode, kind: int = 0) -> np.ndarray:
-    """The 5 bits of one kind of switch (:data:`SWITCH_KINDS`) of modes: (..., 5) of 0/1."""
-    return (np.asarray(mode, np.int64)[..., None] >> np.arange(kind * NS, (kind + 1) * NS)) & 1
 
 
 # -- the road of each case -------------------------------------------------------------------
@@ -838,99 +596,6 @@ def _contact_kernel() -> dict:
         raise rule_error("numba", "cannot be imported", "numba installed (a dependency of "
                          "trackmodel: pip install numba)", error=SolverError)
     return kern
-
-
-class _Tables:
-    """Per-mode rows the compiled kernel reads (step blocks for ``dt``, modal data), one slot
-    per mode met, filled on demand, found by the kernel in the open-addressing table
-    ``keys``/``slots`` (:func:`trackmodel._contact_kernel.find`)."""
-
-    def __init__(self, p: VehicleParams, dt: float, capacity: int = 32):
-        self.p, self.dt, self.n = p, dt, 0
-        self.keys = np.full(4 * capacity, -1, np.int64)
-        self.slots = np.zeros(4 * capacity, np.int64)
-        self.PHI = np.zeros((capacity, NX, NX))
-        self.GAM = np.zeros((capacity, NX, NW))
-        self.LAM = np.zeros((capacity, NX), complex)
-        self.VV = np.zeros((capacity, NX, NX), complex)
-        self.VI = np.zeros((capacity, NX, NX), complex)
-        self.VG = np.zeros((capacity, NX, NW), complex)
-        self.JP = np.zeros((capacity, 2, 2), np.int64)
-        self.NJ = np.zeros(capacity, np.int64)
-
-    _ROWS = ("PHI", "GAM", "LAM", "VV", "VI", "VG", "JP", "NJ")
-
-    def _insert(self, mode: int, slot: int) -> None:
-        from ._contact_kernel import hash_of
-        size = self.keys.size
-        h = hash_of(mode, size)
-        while self.keys[h] >= 0:
-            h = (h + 1) & (size - 1)
-        self.keys[h], self.slots[h] = mode, slot
-
-    def _grow(self) -> None:
-        cap = 2 * self.PHI.shape[0]
-        for name in self._ROWS:
-            old = getattr(self, name)
-            new = np.zeros((cap,) + old.shape[1:], old.dtype)
-            new[:old.shape[0]] = old
-            setattr(self, name, new)
-        keys, slots = self.keys, self.slots
-        self.keys = np.full(4 * cap, -1, np.int64)
-        self.slots = np.zeros(4 * cap, np.int64)
-        for k, sl in zip(keys, slots):
-            if k >= 0:
-                self._insert(int(k), int(sl))
-
-    def fill(self, m: int) -> None:
-        """Fill the slot of mode ``m`` (SolverError if its state matrix has no modal basis)."""
-        with _one_blas_thread():
-            md = _modal_jordan(self.p, m)
-            if md is None:
-                on = [b for b in range(NB) if m >> b & 1]
-                raise rule_error("contact", f"the mode with switched states {on} has no modal "
-                                 "basis (a defective state matrix)", "parameters whose modes "
-                                 "are not defective, e.g. a damping changed by 1e-6",
-                                 error=SolverError)
-            lam, V, Vinv, VG, pairs = md
-            if self.n == self.PHI.shape[0]:
-                self._grow()
-            k = self.n
-            self.PHI[k], self.GAM[k] = _step_mats(self.p, m, self.dt)
-        self.LAM[k], self.VV[k], self.VI[k], self.VG[k] = lam, V, Vinv, VG
-        self.NJ[k] = pairs.shape[0]
-        self.JP[k, :pairs.shape[0]] = pairs
-        self._insert(m, k)
-        self.n += 1
-
-    def args(self) -> tuple:
-        """The tables as the kernel reads them."""
-        return (self.keys, self.slots, self.PHI, self.GAM, self.LAM, self.VV, self.VI,
-                self.VG, self.JP, self.NJ)
-
-
-_BLAS: dict = {}
-
-
-def _one_blas_thread():
-    """A context that limits BLAS/LAPACK to one thread (:mod:`threadpoolctl`).
-
-    A mode's decompositions are a few calls on 14 x 14 matrices: with two BLAS threads they ran
-    2.3 times slower on the 2-core machine (one contact critical speed of a new parameter set,
-    0.65 s against 1.5 s, ``OPENBLAS_NUM_THREADS`` 1 and 2), the threads' start and wait
-    costing more than the work.  The controller (which finds the loaded BLAS libraries) is
-    built once per process."""
-    if "c" not in _BLAS:
-        from threadpoolctl import ThreadpoolController
-        _BLAS["c"] = ThreadpoolController()
-    return _BLAS["c"].limit(limits=1, user_api="blas")
-
-
-@functools.lru_cache(maxsize=4)
-def _tables(p: VehicleParams, dt: float) -> _Tables:
-    """The kernel's tables of one parameter set and output step (a few kept, so that a study
-    over many sets stays small)."""
-    return _Tables(p, dt)
 
 
 def _run(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress) -> None:

@@ -56,6 +56,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import _kernel
+from .modal import ModalBatch as _Modal, ModalForm, phis, real_modes, stack
 from ._tools import check_number, field_error, rule_error
 from .inputs import InputError, RoadProfile, StationInputs
 from .model import OUTPUT_NAMES, state_space
@@ -65,114 +66,33 @@ from .timeresp import OutputTable, SolverError, default_t_end
 __all__ = ["simulate", "Response", "broadcast_cases", "Reduction", "ReducedResponse"]
 
 
-def _phis(z: np.ndarray):
-    """``(e^z, phi1(z), phi2(z))`` with ``phi1 = (e^z - 1)/z`` and ``phi2 = (e^z - 1 - z)/z^2``.
-
-    Differences of ``e^z`` are used where ``|z|`` is large enough for their cancellation error
-    (about ``1e-16/|z|`` and ``1e-16/|z|^2``) to stay below 1e-13; Taylor series elsewhere.
-    """
-    z = np.asarray(z, complex)
-    e = np.exp(z)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        p1 = (e - 1.0) / z
-        p2 = (e - 1.0 - z) / (z * z)
-    s1 = np.abs(z) < 1e-3
-    if np.any(s1):
-        zs = z[s1]
-        p1[s1] = 1 + zs * (0.5 + zs * (1 / 6 + zs / 24))
-    s2 = np.abs(z) < 0.05
-    if np.any(s2):
-        zs = z[s2]
-        p2[s2] = 0.5 + zs * (1 / 6 + zs * (1 / 24 + zs * (1 / 120 + zs * (
-            1 / 720 + zs * (1 / 5040 + zs / 40320)))))
-    return e, p1, p2
-
-
-def _phi1(z: np.ndarray) -> np.ndarray:
-    """(e^z - 1)/z, accurate near 0 (complex)."""
-    return _phis(z)[1]
-
-
-@dataclass
-class _Modal:
-    """Modal data of a batch: eigenvalues, input and output matrices in modal coordinates."""
-
-    lam: np.ndarray   # (n, nx)
-    Vinv: np.ndarray  # (n, nx, nx)
-    Ba: np.ndarray    # (n, nx, 5)  modal input of the height channels
-    Bv: np.ndarray    # (n, nx, 5)  modal input of the rate channels
-    CV: np.ndarray    # (n, ny, nx) output matrix acting on modal coordinates
-    D: np.ndarray     # (n, ny, 10)
-    offset: np.ndarray  # (n, ny)
-
-    def take(self, sl) -> "_Modal":
-        """The modal data of a subset of cases."""
-        return _Modal(*(getattr(self, f)[sl] for f in
-                        ("lam", "Vinv", "Ba", "Bv", "CV", "D", "offset")))
-
-
 @functools.lru_cache(maxsize=4096)
-def _modal_one(p: VehicleParams, rows: tuple[int, ...]) -> tuple:
-    """Eigen-decomposition of one parameter set, reduced to one mode per conjugate pair.
+def _modal_one(p: VehicleParams, rows: tuple[int, ...]) -> ModalForm:
+    """The modal form of one parameter set (:func:`trackmodel.modal.real_modes`), stable.
 
     Cached across calls (parameter sets are immutable and hashable), so sweeps that simulate
     the same set many times decompose it once.
     """
     ss = state_space(p)
-    lam, V = np.linalg.eig(ss.A)
+    lam = np.linalg.eigvals(ss.A)
     if np.any(lam.real >= 0):
         worst = lam[np.argmax(lam.real)]
         raise rule_error(f"params {p.name!r}", "the model is not asymptotically stable (eigenvalue "
                          f"{worst.real:.3g}{worst.imag:+.3g}j has real part >= 0)",
                          "all eigenvalues with negative real part", error=SolverError)
-    Vinv = np.linalg.inv(V)
-    err = np.abs(V @ (lam[:, None] * Vinv) - ss.A).max() / np.abs(ss.A).max()
-    if not err < 1e-8:
-        raise SolverError(f"params {p.name!r}: state matrix is (nearly) defective; modal "
-                          f"reconstruction error {err:.1e} (allowed < 1e-8)")
-    # keep one mode of each complex-conjugate pair (weight 2 in the outputs) and the real
-    # modes (weight 1): for real inputs the partner's state is the conjugate.
-    keep = lam.imag >= 0
-    if np.count_nonzero(lam.imag > 0) != np.count_nonzero(lam.imag < 0):
-        raise SolverError(f"params {p.name!r}: eigenvalues not in conjugate pairs")
-    w = np.where(lam.imag[keep] > 0, 2.0, 1.0)
     rows = list(rows)
-    CV = (ss.C[rows] @ V)[:, keep] * w[None, :]
-    out = (lam[keep], Vinv[keep], Vinv[keep] @ ss.B, CV, ss.D[rows], ss.y_offset[rows])
-    for a in out:
-        a.setflags(write=False)
-    return out
+    return real_modes(ss.A, ss.B, ss.C[rows], ss.D[rows], ss.y_offset[rows],
+                      field=f"params {p.name!r}")
 
 
 def _modal(params: Sequence[VehicleParams], rows: np.ndarray) -> _Modal:
+    """The modal data of the cases' parameter sets (one decomposition per distinct object: a
+    sweep passes one set many times)."""
     key = tuple(int(r) for r in rows)
-    # one decomposition per distinct object (a sweep passes one set many times), then taken
-    # per case
     first: dict = {}
     which = np.array([first.setdefault(id(p), len(first)) for p in params], dtype=np.intp)
-    uniq = list({id(p): p for p in params}.values())
-    if len(uniq) < len(params):
-        md = _modal(uniq, rows)
-        return _Modal(*(getattr(md, f)[which] for f in
-                        ("lam", "Vinv", "Ba", "Bv", "CV", "D", "offset")))
-    lam_l = []
-    for p in params:
-        lam_l.append(_modal_one(p, key))
-    # pad to a common number of kept modes with inert modes (lam = -1, no input, no output)
-    nk = max(c[0].size for c in lam_l)
-    nx = lam_l[0][1].shape[1]
-    out = []
-    for lam, Vinv, Bm, CV, Dm, off in lam_l:
-        pad = nk - lam.size
-        if pad:
-            lam = np.concatenate([lam, -np.ones(pad)])
-            Vinv = np.concatenate([Vinv, np.zeros((pad, nx))])
-            Bm = np.concatenate([Bm, np.zeros((pad, Bm.shape[1]))])
-            CV = np.concatenate([CV, np.zeros((CV.shape[0], pad))], axis=1)
-        out.append((lam, Vinv, Bm, CV, Dm, off))
-    lam, Vinv, Bm, CV, Dm, off = (np.array(x) for x in zip(*out))
-    return _Modal(lam.astype(complex), Vinv.astype(complex), Bm[:, :, 0::2].astype(complex),
-                  Bm[:, :, 1::2].astype(complex), CV.astype(complex), Dm, off)
+    md = stack([_modal_one(p, key) for p in {id(p): p for p in params}.values()])
+    return md if len(first) == len(params) else md.take(which)
 
 
 @dataclass
@@ -717,7 +637,7 @@ class _Engine:
         else:
             # zero-order hold: the particular part of the sampled recurrence (class docstring);
             # a corner acts at the grid point after it, with the height change there
-            l2p = lam * lam * _phi1(lam * dt)
+            l2p = lam * lam * phis(lam * dt)[1]
             q = q + fa0 / lam + fr0 / l2p
             KS = BvE / lam[:, :, None] + md.Ba / l2p[:, :, None]
             KJ = md.Ba / lam[:, :, None]
@@ -1199,25 +1119,11 @@ def _modal_system(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray,
                   y_offset: np.ndarray) -> _Modal:
     """Modal data of one given system, as :func:`_modal_one` builds it from a parameter set, but
     without the stability check (an unstable mode grows, exactly)."""
-    lam, V = np.linalg.eig(A)
-    scale = np.abs(A).max()
-    if np.any(np.abs(lam) <= 1e-12 * scale):
+    lam = np.linalg.eigvals(A)
+    if np.any(np.abs(lam) <= 1e-12 * np.abs(A).max()):
         raise rule_error("sys", "A has an eigenvalue at zero (a free integrator)",
                          "nonzero eigenvalues", error=SolverError)
-    Vinv = np.linalg.inv(V)
-    err = np.abs(V @ (lam[:, None] * Vinv) - A).max() / scale
-    if not err < 1e-8:
-        raise SolverError(f"sys: A is (nearly) defective; modal reconstruction error {err:.1e} "
-                          "(allowed < 1e-8)")
-    if np.count_nonzero(lam.imag > 0) != np.count_nonzero(lam.imag < 0):
-        raise SolverError("sys: eigenvalues of A not in conjugate pairs")
-    keep = lam.imag >= 0
-    w = np.where(lam.imag[keep] > 0, 2.0, 1.0)
-    Bm = (Vinv[keep] @ B)[None]
-    return _Modal(lam[keep][None].astype(complex), Vinv[keep][None].astype(complex),
-                  Bm[:, :, 0::2].astype(complex), Bm[:, :, 1::2].astype(complex),
-                  ((C @ V)[:, keep] * w[None, :])[None].astype(complex), D[None],
-                  y_offset[None])
+    return stack([real_modes(A, B, C, D, y_offset, field="sys")])
 
 
 def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
