@@ -64,6 +64,7 @@ MODULES = [
     "trackmodel.cli",
     "trackmodel._tools",
     "trackmodel.contact",
+    "trackmodel.modal",
     "trackmodel.design",
     "trackmodel.solver",
     "trackmodel.timeresp",

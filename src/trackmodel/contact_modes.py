@@ -169,10 +169,25 @@ def _step_mats(p: VehicleParams, mode: int, dt: float) -> tuple[np.ndarray, np.n
 
 
 @functools.lru_cache(maxsize=8192)
-def mode_basis(p: VehicleParams, mode: int):
-    """Modal data ``(lam, V, Vinv, Vinv G, pairs)`` of a mode's A (:func:`trackmodel.modal.
-    decompose` with the Jordan chains of a zero eigenvalue: a mode with one wheel or none on
-    the ground has 1 or 2 rigid-body motions of the hull and wheels on the suspension springs).
+def mode_basis(p: VehicleParams, mode: int) -> tuple:
+    """The modal basis of a mode's state matrix, as the compiled kernel reads it.
+
+    :func:`trackmodel.modal.decompose` with the Jordan chains of a zero eigenvalue: a mode with
+    one wheel or none on the ground has one or two rigid-body motions of the hull and wheels on
+    the suspension springs.
+
+    Parameters
+    ----------
+    p : VehicleParams
+        Parameter set.
+    mode : int
+        Mode (:func:`mode_matrices`).
+
+    Returns
+    -------
+    (lam, V, Vinv, VG, pairs)
+        Eigenvalues [1/s] (complex, 14), the basis and its inverse (14 x 14 complex), the modal
+        input matrix ``Vinv G`` (14 x 11) and the Jordan pairs (r x 2 int, r = 0, 1 or 2).
 
     Raises
     ------

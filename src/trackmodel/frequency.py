@@ -11,9 +11,9 @@ a_i`, the response of an output to a unit harmonic height under station *i* alon
           + D_{a,i} + j\omega D_{v,i},
 
 evaluated through the eigen-decomposition :math:`A = V\Lambda V^{-1}` (exact to round-off; a
-direct solve is used when ``A`` is nearly defective).  A road met at constant speed ``V``
-reaches station *i* ``(L_1 - L_i)/V`` after station 1, so the response to the road height under
-station 1 is
+direct solve where the basis fails the accuracy test of :func:`trackmodel.modal.decompose`).
+A road met at constant speed ``V`` reaches station *i* ``(L_1 - L_i)/V`` after station 1, so the
+response to the road height under station 1 is
 
 .. math:: H(j\omega; V) = \sum_i H_i(j\omega)\,e^{-j\omega (L_1 - L_i)/V}
 
@@ -47,10 +47,12 @@ import pandas as pd
 from . import _kernel, comfort
 from ._tools import check_number, field_error, rule_error
 from .constants import MAX_SPEED_MPS
+from .modal import decompose
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 from .roughness import N_BAND, gd_n0, road_psd
 from .search import first_crossing
+from .timeresp import SolverError
 
 __all__ = ["modes", "mode_table", "mode_shape_on_vehicle", "overdamped_stations",
            "station_responses", "transmissibility",
@@ -278,14 +280,11 @@ def station_responses(params, f, outputs: Sequence[str] = ("y_o_ddot",)) -> np.n
             continue
         ss = state_space(p)
         C, D = ss.C[rows], ss.D[rows]
-        lam, V = np.linalg.eig(ss.A)
-        ok = False
-        try:
-            Vinv = np.linalg.inv(V)
-            err = np.abs(V @ (lam[:, None] * Vinv) - ss.A).max() / np.abs(ss.A).max()
-            ok = err < 1e-9
-        except np.linalg.LinAlgError:
-            pass
+        try:                          # the one accuracy test of a modal basis
+            lam, V, Vinv = decompose(ss.A)[:3]
+            ok = True
+        except SolverError:
+            ok = False
         if ok:
             CV = C @ V                            # (n_out, nx)
             Bm = Vinv @ ss.B                      # (nx, 10)
