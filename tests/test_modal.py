@@ -194,3 +194,21 @@ def test_real_modes_keep_one_mode_of_each_pair():
                                    atol=1e-10 * np.abs(ss.C @ x0).max())
     b = modal.stack([f, f])
     assert b.lam.shape == (2, f.lam.size) and b.Ba.shape[2] == b.Bv.shape[2] == 5
+
+
+def test_the_compiled_kernel_knows_the_phi_functions_it_compiled():
+    # numba's on-disk cache of trackmodel._contact_kernel does not see a change of modal.py; the
+    # digest in the kernel file must be updated with phi012 (which invalidates the cache)
+    import hashlib
+    import inspect
+
+    from trackmodel import _contact_kernel as kc
+
+    src = inspect.getsource(modal.phi012) + repr((modal.PHI_SERIES_RADIUS, modal._PHI1_SERIES,
+                                                  modal._PHI2_SERIES))
+    assert hashlib.sha256(src.encode()).hexdigest()[:16] == kc.PHI012_DIGEST, (
+        "trackmodel.modal.phi012 changed: set _contact_kernel.PHI012_DIGEST to the new digest")
+    # and the compiled function is the Python one, to round-off
+    for z in (0j, 0.01 - 0.02j, 0.3 + 2j, -40.0 + 0j):
+        for got, want in zip(kc.phi012(z), modal.phi012(z)):
+            assert abs(got - want) <= 4e-16 * abs(want) + 1e-300

@@ -143,6 +143,11 @@ def any_bad(x, a, s, sd, mode):
 
 phi012 = _jit_inline(_modal.phi012)
 """The functions phi_0, phi_1, phi_2 (:func:`trackmodel.modal.phi012`, compiled here)."""
+PHI012_DIGEST = "40ecda838711acc2"
+"""Digest of :func:`trackmodel.modal.phi012`'s source and constants, checked by
+``tests/test_modal.py``.  numba's on-disk cache is keyed on this file alone and does not see a
+change of ``modal.py``: updating this digest when ``phi012`` changes edits this file, which is
+what invalidates the cached kernel."""
 
 @_jit
 def prep(VI, VG, x, a, s, qx, g0, g1):

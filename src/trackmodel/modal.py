@@ -58,17 +58,20 @@ basis may be used, for both models: it is accepted when
   :data:`RECONSTRUCTION_TOL` = 1e-10: the basis is then exact for a matrix within 1e-10 of ``A``
   (relative), so the responses move by about that much, four orders below the figure data's
   relative tolerance (1e-6, ``scripts/figdata.py``), and
-* the condition number of ``V`` is below :data:`CONDITION_MAX` = 1e6: the round-off of the
-  modal coordinates, about :math:`\operatorname{cond}(V)\,\epsilon`, stays below 2.2e-10.
+* the condition number of ``V`` in the 1-norm, :math:`\kappa_1 = |V|_1 |V^{-1}|_1` (cheap:
+  both matrices are at hand), is below :data:`CONDITION_MAX` = 1e6: the round-off of the modal
+  coordinates, about :math:`\kappa\,\epsilon`, stays below 2.2e-10 (the 2-norm condition
+  number is within a factor ``n`` of it).
 
 The test is one of accuracy, not of defectiveness in exact arithmetic: a nearly defective
 matrix whose basis passes is as accurate as that.  Measured on the reference set and the M113
-class (``m113``): the linear model's state matrix over each design map's grid (100 x 100)
-has errors up to 6e-14 and condition numbers up to 3.8e4; the contact model's modes with two
-wheels or more on the ground (3,000 random modes of each set, every stop and damper limit
-defined) up to 3e-13 and 2.2e3; the modes with one wheel or none on the ground, whose zero
-eigenvalue is defective, have condition numbers of 1.4e6 and more (up to 1e16) in the basis of
-``eig``, and fail.
+class (``m113``): the linear model's state matrix over each design map's grid (100 x 100,
+:func:`trackmodel.design.default_grid`) has errors up to 6e-14 and :math:`\kappa_1` up to
+3.9e4 (near critical damping of a mode); the contact model's modes with two wheels or more on
+the ground (3,000 random modes of each set, the rebound stop and damper limit defined) errors up
+to 3e-13 and :math:`\kappa_1` up to 4.0e3; the modes with one wheel or none on the ground,
+whose zero eigenvalue is defective, have :math:`\kappa_1` of 2.3e6 and more (up to 1e16) in
+the basis of ``eig``, and fail.
 
 Where a basis fails, the linear model stops with a one-line error (its state matrix, every wheel
 on the ground, has no rigid-body motion and is never defective in practice); the contact model
@@ -247,7 +250,7 @@ class Decomposition(NamedTuple):
     error: float
     """Relative reconstruction error ``max|V J Vinv - A| / max|A|``."""
     cond: float
-    """Condition number of ``V`` (2-norm)."""
+    """Condition number of ``V`` in the 1-norm, ``|V|_1 |Vinv|_1``."""
 
 
 def _tested(A: np.ndarray, lam: np.ndarray, V: np.ndarray, pairs) -> Decomposition | None:
@@ -260,8 +263,8 @@ def _tested(A: np.ndarray, lam: np.ndarray, V: np.ndarray, pairs) -> Decompositi
     for a, b in pairs:
         J[a, b] = 1.0
     err = float(np.abs(V @ J @ Vinv - A).max() / np.abs(A).max())
-    return Decomposition(lam, V, Vinv, np.asarray(pairs, np.int64).reshape(-1, 2), err,
-                         float(np.linalg.cond(V)))
+    cond = float(np.abs(V).sum(axis=0).max() * np.abs(Vinv).sum(axis=0).max())
+    return Decomposition(lam, V, Vinv, np.asarray(pairs, np.int64).reshape(-1, 2), err, cond)
 
 
 def _accepted(d: Decomposition | None) -> bool:

@@ -56,9 +56,9 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import _kernel
-from .modal import ModalBatch as _Modal, ModalForm, phis, real_modes, stack
 from ._tools import check_number, field_error, rule_error
 from .inputs import InputError, RoadProfile, StationInputs
+from .modal import ModalBatch as _Modal, ModalForm, phis, real_modes, stack
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 from .timeresp import OutputTable, SolverError, default_t_end
@@ -74,15 +74,15 @@ def _modal_one(p: VehicleParams, rows: tuple[int, ...]) -> ModalForm:
     the same set many times decompose it once.
     """
     ss = state_space(p)
-    lam = np.linalg.eigvals(ss.A)
-    if np.any(lam.real >= 0):
-        worst = lam[np.argmax(lam.real)]
+    rows = list(rows)
+    md = real_modes(ss.A, ss.B, ss.C[rows], ss.D[rows], ss.y_offset[rows],
+                    field=f"params {p.name!r}")
+    if np.any(md.lam.real >= 0):
+        worst = md.lam[np.argmax(md.lam.real)]
         raise rule_error(f"params {p.name!r}", "the model is not asymptotically stable (eigenvalue "
                          f"{worst.real:.3g}{worst.imag:+.3g}j has real part >= 0)",
                          "all eigenvalues with negative real part", error=SolverError)
-    rows = list(rows)
-    return real_modes(ss.A, ss.B, ss.C[rows], ss.D[rows], ss.y_offset[rows],
-                      field=f"params {p.name!r}")
+    return md
 
 
 def _modal(params: Sequence[VehicleParams], rows: np.ndarray) -> _Modal:
