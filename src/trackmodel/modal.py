@@ -118,8 +118,9 @@ RECONSTRUCTION_TOL = 1e-10
 CONDITION_MAX = 1e6
 """Largest condition number of an accepted basis ``V``."""
 ZERO_SINGULAR_TOL = 1e-9
-"""A singular value of ``A`` below this times the largest counts as zero (a rigid-body motion:
-the smallest nonzero one of the contact model's modes is some 1e-5 of the largest)."""
+"""A singular value of ``A`` below this times the largest counts as zero (a rigid-body motion).
+Over 1,500 random contact modes of each shipped set (stops and damper limits defined) the
+smallest nonzero one is 4.6e-6 of the largest and the zero ones at most 1.3e-16 of it."""
 
 # 1/(j+1)! and 1/(j+2)!, j = 7 .. 0 (Horner's order)
 _PHI1_SERIES = tuple(1.0 / math.factorial(j + 1) for j in range(7, -1, -1))
