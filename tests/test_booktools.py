@@ -190,7 +190,7 @@ def test_the_variants_table_counts_switches_in_whole_numbers():
 
     m = {"hull_accel_min": -1.0, "hull_accel_max": 2.0, "hull_accel_peak_g": 0.2, "settling_time": 1.5}
     t = shared.variants_table({"linear": m, "contact": {**m, "n_switches": 3, "airborne_s": [0.25, 0.5]}})
-    assert t.index.name == "model" and t["contact switches"].tolist() == [0, 3]
+    assert t.index.name == "model" and t["switches (contact, stops, limits)"].tolist() == [0, 3]
     assert t.loc["contact", "wheels airborne, summed [s]"] == 0.75
     md = bt.md_table(t, floatfmt=".2f").data
     assert _cells(md, 5) == ["0", "3"] and _cells(md, 0) == ["linear", "contact"]

@@ -47,7 +47,8 @@ def panels(key: str, df, spec: list[dict], shape=(1, 2), figsize=(7.5, 3.2), sha
 
 def variants_table(models: dict):
     """The four model variants of :func:`trackmodel.pipeline.compare_models` side by side:
-    extrema [m/s^2], peak [g], settling time [s], contact switches (a whole number), summed
+    extrema [m/s^2], peak [g], settling time [s], switches (contact, stops and damper limits: a
+    whole number), summed
     airborne time [s]; one row a model (index ``model``)."""
     import pandas as pd
 
@@ -55,10 +56,10 @@ def variants_table(models: dict):
                                 "max accel [m/s²]": v["hull_accel_max"],
                                 "peak [g]": v["hull_accel_peak_g"],
                                 "settling time [s]": v["settling_time"],
-                                "contact switches": v.get("n_switches", 0),
+                                "switches (contact, stops, limits)": v.get("n_switches", 0),
                                 "wheels airborne, summed [s]": sum(v.get("airborne_s", [0]))}
                          for name, v in models.items()}).T.rename_axis("model").astype(
-                             {"contact switches": int})       # a count prints as one, not 0.00
+                             {"switches (contact, stops, limits)": int})   # a count prints as one
 
 
 def contact_sentence(models: dict, speed_kmh: float) -> str:
@@ -66,8 +67,13 @@ def contact_sentence(models: dict, speed_kmh: float) -> str:
     from trackmodel import reporting as rp
 
     lin, con = models["linear"], models["contact"]
-    lift = (f"lets wheels leave the ground ({con['n_switches']} contact switches); "
-            if con.get("lift_off") else "keeps every wheel on the ground; ")
+    hits = [sum(con.get(k, [0])) for k in ("bump_stop_hits", "rebound_stop_hits",
+                                           "damper_limit_hits")]
+    sw = rp.switches_text(con["n_switches"], *hits)
+    if con.get("lift_off"):
+        lift = f"lets wheels leave the ground ({sw}); "
+    else:
+        lift = "keeps every wheel on the ground" + (f" ({sw}); " if con["n_switches"] else "; ")
     ch = {k: rp.pct_range([rp.pct_diff(con[k], lin[k])])
           for k in ("hull_accel_max", "hull_accel_min", "settling_time")}
     return (f"At {speed_kmh:g} km/h the contact model {lift}its maximum hull acceleration "

@@ -21,7 +21,7 @@ import numpy as np
 from ._tools import atomic_write_texts, check_choice, check_number, field_error, rule_error
 from .constants import MAX_SPEED_KMH
 from .contact import CONTACT_MODELS, contact_metrics, simulate_contact
-from .inputs import (ROAD_WHEEL_RADIUS_M, InputError, RoadProfile, hill, initial_state,
+from .inputs import (InputError, RoadProfile, hill, initial_state,
                      reference_terrain, step_input, terrain_from_csv, wheel_path)
 from .metrics import SETTLING_BAND, settling_time
 from .params import G, VehicleParams, load_params
@@ -383,7 +383,8 @@ MODEL_VARIANTS = {
 }
 """The four models the book sets side by side: the article's linear model, the contact model
 that lets wheels leave the ground (:mod:`trackmodel.contact`), each on the point-contact road or
-on the envelope of a road wheel of radius :data:`trackmodel.inputs.ROAD_WHEEL_RADIUS_M`."""
+on the envelope of a road wheel of the set's own radius (its ``wheel_radius``, as on the contact
+page; :data:`trackmodel.params.DEFAULT_WHEEL_RADIUS` for a set that does not give one)."""
 
 
 def _same_linear_case(case: CaseResult, kind: str, speed_kmh: float, p: VehicleParams,
@@ -434,6 +435,7 @@ def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
     if linear is not None:
         p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
         _same_linear_case(linear, kind, v, p, road)
+    radius = load_params(params).wheel_radius        # the set's own road wheel
     out = {}
     for name, kw in MODEL_VARIANTS.items():
         if name == "linear" and linear is not None:
@@ -441,7 +443,7 @@ def compare_models(kind: str, speed_kmh: float, params=None, *, terrain=None,
             continue
         kw = dict(kw)
         if kw.get("envelope") == "default":
-            kw["envelope"] = ROAD_WHEEL_RADIUS_M
+            kw["envelope"] = radius
         out[name] = run_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw,
                              **kw).metrics
     return out

@@ -9,10 +9,12 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ._common import _join
 from .compare import pct_diff
 from .censoring import censored_text
 
-__all__ = ["set_stops_text", "contact_effects_text", "onset_text", "article_speeds_text", "onset_span_text",
+__all__ = ["set_stops_text", "contact_terms_text", "switches_text", "contact_effects_text",
+           "onset_text", "article_speeds_text", "onset_span_text",
            "unloading_text", "rest_text", "bump_stop_text", "offaxis_text", "tensile_text",
            "critical_pair_text", "count_text",
            "crossing_switches_text", "crossing_look_text", "landing_look_text", "accel_look_text"]
@@ -410,6 +412,74 @@ def set_stops_text(set_name: str, has_bump_stop: bool) -> str:
     if has_bump_stop:
         return f"the set `{set_name}` and its bump stops"
     return f"the set `{set_name}`, which has no bump stop"
+
+
+def contact_terms_text(has_bump_stop: bool, has_rebound_stop: bool,
+                       has_damper_limit: bool) -> tuple[str, str]:
+    """What the contact model adds to the linear one for a set, and where the two can differ.
+
+    Parameters
+    ----------
+    has_bump_stop, has_rebound_stop, has_damper_limit : bool
+        The set defines a bump stop (``bump_travel``), a rebound stop (``rebound_travel``),
+        a damper blow-off knee (``damper_knee_velocity``).
+
+    Returns
+    -------
+    (str, str)
+        The parenthesis after "lets a wheel lift off where the track would have to pull it",
+        e.g. ``"(and adds the set's bump stops)"`` or ``"(and adds the set's bump and rebound
+        stops and its dampers' blow-off knee)"``, ``"(the set has no stops and linear
+        dampers, so it adds nothing else)"``; and where the models can differ, e.g. ``'a
+        wheel lifts off or meets its bump stop'``, ``'a wheel lifts off, meets its bump or
+        rebound stop or a damper passes its blow-off knee'``.
+    """
+    stops = [w for w, on in (("bump", has_bump_stop), ("rebound", has_rebound_stop)) if on]
+    if stops and has_damper_limit:
+        adds = f"(and adds the set's {_join(stops)} stops and its dampers' blow-off knee)"
+    elif stops:
+        adds = f"(and adds the set's {_join(stops)} stops)"
+    elif has_damper_limit:
+        adds = "(and adds the blow-off knee of the set's dampers)"
+    else:
+        adds = "(the set has no stops and linear dampers, so it adds nothing else)"
+    events = ["a wheel lifts off"]
+    if stops:
+        events.append(f"meets its {' or '.join(stops)} stop")
+    if has_damper_limit:
+        events.append("a damper passes its blow-off knee")
+    where = events[0] if len(events) == 1 else ", ".join(events[:-1]) + " or " + events[-1]
+    return adds, where
+
+
+def switches_text(n_switches: int, bump_hits: int = 0, rebound_hits: int = 0,
+                  damper_hits: int = 0) -> str:
+    """How many switches a contact-model run has, and how many of them are stops or limits.
+
+    Parameters
+    ----------
+    n_switches : int
+        Every switch of the run (contact, stops and damper limits, on and off).
+    bump_hits, rebound_hits, damper_hits : int
+        Engagements of the bump stops, rebound stops and damper limits, all stations.
+
+    Returns
+    -------
+    str
+        ``'28 contact switches'`` when no stop or limit engages, else e.g. ``'64 switches,
+        among them 3 bump-stop and 20 damper-limit engagements'``.
+    """
+    n = int(n_switches)
+    hits = [f"{int(h)} {w} engagement{'s' if int(h) != 1 else ''}" for h, w in
+            ((bump_hits, "bump-stop"), (rebound_hits, "rebound-stop"),
+             (damper_hits, "damper-limit")) if int(h)]
+    if not hits:
+        return f"{n} contact switch{'es' if n != 1 else ''}"
+    if len(hits) > 1:   # one plural noun at the end: '3 bump-stop and 20 damper-limit engagements'
+        hits = [h.rsplit(" ", 1)[0] for h in hits[:-1]] + [hits[-1]]
+        if hits[-1].endswith(" engagement"):
+            hits[-1] += "s"
+    return f"{n} switches, among them {_join(hits)}"
 
 
 def contact_effects_text(shallower: int, before: int, longer: int, n: int) -> str:

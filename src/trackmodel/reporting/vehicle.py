@@ -83,7 +83,7 @@ def modes_text(table: pd.DataFrame) -> str:
              for j, r in enumerate(hull.itertuples())]
     head = _join(parts) if parts else "no hull mode oscillates"
     if len(hop):
-        words = sorted({damping_word(z) for z in hop["zeta"]})
+        words = list(dict.fromkeys(damping_word(z) for z in sorted(hop["zeta"])))
         n = len(hop)
         tail = (f"the wheels hop at {range_text(hop['f_n_Hz'], 3, 'Hz')} in "
                 f"{count_word(n)} mode{'s' if n > 1 else ''} "
@@ -112,7 +112,10 @@ def overdamped_text(od: Mapping, D: Sequence[float], M_w: Sequence[float]) -> st
     str
         e.g. ``'Stations 1 and 5 are overdamped (four real eigenvalues): each carries a
         suspension damper, 20 kN s/m on a wheel of 60.7 kg.'`` or ``'No motion is overdamped:
-        every eigenvalue is complex, so every mode oscillates.'``
+        every eigenvalue is complex, so every mode oscillates.'``  When the named wheels have
+        more modes than the real eigenvalues make overdamped motions (a pair each, e.g. three
+        like damped wheels coupled through the hull with four real eigenvalues), the sentence
+        says how many of their modes are overdamped and that the rest oscillate.
     """
     n = len(od["real_eigenvalues"])
     if n == 0:
@@ -122,8 +125,16 @@ def overdamped_text(od: Mapping, D: Sequence[float], M_w: Sequence[float]) -> st
     if not st:
         return f"The hull's motion is overdamped in {ev}; no station's wheel dominates them."
     name = stations_text(st, len(D))
-    verb = "is" if len(st) == 1 else "are"
-    text = f"{name[0].upper() + name[1:]} {verb} overdamped ({ev})"
+    n_over = n // 2
+    if 0 < n_over < len(st):
+        rest = len(st) - n_over
+        text = (f"The wheels of {name} move in {count_word(n_over)} overdamped "
+                f"mode{'s' if n_over > 1 else ''} ({ev}); {count_word(rest)} more "
+                f"mode{'s' if rest > 1 else ''} of these wheels oscillate{'' if rest > 1 else 's'} "
+                "(in the table of modes)")
+    else:
+        verb = "is" if len(st) == 1 else "are"
+        text = f"{name[0].upper() + name[1:]} {verb} overdamped ({ev})"
     damped = set(damper_stations(D))
     if set(st) <= damped:
         d = _join(sorted({_g(D[i] / 1e3) for i in st})) + " kN s/m"

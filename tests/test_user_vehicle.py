@@ -1,0 +1,148 @@
+"""A user's own vehicle: the example parameter file ``examples/fv432.toml`` (a British FV432
+APC, 15.3 t, stations asymmetric about the centroid, dampers at stations 1, 2 and 5, a rebound
+stop and a damper blow-off knee) loads, documents every value, and gives the statics of a rigid
+hull on springs; and the words that a book built for it reads that were wrong for it before
+(damping words in zeta order, overdamped modes of three like damped wheels, the contact model's
+stops and damper limits, the envelope of the set's own wheel)."""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import trackmodel as tm
+from trackmodel import reporting as rp
+from trackmodel.frequency import overdamped_stations
+from trackmodel.model import static_equilibrium
+from trackmodel.params import FIELDS, G, sources
+
+ROOT = Path(__file__).resolve().parent.parent
+FV432 = ROOT / "examples" / "fv432.toml"
+sys.path.insert(0, str(ROOT / "notebooks"))
+
+
+@pytest.fixture(scope="module")
+def fv432():
+    return tm.load_params(FV432)
+
+
+# -- the example file ------------------------------------------------------------------------
+def test_the_example_file_gives_every_key_with_a_source_or_a_reasoned_guess(fv432):
+    assert fv432.name == "fv432"
+    src = sources(FV432)
+    given = {f for f in FIELDS if f in src}
+    assert given == set(FIELDS)                        # every key, the optional ones included
+    for field, text in src.items():
+        assert "Source:" in text or "GUESS, because" in text or "GUESS from" in text, field
+    assert fv432.has_bump_stop and fv432.has_rebound_stop and fv432.has_damper_limit
+    assert fv432.D[2] == fv432.D[3] == 0.0 and min(fv432.D[0], fv432.D[1], fv432.D[4]) > 0
+
+
+def test_the_example_vehicle_rests_on_its_stations_as_a_rigid_hull_on_equal_springs(fv432):
+    # equal springs in series with equal track springs under a rigid hull: the spring loads are
+    # linear in L, F_i = a + b L_i, with sum F = M_o g and sum L F = 0 (no pitch moment), so
+    # b = W sum L / ((sum L)^2 - n sum L^2) and a = -b sum L^2 / sum L (hand-worked: 17.11 kN at
+    # the front station, 11.21 kN at the rear one)
+    L = np.asarray(fv432.L)
+    W, n = fv432.M_o * G, L.size
+    b = W * L.sum() / (L.sum() ** 2 - n * (L ** 2).sum())
+    a = -b * (L ** 2).sum() / L.sum()
+    st = static_equilibrium(fv432)
+    np.testing.assert_allclose(st["spring_load_N"], a + b * L, rtol=1e-9)
+    np.testing.assert_allclose(st["track_load_N"], a + b * L + np.asarray(fv432.M_w) * G,
+                               rtol=1e-9)
+    assert st["spring_load_N"][0] == pytest.approx(17111, abs=1)
+    assert st["spring_load_N"][4] == pytest.approx(11211, abs=1)
+    # the centroid sits ahead of mid-span: the front station carries the most
+    assert np.argmax(st["track_load_N"]) == 0
+
+
+# -- the words it showed wrong -----------------------------------------------------------------
+def test_the_damping_words_of_a_range_run_from_light_to_heavy():
+    import pandas as pd
+    t = pd.DataFrame([("pitch", 1.17, 0.38), ("wheel hop", 25.76, 0.993),
+                      ("wheel hop", 25.76, 0.0736), ("wheel hop", 25.76, 0.0741)],
+                     columns=["label", "f_n_Hz", "zeta"])
+    # alphabetical order said "heavily damped to lightly damped" for zeta = 0.074-0.99
+    assert rp.modes_text(t).endswith(
+        "the wheels hop at 25.8 Hz in three modes (zeta = 0.074-0.99, lightly damped to "
+        "heavily damped).")
+
+
+def test_three_like_damped_wheels_with_two_overdamped_modes(fv432):
+    # three equal damped wheels coupled through the hull: two of their three modes are
+    # overdamped (two pairs of real eigenvalues), the third oscillates just under critical
+    od = overdamped_stations(fv432)
+    assert od["stations"] == [0, 1, 4] and len(od["real_eigenvalues"]) == 4
+    assert rp.overdamped_text(od, fv432.D, fv432.M_w) == (
+        "The wheels of stations 1, 2 and 5 move in two overdamped modes (four real "
+        "eigenvalues); one more mode of these wheels oscillates (in the table of modes): each "
+        "carries a suspension damper, 25 kN s/m on a wheel of 84 kg.")
+    two_more = {"real_eigenvalues": [-1.0, -2.0], "stations": [0, 1, 4]}
+    assert rp.overdamped_text(two_more, fv432.D, fv432.M_w).startswith(
+        "The wheels of stations 1, 2 and 5 move in one overdamped mode (two real eigenvalues); "
+        "two more modes of these wheels oscillate")
+    # a pair of real eigenvalues per station: every named wheel is overdamped (unchanged)
+    full = {"real_eigenvalues": [-1.0] * 6, "stations": [0, 1, 4]}
+    assert rp.overdamped_text(full, fv432.D, fv432.M_w).startswith(
+        "Stations 1, 2 and 5 are overdamped (six real eigenvalues)")
+
+
+@pytest.mark.parametrize("flags, adds, where", [
+    ((True, False, False), "(and adds the set's bump stops)",
+     "a wheel lifts off or meets its bump stop"),
+    ((True, True, True), "(and adds the set's bump and rebound stops and its dampers' blow-off "
+     "knee)", "a wheel lifts off, meets its bump or rebound stop or a damper passes its "
+     "blow-off knee"),
+    ((False, True, False), "(and adds the set's rebound stops)",
+     "a wheel lifts off or meets its rebound stop"),
+    ((False, False, True), "(and adds the blow-off knee of the set's dampers)",
+     "a wheel lifts off or a damper passes its blow-off knee"),
+    ((False, False, False), "(the set has no stops and linear dampers, so it adds nothing else)",
+     "a wheel lifts off"),
+])
+def test_contact_terms_name_what_the_set_defines(flags, adds, where):
+    assert rp.contact_terms_text(*flags) == (adds, where)
+
+
+def test_switches_say_how_many_are_stops_and_damper_limits():
+    assert rp.switches_text(28) == "28 contact switches"
+    assert rp.switches_text(1) == "1 contact switch"
+    assert rp.switches_text(44, damper_hits=22) == (
+        "44 switches, among them 22 damper-limit engagements")
+    assert rp.switches_text(64, 3, 0, 20) == (
+        "64 switches, among them 3 bump-stop and 20 damper-limit engagements")
+    assert rp.switches_text(9, 1, 1, 1) == (
+        "9 switches, among them 1 bump-stop, 1 rebound-stop and 1 damper-limit engagements")
+    assert rp.switches_text(2, bump_hits=1) == "2 switches, among them 1 bump-stop engagement"
+
+
+def test_the_contact_sentence_without_lift_off_names_the_damper_limits():
+    # the FV432's terrain at 25 km/h: no wheel leaves the ground, yet the contact model's peak
+    # is 10 % lower, through 44 switches of its damper limits: the sentence must say so
+    from pages import shared
+    lin = {"hull_accel_min": -3.06, "hull_accel_max": 3.48, "settling_time": 3.02}
+    con = {"hull_accel_min": -2.75, "hull_accel_max": 3.13, "settling_time": 3.03,
+           "lift_off": False, "n_switches": 44, "bump_stop_hits": [0] * 5,
+           "rebound_stop_hits": [0] * 5, "damper_limit_hits": [5, 5, 0, 0, 12]}
+    s = shared.contact_sentence({"linear": lin, "contact": con}, 25.0)
+    assert s.startswith("At 25 km/h the contact model keeps every wheel on the ground (44 "
+                        "switches, among them 22 damper-limit engagements); its maximum")
+    quiet = {**con, "n_switches": 0, "damper_limit_hits": [0] * 5}
+    assert "keeps every wheel on the ground; its maximum" in shared.contact_sentence(
+        {"linear": lin, "contact": quiet}, 25.0)
+    lifted = {**con, "lift_off": True}
+    assert "lets wheels leave the ground (44 switches, among them 22 damper-limit" in \
+        shared.contact_sentence({"linear": lin, "contact": lifted}, 25.0)
+
+
+def test_compare_models_rolls_the_sets_own_wheel_over_the_road(monkeypatch):
+    from trackmodel import pipeline
+    big = tm.reference_params().replace(wheel_radius=0.5, name="big-wheel")
+    monkeypatch.setattr(pipeline, "MODEL_VARIANTS",
+                        {"linear, wheel envelope": {"contact": "linear", "envelope": "default"}})
+    got = pipeline.compare_models("hill", 25.0, big)["linear, wheel envelope"]
+    own = pipeline.run_case("hill", 25.0, big, envelope=0.5).metrics
+    other = pipeline.run_case("hill", 25.0, big, envelope=0.305).metrics
+    assert got["hull_accel_max"] == own["hull_accel_max"]
+    assert got["hull_accel_max"] != pytest.approx(other["hull_accel_max"], rel=1e-3)
