@@ -146,3 +146,38 @@ def test_compare_models_rolls_the_sets_own_wheel_over_the_road(monkeypatch):
     other = pipeline.run_case("hill", 25.0, big, envelope=0.305).metrics
     assert got["hull_accel_max"] == own["hull_accel_max"]
     assert got["hull_accel_max"] != pytest.approx(other["hull_accel_max"], rel=1e-3)
+
+
+def test_the_contact_page_names_every_stop_and_limit_the_set_has():
+    # unchanged for the shipped sets (bump stops only) and for a set without stops
+    assert rp.set_stops_text("reference", True) == "the set `reference` and its bump stops"
+    assert rp.set_stops_text("bare", False) == "the set `bare`, which has no bump stop"
+    assert rp.set_stops_text("fv432", True, True, True) == (
+        "the set `fv432`, its bump and rebound stops and its dampers' blow-off knee")
+    assert rp.set_stops_text("x", True, True) == "the set `x` and its bump and rebound stops"
+    assert rp.set_stops_text("x", True, False, True) == (
+        "the set `x`, its bump stops and its dampers' blow-off knee")
+    assert rp.set_stops_text("x", False, True) == "the set `x` (no bump stop) and its rebound stops"
+    assert rp.set_stops_text("x", False, False, True) == (
+        "the set `x` (no bump stop) and its dampers' blow-off knee")
+    assert rp.more_terms_text("reference", False, False) == ""
+    assert rp.more_terms_text("fv432", True, True) == (
+        "The set `fv432` also defines a rebound stop and a damper blow-off knee: the model has "
+        "them too (the last section gives their forces), and every number of this page "
+        "includes them.")
+    assert rp.more_terms_text("x", True, False).startswith(
+        "The set `x` also defines a rebound stop: the model has it too (the last section gives "
+        "its force)")
+    assert rp.more_terms_text("x", False, True).startswith(
+        "The set `x` also defines a damper blow-off knee: the model has it too")
+
+
+def test_a_crossing_counts_the_rebound_and_damper_limit_engagements_of_a_set_with_them():
+    tail = "The wheels are off the ground for 0.998 s in total (summed over the stations); "
+    assert rp.crossing_switches_text(25, 64, None, 0.998, 2).endswith(
+        tail + "the bump stops engage 2 times.")
+    assert rp.crossing_switches_text(25, 64, None, 0.998, 2, 0, 30).endswith(
+        tail + "the bump stops engage 2 times, the rebound stops 0 times and the damper limits "
+        "30 times.")
+    assert rp.crossing_switches_text(25, 64, None, 0.998, 2, None, 30).endswith(
+        tail + "the bump stops engage 2 times and the damper limits 30 times.")

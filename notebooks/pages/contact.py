@@ -112,17 +112,20 @@ def airborne_table(R, speeds_kmh):
 def crossings_words(R, crossings) -> str:
     """The switches of each crossing in words (:func:`trackmodel.reporting.crossing_switches_text`):
     their number, the first wheel to leave the ground, the summed airborne time and the bump-stop
-    hits; ``crossings`` from :func:`save_crossings`."""
+    hits (and the rebound-stop and damper-limit ones, for a set that has them); ``crossings``
+    from :func:`save_crossings`."""
     from trackmodel import reporting as rp
 
-    txt = []
+    txt, p = [], R.params
     for k, c in enumerate(crossings):
         first = c.switches[c.switches.event == "leaves the ground"].head(1)
         txt.append(rp.crossing_switches_text(
             c.speed_kmh, len(c.switches),
             (int(first.station.iloc[0]), float(first.t_s.iloc[0]),
              float(first.road_position_m.iloc[0])) if len(first) else None,
-            float(R.airborne_s[k].sum()), int(R.bump_stop_hits[k].sum())))
+            float(R.airborne_s[k].sum()), int(R.bump_stop_hits[k].sum()),
+            int(R.rebound_stop_hits[k].sum()) if p.has_rebound_stop else None,
+            int(R.damper_limit_hits[k].sum()) if p.has_damper_limit else None))
     return " ".join(txt)
 
 

@@ -82,9 +82,10 @@ def amcp_layout_text(symmetric: bool, peak_gap_pct: float, history_gap: float,
                        "comparison with the centroid moved 0.25 m back, which breaks the "
                        "symmetry:")
     return head + ("The layout of this set is not symmetric (stations symmetric about the "
-                   "centroid, with equal springs), so the exact geometry can act on the bounce; how much depends on "
-                   f"the size of the motion: {size}. The same comparison with the centroid moved "
-                   "0.25 m further back shows how the gap changes with the layout:")
+                   "centroid, with equal springs), so the exact geometry can act on the bounce; "
+                   f"how much depends on the size of the motion: {size}. The same comparison "
+                   "with the centroid moved 0.25 m further back shows how the gap changes with "
+                   "the layout:")
 
 
 def amcp_offset_text(symmetric: bool, history_gap: float, offset_history_gap: float,

@@ -13,7 +13,7 @@ from ._common import _join
 from .compare import pct_diff
 from .censoring import censored_text
 
-__all__ = ["set_stops_text", "contact_terms_text", "switches_text", "contact_effects_text",
+__all__ = ["set_stops_text", "more_terms_text", "contact_terms_text", "switches_text", "contact_effects_text",
            "onset_text", "article_speeds_text", "onset_span_text",
            "unloading_text", "rest_text", "bump_stop_text", "offaxis_text", "tensile_text",
            "critical_pair_text", "count_text",
@@ -393,8 +393,9 @@ def rest_text(min_force_N: float, station: int) -> str:
             f"{station}), so the lift-off needs the motion.")
 
 
-def set_stops_text(set_name: str, has_bump_stop: bool) -> str:
-    """The parameter set a page runs, and whether it has bump stops.
+def set_stops_text(set_name: str, has_bump_stop: bool, has_rebound_stop: bool = False,
+                   has_damper_limit: bool = False) -> str:
+    """The parameter set a page runs, and which stops and damper limits it has.
 
     Parameters
     ----------
@@ -402,16 +403,52 @@ def set_stops_text(set_name: str, has_bump_stop: bool) -> str:
         The set's name.
     has_bump_stop : bool
         The set defines ``bump_travel`` and ``bump_stiffness``.
+    has_rebound_stop, has_damper_limit : bool, optional
+        The set defines ``rebound_travel`` (a rebound stop), ``damper_knee_velocity`` (a damper
+        blow-off knee); default ``False``.
 
     Returns
     -------
     str
-        ``'the set `reference` and its bump stops'`` or ``'the set `x`, which has no bump
-        stop'``.
+        ``'the set `reference` and its bump stops'``, ``'the set `x`, which has no bump
+        stop'``, ``'the set `x`, its bump and rebound stops and its dampers' blow-off knee'``
+        or ``'the set `x` (no bump stop) and its rebound stops'``.
     """
-    if has_bump_stop:
-        return f"the set `{set_name}` and its bump stops"
-    return f"the set `{set_name}`, which has no bump stop"
+    more = ([f"its {'bump and rebound' if has_bump_stop else 'rebound'} stops"]
+            if has_rebound_stop else (["its bump stops"] if has_bump_stop else []))
+    if has_damper_limit:
+        more.append("its dampers' blow-off knee")
+    head = f"the set `{set_name}`" + ("" if has_bump_stop or not more else " (no bump stop)")
+    if not more:
+        return f"{head}, which has no bump stop"
+    return f"{head}, {_join(more)}" if len(more) > 1 else f"{head} and {more[0]}"
+
+
+def more_terms_text(set_name: str, has_rebound_stop: bool, has_damper_limit: bool) -> str:
+    """The contact model's terms beyond lift-off and the bump stop that a set defines.
+
+    Parameters
+    ----------
+    set_name : str
+        The set's name.
+    has_rebound_stop, has_damper_limit : bool
+        The set defines ``rebound_travel`` (a rebound stop), ``damper_knee_velocity`` (a damper
+        blow-off knee).
+
+    Returns
+    -------
+    str
+        ``''`` for a set with neither, else e.g. ``'The set `x` also defines a rebound stop and
+        a damper blow-off knee: the model has them too (the last section gives their forces),
+        and every number of this page includes them.'``
+    """
+    terms = [w for w, on in (("a rebound stop", has_rebound_stop),
+                             ("a damper blow-off knee", has_damper_limit)) if on]
+    if not terms:
+        return ""
+    them, their = ("them", "their forces") if len(terms) > 1 else ("it", "its force")
+    return (f"The set `{set_name}` also defines {_join(terms)}: the model has {them} too (the "
+            f"last section gives {their}), and every number of this page includes {them}.")
 
 
 def contact_terms_text(has_bump_stop: bool, has_rebound_stop: bool,
@@ -513,7 +550,8 @@ def contact_effects_text(shallower: int, before: int, longer: int, n: int) -> st
 
 
 def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s: float,
-                           bump_hits: int) -> str:
+                           bump_hits: int, rebound_hits: int | None = None,
+                           damper_hits: int | None = None) -> str:
     """One crossing of the contact model in words: its switches, the first wheel to leave the
     ground, the summed airborne time and the bump-stop hits.
 
@@ -530,6 +568,9 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         Time off the ground summed over the stations [s].
     bump_hits : int
         Number of bump-stop engagements, all stations.
+    rebound_hits, damper_hits : int, optional
+        Number of rebound-stop and damper-limit engagements, all stations, for a set that
+        defines them (``None``: the set has none, and the sentence does not name them).
 
     Returns
     -------
@@ -537,7 +578,9 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         ``'At 10 km/h the crossing has **12 switches**; the first wheel to leave the ground is
         station 1, at t = 0.2000 s, +0.300 m from the foot of the block. The wheels are off the
         ground for 0.400 s in total (summed over the stations); the bump stops engage 0
-        times.'``, or ``'...; no wheel leaves the ground. ...'``.
+        times.'``, or ``'...; no wheel leaves the ground. ...'``; with ``rebound_hits`` and
+        ``damper_hits`` the last clause reads ``'the bump stops engage 2 times, the rebound
+        stops 0 times and the damper limits 30 times.'``
     """
     head = f"At {speed_kmh:g} km/h the crossing has **{n_switches} switches**"
     if first is None:
@@ -546,8 +589,11 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         st, t, x = first
         head += (f"; the first wheel to leave the ground is station {int(st)}, at t = {t:.4f} s, "
                  f"{x:+.3f} m from the foot of the block")
+    hits = [f"the bump stops engage {int(bump_hits)} times"]
+    hits += [f"the {w} {int(h)} times" for w, h in (("rebound stops", rebound_hits),
+                                                    ("damper limits", damper_hits)) if h is not None]
     return (head + f". The wheels are off the ground for {airborne_s:.3f} s in total (summed "
-            f"over the stations); the bump stops engage {int(bump_hits)} times.")
+            f"over the stations); {_join(hits)}.")
 
 
 def crossing_look_text(lift_offs: int) -> str:
