@@ -181,3 +181,25 @@ def test_a_crossing_counts_the_rebound_and_damper_limit_engagements_of_a_set_wit
         "30 times.")
     assert rp.crossing_switches_text(25, 64, None, 0.998, 2, None, 30).endswith(
         tail + "the bump stops engage 2 times and the damper limits 30 times.")
+
+
+@pytest.mark.parametrize("flags, text", [
+    ((True, False, False), "wheels may leave the ground, bump stops act"),
+    ((False, False, False), "wheels may leave the ground; the set has no stops and linear dampers"),
+    ((True, True, True), "wheels may leave the ground; the set's bump and rebound stops and its "
+     "dampers' blow-off knee act"),
+    ((False, True, False), "wheels may leave the ground; the set's rebound stops act"),
+    ((False, False, True), "wheels may leave the ground; the set's dampers' blow-off knee act"),
+])
+def test_the_contact_map_caption_names_what_acts_in_the_sets_contact_model(flags, text):
+    assert rp.contact_model_terms_text(*flags) == text
+
+
+def test_the_contact_maps_difference_says_none_and_all_in_words():
+    # the FV432's map: every common point differs by 13.5 km/h or more
+    assert rp.model_difference_text([13.5, 49.5], [], 0, 81, 100.0).endswith(
+        "by +13.5 to +49.5 km/h, by less than 0.5 km/h at none of them.")
+    assert rp.model_difference_text([0.1, -0.2], [], 0, 81, 100.0).endswith(
+        "by less than 0.5 km/h at all of them.")
+    assert rp.model_difference_text([0.1], [], 0, 81, 100.0).endswith(
+        "by less than 0.5 km/h at 1 of them.")

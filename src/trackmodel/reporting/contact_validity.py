@@ -13,7 +13,8 @@ from ._common import _join
 from .compare import pct_diff
 from .censoring import censored_text
 
-__all__ = ["set_stops_text", "more_terms_text", "contact_terms_text", "switches_text", "contact_effects_text",
+__all__ = ["set_stops_text", "more_terms_text", "contact_terms_text", "contact_model_terms_text",
+           "switches_text", "contact_effects_text",
            "onset_text", "article_speeds_text", "onset_span_text",
            "unloading_text", "rest_text", "bump_stop_text", "offaxis_text", "tensile_text",
            "critical_pair_text", "count_text",
@@ -487,6 +488,34 @@ def contact_terms_text(has_bump_stop: bool, has_rebound_stop: bool,
         events.append("a damper passes its blow-off knee")
     where = events[0] if len(events) == 1 else ", ".join(events[:-1]) + " or " + events[-1]
     return adds, where
+
+
+def contact_model_terms_text(has_bump_stop: bool, has_rebound_stop: bool,
+                             has_damper_limit: bool) -> str:
+    """What acts in the contact model for a set, for a figure caption's parenthesis.
+
+    Parameters
+    ----------
+    has_bump_stop, has_rebound_stop, has_damper_limit : bool
+        The set defines a bump stop, a rebound stop, a damper blow-off knee.
+
+    Returns
+    -------
+    str
+        ``'wheels may leave the ground, bump stops act'`` (a set with bump stops only, as the
+        shipped ones), ``"wheels may leave the ground; the set's bump and rebound stops and its
+        dampers' blow-off knee act"`` or ``'wheels may leave the ground; the set has no stops
+        and linear dampers'``.
+    """
+    if has_bump_stop and not (has_rebound_stop or has_damper_limit):
+        return "wheels may leave the ground, bump stops act"
+    if not (has_bump_stop or has_rebound_stop or has_damper_limit):
+        return "wheels may leave the ground; the set has no stops and linear dampers"
+    stops = [w for w, on in (("bump", has_bump_stop), ("rebound", has_rebound_stop)) if on]
+    terms = [f"{_join(stops)} stops"] if stops else []
+    if has_damper_limit:
+        terms.append("its dampers' blow-off knee" if stops else "dampers' blow-off knee")
+    return f"wheels may leave the ground; the set's {_join(terms)} act"
 
 
 def switches_text(n_switches: int, bump_hits: int = 0, rebound_hits: int = 0,

@@ -440,10 +440,11 @@ def model_difference_text(diff_kmh: Sequence[float], only_contact: Sequence, n_o
     top = _num_text(top_kmh, 1)
     if d:
         n_close = sum(abs(x) < close_kmh for x in d)
+        where = ("none" if n_close == 0 else "all" if n_close == len(d) > 1 else str(n_close))
         out = (f"Both models find the 3.2 g speed below {top} km/h at {len(d)} of {n} points; "
                f"there the contact model's critical speed differs from the linear model's by "
                f"{min(d):+.1f} to {max(d):+.1f} km/h, by less than {close_kmh:g} km/h at "
-               f"{n_close} of them.")
+               f"{where} of them.")
     else:
         out = f"No point has a 3.2 g speed found below {top} km/h by both models."
     c = list(only_contact)
