@@ -69,20 +69,27 @@ def test_the_damping_words_of_a_range_run_from_light_to_heavy():
         "heavily damped).")
 
 
-def test_three_like_damped_wheels_with_two_overdamped_modes(fv432):
-    # three equal damped wheels coupled through the hull: two of their three modes are
-    # overdamped (two pairs of real eigenvalues), the third oscillates just under critical
+def test_three_like_damped_wheels_with_two_overdamped_motions(fv432):
+    # three equal damped wheels coupled through the hull: two pairs of real eigenvalues (two
+    # overdamped motions) for three wheels, whose third mode oscillates just under critical
+    # damping: no single wheel may be called overdamped
     od = overdamped_stations(fv432)
     assert od["stations"] == [0, 1, 4] and len(od["real_eigenvalues"]) == 4
+    assert od["hull_share"] > 0.15              # the hull holds 21 % of one of those motions
     assert rp.overdamped_text(od, fv432.D, fv432.M_w) == (
-        "The wheels of stations 1, 2 and 5 move in two overdamped modes (four real "
-        "eigenvalues); one more mode of these wheels oscillates (in the table of modes): each "
-        "carries a suspension damper, 25 kN s/m on a wheel of 84 kg.")
-    two_more = {"real_eigenvalues": [-1.0, -2.0], "stations": [0, 1, 4]}
-    assert rp.overdamped_text(two_more, fv432.D, fv432.M_w).startswith(
-        "The wheels of stations 1, 2 and 5 move in one overdamped mode (two real eigenvalues); "
-        "two more modes of these wheels oscillate")
-    # a pair of real eigenvalues per station: every named wheel is overdamped (unchanged)
+        "Four real eigenvalues (two overdamped motions) move the hull and the wheels of "
+        "stations 1, 2 and 5, and the rest of their motion oscillates (the table of modes): "
+        "each carries a suspension damper, 25 kN s/m on a wheel of 84 kg.")
+    wheels_only = {"real_eigenvalues": [-1.0, -2.0], "stations": [0, 1, 4], "hull_share": 0.01}
+    assert rp.overdamped_text(wheels_only, fv432.D, fv432.M_w).startswith(
+        "Two real eigenvalues (one overdamped motion) move the wheels of stations 1, 2 and 5, "
+        "and the rest")
+    # the identified set: an overdamped bounce and one in-phase motion of all five wheels
+    q = tm.load_params("identified")
+    assert rp.overdamped_text(overdamped_stations(q), q.D, q.M_w).startswith(
+        "Four real eigenvalues (two overdamped motions) move the hull and the wheels of every "
+        "station")
+    # a pair of real eigenvalues per named station: each is overdamped (unchanged)
     full = {"real_eigenvalues": [-1.0] * 6, "stations": [0, 1, 4]}
     assert rp.overdamped_text(full, fv432.D, fv432.M_w).startswith(
         "Stations 1, 2 and 5 are overdamped (six real eigenvalues)")

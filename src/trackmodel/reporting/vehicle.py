@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 from .._tools import field_error
+from ..frequency import DOMINANT_SHARE
 from ._common import _g, _join, _sig
 from .numbers import count_word, damper_stations, range_text, same_word, stations_text
 
@@ -112,10 +113,14 @@ def overdamped_text(od: Mapping, D: Sequence[float], M_w: Sequence[float]) -> st
     str
         e.g. ``'Stations 1 and 5 are overdamped (four real eigenvalues): each carries a
         suspension damper, 20 kN s/m on a wheel of 60.7 kg.'`` or ``'No motion is overdamped:
-        every eigenvalue is complex, so every mode oscillates.'``  When the named wheels have
-        more modes than the real eigenvalues make overdamped motions (a pair each, e.g. three
-        like damped wheels coupled through the hull with four real eigenvalues), the sentence
-        says how many of their modes are overdamped and that the rest oscillate.
+        every eigenvalue is complex, so every mode oscillates.'``  When the real eigenvalues
+        make fewer overdamped motions (a pair each) than wheels are named (three like damped
+        wheels coupled through the hull with four real eigenvalues, or an overdamped bounce
+        beside one in-phase wheel motion), ``'Four real eigenvalues (two overdamped motions)
+        move the wheels of stations 1, 2 and 5, and the rest of their motion oscillates (the
+        table of modes): ...'`` (``'the hull and the wheels'`` where the hull holds more than
+        :data:`trackmodel.frequency.DOMINANT_SHARE` of a real motion's energy, ``od``'s
+        ``hull_share``).
     """
     n = len(od["real_eigenvalues"])
     if n == 0:
@@ -126,12 +131,14 @@ def overdamped_text(od: Mapping, D: Sequence[float], M_w: Sequence[float]) -> st
         return f"The hull's motion is overdamped in {ev}; no station's wheel dominates them."
     name = stations_text(st, len(D))
     n_over = n // 2
-    if 0 < n_over < len(st):
-        rest = len(st) - n_over
-        text = (f"The wheels of {name} move in {count_word(n_over)} overdamped "
-                f"mode{'s' if n_over > 1 else ''} ({ev}); {count_word(rest)} more "
-                f"mode{'s' if rest > 1 else ''} of these wheels oscillate{'' if rest > 1 else 's'} "
-                "(in the table of modes)")
+    if n_over < len(st):
+        # fewer overdamped motions than named wheels (a pair of real eigenvalues each): the
+        # wheels share them (e.g. three like damped wheels coupled through the hull, or one
+        # in-phase wheel motion beside an overdamped bounce), so no wheel is called overdamped
+        hull = "the hull and " if od.get("hull_share", 0.0) > DOMINANT_SHARE else ""
+        text = (f"{ev[0].upper() + ev[1:]} ({count_word(max(n_over, 1))} overdamped "
+                f"motion{'s' if n_over > 1 else ''}) move {hull}the wheels of {name}, and the "
+                "rest of their motion oscillates (the table of modes)")
     else:
         verb = "is" if len(st) == 1 else "are"
         text = f"{name[0].upper() + name[1:]} {verb} overdamped ({ev})"
