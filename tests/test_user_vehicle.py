@@ -210,3 +210,15 @@ def test_the_contact_maps_difference_says_none_and_all_in_words():
         "by less than 0.5 km/h at all of them.")
     assert rp.model_difference_text([0.1], [], 0, 81, 100.0).endswith(
         "by less than 0.5 km/h at 1 of them.")
+
+
+def test_the_example_vehicle_crosses_the_hill_with_finite_exact_peaks(fv432):
+    # a cheap run of the book's study case for the user's file, by path: finite peaks, the
+    # wheel lift-off the linear check reports, strict-JSON metrics
+    import json
+    from trackmodel.pipeline import run_case
+    m = run_case("hill", 25.0, FV432).metrics
+    assert m["params"] == "fv432"
+    assert np.isfinite([m["hull_accel_min"], m["hull_accel_max"], m["settling_time"]]).all()
+    assert m["hull_accel_min"] < 0 < m["hull_accel_max"]
+    json.dumps(m, allow_nan=False, default=str)
