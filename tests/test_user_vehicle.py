@@ -222,3 +222,23 @@ def test_the_example_vehicle_crosses_the_hill_with_finite_exact_peaks(fv432):
     assert np.isfinite([m["hull_accel_min"], m["hull_accel_max"], m["settling_time"]]).all()
     assert m["hull_accel_min"] < 0 < m["hull_accel_max"]
     json.dumps(m, allow_nan=False, default=str)
+
+
+def test_the_paired_change_of_the_critical_speed_reads_as_a_clause():
+    # the FV432's results page: the table cell '(27 draws); 3 contact only, 14 linear only,
+    # 56 neither' stood in a sentence
+    pc = {"pct": np.array([-20.9, 54.8]), "n_exact": 27, "other_only": 3, "linear_only": 14,
+          "neither": 56}
+    assert rp.paired_change_clause(pc, "3.2 g") == (
+        "-20.9 to +54.8 % over the 27 draws in which both reach 3.2 g; of the others, 3 reach it "
+        "only with the contact model, 14 only with the linear model and 56 with neither model")
+    assert rp.paired_change_clause({**pc, "other_only": 0, "linear_only": 1, "neither": 0},
+                                   "4 g").endswith("; of the others, 1 reaches it only with the "
+                                                   "linear model")
+    assert rp.paired_change_clause({**pc, "n_exact": 1, "other_only": 0, "linear_only": 0,
+                                    "neither": 0}, "4 g") == (
+        "-20.9 to +54.8 % over the 1 draw in which both reach 4 g")
+    assert rp.paired_change_clause({**pc, "n_exact": 0, "other_only": 0, "linear_only": 0},
+                                   "4 g") == (
+        "nothing: no draw reaches 4 g with both models; of the draws, 56 reach it with neither "
+        "model")

@@ -711,16 +711,18 @@ def beside_reference(p, name: str, hill_runs, found: dict) -> str:
 
 
 def uq_moves_cell(uqc: dict, key: str) -> str:
-    """How the contact model moves ``key`` over the uncertainty page's paired draws, as
-    :func:`trackmodel.reporting.paired_change_cell`: the range over the draws both models reach
-    [%], then the censored pairs counted (``uqc``: the ``contact`` part of that page's metrics,
-    its ``change_pct`` range and its ``paired`` counts)."""
+    """How the contact model moves ``key`` over the uncertainty page's paired draws, in words
+    (:func:`trackmodel.reporting.paired_change_clause`): the range over the draws both models
+    reach [%], then the censored pairs counted (``uqc``: the ``contact`` part of that page's
+    metrics, its ``change_pct`` range and its ``paired`` counts)."""
     from trackmodel import reporting as rp
 
     ch, pc = uqc["change_pct"][key], uqc["paired"][key]
-    return rp.paired_change_cell({"pct": np.array([ch["change_lo_pct"], ch["change_hi_pct"]]),
+    what = "3.2 g" if "3p2g" in key else "4 g" if "4g" in key else "the limit"
+    return rp.paired_change_clause({"pct": np.array([ch["change_lo_pct"], ch["change_hi_pct"]]),
                                   "n_exact": pc["n_both"], "other_only": pc["n_contact_only"],
-                                  "linear_only": pc["n_linear_only"], "neither": pc["n_neither"]})
+                                  "linear_only": pc["n_linear_only"], "neither": pc["n_neither"]},
+                                 what)
 
 
 __all__ += ["remaining_assumptions"]

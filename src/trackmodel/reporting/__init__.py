@@ -99,7 +99,8 @@ from .lift_off import (
     block_position_word, onset_where_text, onset_positions_text, fine_sweep_text, lift_windows,
     lift_windows_text, censored_order, damper_off_text, unloading_shares_text, dampers_windows_text)
 from .paired import (
-    ONE_PCT, paired_counts, paired_change_cell, paired_change_text, uq_model_vs_unknowns_text,
+    ONE_PCT, paired_counts, paired_change_cell, paired_change_clause, paired_change_text,
+    uq_model_vs_unknowns_text,
     uq_lift_floor_text, uq_contact_paired_text, floor_note_text, uq_lift_rest_text)
 from .unknowns import (
     SOBOL_RANKS, sobol_rank_line, uq_quantity_label, alternative_move, uq_alternative_text,
@@ -144,7 +145,8 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "uq_settled_text", "uq_contact_settled_text", "block_position_word", "onset_where_text",
            "onset_positions_text", "ONE_PCT", "fine_sweep_text", "lift_windows", "lift_windows_text",
            "censored_order", "damper_off_text", "unloading_shares_text", "paired_counts",
-           "paired_change_cell", "paired_change_text", "uq_model_vs_unknowns_text", "uq_lift_floor_text",
+           "paired_change_cell", "paired_change_clause", "paired_change_text",
+           "uq_model_vs_unknowns_text", "uq_lift_floor_text",
            "uq_contact_paired_text", "floor_note_text", "uq_lift_rest_text", "dampers_windows_text",
            "SOBOL_RANKS",
            "sobol_rank_line", "uq_quantity_label", "alternative_move", "uq_alternative_text",

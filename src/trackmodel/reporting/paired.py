@@ -9,10 +9,12 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..censored import Censored
+from ._common import _join
 from .compare import pct_range
 from .censoring import censored_interval_text, censored_text
 
-__all__ = ["ONE_PCT", "paired_counts", "paired_change_cell", "paired_change_text",
+__all__ = ["ONE_PCT", "paired_counts", "paired_change_cell", "paired_change_clause",
+           "paired_change_text",
            "uq_model_vs_unknowns_text", "uq_lift_floor_text", "uq_contact_paired_text", "floor_note_text",
            "uq_lift_rest_text"]
 
@@ -83,6 +85,39 @@ def paired_change_cell(pc: Mapping, digits: int = 1) -> str:
                                        ("linear_only", "linear only"), ("neither", "neither"))
             if pc[k]]
     return head + ("; " + ", ".join(rest) if rest else "")
+
+
+def paired_change_clause(pc: Mapping, what: str = "the limit", digits: int = 1) -> str:
+    """The paired changes of :func:`paired_change_cell` as a clause of a sentence.
+
+    Parameters
+    ----------
+    pc : mapping
+        :func:`paired_counts` (the second model is the contact model).
+    what : str
+        What is reached (``'3.2 g'``).
+    digits : int
+        Decimals (default 1).
+
+    Returns
+    -------
+    str
+        ``'-20.9 to +54.8 % over the 27 draws in which both reach 3.2 g; of the others, 3 reach
+        it only with the contact model, 14 only with the linear model and 56 with neither
+        model'``; ``'nothing: no draw reaches 3.2 g with both models; of the draws, ...'`` where
+        none does.
+    """
+    n = pc["n_exact"]
+    head = (f"{pct_range(pc['pct'], digits)} over the {n} draw{'s' if n != 1 else ''} in which "
+            f"both reach {what}" if n else f"nothing: no draw reaches {what} with both models")
+    rest = [f"{pc[k]} {w}" for k, w in (("other_only", "only with the contact model"),
+                                       ("linear_only", "only with the linear model"),
+                                       ("neither", "with neither model")) if pc[k]]
+    if not rest:
+        return head
+    first = rest[0].split(" ", 1)
+    rest[0] = f"{first[0]} reach{'es' if first[0] == '1' else ''} it {first[1]}"
+    return head + ("; of the others, " if n else "; of the draws, ") + _join(rest)
 
 
 def paired_change_text(pc: Mapping, what: str = "the limit", unit: str = "km/h",
