@@ -167,7 +167,9 @@ def test_the_contact_page_names_every_stop_and_limit_the_set_has():
     assert rp.set_stops_text("x", False, True) == "the set `x` (no bump stop) and its rebound stops"
     assert rp.set_stops_text("x", False, False, True) == (
         "the set `x` (no bump stop) and its dampers' blow-off knee")
-    assert rp.more_terms_text("reference", False, False) == ""
+    assert rp.more_terms_text("reference", False, False) == (
+        "The set `reference` defines no rebound stop and no damper limit: a wheel off the "
+        "ground may extend without limit and the dampers are linear.")
     assert rp.more_terms_text("fv432", True, True) == (
         "The set `fv432` also defines a rebound stop and a damper blow-off knee: the model has "
         "them too (the last section gives their forces), and every number of this page "

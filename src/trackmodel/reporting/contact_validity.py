@@ -439,14 +439,17 @@ def more_terms_text(set_name: str, has_rebound_stop: bool, has_damper_limit: boo
     Returns
     -------
     str
-        ``''`` for a set with neither, else e.g. ``'The set `x` also defines a rebound stop and
+        For a set with neither ``'The set `x` defines no rebound stop and no damper limit: a
+        wheel off the ground may extend without limit and the dampers are linear.'``, else e.g.
+        ``'The set `x` also defines a rebound stop and
         a damper blow-off knee: the model has them too (the last section gives their forces),
         and every number of this page includes them.'``
     """
     terms = [w for w, on in (("a rebound stop", has_rebound_stop),
                              ("a damper blow-off knee", has_damper_limit)) if on]
     if not terms:
-        return ""
+        return (f"The set `{set_name}` defines no rebound stop and no damper limit: a wheel "
+                "off the ground may extend without limit and the dampers are linear.")
     them, their = ("them", "their forces") if len(terms) > 1 else ("it", "its force")
     return (f"The set `{set_name}` also defines {_join(terms)}: the model has {them} too (the "
             f"last section gives {their}), and every number of this page includes {them}.")
