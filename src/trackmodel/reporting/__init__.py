@@ -64,7 +64,9 @@ from .ride import (
     origin_text, key_origin_text, ride_modes_text, band_text, hop_weighting_text, seat_text, times_text,
     driver_peak_text, vdv_ratio_text, lift_off_runs_text, shaded_text, road_limits_text)
 from .contact_validity import (
-    set_stops_text, contact_effects_text, onset_text, article_speeds_text, onset_span_text,
+    set_stops_text, more_terms_text, contact_terms_text, contact_model_terms_text, switches_text,
+    contact_effects_text, onset_text,
+    article_speeds_text, onset_span_text,
     unloading_text, rest_text, bump_stop_text, offaxis_text, tensile_text, critical_pair_text,
     count_text, crossing_switches_text, crossing_look_text, landing_look_text, accel_look_text)
 from .amcp import (
@@ -97,7 +99,8 @@ from .lift_off import (
     block_position_word, onset_where_text, onset_positions_text, fine_sweep_text, lift_windows,
     lift_windows_text, censored_order, damper_off_text, unloading_shares_text, dampers_windows_text)
 from .paired import (
-    ONE_PCT, paired_counts, paired_change_cell, paired_change_text, uq_model_vs_unknowns_text,
+    ONE_PCT, paired_counts, paired_change_cell, paired_change_clause, paired_change_text,
+    uq_model_vs_unknowns_text,
     uq_lift_floor_text, uq_contact_paired_text, floor_note_text, uq_lift_rest_text)
 from .unknowns import (
     SOBOL_RANKS, sobol_rank_line, uq_quantity_label, alternative_move, uq_alternative_text,
@@ -142,11 +145,13 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "uq_settled_text", "uq_contact_settled_text", "block_position_word", "onset_where_text",
            "onset_positions_text", "ONE_PCT", "fine_sweep_text", "lift_windows", "lift_windows_text",
            "censored_order", "damper_off_text", "unloading_shares_text", "paired_counts",
-           "paired_change_cell", "paired_change_text", "uq_model_vs_unknowns_text", "uq_lift_floor_text",
+           "paired_change_cell", "paired_change_clause", "paired_change_text",
+           "uq_model_vs_unknowns_text", "uq_lift_floor_text",
            "uq_contact_paired_text", "floor_note_text", "uq_lift_rest_text", "dampers_windows_text",
            "SOBOL_RANKS",
            "sobol_rank_line", "uq_quantity_label", "alternative_move", "uq_alternative_text",
            "envelope_radius_verdict", "envelope_radius_text", "envelope_radii_clause",
            "limit_variant_label", "limit_assumptions", "limits_assumed_text", "limits_basis_text",
            "limit_change_text", "limits_unchanged_clause", "limits_range_text",
-           "remaining_assumptions_text", "limits_claim_text"]
+           "remaining_assumptions_text", "limits_claim_text", "contact_terms_text", "switches_text",
+           "more_terms_text", "contact_model_terms_text"]

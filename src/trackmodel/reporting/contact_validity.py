@@ -9,10 +9,13 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ._common import _join
 from .compare import pct_diff
 from .censoring import censored_text
 
-__all__ = ["set_stops_text", "contact_effects_text", "onset_text", "article_speeds_text", "onset_span_text",
+__all__ = ["set_stops_text", "more_terms_text", "contact_terms_text", "contact_model_terms_text",
+           "switches_text", "contact_effects_text",
+           "onset_text", "article_speeds_text", "onset_span_text",
            "unloading_text", "rest_text", "bump_stop_text", "offaxis_text", "tensile_text",
            "critical_pair_text", "count_text",
            "crossing_switches_text", "crossing_look_text", "landing_look_text", "accel_look_text"]
@@ -391,8 +394,9 @@ def rest_text(min_force_N: float, station: int) -> str:
             f"{station}), so the lift-off needs the motion.")
 
 
-def set_stops_text(set_name: str, has_bump_stop: bool) -> str:
-    """The parameter set a page runs, and whether it has bump stops.
+def set_stops_text(set_name: str, has_bump_stop: bool, has_rebound_stop: bool = False,
+                   has_damper_limit: bool = False) -> str:
+    """The parameter set a page runs, and which stops and damper limits it has.
 
     Parameters
     ----------
@@ -400,16 +404,151 @@ def set_stops_text(set_name: str, has_bump_stop: bool) -> str:
         The set's name.
     has_bump_stop : bool
         The set defines ``bump_travel`` and ``bump_stiffness``.
+    has_rebound_stop, has_damper_limit : bool, optional
+        The set defines ``rebound_travel`` (a rebound stop), ``damper_knee_velocity`` (a damper
+        blow-off knee); default ``False``.
 
     Returns
     -------
     str
-        ``'the set `reference` and its bump stops'`` or ``'the set `x`, which has no bump
-        stop'``.
+        ``'the set `reference` and its bump stops'``, ``'the set `x`, which has no bump
+        stop'``, ``'the set `x`, its bump and rebound stops and its dampers' blow-off knee'``
+        or ``'the set `x` (no bump stop) and its rebound stops'``.
     """
-    if has_bump_stop:
-        return f"the set `{set_name}` and its bump stops"
-    return f"the set `{set_name}`, which has no bump stop"
+    more = ([f"its {'bump and rebound' if has_bump_stop else 'rebound'} stops"]
+            if has_rebound_stop else (["its bump stops"] if has_bump_stop else []))
+    if has_damper_limit:
+        more.append("its dampers' blow-off knee")
+    head = f"the set `{set_name}`" + ("" if has_bump_stop or not more else " (no bump stop)")
+    if not more:
+        return f"{head}, which has no bump stop"
+    return f"{head}, {_join(more)}" if len(more) > 1 else f"{head} and {more[0]}"
+
+
+def more_terms_text(set_name: str, has_rebound_stop: bool, has_damper_limit: bool) -> str:
+    """The contact model's terms beyond lift-off and the bump stop that a set defines.
+
+    Parameters
+    ----------
+    set_name : str
+        The set's name.
+    has_rebound_stop, has_damper_limit : bool
+        The set defines ``rebound_travel`` (a rebound stop), ``damper_knee_velocity`` (a damper
+        blow-off knee).
+
+    Returns
+    -------
+    str
+        For a set with neither ``'The set `x` defines no rebound stop and no damper limit: a
+        wheel off the ground may extend without limit and the dampers are linear.'``, else e.g.
+        ``'The set `x` also defines a rebound stop and
+        a damper blow-off knee: the model has them too (the last section gives their forces),
+        and every number of this page includes them.'``
+    """
+    terms = [w for w, on in (("a rebound stop", has_rebound_stop),
+                             ("a damper blow-off knee", has_damper_limit)) if on]
+    if not terms:
+        return (f"The set `{set_name}` defines no rebound stop and no damper limit: a wheel "
+                "off the ground may extend without limit and the dampers are linear.")
+    them, their = ("them", "their forces") if len(terms) > 1 else ("it", "its force")
+    return (f"The set `{set_name}` also defines {_join(terms)}: the model has {them} too (the "
+            f"last section gives {their}), and every number of this page includes {them}.")
+
+
+def contact_terms_text(has_bump_stop: bool, has_rebound_stop: bool,
+                       has_damper_limit: bool) -> tuple[str, str]:
+    """What the contact model adds to the linear one for a set, and where the two can differ.
+
+    Parameters
+    ----------
+    has_bump_stop, has_rebound_stop, has_damper_limit : bool
+        The set defines a bump stop (``bump_travel``), a rebound stop (``rebound_travel``),
+        a damper blow-off knee (``damper_knee_velocity``).
+
+    Returns
+    -------
+    (str, str)
+        The parenthesis after "lets a wheel lift off where the track would have to pull it",
+        e.g. ``"(and adds the set's bump stops)"`` or ``"(and adds the set's bump and rebound
+        stops and its dampers' blow-off knee)"``, ``"(the set has no stops and linear
+        dampers, so it adds nothing else)"``; and where the models can differ, e.g. ``'a
+        wheel lifts off or meets its bump stop'``, ``'a wheel lifts off, meets its bump or
+        rebound stop or a damper passes its blow-off knee'``.
+    """
+    stops = [w for w, on in (("bump", has_bump_stop), ("rebound", has_rebound_stop)) if on]
+    if stops and has_damper_limit:
+        adds = f"(and adds the set's {_join(stops)} stops and its dampers' blow-off knee)"
+    elif stops:
+        adds = f"(and adds the set's {_join(stops)} stops)"
+    elif has_damper_limit:
+        adds = "(and adds the blow-off knee of the set's dampers)"
+    else:
+        adds = "(the set has no stops and linear dampers, so it adds nothing else)"
+    events = ["a wheel lifts off"]
+    if stops:
+        events.append(f"meets its {' or '.join(stops)} stop")
+    if has_damper_limit:
+        events.append("a damper passes its blow-off knee")
+    where = events[0] if len(events) == 1 else ", ".join(events[:-1]) + " or " + events[-1]
+    return adds, where
+
+
+def contact_model_terms_text(has_bump_stop: bool, has_rebound_stop: bool,
+                             has_damper_limit: bool) -> str:
+    """What acts in the contact model for a set, for a figure caption's parenthesis.
+
+    Parameters
+    ----------
+    has_bump_stop, has_rebound_stop, has_damper_limit : bool
+        The set defines a bump stop, a rebound stop, a damper blow-off knee.
+
+    Returns
+    -------
+    str
+        ``'wheels may leave the ground, bump stops act'`` (a set with bump stops only, as the
+        shipped ones), ``"wheels may leave the ground; the set's bump and rebound stops and its
+        dampers' blow-off knee act"`` or ``'wheels may leave the ground; the set has no stops
+        and linear dampers'``.
+    """
+    if has_bump_stop and not (has_rebound_stop or has_damper_limit):
+        return "wheels may leave the ground, bump stops act"
+    if not (has_bump_stop or has_rebound_stop or has_damper_limit):
+        return "wheels may leave the ground; the set has no stops and linear dampers"
+    stops = [w for w, on in (("bump", has_bump_stop), ("rebound", has_rebound_stop)) if on]
+    terms = [f"{_join(stops)} stops"] if stops else []
+    if has_damper_limit:
+        terms.append("its dampers' blow-off knee" if stops else "dampers' blow-off knee")
+    return f"wheels may leave the ground; the set's {_join(terms)} act"
+
+
+def switches_text(n_switches: int, bump_hits: int = 0, rebound_hits: int = 0,
+                  damper_hits: int = 0) -> str:
+    """How many switches a contact-model run has, and how many of them are stops or limits.
+
+    Parameters
+    ----------
+    n_switches : int
+        Every switch of the run (contact, stops and damper limits, on and off).
+    bump_hits, rebound_hits, damper_hits : int
+        Engagements of the bump stops, rebound stops and damper limits, all stations.
+
+    Returns
+    -------
+    str
+        ``'28 contact switches'`` when no stop or limit engages, else e.g. ``'64 switches,
+        among them 3 bump-stop and 20 damper-limit engagements'``.
+    """
+    n = int(n_switches)
+    hits = [f"{int(h)} {w} engagement{'s' if int(h) != 1 else ''}" for h, w in
+            ((bump_hits, "bump-stop"), (rebound_hits, "rebound-stop"),
+             (damper_hits, "damper-limit")) if int(h)]
+    if not hits:
+        return f"{n} contact switch{'es' if n != 1 else ''}"
+    if len(hits) > 1:   # one plural noun at the end: '3 bump-stop and 20 damper-limit engagements'
+        hits = [h.rsplit(" ", 1)[0] for h in hits[:-1]] + [hits[-1]]
+        if hits[-1].endswith(" engagement"):
+            hits[-1] += "s"
+    return f"{n} switches, among them {_join(hits)}"
 
 
 def contact_effects_text(shallower: int, before: int, longer: int, n: int) -> str:
@@ -443,7 +582,8 @@ def contact_effects_text(shallower: int, before: int, longer: int, n: int) -> st
 
 
 def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s: float,
-                           bump_hits: int) -> str:
+                           bump_hits: int, rebound_hits: int | None = None,
+                           damper_hits: int | None = None) -> str:
     """One crossing of the contact model in words: its switches, the first wheel to leave the
     ground, the summed airborne time and the bump-stop hits.
 
@@ -460,6 +600,9 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         Time off the ground summed over the stations [s].
     bump_hits : int
         Number of bump-stop engagements, all stations.
+    rebound_hits, damper_hits : int, optional
+        Number of rebound-stop and damper-limit engagements, all stations, for a set that
+        defines them (``None``: the set has none, and the sentence does not name them).
 
     Returns
     -------
@@ -467,7 +610,9 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         ``'At 10 km/h the crossing has **12 switches**; the first wheel to leave the ground is
         station 1, at t = 0.2000 s, +0.300 m from the foot of the block. The wheels are off the
         ground for 0.400 s in total (summed over the stations); the bump stops engage 0
-        times.'``, or ``'...; no wheel leaves the ground. ...'``.
+        times.'``, or ``'...; no wheel leaves the ground. ...'``; with ``rebound_hits`` and
+        ``damper_hits`` the last clause reads ``'the bump stops engage 2 times, the rebound
+        stops 0 times and the damper limits 30 times.'``
     """
     head = f"At {speed_kmh:g} km/h the crossing has **{n_switches} switches**"
     if first is None:
@@ -476,8 +621,11 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         st, t, x = first
         head += (f"; the first wheel to leave the ground is station {int(st)}, at t = {t:.4f} s, "
                  f"{x:+.3f} m from the foot of the block")
+    hits = [f"the bump stops engage {int(bump_hits)} times"]
+    hits += [f"the {w} {int(h)} times" for w, h in (("rebound stops", rebound_hits),
+                                                    ("damper limits", damper_hits)) if h is not None]
     return (head + f". The wheels are off the ground for {airborne_s:.3f} s in total (summed "
-            f"over the stations); the bump stops engage {int(bump_hits)} times.")
+            f"over the stations); {_join(hits)}.")
 
 
 def crossing_look_text(lift_offs: int) -> str:

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 from .._tools import field_error
+from ..frequency import DOMINANT_SHARE
 from ._common import _g, _join, _sig
 from .numbers import count_word, damper_stations, range_text, same_word, stations_text
 
@@ -83,7 +84,7 @@ def modes_text(table: pd.DataFrame) -> str:
              for j, r in enumerate(hull.itertuples())]
     head = _join(parts) if parts else "no hull mode oscillates"
     if len(hop):
-        words = sorted({damping_word(z) for z in hop["zeta"]})
+        words = list(dict.fromkeys(damping_word(z) for z in sorted(hop["zeta"])))
         n = len(hop)
         tail = (f"the wheels hop at {range_text(hop['f_n_Hz'], 3, 'Hz')} in "
                 f"{count_word(n)} mode{'s' if n > 1 else ''} "
@@ -112,7 +113,14 @@ def overdamped_text(od: Mapping, D: Sequence[float], M_w: Sequence[float]) -> st
     str
         e.g. ``'Stations 1 and 5 are overdamped (four real eigenvalues): each carries a
         suspension damper, 20 kN s/m on a wheel of 60.7 kg.'`` or ``'No motion is overdamped:
-        every eigenvalue is complex, so every mode oscillates.'``
+        every eigenvalue is complex, so every mode oscillates.'``  When the real eigenvalues
+        make fewer overdamped motions (a pair each) than wheels are named (three like damped
+        wheels coupled through the hull with four real eigenvalues, or an overdamped bounce
+        beside one in-phase wheel motion), ``'Four real eigenvalues (two overdamped motions)
+        move the wheels of stations 1, 2 and 5, and the rest of their motion oscillates (the
+        table of modes): ...'`` (``'the hull and the wheels'`` where the hull holds more than
+        :data:`trackmodel.frequency.DOMINANT_SHARE` of a real motion's energy, ``od``'s
+        ``hull_share``).
     """
     n = len(od["real_eigenvalues"])
     if n == 0:
@@ -122,8 +130,18 @@ def overdamped_text(od: Mapping, D: Sequence[float], M_w: Sequence[float]) -> st
     if not st:
         return f"The hull's motion is overdamped in {ev}; no station's wheel dominates them."
     name = stations_text(st, len(D))
-    verb = "is" if len(st) == 1 else "are"
-    text = f"{name[0].upper() + name[1:]} {verb} overdamped ({ev})"
+    n_over = n // 2
+    if n_over < len(st):
+        # fewer overdamped motions than named wheels (a pair of real eigenvalues each): the
+        # wheels share them (e.g. three like damped wheels coupled through the hull, or one
+        # in-phase wheel motion beside an overdamped bounce), so no wheel is called overdamped
+        hull = "the hull and " if od.get("hull_share", 0.0) > DOMINANT_SHARE else ""
+        text = (f"{ev[0].upper() + ev[1:]} ({count_word(max(n_over, 1))} overdamped "
+                f"motion{'s' if n_over > 1 else ''}) move {hull}the wheels of {name}, and the "
+                "rest of their motion oscillates (the table of modes)")
+    else:
+        verb = "is" if len(st) == 1 else "are"
+        text = f"{name[0].upper() + name[1:]} {verb} overdamped ({ev})"
     damped = set(damper_stations(D))
     if set(st) <= damped:
         d = _join(sorted({_g(D[i] / 1e3) for i in st})) + " kN s/m"
