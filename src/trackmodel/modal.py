@@ -59,19 +59,25 @@ basis may be used, for both models: it is accepted when
   (relative), so the responses move by about that much, four orders below the figure data's
   relative tolerance (1e-6, ``scripts/figdata.py``), and
 * the condition number of ``V`` in the 1-norm, :math:`\kappa_1 = |V|_1 |V^{-1}|_1` (cheap:
-  both matrices are at hand), is below :data:`CONDITION_MAX` = 1e6: the round-off of the modal
-  coordinates, about :math:`\kappa\,\epsilon`, stays below 2.2e-10 (the 2-norm condition
-  number is within a factor ``n`` of it).
+  both matrices are at hand), is below :data:`CONDITION_MAX` = 1e9: the round-off of the modal
+  coordinates, about :math:`\kappa\,\epsilon`, stays below 2.2e-7, below the figure data's
+  relative tolerance (the 2-norm condition number is within a factor ``n`` of it).
+
+Where a Jordan basis may be used (the contact model, ``jordan=True``) it is preferred as soon as
+the basis of ``eig`` has :math:`\kappa_1` above :data:`JORDAN_PREFERRED` = 1e6 and the Jordan
+basis passes: there the zero eigenvalue is defective, and the Jordan basis is far better
+conditioned.
 
 The test is one of accuracy, not of defectiveness in exact arithmetic: a nearly defective
 matrix whose basis passes is as accurate as that.  Measured on the reference set and the M113
 class (``m113``): the linear model's state matrix over each design map's grid (100 x 100,
 :func:`trackmodel.design.default_grid`) has errors up to 6e-14 and :math:`\kappa_1` up to
-3.9e4 (near critical damping of a mode); the contact model's modes with two wheels or more on
-the ground (3,000 random modes of each set, the rebound stop and damper limit defined) errors up
-to 3e-13 and :math:`\kappa_1` up to 4.0e3; the modes with one wheel or none on the ground,
-whose zero eigenvalue is defective, have :math:`\kappa_1` of 2.3e6 and more (up to 1e16) in
-the basis of ``eig``, and fail.
+3.9e4 (near critical damping of a mode); the article's printed model (a) (the errata page), an
+unstable matrix, error 1.7e-11 and :math:`\kappa_1` 5.5e7; the contact model's modes with two
+wheels or more on the ground (3,000 random modes of each set, the rebound stop and damper limit
+defined) errors up to 3e-13 and :math:`\kappa_1` up to 4.0e3; the modes with one wheel or none
+on the ground, whose zero eigenvalue is defective, have :math:`\kappa_1` of 2.3e6 and more (up
+to 1e16) in the basis of ``eig``, and take the Jordan basis.
 
 Where a basis fails, the linear model stops with a one-line error (its state matrix, every wheel
 on the ground, has no rigid-body motion and is never defective in practice); the contact model
@@ -115,8 +121,11 @@ PHI_SERIES_RADIUS = 0.05
 docstring)."""
 RECONSTRUCTION_TOL = 1e-10
 """Largest relative reconstruction error ``max|V J V^-1 - A| / max|A|`` of an accepted basis."""
-CONDITION_MAX = 1e6
+CONDITION_MAX = 1e9
 """Largest condition number of an accepted basis ``V``."""
+JORDAN_PREFERRED = 1e6
+"""Above this condition number of the basis of ``eig``, a passing Jordan basis is used instead
+(``decompose(..., jordan=True)``)."""
 ZERO_SINGULAR_TOL = 1e-9
 """A singular value of ``A`` below this times the largest counts as zero (a rigid-body motion).
 Over 1,500 random contact modes of each shipped set (stops and damper limits defined) the
@@ -302,8 +311,9 @@ def decompose(A: np.ndarray, *, jordan: bool = False, field: str = "A",
     A : ndarray (n, n)
         Real state matrix [1/s, 1/s^2].
     jordan : bool
-        Where the basis of eigenvectors fails, try the basis with the Jordan chains of a zero
-        eigenvalue (the contact model's modes with one wheel or none on the ground).  Without,
+        Where the basis of eigenvectors fails or has a condition number above
+        :data:`JORDAN_PREFERRED`, use the basis with the Jordan chains of a zero eigenvalue if
+        it passes (the contact model's modes with one wheel or none on the ground).  Without,
         a failing basis is an error (the linear model).
     field, what : str
         Who the one-line error names: ``"<field>: <what> has no accurate modal basis ..."``.
@@ -322,7 +332,7 @@ def decompose(A: np.ndarray, *, jordan: bool = False, field: str = "A",
     A = np.asarray(A, float)
     lam, V = np.linalg.eig(A)
     d = _tested(A, lam.astype(complex), V.astype(complex), ())
-    if not _accepted(d) and jordan:
+    if jordan and not (_accepted(d) and d.cond < JORDAN_PREFERRED):
         dj = _jordan(A, lam, V)
         if _accepted(dj):
             return dj
