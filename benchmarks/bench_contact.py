@@ -1,7 +1,8 @@
 """Benchmark: the contact model's hill sweep (200 speeds, 2-80 km/h) against solve_ivp.
 
-Times, in one run on the same machine, (1) :func:`trackmodel.contact.sweep` (exact, batched over
-speeds in groups of similar simulated length) and (2) loops of ``scipy.integrate.solve_ivp``
+Times, in one run on the same machine, (1) :func:`trackmodel.sweep.sweep`
+(``model='unilateral'``, exact, batched over speeds in groups of similar simulated length) and
+(2) loops of ``scipy.integrate.solve_ivp``
 (DOP853, rtol 1e-10, terminal events at every contact/stop switch, restarted at every road
 corner: ``tests/contact_ivp.py``), in two variants:
 
@@ -15,7 +16,7 @@ Agreement is printed for both (the number of switches per case, and the peak hul
 on the 1 ms output grid), and the ratio of each loop to the sweep.  The sweep is timed after a
 warm-up run that loads numba and the compiled kernel from its cache (that load, about 0.5 s
 once per process, is printed apart).  Also timed: one contact critical speed
-(:func:`trackmodel.contact.critical_speed`, 3.2 g, its defaults) and one point of the contact
+(:func:`trackmodel.metrics.critical_speed`, 3.2 g, its defaults) and one point of the contact
 design map (:func:`trackmodel.design.contact_critical_speed_map` on a 1 x 1 grid, its
 defaults).  The load average of the machine (``os.getloadavg``) is printed at the start and
 the end (other work on the machine slows both sides of a ratio, not necessarily alike).
@@ -39,7 +40,8 @@ from pathlib import Path
 import numpy as np
 
 import trackmodel as tm
-from trackmodel import contact as ct
+from trackmodel.metrics import critical_speed
+from trackmodel.sweep import sweep
 from trackmodel.params import G
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
@@ -69,15 +71,17 @@ def main() -> None:
     print("[bench] load average (1, 5, 15 min): "
           + ", ".join(f"{x:.2f}" for x in os.getloadavg()), flush=True)
     t0 = time.perf_counter()
-    ct.simulate_contact(p, road, 30 / 3.6, t_end=0.5)
+    tm.simulate(p, road, 30 / 3.6, t_end=0.5, model="unilateral")
     print(f"[bench] warm-up (numba and the compiled kernel loaded, one short run): "
           f"{time.perf_counter() - t0:.2f} s", flush=True)
     print(f"[bench] contact sweep: {a.n_speeds} speeds 2-80 km/h over the hill, dt = 1 ms",
           flush=True)
     t0 = time.perf_counter()
-    sw = ct.sweep(p, road, V)
+    sw = sweep(p, road, V, model="unilateral", settle=1.5)
     t_sweep = time.perf_counter() - t0
-    print(f"[bench] trackmodel.contact.sweep: {t_sweep:.2f} s "
+    e = sw["extrema"]["y_o_ddot"]
+    sw["peak"] = np.maximum(np.abs(e["min"]), np.abs(e["max"]))
+    print(f"[bench] trackmodel.sweep.sweep(model='unilateral'): {t_sweep:.2f} s "
           f"({1e3 * t_sweep / V.size:.1f} ms per speed)", flush=True)
 
     pick = np.unique(np.linspace(0, V.size - 1, a.ivp_speeds).round().astype(int))
@@ -108,7 +112,7 @@ def main() -> None:
               f"{V.size} speeds ({how}); ratio to the contact sweep {ratios[label]:.1f}x",
               flush=True)
     t0 = time.perf_counter()
-    cs = ct.critical_speed(p, road, 3.2 * G)
+    cs = critical_speed(p, road, 3.2 * G, model="unilateral")
     t_cs = time.perf_counter() - t0
     print(f"[bench] one contact critical speed (3.2 g, hill, its defaults: "
           f"{cs.sweep_speed_mps.size}-speed sweep, xtol 1e-4 m/s): "

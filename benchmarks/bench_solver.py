@@ -52,6 +52,8 @@ import numpy as np
 from scipy import integrate, signal
 
 import trackmodel as tm
+from trackmodel.solver import _stream   # the streaming path of trackmodel.sweep.sweep
+from trackmodel.timeresp import Reduction
 
 OUTS = ["y_o", "y_o_ddot", "theta", "theta_ddot"]
 
@@ -79,6 +81,8 @@ import time
 t0 = time.perf_counter()
 import numpy as np
 import trackmodel as tm
+from trackmodel.solver import _stream   # the streaming path of trackmodel.sweep.sweep
+from trackmodel.timeresp import Reduction
 t1 = time.perf_counter()
 import numba
 t2 = time.perf_counter()
@@ -216,16 +220,16 @@ def main() -> None:
         return r, r.extrema("y_o_ddot")
 
     tm.simulate(p, road, V[:2], t_end=0.1, dt=dt, outputs=OUTS)     # warm the modal cache
-    red = tm.solver.Reduction(extrema=("y_o_ddot",))
+    red = Reduction(extrema=("y_o_ddot",))
 
     def stream():
-        return tm.simulate(p, road, V, t_end=t_end, dt=dt, reduce=red)
+        return _stream(p, road, V, red, t_end=t_end, dt=dt)
 
     t_batch, (resp, ext) = best_of(batched, a.repeat)
     t_stream, rr = best_of(stream, a.repeat)
     y_batch = resp["y_o_ddot"]
     t = resp.t
-    d_stream = max(np.abs(rr.extrema["y_o_ddot"][k] - ext[k]).max() /
+    d_stream = max(np.abs(rr["extrema"]["y_o_ddot"][k] - ext[k]).max() /
                    np.abs(ext[k]).max() for k in ("max", "min"))
 
     # (2) loop of lsim (best of --repeat, like the batched solver)
@@ -292,7 +296,7 @@ def main() -> None:
     print(f"\nhill sweep: {V.size} speeds, {t_end:g} s each, dt = {dt * 1e3:g} ms, "
           f"{len(OUTS)} outputs; best of {a.repeat}")
     print(f"  batched exact + exact extrema   {t_batch:8.3f} s")
-    print(f"  streaming exact extrema only    {t_stream:8.3f} s   (reduce=; same extrema to "
+    print(f"  streaming exact extrema only    {t_stream:8.3f} s   (sweep's streaming path; same extrema to "
           f"{d_stream:.0e})")
     print(f"  lsim loop (FOH, grid values)    {t_lsim:8.3f} s   max rel. diff {err_lsim:.1e}")
     print(f"  solve_ivp loop (RK45)           {t_ivp:8.3f} s   max rel. diff {err_ivp:.1e}"
@@ -346,7 +350,7 @@ def main() -> None:
 def small_calls(p, road, n_calls: int, repeat: int) -> None:
     """(5) Time per call of single-speed runs on the hill (the pages' runs and the maps'
     refinement calls), full response with exact extrema and streaming."""
-    red = tm.solver.Reduction(extrema=("y_o_ddot",))
+    red = Reduction(extrema=("y_o_ddot",))
     speeds = np.linspace(5.0, 25.0, n_calls)
     print(f"\nsmall calls: one speed on the hill, best of {repeat} loops of {n_calls} calls "
           "(ms per call)")
@@ -357,7 +361,7 @@ def small_calls(p, road, n_calls: int, repeat: int) -> None:
 
         def streaming():
             for v in speeds:
-                tm.simulate(p, road, v, t_end=t_end, reduce=red)
+                _stream(p, road, v, red, t_end=t_end)
 
         tf, _ = best_of(full, repeat)
         ts, _ = best_of(streaming, repeat)

@@ -43,7 +43,8 @@ import numpy as np
 
 import trackmodel as tm
 from trackmodel import design
-from trackmodel import sweep as sw
+from trackmodel.sweep import sweep
+from trackmodel.validity import SWEEP_REDUCTION, sweep_table
 from trackmodel import uncertainty as uq
 
 ENV = "TRACKMODEL_THREADS"
@@ -108,7 +109,8 @@ def main(argv=None) -> int:
         runs.append(("200 speeds + extrema", batch))
     if "sweep" not in a.skip:
         Vs = np.linspace(2, 80, a.sweep_n) / 3.6
-        runs.append((f"sweep {a.sweep_n}", lambda: sw.sweep("hill", Vs).to_dict("list")))
+        runs.append((f"sweep {a.sweep_n}", lambda: sweep_table(
+            sweep(p, hill, Vs, reduce=SWEEP_REDUCTION), p).to_dict("list")))
     k, D = design.default_grid(a.map_n, a.map_n, base=p)
     if "hill" not in a.skip:
         runs.append((f"hill map {a.map_n}x{a.map_n}", lambda: design.design_map(

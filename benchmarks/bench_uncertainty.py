@@ -20,7 +20,7 @@ The contact part: the first ``--contact`` of the same draws through the contact 
 critical speeds refined to 0.25 km/h by the same search as the linear model's), one draw per
 chunk on the same engine; prints the time, draws per second, the ratio of the time per draw to
 the linear study's, and how much the peaks of the first draw (refined between grid points,
-``ContactResponse.extrema``, as the study takes them) exceed the 1 ms grid values.  (A second
+``Response.extrema``, as the study takes them) exceed the 1 ms grid values.  (A second
 search of the contact critical speeds, started from the linear draw's answer, was removed: it
 saved no contact runs, 84 against 83 on 8 draws when measured, and where a draw's peak crosses
 a limit, falls back and crosses again inside one grid interval it returned another crossing:
@@ -35,6 +35,7 @@ import time
 
 import numpy as np
 
+from trackmodel import simulate
 from trackmodel import uncertainty as uq
 
 
@@ -125,7 +126,6 @@ def main(argv=None) -> int:
 
 
 def contact_part(pr, a, t_linear_per_draw: float) -> None:
-    from trackmodel.contact import simulate_contact
 
     cs = uq.UQSettings(model="unilateral", xtol_kmh=0.25)
     print(f"contact model: load average {os.getloadavg()[0]:.1f}", flush=True)
@@ -138,7 +138,7 @@ def contact_part(pr, a, t_linear_per_draw: float) -> None:
           f"{t_c / a.contact / t_linear_per_draw:.0f}x the linear study's time per draw)")
     p = pr.to_params(mcc.values[:1])[0]
     V = np.asarray(cs.speeds_kmh) / 3.6
-    r = simulate_contact(p, cs.road, V, dt=cs.contact_dt, outputs=["y_o_ddot"])
+    r = simulate(p, cs.road, V, dt=cs.contact_dt, outputs=["y_o_ddot"], model="unilateral")
     grid = np.stack([r.y[:, :, 0].min(axis=1), r.y[:, :, 0].max(axis=1)], axis=1)
     e = r.extrema("y_o_ddot")
     ex = np.stack([e["min"], e["max"]], axis=1)

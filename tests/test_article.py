@@ -15,7 +15,7 @@ from trackmodel.article import printed, tables
 from trackmodel.inputs import hill
 from trackmodel.model import mass_damping_stiffness, state_space
 from trackmodel.params import reference_params
-from trackmodel.solver import simulate
+from trackmodel.solver import simulate, simulate_ss
 
 
 @pytest.fixture(scope="module")
@@ -183,7 +183,7 @@ def _van_loan_reference(model, inputs, t, x0=None):
 
 
 @pytest.mark.parametrize("which", ["consistent", "printed a", "printed a asym", "printed b"])
-def test_simulate_lti_agrees_with_an_independent_integrator(ref, asym, which):
+def test_printed_models_on_simulate_ss_agree_with_an_independent_integrator(ref, asym, which):
     # the printed models run on the library's modal solver (solver.simulate_ss) against the
     # augmented-matrix integrator above, stable and unstable, from rest and from a state
     model = {"consistent": ar.consistent_state_space(ref),
@@ -197,7 +197,7 @@ def test_simulate_lti_agrees_with_an_independent_integrator(ref, asym, which):
     x0 = np.zeros(14)
     x0[[0, 2, 4]] = 0.01, 0.005, -0.002
     for start in (None, x0):
-        y = ar.simulate_lti(model, inp, t, start)
+        y = simulate_ss(model, inp, t_end=t_end, dt=1e-3, x0=start).y[0]
         y_ref = _van_loan_reference(model, inp, t, start)
         # round-off of two exact methods: relative to each output's largest value (for the
         # unstable model, which grows by about 1e11 over 0.15 s, to its largest value so far)
@@ -206,23 +206,16 @@ def test_simulate_lti_agrees_with_an_independent_integrator(ref, asym, which):
         assert np.all(np.abs(y - y_ref) <= 1e-8 * scale), which
 
 
-def test_simulate_lti_agrees_with_the_library_solver(ref):
+def test_the_consistent_printed_model_on_simulate_ss_is_the_library_solver(ref):
     # the consistent model in printed form through simulate_ss, and the parameter set through
     # simulate: the same outputs
     road = hill()
-    t = np.arange(3001) * 1e-3
     for v in (10 / 3.6, 40 / 3.6):
-        y = ar.simulate_lti(ar.consistent_state_space(ref), road.at_speed(v, ref.L), t)
+        y = simulate_ss(ar.consistent_state_space(ref), road.at_speed(v, ref.L), t_end=3.0,
+                        dt=1e-3).y[0]
         r = simulate(ref, road, v, t_end=3.0, dt=1e-3, outputs=list(ar.HULL_OUTPUTS))
         scale = np.abs(r.y[0]).max(axis=0)
         assert np.all(np.abs(y - r.y[0]).max(axis=0) <= 1e-8 * scale)
-
-
-def test_simulate_lti_needs_a_uniform_grid_from_zero(ref):
-    m, inp = ar.consistent_state_space(ref), hill().at_speed(5.0, ref.L)
-    for t in (np.array([0.0, 1e-3, 3e-3]), np.arange(1, 11) * 1e-3, np.array([0.0])):
-        with pytest.raises(ValueError, match="uniform grid"):
-            ar.simulate_lti(m, inp, t)
 
 
 def test_literal_a_on_the_reference_set_differs_only_through_eq12(ref):

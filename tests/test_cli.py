@@ -262,8 +262,7 @@ def test_run_hill_contact_json_has_the_contact_keys(ref):
                 "settling_time", "contact", "lift_off", "airborne_s", "bump_stop_hits"):
         assert key in d
     assert d["contact"] == "unilateral" and len(d["airborne_s"]) == 5
-    from trackmodel.contact import simulate_contact
-    r = simulate_contact(ref, tm.hill(), 25 / 3.6)
+    r = tm.simulate(ref, tm.hill(), 25 / 3.6, model="unilateral")
     assert d["lift_off"] == bool(r.lift_off[0])
     assert d["airborne_s"] == pytest.approx(list(r.airborne_s[0]), abs=1e-12)
     assert d["hull_accel_max"] == pytest.approx(r.extrema("y_o_ddot")["max"][0], rel=1e-12)

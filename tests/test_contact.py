@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 import trackmodel as tm
-from trackmodel.contact import simulate_contact
 from trackmodel.params import G
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -49,7 +48,7 @@ def test_static_loads_are_the_rigid_hull_on_series_springs(ref, change):
 
 def test_no_switch_equals_the_linear_solver(ref):
     v = 1.0 / 3.6                               # slow enough that no wheel leaves the ground
-    r = simulate_contact(ref, tm.hill(), v)
+    r = tm.simulate(ref, tm.hill(), v, model="unilateral")
     lin = tm.simulate(ref, tm.hill(), v, t_end=r.t[-1])
     assert r.n_switches[0] == 0 and not r.lift_off[0]
     # at a grid point that is a road corner (within round-off) the rate input is a matter of
@@ -83,14 +82,14 @@ def test_no_switch_equals_the_linear_solver(ref):
 def test_agrees_with_solve_ivp_with_events(ref, speed_kmh, params_change):
     p = ref.replace(**params_change)
     v = speed_kmh / 3.6
-    r = simulate_contact(p, tm.hill(), v, t_end=1.0)
+    r = tm.simulate(p, tm.hill(), v, t_end=1.0, model="unilateral")
     Z, sw = reference(p, tm.hill(), v, r.t)
     sw = np.array(sw)
     mine = r.switches[0]
     assert len(mine) == len(sw) > 0
     np.testing.assert_array_equal(mine[:, 1:], sw[:, 1:])        # same stations, kinds, order
     np.testing.assert_allclose(mine[:, 0], sw[:, 0], rtol=0, atol=1e-8)
-    X = r.x_grid[0]
+    X = r._exact.x_grid[0]          # the states at the grid points (private)
     scale = np.abs(Z).max(axis=0)
     assert np.all(np.abs(X - Z) <= 1e-6 * scale + 1e-12)
     if "bump_travel" in params_change:
@@ -102,7 +101,7 @@ def test_agrees_with_solve_ivp_with_events(ref, speed_kmh, params_change):
 
 
 def test_lift_offs_and_landings_pair_up_and_airborne_time_is_consistent(ref):
-    r = simulate_contact(ref, tm.hill(), [10 / 3.6, 25 / 3.6])
+    r = tm.simulate(ref, tm.hill(), [10 / 3.6, 25 / 3.6], model="unilateral")
     for c in range(2):
         sw = r.switches[c]
         contact = sw[sw[:, 2] == 0]
@@ -120,7 +119,7 @@ def test_lift_offs_and_landings_pair_up_and_airborne_time_is_consistent(ref):
 
 
 def test_an_airborne_wheel_has_no_track_force_and_follows_its_springs(ref):
-    r = simulate_contact(ref, tm.hill(), 25 / 3.6)
+    r = tm.simulate(ref, tm.hill(), 25 / 3.6, model="unilateral")
     st, t0, t1 = max(r.airborne_intervals(0), key=lambda s: s[2] - s[1])
     inside = (r.t > t0 + 2e-3) & (r.t < t1 - 2e-3)
     assert inside.sum() > 10
@@ -172,25 +171,31 @@ def test_wheel_path_bad_input(kw, fragment):
     assert fragment in str(e.value) and "\n" not in str(e.value)
 
 
-# -- the library entry: simulate(..., contact=, envelope=, bridging=) -------------------------
-def test_simulate_unilateral_is_the_contact_solver(ref):
+# -- the library entry: simulate(..., model=, envelope=, bridging=) ---------------------------
+def test_both_models_return_the_one_response_type(ref):
     V = [10 / 3.6, 25 / 3.6]
-    got = tm.simulate(ref, tm.hill(), V, contact="unilateral")
-    want = simulate_contact(ref, tm.hill(), V)
-    assert type(got) is type(want) and got.output_names == want.output_names
-    np.testing.assert_array_equal(got.y, want.y)
-    for a, b in zip(got.switches, want.switches):
-        np.testing.assert_array_equal(a, b)
-    # the same named-signal interface as the linear Response
-    assert got["y_o_ddot"].shape == (2, got.t.size)
+    got = tm.simulate(ref, tm.hill(), V, model="unilateral")
+    lin = tm.simulate(ref, tm.hill(), V)
+    assert type(got) is type(lin) is tm.Response
+    assert (got.model, lin.model) == ("unilateral", "linear")
+    assert got["y_o_ddot"].shape == lin["y_o_ddot"].shape == (2, got.t.size)
+    assert got.n_switches.min() > 0 and got.lift_off.all()      # the hill lifts a wheel
+    # the linear model: nothing switches, every count zero, every wheel down throughout
+    assert lin.n_switches.tolist() == [0, 0] and not lin.lift_off.any()
+    assert lin.airborne_intervals(1) == [] and lin.switch_table(0).empty
+    assert not lin.bump_stop_hits.any() and not lin.damper_limit_hits.any()
+    assert (lin.mode == tm.timeresp.ALL_ON).all()
+    # before the first switch the two models are one (same equations, module docstring)
+    j = np.searchsorted(got.t, got.switches[0][0, 0])
+    np.testing.assert_allclose(got["y_o"][0, :j], lin["y_o"][0, :j], rtol=0, atol=1e-12)
 
 
 def test_simulate_wheel_path_options_are_road_properties(ref):
     v = 25 / 3.6
     R = 0.305
     env = tm.hill().envelope(R)
-    got = tm.simulate(ref, tm.hill(), v, contact="unilateral", envelope=R, outputs=["y_o_ddot"])
-    want = simulate_contact(ref, env, v, outputs=["y_o_ddot"])
+    got = tm.simulate(ref, tm.hill(), v, model="unilateral", envelope=R, outputs=["y_o_ddot"])
+    want = tm.simulate(ref, env, v, outputs=["y_o_ddot"], model="unilateral")
     np.testing.assert_array_equal(got.y, want.y)
     lin = tm.simulate(ref, tm.hill(), v, envelope=R)
     np.testing.assert_array_equal(lin.y, tm.simulate(ref, env, v).y)
@@ -200,14 +205,14 @@ def test_simulate_wheel_path_options_are_road_properties(ref):
 
 
 @pytest.mark.parametrize("kw, fragment", [
-    ({"contact": "rigid"}, "contact: got 'rigid'; allowed: 'linear', 'unilateral'"),
-    ({"contact": "unilateral", "envelope": -0.3}, "envelope: got -0.3; allowed: finite and > 0"),
+    ({"model": "rigid"}, "model: got 'rigid'; allowed: linear, unilateral"),
+    ({"model": "unilateral", "envelope": -0.3}, "envelope: got -0.3; allowed: finite and > 0"),
     ({"envelope": 0.0}, "envelope: got 0.0; allowed: finite and > 0"),
     ({"bridging": 10.0}, "bridging: got 10 m; allowed: 0 < span <= "),
-    ({"contact": "unilateral", "bridging": 10.0}, "bridging: got 10 m; allowed: 0 < span <= "),
+    ({"model": "unilateral", "bridging": 10.0}, "bridging: got 10 m; allowed: 0 < span <= "),
     ({"envelope": 0.3, "bridging": 0.5}, "envelope, bridging: give one of them at most"),
-    ({"contact": "unilateral", "method": "zoh"}, "method: not supported with contact="),
-    ({"contact": "unilateral", "x0": np.zeros(14)}, "x0: not supported with contact="),
+    ({"model": "unilateral", "method": "zoh"}, "method: not supported with model="),
+    ({"model": "unilateral", "x0": np.zeros(14)}, "x0: not supported with model="),
 ])
 def test_simulate_contact_options_bad_input(ref, kw, fragment):
     with pytest.raises(ValueError) as e:
@@ -217,10 +222,10 @@ def test_simulate_contact_options_bad_input(ref, kw, fragment):
 
 
 def test_simulate_contact_needs_a_road_profile_and_one_set(ref):
-    with pytest.raises(ValueError, match=r"^road: contact='unilateral'"):
-        tm.simulate(ref, None, contact="unilateral")
-    with pytest.raises(ValueError, match=r"^params: contact='unilateral' takes one parameter set"):
-        tm.simulate([ref, ref], tm.hill(), 10 / 3.6, contact="unilateral")
+    with pytest.raises(ValueError, match=r"^road: model='unilateral'"):
+        tm.simulate(ref, None, model="unilateral")
+    with pytest.raises(ValueError, match=r"^params: model='unilateral' takes one parameter set"):
+        tm.simulate([ref, ref], tm.hill(), 10 / 3.6, model="unilateral")
 
 
 def test_contact_critical_speed_has_the_censored_outcome(monkeypatch):
@@ -228,14 +233,15 @@ def test_contact_critical_speed_has_the_censored_outcome(monkeypatch):
 
     A fake sweep whose peak is 10 V (m/s^2 at V m/s) makes each outcome hand-workable: the limit
     25 is crossed at 2.5 m/s, 1000 is not reached up to v_max, 1 is already over at v_min."""
-    from trackmodel import contact as ct
+    from trackmodel import metrics
     from trackmodel.censored import above, below
     from trackmodel.metrics import CriticalSpeed
 
     def fake_sweep(p, road, speeds, **kw):
-        return {"peak": 10.0 * np.asarray(speeds, float)}
+        a = 10.0 * np.asarray(speeds, float)
+        return {"extrema": {"y_o_ddot": {"min": -a, "max": a}}}
 
-    monkeypatch.setattr(ct, "sweep", fake_sweep)
+    monkeypatch.setattr(metrics, "sweep", fake_sweep)
     from trackmodel.metrics import critical_speed
     out = critical_speed(None, tm.hill(), [25.0, 1000.0, 1.0], v_min=1.0, v_max=5.0,
                          n_sweep=5, xtol=1e-9, model="unilateral")
@@ -253,7 +259,7 @@ def test_damper_force_follows_the_blow_off_curve_at_every_grid_point(ref):
     damper velocity of the state itself (so every grid point's mode is the right segment)."""
     vk, r = 0.6, 0.25
     p = ref.replace(damper_knee_velocity=vk, damper_blowoff_ratio=r)
-    res = simulate_contact(p, tm.hill(), 25 / 3.6, t_end=1.5)
+    res = tm.simulate(p, tm.hill(), 25 / 3.6, t_end=1.5, model="unilateral")
     assert res.damper_limit_hits[0][[0, 4]].min() > 0
     D = np.asarray(p.D)
     for i in (1, 5):
@@ -263,7 +269,7 @@ def test_damper_force_follows_the_blow_off_curve_at_every_grid_point(ref):
         scale = D[i - 1] * np.abs(v).max()
         assert np.abs(v).max() > 2 * vk                       # well beyond the knee
         np.testing.assert_allclose(res[f"F_damper_{i}"][0], want, rtol=0, atol=1e-9 * scale)
-    lin = simulate_contact(ref, tm.hill(), 25 / 3.6, t_end=1.5)
+    lin = tm.simulate(ref, tm.hill(), 25 / 3.6, t_end=1.5, model="unilateral")
     # a limited damper passes less force: the peak hull acceleration falls
     assert np.abs(res["y_o_ddot"][0]).max() < np.abs(lin["y_o_ddot"][0]).max()
 
@@ -273,8 +279,8 @@ def test_a_stiff_rebound_stop_bounds_the_extension(ref):
     own deflection under its largest force F), where without one it falls far below -s_r."""
     s_r, k_r = 0.05, 5e7
     p = ref.replace(rebound_travel=s_r, rebound_stiffness=k_r)
-    free = simulate_contact(ref, tm.hill(), 40 / 3.6, t_end=2.0)
-    res = simulate_contact(p, tm.hill(), 40 / 3.6, t_end=2.0)
+    free = tm.simulate(ref, tm.hill(), 40 / 3.6, t_end=2.0, model="unilateral")
+    res = tm.simulate(p, tm.hill(), 40 / 3.6, t_end=2.0, model="unilateral")
     d_free = np.min([free[f"defl_{i}"][0].min() for i in range(1, 6)])
     assert d_free < -2 * s_r
     F = np.abs(np.stack([res[f"F_rebound_{i}"][0] for i in range(1, 6)]))
@@ -296,7 +302,7 @@ def test_damper_limits_do_not_chatter_on_round_off(ref, speed_kmh):
     once."""
     p = ref.replace(damper_knee_velocity=1.0, damper_blowoff_ratio=0.2, rebound_travel=0.12,
                     rebound_stiffness=2e6)
-    r = simulate_contact(p, tm.hill(), speed_kmh / 3.6)
+    r = tm.simulate(p, tm.hill(), speed_kmh / 3.6, model="unilateral")
     kinds = r.switches[0][:, 2]
     assert ((kinds == 3) | (kinds == 4)).sum() == 2 * r.damper_limit_hits[0].sum() or \
         ((kinds == 3) | (kinds == 4)).sum() == 2 * r.damper_limit_hits[0].sum() - 1

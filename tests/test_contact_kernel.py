@@ -68,6 +68,6 @@ def test_a_mode_without_modal_basis_is_one_line(ref, monkeypatch):
     monkeypatch.setattr(ct, "_modal_jordan", lambda p, m: None)
     p = ref.replace(D_w=[2001.0] * 5)          # a set whose tables are not cached yet
     with pytest.raises(tm.TrackmodelError) as exc:
-        ct.simulate_contact(p, tm.hill(), 10 / 3.6, t_end=0.1)
+        tm.simulate(p, tm.hill(), 10 / 3.6, t_end=0.1, model="unilateral")
     msg = str(exc.value)
     assert "\n" not in msg and msg.startswith("contact:") and "modal basis" in msg

@@ -88,7 +88,7 @@ def test_spectral_route_matches_the_time_domain_on_a_random_profile(V):
     # average) and the quadrature of the spectral integral; we allow 0.5 %.
     T = 20.0
     prof = ro.iso8608_profile("D", length=V * T, dx=0.01, seed=5, repeat=2)
-    td = fr.simulated_ride(P, prof, V, t_settle=T, t_measure=T, dt=1e-3)
+    td = fr.time_domain_ride(P, prof, V, t_settle=T, t_measure=T, dt=1e-3)
     for w, key in ((None, "rms"), ("Wk", "Wk"), ("Wd", "Wd"), ("absorbed", "absorbed")):
         sp = fr.spectral_ride(P, V, "D", weighting=w)[0, 0]
         assert td[key][0] == pytest.approx(sp, rel=5e-3), w
@@ -157,7 +157,7 @@ def test_modes_labels_and_drawing():
     (lambda: fr.spectral_ride(P, 5.0, "C", weighting="Wq"), "weighting"),
     (lambda: fr.ride_limited_speed(P, "C", limit_w=-1.0), "limit_w"),
     (lambda: fr.mode_shape_on_vehicle(P, 99), "mode"),
-    (lambda: fr.simulated_ride(P, ro.iso8608_profile("C", 50.0), 5.0, t_measure=0.0), "t_measure"),
+    (lambda: fr.time_domain_ride(P, ro.iso8608_profile("C", 50.0), 5.0, t_measure=0.0), "t_measure"),
 ])
 def test_bad_input_raises_value_error_naming_the_parameter(call, match):
     with pytest.raises(ValueError, match=match):

@@ -22,7 +22,8 @@ from conftest import ivp_response
 from trackmodel import solver
 from trackmodel.inputs import StationInputs
 from trackmodel.model import OUTPUT_NAMES
-from trackmodel.solver import Reduction, simulate_ss
+from trackmodel.solver import _stream, simulate_ss
+from trackmodel.timeresp import Reduction
 
 IVP_RTOL = 1e-7        # kernel vs solve_ivp, relative to each output's largest value
 T_TOL = 2e-8           # the zoom's resolution [s]: its last bracket is 2 dt / 12^5
@@ -191,18 +192,18 @@ def test_streaming_reduction_matches_solve_ivp(ref, soft):
     V = np.array([8.0, 30.0, 70.0]) / 3.6
     plist = [ref, soft, ref]
     red = Reduction(extrema=("y_o_ddot",), minima=("P_tot_1",), rms=("y_o_ddot",))
-    out = tm.simulate(plist, tm.hill(), V, t_end=2.5, reduce=red, chunk=2)
+    out = _stream(plist, tm.hill(), V, red, t_end=2.5, chunk=2)
     for c, (p, v) in enumerate(zip(plist, V)):
         t = 1e-3 * np.arange(2501)
         y = _ivp(p, tm.hill(), v, t, ["y_o_ddot", "P_tot_1"])
-        assert out.rms["y_o_ddot"][c] == pytest.approx(np.sqrt(np.mean(y[:, 0] ** 2)), rel=1e-7)
-        assert out.extrema["P_tot_1"]["min"][c] == pytest.approx(y[:, 1].min(), rel=1e-7)
-        tpk = out.extrema["y_o_ddot"]["t_max"][c]
+        assert out["rms"]["y_o_ddot"][c] == pytest.approx(np.sqrt(np.mean(y[:, 0] ** 2)), rel=1e-7)
+        assert out["extrema"]["P_tot_1"]["min"][c] == pytest.approx(y[:, 1].min(), rel=1e-7)
+        tpk = out["extrema"]["y_o_ddot"]["t_max"][c]
         t_fine = np.arange(max(0.0, tpk - 0.003), tpk + 0.003, 2e-5)
         t_all = np.concatenate([np.arange(0.0, t_fine[0], 1e-3), t_fine])
         yf = _ivp(p, tm.hill(), v, t_all, ["y_o_ddot"])[:, 0]
-        assert out.extrema["y_o_ddot"]["max"][c] == pytest.approx(yf.max(), rel=1e-4)
-        assert out.extrema["y_o_ddot"]["max"][c] >= yf.max() * (1 - 1e-9)
+        assert out["extrema"]["y_o_ddot"]["max"][c] == pytest.approx(yf.max(), rel=1e-4)
+        assert out["extrema"]["y_o_ddot"]["max"][c] >= yf.max() * (1 - 1e-9)
 
 
 def test_case_independent_of_its_chunk(ref, soft):
@@ -244,8 +245,8 @@ def test_checkpoint_states_rebuilt(monkeypatch, ref, soft):
     steps = np.array([0, 1, K - 1, K, K + 1, 3 * K + 17, n_t - 2, n_t - 1])
     cs = np.repeat(np.arange(3), steps.size)
     st = np.tile(steps, 3)
-    qa, ha, sa = a._stored_state(cs, st)
-    qb, hb, sb = b._stored_state(cs, st)
+    qa, ha, sa = a._exact._stored_state(cs, st)
+    qb, hb, sb = b._exact._stored_state(cs, st)
     assert np.array_equal(qa, qb)
     assert np.array_equal(ha, hb) and np.array_equal(sa, sb)
 
@@ -255,11 +256,11 @@ def test_streaming_equals_full_response(ref, soft):
     V = np.linspace(5, 70, 9) / 3.6
     plist = [ref, soft, soft, ref, ref, soft, ref, soft, ref]
     full = tm.simulate(plist, tm.hill(), V, t_end=5.0, outputs=["y_o_ddot", "theta"])
-    red = tm.simulate(plist, tm.hill(), V, t_end=5.0, chunk=4,
-                      reduce=Reduction(extrema=("y_o_ddot", "theta")))
+    red = _stream(plist, tm.hill(), V, Reduction(extrema=("y_o_ddot", "theta")), t_end=5.0,
+                  chunk=4)
     for nm in ("y_o_ddot", "theta"):
         for key, a in full.extrema(nm).items():
-            b = red.extrema[nm][key]
+            b = red["extrema"][nm][key]
             if key.startswith("t_"):
                 assert np.abs(a - b).max() < T_TOL, key
             else:
@@ -274,11 +275,11 @@ def test_results_do_not_depend_on_the_chunk_size(ref):
     assert np.array_equal(a.y, b.y)
     for key in ("max", "min"):
         assert np.array_equal(a.extrema("y_o_ddot")[key], b.extrema("y_o_ddot")[key])
-    ra = tm.simulate(ref, tm.hill(), V, reduce=red)
-    rb = tm.simulate(ref, tm.hill(), V, reduce=red, chunk=8)
+    ra = _stream(ref, tm.hill(), V, red)
+    rb = _stream(ref, tm.hill(), V, red, chunk=8)
     for key in ("max", "t_max", "min", "t_min"):
-        assert np.array_equal(ra.extrema["y_o_ddot"][key], rb.extrema["y_o_ddot"][key])
-    assert np.array_equal(ra.rms["y_o_ddot"], rb.rms["y_o_ddot"])
+        assert np.array_equal(ra["extrema"]["y_o_ddot"][key], rb["extrema"]["y_o_ddot"][key])
+    assert np.array_equal(ra["rms"]["y_o_ddot"], rb["rms"]["y_o_ddot"])
 
 
 def test_spectral_ride_sum_against_the_phase_table(ref):

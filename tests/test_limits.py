@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from trackmodel import contact as ct, hill, load_params, reporting as rp
+from trackmodel import hill, load_params, reporting as rp, simulate
 from trackmodel import limits as lm
 from trackmodel.censored import above, below, exact
 
@@ -24,7 +24,7 @@ SPEEDS_KMH = (25.0, 40.0)
 def ref():
     p = load_params("reference")
     road = hill()
-    return p, road, ct.simulate_contact(p, road, np.array(SPEEDS_KMH) / 3.6)
+    return p, road, simulate(p, road, np.array(SPEEDS_KMH) / 3.6, model="unilateral")
 
 
 def _peaks(resp):
@@ -33,7 +33,7 @@ def _peaks(resp):
 
 
 def _run(q, road):
-    return ct.simulate_contact(q, road, np.array(SPEEDS_KMH) / 3.6)
+    return simulate(q, road, np.array(SPEEDS_KMH) / 3.6, model="unilateral")
 
 
 # -- physics: what leaves the response unchanged ------------------------------------------------

@@ -15,8 +15,15 @@ import trackmodel as tm
 from trackmodel import validity
 from trackmodel.parallel import HTTP_ADDRESS
 from trackmodel.pipeline import run_case
-from trackmodel.solver import Reduction
+from trackmodel.solver import _stream
 from trackmodel.sweep import sweep
+from trackmodel.timeresp import Reduction
+from trackmodel.validity import SWEEP_REDUCTION, sweep_table
+
+
+def table(speeds_mps, **kw):
+    """The ``trackmodel sweep`` table of the reference set on the hill."""
+    return sweep_table(sweep(None, tm.hill(), speeds_mps, reduce=SWEEP_REDUCTION, **kw), None)
 
 KMH = np.array([1.0, 3.0, 17.5, 40.0, 97.0])
 
@@ -31,7 +38,7 @@ def cli(*args, env=None):
 
 
 def test_sweep_extrema_equal_trackmodel_run():
-    df = sweep("hill", KMH / 3.6, chunk=2)    # chunks mix speeds of different run lengths
+    df = table(KMH / 3.6, chunk=2)    # chunks mix speeds of different run lengths
     for v, row in zip(KMH, df.itertuples()):
         m = run_case("hill", speed_kmh=v).metrics
         for key in ("hull_accel_min", "hull_accel_max", "t_hull_accel_min", "t_hull_accel_max"):
@@ -39,7 +46,7 @@ def test_sweep_extrema_equal_trackmodel_run():
 
 
 def test_sweep_contact_margins_equal_check_response(ref):
-    df = sweep("hill", KMH / 3.6)
+    df = table(KMH / 3.6)
     static = tm.static_equilibrium(ref)["track_load_N"]
     for v, row in zip(KMH, df.itertuples()):
         r = tm.simulate(ref, tm.hill(), v / 3.6,
@@ -66,22 +73,68 @@ def test_streaming_reduce_equals_full_response(ref, road):
         kw = dict(params=[ref, soft], road=tm.step_input(0.05), t_end=2.0)
     outs = ("y_o_ddot", "theta_ddot", "defl_1")
     full = tm.simulate(**kw, outputs=list(outs) + ["P_tot_3"])
-    red = tm.simulate(**kw, reduce=Reduction(extrema=outs, minima=("P_tot_3",),
-                                             rms=("theta_ddot",), block=37), chunk=3)
+    # the streaming path of trackmodel.sweep.sweep (private: it also takes time histories)
+    red = _stream(kw["params"], kw["road"], kw.get("speed_mps"),
+                  Reduction(extrema=outs, minima=("P_tot_3",), rms=("theta_ddot",)),
+                  t_end=kw["t_end"], dt=kw.get("dt", 1e-3), chunk=3)
     for nm in outs:
         e = full.extrema(nm)
         for key in ("max", "min", "t_max", "t_min"):
-            np.testing.assert_allclose(red.extrema[nm][key], e[key], rtol=1e-12, atol=1e-13)
-    np.testing.assert_allclose(red.extrema["P_tot_3"]["min"], full["P_tot_3"].min(axis=1),
+            np.testing.assert_allclose(red["extrema"][nm][key], e[key], rtol=1e-12, atol=1e-13)
+    np.testing.assert_allclose(red["extrema"]["P_tot_3"]["min"], full["P_tot_3"].min(axis=1),
                                rtol=1e-12)
     y = full["theta_ddot"]
-    np.testing.assert_allclose(red.rms["theta_ddot"], np.sqrt((y * y).mean(axis=1)),
+    np.testing.assert_allclose(red["rms"]["theta_ddot"], np.sqrt((y * y).mean(axis=1)),
                                rtol=1e-12)
+
+
+def test_contact_sweep_equals_its_responses(ref):
+    """The one sweep runs the contact model too: per case the extrema, RMS and event counts of
+    that case's own Response (grouped by speed: each group one run of its slowest length)."""
+    V = np.array([8.0, 25.0, 40.0]) / 3.6
+    red = Reduction(extrema=("y_o_ddot",), rms=("y_o_ddot",))
+    r = sweep(ref, tm.hill(), V[::-1], model="unilateral", reduce=red, settle=1.5,
+              max_ratio=np.inf)
+    span = tm.hill().x[-1] + ref.L[0] - ref.L[-1]
+    resp = tm.simulate(ref, tm.hill(), V, model="unilateral", t_end=span / V[0] + 1.5,
+                       outputs=["y_o_ddot"])
+    e = resp.extrema("y_o_ddot")
+    for key in ("max", "min", "t_max", "t_min"):
+        np.testing.assert_array_equal(r["extrema"]["y_o_ddot"][key], e[key][::-1])
+    np.testing.assert_array_equal(r["n_switches"], resp.n_switches[::-1])
+    np.testing.assert_array_equal(r["airborne_s"], resp.airborne_s[::-1])
+    assert r["n_switches"].min() > 0 and r["t_end"].tolist() == [span / V[0] + 1.5] * 3
+    y = resp["y_o_ddot"]
+    np.testing.assert_allclose(r["rms"]["y_o_ddot"], np.sqrt((y * y).mean(axis=1))[::-1],
+                               rtol=1e-12)
+
+
+def test_linear_sweep_counts_no_events_and_takes_a_reducer(ref):
+    V = np.array([10.0, 30.0]) / 3.6
+    r = sweep(ref, tm.hill(), V)
+    assert r["n_switches"].tolist() == [0, 0] and not r["lift_off"].any()
+    assert r["bump_stop_hits"].shape == (2, 5) and not r["bump_stop_hits"].any()
+    peak = sweep(ref, tm.hill(), V, reduce=lambda resp: resp["y_o_ddot"].max(axis=1),
+                 outputs=["y_o_ddot"], settle=2.0)
+    span = tm.hill().x[-1] + ref.L[0] - ref.L[-1]
+    full = tm.simulate(ref, tm.hill(), V[0], t_end=span / V[0] + 2.0, outputs=["y_o_ddot"])
+    assert peak.shape == (2,) and peak[0] == full["y_o_ddot"][0].max()
+
+
+@pytest.mark.parametrize("kw, fragment", [
+    ({"model": "rigid"}, "model: got 'rigid'"),
+    ({"settle": -1.0}, "settle: got -1"),
+    ({"max_ratio": 0.5}, "max_ratio: got 0.5"),
+])
+def test_sweep_bad_input_is_one_line(ref, kw, fragment):
+    with pytest.raises(ValueError) as e:
+        sweep(ref, tm.hill(), [10.0], **kw)
+    assert fragment in str(e.value) and "\n" not in str(e.value)
 
 
 def test_chunk_size_changes_nothing_but_round_off():
-    a = sweep("hill", np.linspace(4, 60, 9) / 3.6, chunk=4)
-    b = sweep("hill", np.linspace(4, 60, 9) / 3.6, chunk=9)
+    a = table(np.linspace(4, 60, 9) / 3.6, chunk=4)
+    b = table(np.linspace(4, 60, 9) / 3.6, chunk=9)
     for c in a.columns:
         np.testing.assert_allclose(a[c], b[c], rtol=1e-12, atol=1e-12)
 

@@ -179,14 +179,13 @@ def test_contact_model_peaks_are_the_contact_solvers(priors):
     contact.simulate_contact run of that set and speed alone, refined between grid points (the
     exact solution does not depend on the batch), over the hill pages' default length; and the
     refined peaks are at least the grid ones in magnitude."""
-    from trackmodel.contact import simulate_contact
 
     ps = priors.to_params(priors.sample(2, np.random.default_rng(3)))
     V = np.array([25.0, 40.0]) / 3.6
     got = uq.ContactModel().hull_peaks([ps[0], ps[1], ps[0]], hill(), V[[0, 0, 1]],
                                        uq.UQSettings(model="unilateral"))
     for (p, v), row in zip(((ps[0], V[0]), (ps[1], V[0]), (ps[0], V[1])), got):
-        r = simulate_contact(p, hill(), [v], outputs=["y_o_ddot"])
+        r = simulate(p, hill(), [v], outputs=["y_o_ddot"], model="unilateral")
         e, y = r.extrema("y_o_ddot"), r.y[0, :, 0]
         np.testing.assert_allclose(row, [e["min"][0], e["max"][0]], rtol=1e-9)
         assert row[0] <= y.min() and row[1] >= y.max()
@@ -214,7 +213,6 @@ def test_cli_contact_model(tmp_path, capsys):
     import pandas as pd
 
     from trackmodel.cli import main
-    from trackmodel.contact import simulate_contact
 
     out = tmp_path / "c.csv"
     assert main(["uncertainty", "hill", "--samples", "1", "--seed", "5", "--contact",
@@ -223,8 +221,8 @@ def test_cli_contact_model(tmp_path, capsys):
     assert d["contact"] == "unilateral" and d["wheel_path"] == "point"
     assert "lift_off_kmh" not in d["quantiles"] and "ride_limited_kmh" not in d["quantiles"]
     row = pd.read_csv(out).iloc[0]
-    e = simulate_contact(uq.params_from_row(row), hill(), [25 / 3.6],
-                         outputs=["y_o_ddot"]).extrema("y_o_ddot")
+    e = simulate(uq.params_from_row(row), hill(), [25 / 3.6],
+                         outputs=["y_o_ddot"], model="unilateral").extrema("y_o_ddot")
     assert row["hull_accel_max_v25"] == pytest.approx(e["max"][0], rel=1e-9)
     assert row["hull_accel_min_v25"] == pytest.approx(e["min"][0], rel=1e-9)
 
@@ -312,14 +310,13 @@ def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
     crossing (the crossing is the first one)."""
     from scipy.optimize import brentq
 
-    from trackmodel.contact import simulate_contact
 
     row = contact_mc.frame().iloc[1]
     p = uq.params_from_row(row)
     lim = 3.2 * 9.80665
 
     def peak(v_kmh):
-        e = simulate_contact(p, hill(), [v_kmh / 3.6], outputs=["y_o_ddot"]).extrema("y_o_ddot")
+        e = simulate(p, hill(), [v_kmh / 3.6], outputs=["y_o_ddot"], model="unilateral").extrema("y_o_ddot")
         return e["min"][0], e["max"][0]
 
     lo, hi = peak(25.0)

@@ -25,11 +25,11 @@ def save_crossings(R, LIN, speeds_kmh) -> list[SimpleNamespace]:
 
     Per speed ``v`` [km/h] (case ``k`` of the contact response ``R`` and the linear response
     ``LIN`` on the same grid): ``fig_crossing_v<v>.csv`` (road, wheel heights [m] and track
-    forces [N] of both models, 1 ms), ``switches_v<v>.csv`` (:meth:`ContactResponse.switch_table`)
+    forces [N] of both models, 1 ms), ``switches_v<v>.csv`` (:meth:`trackmodel.Response.switch_table`)
     and ``fig_hull_accel_v<v>.csv`` (hull acceleration of both models [m/s^2], 1 ms), each up to
-    :meth:`ContactResponse.crossing_end_s`. Returns one namespace per speed: ``speed_kmh``,
+    :meth:`trackmodel.Response.crossing_end_s`. Returns one namespace per speed: ``speed_kmh``,
     ``t_plot`` [s], ``cross``, ``switches``, ``acc`` (the frames) and ``air`` (the airborne spans,
-    :meth:`ContactResponse.airborne_intervals`).
+    :meth:`trackmodel.Response.airborne_intervals`).
     """
     import pandas as pd
 
@@ -133,13 +133,13 @@ def table1_both_models(p, roads: dict, speeds_kmh):
     ``t_first_switch_s`` [s]. Also returns, per speed, whether the linear model's total track
     force turns tensile on the first road."""
     import pandas as pd
-    from trackmodel import contact as ct, simulate
+    from trackmodel import simulate
     from trackmodel.metrics import settling_time
 
     V = np.asarray(speeds_kmh) / 3.6
     rows, tensile = [], None
     for path, rd in roads.items():
-        L1, C1 = simulate(p, rd, V), ct.simulate_contact(p, rd, V)
+        L1, C1 = simulate(p, rd, V), simulate(p, rd, V, model="unilateral")
         eL, eC = L1.extrema("y_o_ddot"), C1.extrema("y_o_ddot")
         sL, sC = settling_time(L1.t, L1["y_o_ddot"]), settling_time(C1.t, C1["y_o_ddot"])
         if tensile is None:

@@ -50,17 +50,16 @@ def rq_crossing_metrics(p, roads: dict, speeds_kmh, fs: float = 1000.0):
     [m/s^1.75]), the absorbed power ``absorbed_W`` [W] and the peaks at the driver and the
     centroid [g], over the record from station 1's first contact until 2 s after station 5
     has left the road (sampled at ``fs`` [Hz]). Returns ``(frame, models)``, ``models[road]``
-    the model of the runs (:func:`trackmodel.contact.model_of`)."""
+    the model of the runs (:attr:`trackmodel.Response.model`)."""
     import pandas as pd
     from trackmodel import comfort, simulate
-    from trackmodel.contact import model_of
 
     span = p.L[0] - p.L[-1]            # first-to-last station length [m]
     rows, models = [], {}
     for name, road in roads.items():
         r = simulate(p, road, speeds_kmh / 3.6, t_end=(road.x[-1] + span) / (speeds_kmh[0] / 3.6)
                      + 2.5, outputs=["y_o_ddot", "theta_ddot"])
-        models[name] = model_of(r)
+        models[name] = r.model
         a = comfort.driver_accel(r["y_o_ddot"], r["theta_ddot"], p.driver_x)
         for j, v in enumerate(speeds_kmh):
             n = int(((road.x[-1] + span) / (v / 3.6) + 2.0) * fs)

@@ -15,14 +15,17 @@ Inputs
 
 The solver
 
-- :mod:`trackmodel.solver`    - the exact, batched time response (:func:`simulate`; any
-  state-space system: :func:`trackmodel.solver.simulate_ss`)
+- :mod:`trackmodel.timeresp`  - the one response type of both models (:class:`Response`: named
+  outputs, exact extrema, the contact model's switches), what every model builds on
+- :mod:`trackmodel.solver`    - :func:`simulate`, the one entry point of both models, and the
+  linear model's exact, batched time response (any state-space system:
+  :func:`trackmodel.solver.simulate_ss`)
 - :mod:`trackmodel._kernel`   - the solver's time loop, compiled with numba (its only
   implementation; tested against solve_ivp, lsim and closed forms)
 - :mod:`trackmodel._contact_kernel` - the contact model's time loop compiled with numba (the
   numpy path in :mod:`trackmodel.contact` is the reference)
-- :mod:`trackmodel.sweep`, :mod:`trackmodel.parallel` - speed sweeps in bounded memory, run in
-  process or on a dask cluster
+- :mod:`trackmodel.sweep`, :mod:`trackmodel.parallel` - speed sweeps of either model in bounded
+  memory (:func:`trackmodel.sweep.sweep`), run in process or on a dask cluster
 
 Metrics and the study pipeline
 
@@ -67,8 +70,8 @@ from .params import VehicleParams, load_params, reference_params, ParameterError
 from .model import state_space, static_equilibrium, modal_analysis, OUTPUT_NAMES, STATE_NAMES, INPUT_NAMES
 from .inputs import (RoadProfile, StationInputs, hill, step_input, initial_state,
                      reference_terrain, terrain_from_csv, InputError)
-from .solver import simulate, Response
-from .timeresp import SolverError
+from .solver import simulate
+from .timeresp import Response, SolverError
 from ._tools import TrackmodelError
 
 __version__ = "0.1.0"

@@ -27,7 +27,7 @@ Outputs are staged for 32 steps and written case by case (writing each step's va
 into ``y``, whose case rows are ``n_t * n_outputs`` apart, thrashed the caches).  States are
 kept every step (``qmode = 1``), every ``qmode`` steps or not at all.  A full response keeps
 them every 64 grid points (2.7 MB for the 200-speed hill sweep instead of the 173 MB of a state
-at every point); :meth:`trackmodel.solver.Response.extrema` rebuilds the state at the steps it
+at every point); :meth:`trackmodel.timeresp.Response.extrema` rebuilds the state at the steps it
 refines from the checkpoint before (``restate``), with the kernel's own operations in the same
 order, so with the same numbers, bit for bit.  Streaming: grid extremes, sums of squares
 and the ``nc`` largest grid local maxima per case are tracked in the same loop.

@@ -393,9 +393,10 @@ def _dispatch(args) -> int:
 def _cmd_sweep(a) -> int:
     check_writable(a.out, "--out", error=InputError)  # the destination first, before any work
     timeout = _cluster(a)                           # the scheduler, before the imports
-    from .contact import sweep as contact_sweep      # lazy: see the note at the imports
+    from .parallel import scheduler_address
     from .pipeline import check_speed_kmh, format_frame, make_road
     from .sweep import DEFAULT_CHUNK, sweep
+    from .validity import SWEEP_REDUCTION, sweep_table
 
     speeds = {}
     for opt, v in (("--speed-min", a.speed_min), ("--speed-max", a.speed_max)):
@@ -420,15 +421,18 @@ def _cmd_sweep(a) -> int:
     kmh = np.linspace(lo, hi, a.n)
     if a.contact == "unilateral":
         import pandas as pd                          # lazy: see the note at the imports
-        r = contact_sweep(p, road, kmh / 3.6, refine=True)
-        df = pd.DataFrame({"speed_kmh": kmh, "hull_accel_min": r["min"],
-                           "hull_accel_max": r["max"], "n_switches": r["n_switches"],
+        r = sweep(p, road, kmh / 3.6, model="unilateral", settle=1.5)
+        acc = r["extrema"]["y_o_ddot"]
+        df = pd.DataFrame({"speed_kmh": kmh, "hull_accel_min": acc["min"],
+                           "hull_accel_max": acc["max"], "n_switches": r["n_switches"],
                            "lift_off": r["lift_off"].astype(int),
                            "airborne_s_total": r["airborne_s"].sum(axis=1),
                            "t_end_s": r["t_end"]})
     else:
-        df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
-                   progress=not a.quiet, connect_timeout_s=timeout)
+        r = sweep(p, road, kmh / 3.6, reduce=SWEEP_REDUCTION, chunk=chunk, workers=a.workers,
+                  scheduler=scheduler_address(a.scheduler), progress=not a.quiet,
+                  connect_timeout_s=timeout)
+        df = sweep_table(r, p)
     df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
     atomic_write_text(Path(a.out), format_frame(df, "%.17g"))
     if not a.quiet:

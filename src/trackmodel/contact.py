@@ -92,43 +92,30 @@ linear solver where no switch happens.
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 import numpy as np
-import pandas as pd
 from scipy.linalg import expm
 
-from ._tools import check_number, field_error, pwl_eval, rule_error
-from .inputs import InputError, RoadProfile, wheel_path
+from ._tools import check_number, pwl_eval, rule_error
+from .inputs import InputError, RoadProfile
 from .model import OUTPUT_NAMES, _second_order_to_states, mass_damping_stiffness, \
     static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
 from .reporting import pct_diff
-from .timeresp import OutputTable, SolverError, default_t_end
+from .timeresp import ALL_ON, SWITCH_KINDS, Response, SolverError, default_t_end
 
-__all__ = ["CONTACT_MODELS", "EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "ContactResponse",
-           "simulate_contact", "contact_metrics", "mode_matrices", "ALL_ON", "SWITCH_KINDS",
-           "sweep",
-           "compare_phrase", "model_of",
-           "MODEL_TEXT"]
+__all__ = ["EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "contact_metrics", "mode_matrices",
+           "compare_phrase", "MODEL_TEXT"]
 
-CONTACT_MODELS = ("linear", "unilateral")
-"""``linear``: the article's model (:func:`trackmodel.solver.simulate`); ``unilateral``: this
-one."""
 MODEL_TEXT = {"linear": "the article's linear model (every wheel held on the ground)",
               "unilateral": "the contact model (wheels may leave the ground, bump stops act)"}
-"""How the book names each model of :data:`CONTACT_MODELS`."""
+"""How the book names each model of :data:`trackmodel.timeresp.MODELS`."""
 NS = N_STATIONS
 NX = 2 * (2 + NS)
 NW = 2 * NS + 1
-SWITCH_KINDS = ("track contact", "bump stop", "rebound stop", "damper limit (jounce)",
-                "damper limit (rebound)")
-"""What each kind of switch is (the ``kind`` column of :attr:`ContactResponse.switches`: bit
-``b`` of a mode is station ``b % 5 + 1``, kind ``b // 5``)."""
 NB = len(SWITCH_KINDS) * NS
-ALL_ON = (1 << NS) - 1
-"""Mode of every wheel on the ground and no stop or limit engaged (bits 0-4: contact)."""
 SIGMA_TOL = 1e-13
 """Threshold of the switching functions of the contacts and stops [m] (module docstring)."""
 SIGMA_TOL_VELOCITY = 1e-10
@@ -423,198 +410,48 @@ class _Roads:
 
 
 # -- response --------------------------------------------------------------------------------
-@dataclass
-class ContactResponse(OutputTable):
-    """Response of the contact model, batched over cases (speeds).
+class _ContactExact:
+    """The contact model's exact extrema, grid inputs and modes (the strategy a
+    :class:`~trackmodel.timeresp.Response` of this model holds): the states ``x_grid`` (n,
+    n_t, 14) and modes (n, n_t) at the grid points, from which any instant is propagated
+    exactly."""
 
-    Attributes
-    ----------
-    t : (n_t,) time [s];  y : (n_cases, n_t, n_outputs) outputs named in ``output_names``.
-    params : VehicleParams;  speed_mps : (n_cases,) [m/s];  road : RoadProfile.
-    switches : list of arrays (one per case), rows ``(t [s], station 1-5, kind, new_state)``,
-        kind the index of :data:`SWITCH_KINDS` (0 track contact, 1 bump stop, 2 rebound stop,
-        3 and 4 the damper limit in jounce and in rebound); new_state 1 = on the ground / stop
-        or limit engaged.
-    mode : (n_cases, n_t) int mode at each grid point (:func:`mode_matrices`).
-    """
+    def __init__(self, p: VehicleParams, roads: "_Roads", x_grid: np.ndarray,
+                 mode: np.ndarray):
+        self.p, self.roads, self.x_grid, self._mode = p, roads, x_grid, mode
 
-    t: np.ndarray
-    y: np.ndarray
-    output_names: tuple
-    params: VehicleParams
-    speed_mps: np.ndarray
-    road: RoadProfile
-    switches: list = field(repr=False)
-    mode: np.ndarray = field(repr=False)
-    x_grid: np.ndarray = field(repr=False)
-    contact: str = "unilateral"
+    def mode(self, resp) -> np.ndarray:
+        """The mode at each grid point (:func:`mode_matrices`)."""
+        return self._mode
 
-    @property
-    def n_cases(self) -> int:
-        return self.y.shape[0]
+    def u(self, resp) -> np.ndarray:
+        """Road heights and right-hand slopes (n, n_t, 10) at the grid points."""
+        a, sl = self.roads.w(resp.t)
+        u = np.empty(a.shape[:2] + (2 * NS,))
+        u[:, :, 0::2], u[:, :, 1::2] = a, sl
+        return u
 
-    @property
-    def n_switches(self) -> np.ndarray:
-        """Number of switches (contact and stop) per case."""
-        return np.array([len(s) for s in self.switches])
-
-    def airborne_intervals(self, case: int = 0) -> list[tuple[int, float, float]]:
-        """``(station 1-5, t_off, t_on)`` of every span a wheel is off the ground [s]
-        (``t_on`` = end of record if it has not landed)."""
-        out = []
-        sw = self.switches[case]
-        for st in range(1, NS + 1):
-            rows = sw[(sw[:, 1] == st) & (sw[:, 2] == 0)] if sw.size else sw
-            t_off = None
-            for tt, _, _, new in rows:
-                if new == 0 and t_off is None:
-                    t_off = tt
-                elif new == 1 and t_off is not None:
-                    out.append((st, float(t_off), float(tt)))
-                    t_off = None
-            if t_off is not None:
-                out.append((st, float(t_off), float(self.t[-1])))
-        return sorted(out, key=lambda r: r[1])
-
-    @property
-    def airborne_s(self) -> np.ndarray:
-        """(n_cases, 5) total time each wheel is off the ground [s] (exact switch instants)."""
-        out = np.zeros((self.n_cases, NS))
-        for c in range(self.n_cases):
-            for st, t0, t1 in self.airborne_intervals(c):
-                out[c, st - 1] += t1 - t0
-        return out
-
-    @property
-    def lift_off(self) -> np.ndarray:
-        """(n_cases,) some wheel left the ground."""
-        return self.airborne_s.sum(axis=1) > 0
-
-    def _engagements(self, kinds: tuple[int, ...]) -> np.ndarray:
-        out = np.zeros((self.n_cases, NS), int)
-        for c, sw in enumerate(self.switches):
-            if sw.size:
-                m = np.isin(sw[:, 2], kinds) & (sw[:, 3] == 1)
-                np.add.at(out[c], sw[m, 1].astype(int) - 1, 1)
-        return out
-
-    @property
-    def bump_stop_hits(self) -> np.ndarray:
-        """(n_cases, 5) number of times each bump stop engaged."""
-        return self._engagements((1,))
-
-    @property
-    def rebound_stop_hits(self) -> np.ndarray:
-        """(n_cases, 5) number of times each rebound stop engaged."""
-        return self._engagements((2,))
-
-    @property
-    def damper_limit_hits(self) -> np.ndarray:
-        """(n_cases, 5) number of times each damper passed its knee (jounce or rebound)."""
-        return self._engagements((3, 4))
-
-    def switch_table(self, case: int = 0):
-        """Every switch of one case as a :class:`pandas.DataFrame`, in time order.
-
-        Parameters
-        ----------
-        case : int
-            Case index (0-based).
-
-        Returns
-        -------
-        pandas.DataFrame
-            ``t_s`` the switching instant [s], ``station`` (1-5), ``kind`` (a name of
-            :data:`SWITCH_KINDS`), ``event`` (``'lands'``, ``'leaves the ground'``,
-            ``'engages'``, ``'releases'``) and ``road_position_m`` the distance of that
-            station from the road's start at that instant [m] (``V t - (L_1 - L_i)``).
-        """
-        sw = self.switches[case]
-        kind = sw[:, 2].astype(int)
-        contact = kind == 0
-        on = sw[:, 3] == 1
-        df = pd.DataFrame({"t_s": sw[:, 0], "station": sw[:, 1].astype(int),
-                           "kind": np.asarray(SWITCH_KINDS, dtype=object)[kind],
-                           "event": np.where(contact,
-                                             np.where(on, "lands", "leaves the ground"),
-                                             np.where(on, "engages", "releases"))})
-        L = np.asarray(self.params.L)
-        df["road_position_m"] = self.speed_mps[case] * df.t_s - (L[0] - L[df.station - 1])
-        return df
-
-    def crossing_table(self, case: int = 0, linear=None, t_max: float | None = None):
-        """Road, wheel and track-force histories of one case (what the contact page plots).
-
-        Parameters
-        ----------
-        case : int
-            Case index (0-based).
-        linear : Response, optional
-            A linear-model response on the same time grid; adds its total track forces.
-        t_max : float, optional
-            Last time kept [s] (default: the whole record).
-
-        Returns
-        -------
-        pandas.DataFrame
-            ``t`` [s] and per station ``i``: ``a_i`` road height [m], ``y_wi`` wheel height
-            [m], ``T_i`` total track force [N], ``P_tot_linear_i`` the linear model's [N]
-            (with ``linear``) and ``in_contact_i`` (1 on the ground, 0 off).
-        """
-        keep = self.t <= (self.t[-1] if t_max is None else t_max)
-        cols = {"t": self.t[keep]}
-        for i in range(1, NS + 1):
-            cols[f"a_{i}"] = self[f"a_{i}"][case][keep]
-            cols[f"y_w{i}"] = self[f"y_w{i}"][case][keep]
-            cols[f"T_{i}"] = self[f"P_tot_{i}"][case][keep]
-            if linear is not None:
-                cols[f"P_tot_linear_{i}"] = linear[f"P_tot_{i}"][case][keep]
-            cols[f"in_contact_{i}"] = self[f"in_contact_{i}"][case][keep]
-        return pd.DataFrame(cols)
-
-    def crossing_end_s(self, case: int = 0, factor: float = 1.3, settle_s: float = 0.6
-                       ) -> float:
-        """End of the plotted window of a crossing [s]: ``factor`` times the time the vehicle
-        takes to cross the road (its last knot plus the wheelbase ``L_1 - L_5``), plus
-        ``settle_s``, at most the end of the record.
-
-        Parameters
-        ----------
-        case : int
-            Case index (0-based).
-        factor : float
-            Multiple of the crossing time (dimensionless).
-        settle_s : float
-            Time added [s].
-
-        Returns
-        -------
-        float
-            Time [s].
-        """
-        span = float(self.road.x[-1]) + self.params.L[0] - self.params.L[-1]
-        return float(min(self.t[-1], factor * span / self.speed_mps[case] + settle_s))
-
-    def extrema(self, name: str = "y_o_ddot", n_pts: int = 41) -> dict[str, np.ndarray]:
-        """Min and max of an output per case, refined between grid points.
+    def extrema(self, resp, k: int, n_candidates: int = 3, margin: float = 0.05,
+                n_pts: int = 41) -> dict[str, np.ndarray]:
+        """Min and max of output column ``k`` per case, refined between grid points.
 
         The grid extremum's two neighbouring steps are re-evaluated at ``n_pts`` points each
         with the exact propagator (corners and switches included), then the best of those is
         refined by a bounded scalar search on the exact solution.  Only the outputs that are
         functions of the state (hull and wheel motion, suspension forces) are refined; others
-        are the grid values.
+        are the grid values.  ``n_candidates`` and ``margin`` are the linear model's (unused).
         """
-        k = self.index(name)
-        Y = self.y[:, :, k]
-        res = {"min": np.empty(self.n_cases), "max": np.empty(self.n_cases),
-               "t_min": np.empty(self.n_cases), "t_max": np.empty(self.n_cases)}
-        roads = _make_roads(self.road, self.params, self.speed_mps)
-        for c in range(self.n_cases):
+        name = resp.output_names[k]
+        Y = resp.y[:, :, k]
+        n = resp.n_cases
+        res = {"min": np.empty(n), "max": np.empty(n), "t_min": np.empty(n),
+               "t_max": np.empty(n)}
+        for c in range(n):
             for key, sign in (("max", 1.0), ("min", -1.0)):
                 j = int(np.argmax(sign * Y[c]))
-                v, tv = Y[c, j], self.t[j]
-                if name in _STATE_OUTPUTS and 0 < j < self.t.size - 1:
-                    v2, t2 = _refine(self, roads, c, j, k, sign, n_pts)
+                v, tv = Y[c, j], resp.t[j]
+                if name in _STATE_OUTPUTS and 0 < j < resp.t.size - 1:
+                    v2, t2 = _refine(self, resp, c, j, k, sign, n_pts)
                     if sign * v2 > sign * v:
                         v, tv = v2, t2
                 res[key][c], res["t_" + key][c] = v, tv
@@ -624,16 +461,16 @@ class ContactResponse(OutputTable):
 _STATE_OUTPUTS = ("y_o", "y_o_dot", "y_o_ddot", "theta", "theta_dot", "theta_ddot")
 
 
-def _refine(resp, roads, c, j, k, sign, n_pts):
+def _refine(ex: _ContactExact, resp, c, j, k, sign, n_pts):
     """Extremum of output ``k`` of case ``c`` near grid point ``j``: a scan of the two
     neighbouring steps at ``n_pts`` points each, then a bounded Brent search, both on the exact
     solution (propagated from the grid state at ``t[j-1]`` through corners and switches)."""
     from scipy.optimize import minimize_scalar
 
-    p = resp.params
+    p, roads = ex.p, ex.roads
     t = resp.t
-    x0 = resp.x_grid[c, j - 1].copy()
-    m0 = int(resp.mode[c, j - 1])
+    x0 = ex.x_grid[c, j - 1].copy()
+    m0 = int(ex._mode[c, j - 1])
     out = _state_output(p, resp.output_names[k])
     states = _advance_many_fn(p, roads, c, x0, m0, t[j - 1], t[1] - t[0])
 
@@ -757,11 +594,12 @@ def _make_roads(road: RoadProfile, p: VehicleParams, V: np.ndarray) -> _Roads:
     return _Roads(road, np.asarray(V, float), off, knots)
 
 
-def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
-                     speed_mps: "float | Iterable[float]", *, t_end: float | None = None,
-                     dt: float = 1e-3, outputs: Sequence[str] | None = None,
-                     progress: bool = False) -> ContactResponse:
-    """Simulate the contact model exactly for one parameter set and one or many speeds.
+def _simulate(params: "VehicleParams | str | None", road: RoadProfile,
+              speed_mps: "float | Iterable[float]", *, t_end: float | None = None,
+              dt: float = 1e-3, outputs: Sequence[str] | None = None,
+              progress: bool = False) -> Response:
+    """Simulate the contact model exactly for one parameter set and one or many speeds
+    (``trackmodel.simulate(..., model='unilateral')``).
 
     Parameters
     ----------
@@ -783,7 +621,8 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
 
     Returns
     -------
-    ContactResponse
+    Response
+        With ``model='unilateral'`` and the switches of each case.
     """
     p = load_params(params)
     V = np.atleast_1d(np.asarray(speed_mps, float))
@@ -826,8 +665,9 @@ def simulate_contact(params: "VehicleParams | str | None", road: RoadProfile,
     for lg in logs:
         arr = np.array([(tt, b % NS + 1, b // NS, new) for tt, b, new in lg], float)
         sw.append(arr.reshape(-1, 4))
-    return ContactResponse(t=t, y=Y, output_names=names, params=p, speed_mps=V, road=road,
-                           switches=sw, mode=Mg, x_grid=Xg)
+    return Response(t=t, y=Y, output_names=names, speed_mps=V, params=[p] * n,
+                    model="unilateral", method="exact", road=road, switches=sw,
+                    _exact=_ContactExact(p, roads, Xg, Mg))
 
 
 def _contact_kernel() -> dict:
@@ -971,13 +811,14 @@ def _run(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress) -> None:
         logs[c].extend(zip(LT[c, :k].tolist(), LB[c, :k].tolist(), LN[c, :k].tolist()))
 
 
-def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:
+def contact_metrics(resp: Response, case: int = 0) -> dict:
     """The contact keys of one case, as ``trackmodel run --json`` prints them.
 
     Parameters
     ----------
-    resp : ContactResponse
-        A contact-model response.
+    resp : Response
+        A response of :func:`trackmodel.simulate` (either model; the linear model's counts are
+        zero).
     case : int
         Case index (0-based).
 
@@ -988,173 +829,12 @@ def contact_metrics(resp: ContactResponse, case: int = 0) -> dict:
         off the ground [s]), ``bump_stop_hits``, ``rebound_stop_hits`` and
         ``damper_limit_hits`` (per station, counts of engagements), ``n_switches`` (count).
     """
-    return {"contact": resp.contact, "lift_off": bool(resp.lift_off[case]),
+    return {"contact": resp.model, "lift_off": bool(resp.lift_off[case]),
             "airborne_s": [float(v) for v in resp.airborne_s[case]],
             "bump_stop_hits": [int(v) for v in resp.bump_stop_hits[case]],
             "rebound_stop_hits": [int(v) for v in resp.rebound_stop_hits[case]],
             "damper_limit_hits": [int(v) for v in resp.damper_limit_hits[case]],
             "n_switches": int(resp.n_switches[case])}
-
-
-# -- sweeps over speed -----------------------------------------------------------------------
-def sweep(params: "VehicleParams | str | None", road: RoadProfile, speeds_mps, *,
-          settle: float = 1.5, dt: float = 1e-3, max_ratio: float = 1.5, chunk: int = 256,
-          refine: bool = False, output: str = "y_o_ddot") -> dict:
-    """Contact-model runs of many speeds, batched in groups of similar simulated length.
-
-    Speeds are sorted and grouped so that within a group the slowest case's length
-    ``(x_end + L_1 - L_5)/V + settle`` is at most ``max_ratio`` times the fastest one's (one
-    :func:`simulate_contact` call per group).
-
-    Parameters
-    ----------
-    params : VehicleParams, name or path
-        Parameter set.
-    road : RoadProfile
-        What the wheels roll on (continuous).
-    speeds_mps : array_like
-        Speeds [m/s], any order.
-    settle : float
-        Time simulated after station 5 leaves the road's last knot [s].
-    dt : float
-        Output step [s].
-    max_ratio : float
-        Largest ratio of simulated lengths within one group (dimensionless, >= 1).
-    chunk : int
-        Largest number of speeds in one group.
-    refine : bool
-        Refine the extrema between grid points (:meth:`ContactResponse.extrema`).
-    output : str
-        Output whose extrema are taken (a name of :data:`ALL_OUTPUTS`; default the hull
-        acceleration [m/s^2]).
-
-    Returns
-    -------
-    dict of arrays (n,) in the order of ``speeds_mps``
-        ``min``, ``max`` of ``output`` (grid values, or refined between grid points with
-        ``refine``), ``peak`` (largest absolute value), ``n_switches``, ``lift_off``,
-        ``airborne_s`` (n, 5), ``bump_stop_hits``, ``rebound_stop_hits`` and
-        ``damper_limit_hits`` (n, 5), and ``t_end`` the simulated length.
-    """
-    p = load_params(params)
-    V = np.atleast_1d(np.asarray(speeds_mps, float))
-    span = float(road.x[-1]) + (p.L[0] - p.L[-1])
-
-    def t_end(v):
-        return span / v + settle
-
-    order = np.argsort(V, kind="stable")
-    n = V.size
-    out = {"min": np.empty(n), "max": np.empty(n), "n_switches": np.empty(n, int),
-           "lift_off": np.empty(n, bool), "airborne_s": np.empty((n, NS)),
-           "bump_stop_hits": np.empty((n, NS), int), "rebound_stop_hits": np.empty((n, NS), int),
-           "damper_limit_hits": np.empty((n, NS), int), "t_end": np.empty(n)}
-    s = 0
-    while s < n:
-        e = s + 1
-        while e < n and e - s < chunk and t_end(V[order[s]]) <= max_ratio * t_end(V[order[e]]):
-            e += 1
-        sel = order[s:e]
-        te = t_end(V[sel].min())
-        r = simulate_contact(p, road, V[sel], t_end=te, dt=dt, outputs=[output])
-        if refine:
-            ex = r.extrema(output)
-            lo, hi = ex["min"], ex["max"]
-        else:
-            lo, hi = r.y[:, :, 0].min(axis=1), r.y[:, :, 0].max(axis=1)
-        out["min"][sel], out["max"][sel] = lo, hi
-        out["n_switches"][sel] = r.n_switches
-        out["lift_off"][sel] = r.lift_off
-        out["airborne_s"][sel] = r.airborne_s
-        for key in ("bump_stop_hits", "rebound_stop_hits", "damper_limit_hits"):
-            out[key][sel] = getattr(r, key)
-        out["t_end"][sel] = te
-        s = e
-    out["peak"] = np.maximum(np.abs(out["min"]), np.abs(out["max"]))
-    out["speed_mps"] = V
-    return out
-
-
-# -- the library entry: trackmodel.simulate(..., contact=, envelope=, bridging=) ---------------
-def _simulate_entry(params, road, speed_mps, contact: str = "linear",
-                   envelope: float | None = None, bridging: float | None = None, *,
-                   t_end=None, dt: float = 1e-3, t0: float = 0.0, x0=None,
-                   method: str = "exact", outputs: Sequence[str] | None = None,
-                   reduce=None) -> "tuple[RoadProfile | None, ContactResponse | None]":
-    """The contact and wheel-path options of :func:`trackmodel.solver.simulate`.
-
-    Checks ``contact``, applies the wheel path (:func:`trackmodel.inputs.wheel_path`) and, for
-    ``contact='unilateral'``, runs :func:`simulate_contact`.
-
-    Parameters
-    ----------
-    params : VehicleParams, name, or sequence of them
-        Parameter set(s) as given to ``simulate``; ``'unilateral'`` takes one set.
-    road : RoadProfile, StationInputs or None
-        The road as given to ``simulate``; a wheel path and ``'unilateral'`` need a
-        :class:`~trackmodel.inputs.RoadProfile`.
-    speed_mps : float or sequence of float
-        Speed(s) [m/s].
-    contact : {'linear', 'unilateral'}
-        ``'linear'``: every wheel held on the ground (the article's model);
-        ``'unilateral'``: this module's model.
-    envelope : float, optional
-        Radius [m] (> 0) of the wheel whose envelope the wheels roll on.
-    bridging : float, optional
-        Track-bridging span [m], at most the vehicle's wheelbase ``L_1 - L_5`` (of the
-        shortest set given).
-    t_end : float, optional
-        Simulated time [s] (``'unilateral'``: one value).
-    dt : float
-        Output step [s].
-    t0 : float
-        Time station 1 reaches the road's start [s]; ``'unilateral'``: 0 only.
-    x0 : array, optional
-        Initial state; ``'unilateral'``: rest only (None).
-    method : {'exact', 'zoh'}
-        ``'unilateral'``: ``'exact'`` only.
-    outputs : sequence of str, optional
-        Outputs to compute (``'unilateral'``: names of :data:`ALL_OUTPUTS`).
-    reduce : Reduction, optional
-        ``'unilateral'``: None only.
-
-    Returns
-    -------
-    (RoadProfile or None, ContactResponse or None)
-        The road the wheels roll on, and the contact model's response (None for
-        ``'linear'``: the linear solver goes on with that road).
-
-    Raises
-    ------
-    SolverError, InputError
-        One line naming the option and what is allowed.
-    """
-    if not isinstance(contact, str) or contact not in CONTACT_MODELS:
-        raise field_error("contact", contact, ", ".join(map(repr, CONTACT_MODELS)), error=SolverError)
-    plist = [load_params(q) for q in (params if isinstance(params, (list, tuple)) else [params])]
-    if envelope is not None or bridging is not None or contact != "linear":
-        if not isinstance(road, RoadProfile):
-            raise InputError(f"road: contact={contact!r}, envelope and bridging need a "
-                             f"RoadProfile; got {type(road).__name__}")
-        road = wheel_path(road, envelope, bridging,
-                          max_span_m=min(q.L[0] - q.L[-1] for q in plist))
-    if contact == "linear":
-        return road, None
-    if len(plist) != 1:
-        raise SolverError(f"params: contact='unilateral' takes one parameter set; got "
-                          f"{len(plist)} (one call per set)")
-    for name, bad, allowed in (("t0", t0 != 0.0, "0 s"), ("method", method != "exact", "'exact'"),
-                               ("x0", x0 is not None, "None (rest)"),
-                               ("reduce", reduce is not None, "None")):
-        if bad:
-            raise rule_error(name, "not supported with contact='unilateral'", allowed, error=SolverError)
-    if speed_mps is None:
-        raise InputError("speed: required for a road profile")
-    if t_end is not None and np.ndim(t_end) != 0:
-        raise SolverError("t_end: allowed with contact='unilateral': one value [s]")
-    return road, simulate_contact(plist[0], road, speed_mps,
-                                  t_end=None if t_end is None else float(t_end), dt=dt,
-                                  outputs=outputs)
 
 
 def compare_phrase(ours: float, theirs: float, equal_pct: float = 0.01) -> str:
@@ -1208,26 +888,3 @@ def peak_pair_text(speed_kmh: float, contact_mps2: float, linear_mps2: float) ->
 
 
 __all__ += ["peak_pair_text"]
-
-
-def model_of(resp) -> str:
-    """Which model produced a response: ``'unilateral'`` for a :class:`ContactResponse`,
-    ``'linear'`` for the linear solver's responses.
-
-    Parameters
-    ----------
-    resp : Response, ReducedResponse or ContactResponse
-        A response of :func:`trackmodel.solver.simulate` or :func:`simulate_contact`.
-
-    Returns
-    -------
-    str
-        A key of :data:`MODEL_TEXT`.
-    """
-    from_solver = ("Response", "ReducedResponse")
-    if isinstance(resp, ContactResponse):
-        return resp.contact
-    if type(resp).__name__ in from_solver and type(resp).__module__ == "trackmodel.solver":
-        return "linear"
-    raise rule_error("resp", f"got {type(resp).__name__}", "a response of trackmodel.solver.simulate "
-                     "or trackmodel.contact.simulate_contact", error=TypeError)

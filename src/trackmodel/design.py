@@ -35,8 +35,8 @@ Quantities
 Algorithm (critical speed), all grid points of a chunk together
 ---------------------------------------------------------------
 1. Sweep: ``n_sweep`` speeds for every grid point in batched solver calls (cases of similar
-   speed share one call, :func:`trackmodel.validity.simulate_reduce`); the exact peak of each
-   response from :meth:`~trackmodel.solver.Response.extrema`.
+   speed share one call, :func:`trackmodel.sweep.sweep`); the exact peak of each
+   response from :meth:`~trackmodel.timeresp.Response.extrema`.
 2. Bracket: the first sweep interval whose upper end reaches the limit.
 3. Refine: batched Illinois false position (:func:`trackmodel.search.first_crossing`): one
    solver call per iteration for all unconverged grid points, each at its own speed, until the
@@ -71,10 +71,10 @@ from .censored import Censored, exact, from_search
 from .metrics import critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
 from .parallel import run_chunks
-from .solver import Reduction
+from .sweep import sweep
+from .timeresp import Reduction
 from ._tools import check_number, field_error, rule_error
 from .search import first_crossing
-from .validity import simulate_reduce
 
 __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "RESULTS_SEARCH", "grid_params",
            "design_point", "is_article_pattern", "article_point_on_map", "design_critical_speed",
@@ -294,7 +294,7 @@ def peak_accel(params: Sequence[VehicleParams], road: RoadProfile, speeds, *, dt
     Cases of similar speed share one solver call, simulated until ``settle`` s after station 5
     leaves the road's last knot.
 
-    ``peak='exact'``: :meth:`~trackmodel.solver.Response.extrema` (exact to round-off between
+    ``peak='exact'``: :meth:`~trackmodel.timeresp.Response.extrema` (exact to round-off between
     grid points).  ``peak='grid'``: the largest sample refined by a parabola through it and its
     two neighbours; cheaper, and accurate only for smooth peaks: on the shipped terrain at
     ``dt`` = 2 ms it is within 0.2 % of the exact peak from 20 to 150 km/h, but on the hill,
@@ -328,16 +328,13 @@ def peak_accel(params: Sequence[VehicleParams], road: RoadProfile, speeds, *, dt
         raise field_error("peak", peak, "'exact' or 'grid'")
 
     if peak == "grid":
-        return simulate_reduce(list(params), road, speeds,
-                               lambda resp: _parabolic_peak(resp[output]), [output],
-                               settle=settle, dt=dt)
-
-    def reducer(red):    # streaming: exact extrema, no histories held
-        e = red.extrema[output]
-        return np.maximum(np.abs(e["max"]), np.abs(e["min"]))
-
-    return simulate_reduce(list(params), road, speeds, reducer, [output], settle=settle, dt=dt,
-                           reduction=Reduction(extrema=(output,), n_candidates=n_candidates))
+        return sweep(list(params), road, speeds,
+                     reduce=lambda resp: _parabolic_peak(resp[output]), outputs=[output],
+                     settle=settle, dt=dt)
+    # streaming: exact extrema, no histories held
+    e = sweep(list(params), road, speeds, settle=settle, dt=dt,
+              reduce=Reduction(extrema=(output,), n_candidates=n_candidates))["extrema"][output]
+    return np.maximum(np.abs(e["max"]), np.abs(e["min"]))
 
 
 @dataclass(frozen=True)
@@ -849,7 +846,7 @@ def map_model(m: DesignMap) -> str:
     """Which model a map was computed with: ``'unilateral'`` for
     :func:`contact_critical_speed_map` (recorded in its settings), ``'linear'`` for
     :func:`design_map` (its critical speeds come from the linear solver through
-    :func:`trackmodel.validity.simulate_reduce`, its ride-limited speeds from the linear
+    :func:`trackmodel.sweep.sweep`, its ride-limited speeds from the linear
     model's frequency response).
 
     Parameters

@@ -32,7 +32,7 @@ over the band ``V n_min <= f <= V n_max``.  The integral is evaluated on one log
 frequency grid shared by all speeds (the exact integral of the piecewise-linear interpolant of
 the integrand, band edges included; ``n_per_decade`` points per decade, default 400, which
 resolves the least-damped wheel-hop resonance (zeta ~ 0.09) with about 8 points across its
-half-power band).  :func:`simulated_ride` computes the same quantities from the exact time
+half-power band).  :func:`time_domain_ride` computes the same quantities from the exact time
 response to a synthesised profile; ``tests/test_frequency.py`` checks that the two agree.
 """
 from __future__ import annotations
@@ -54,7 +54,7 @@ from .search import first_crossing
 
 __all__ = ["modes", "mode_table", "mode_shape_on_vehicle", "overdamped_stations",
            "station_responses", "transmissibility",
-           "SpectralRide", "spectral_ride", "ride_limited_speed", "simulated_ride",
+           "SpectralRide", "spectral_ride", "ride_limited_speed", "time_domain_ride",
            "HULL_HALF_LENGTH_M"]
 
 HULL_HALF_LENGTH_M = 2.2
@@ -606,7 +606,7 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
 
 
 # -- the time-domain route -------------------------------------------------------------------
-def simulated_ride(params, road, speed_mps, t_settle: float = 5.0, t_measure: float = 20.0,
+def time_domain_ride(params, road, speed_mps, t_settle: float = 5.0, t_measure: float = 20.0,
                    dt: float = 2e-3, x_d: float | None = None, method: str = "fft") -> dict:
     """Ride metrics from the exact time response to a road profile (batched over speeds).
 

@@ -5,7 +5,7 @@ was found for the article's vehicle or the APC: the sets' ``[sources]`` say "NOT
 act exactly where the contact model's numbers come from: at the hill's peak the hull force is
 mostly one station's linear damper at several m/s of damper velocity, and airborne wheels extend
 their suspension without limit.  This module runs the contact model
-(:func:`trackmodel.contact.simulate_contact`, :func:`trackmodel.metrics.critical_speed` with
+(``trackmodel.simulate(..., model='unilateral')``, :func:`trackmodel.metrics.critical_speed` with
 ``model='unilateral'``) for a
 small grid of assumed variants of a set and tabulates what each changes.  Every variant is an
 assumption, labelled so; none is a property of the vehicle.
@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .contact import simulate_contact
+from .solver import simulate
 from .inputs import RoadProfile
 from .metrics import critical_speed
 from .params import G, N_STATIONS, VehicleParams, load_params
@@ -113,8 +113,8 @@ def damper_velocities(resp) -> np.ndarray:
 
     Parameters
     ----------
-    resp : ContactResponse
-        A response of :func:`trackmodel.contact.simulate_contact` (all outputs).
+    resp : Response
+        A response of :func:`trackmodel.simulate` (all outputs).
 
     Returns
     -------
@@ -122,8 +122,8 @@ def damper_velocities(resp) -> np.ndarray:
         Largest absolute rate of the suspension compression ``d_i = y_wi - y_o - L_i theta``
         [m/s] (the damper velocity), on the output grid.
     """
-    L = np.asarray(resp.params.L)
-    v = np.stack([resp[f"y_w{i}_dot"] - resp["y_o_dot"] - L[i - 1] * resp["theta_dot"]
+    L = np.array([p.L for p in resp.params])                       # (n_cases, 5)
+    v = np.stack([resp[f"y_w{i}_dot"] - resp["y_o_dot"] - L[:, i - 1, None] * resp["theta_dot"]
                   for i in range(1, N_STATIONS + 1)], axis=-1)
     return np.abs(v).max(axis=1)
 
@@ -133,8 +133,8 @@ def largest_extension(resp) -> np.ndarray:
 
     Parameters
     ----------
-    resp : ContactResponse
-        A response of :func:`trackmodel.contact.simulate_contact`.
+    resp : Response
+        A response of :func:`trackmodel.simulate`.
 
     Returns
     -------
@@ -237,7 +237,7 @@ class LimitsStudy:
 
 
 def _run(q: VehicleParams, road: RoadProfile, speeds_kmh) -> dict:
-    resp = simulate_contact(q, road, np.asarray(speeds_kmh, float) / 3.6)
+    resp = simulate(q, road, np.asarray(speeds_kmh, float) / 3.6, model="unilateral")
     ex = resp.extrema("y_o_ddot")
     return {"resp": resp, "min": ex["min"], "max": ex["max"],
             "peak": np.maximum(np.abs(ex["min"]), np.abs(ex["max"])),

@@ -22,6 +22,8 @@ from .inputs import InputError, RoadProfile
 from .params import G, VehicleParams, load_params
 from .search import Crossing, first_crossing
 from .solver import simulate
+from .sweep import sweep
+from .timeresp import Reduction
 
 __all__ = ["G", "settling_time", "CriticalSpeed", "critical_speed",
            "peak_abs_accel", "SETTLING_BAND", "first_crossing_sampled"]
@@ -235,11 +237,12 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
         :data:`CRITICAL_SEARCH`).
     model : {'linear', 'unilateral'}
         The article's linear model (:func:`trackmodel.solver.simulate`, exact extrema) or the
-        contact model (:func:`trackmodel.contact.sweep`, refined extrema).
+        contact model (:func:`trackmodel.sweep.sweep` with ``model='unilateral'``, refined
+        extrema).
     **sim_kw
         Further keyword arguments of :func:`trackmodel.solver.simulate` (``t_end`` [s],
         ``dt`` [s], ``method``, ...) or, for the contact model, of
-        :func:`trackmodel.contact.sweep` (``dt`` [s], ``settle`` [s], ...).
+        :func:`trackmodel.sweep.sweep` (``dt`` [s], ``settle`` [s] (default 1.5 s), ...).
 
     Returns
     -------
@@ -261,10 +264,12 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
         def peaks(u):
             return peak_abs_accel(p, road, u, output, **sim_kw)
     else:
-        from .contact import sweep as contact_sweep
+        kw = {"settle": 1.5, **sim_kw}
 
         def peaks(u):
-            return contact_sweep(p, road, u, refine=True, output=output, **sim_kw)["peak"]
+            e = sweep(p, road, u, model="unilateral", reduce=Reduction(extrema=(output,)),
+                      **kw)["extrema"][output]
+            return np.maximum(np.abs(e["min"]), np.abs(e["max"]))
 
     def g(idx, v):          # one run per distinct speed, shared by the limits
         u, inv = np.unique(v, return_inverse=True)

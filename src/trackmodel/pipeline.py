@@ -20,12 +20,13 @@ import numpy as np
 
 from ._tools import atomic_write_texts, check_choice, check_number, field_error, rule_error
 from .constants import MAX_SPEED_KMH
-from .contact import CONTACT_MODELS, contact_metrics, simulate_contact
+from .contact import contact_metrics
 from .inputs import (ROAD_WHEEL_RADIUS_M, InputError, RoadProfile, hill, initial_state,
                      reference_terrain, step_input, terrain_from_csv, wheel_path)
 from .metrics import SETTLING_BAND, settling_time
 from .params import G, VehicleParams, load_params
-from .solver import Response, simulate
+from .solver import simulate
+from .timeresp import MODELS, Response
 
 __all__ = ["KINDS", "MAX_SPEED_KMH", "CaseResult", "run_case", "check_speed_kmh", "make_road",
            "prepare_case", "case_metrics", "write_outputs", "format_frame", "MODEL_VARIANTS",
@@ -167,7 +168,7 @@ def case_metrics(kind: str, speed_kmh: float | None, p: VehicleParams, resp, met
 
 @dataclass
 class CaseResult:
-    """One study case: its :class:`~trackmodel.solver.Response` (single case) and metrics."""
+    """One study case: its :class:`~trackmodel.timeresp.Response` (single case) and metrics."""
 
     kind: str
     speed_kmh: float | None
@@ -235,14 +236,14 @@ def run_case(kind: str, speed_kmh: float | None = None,
         s), ``bump_stop_hits`` (per station) and ``n_switches``; ``wheel_path`` names the road
         option.
     """
-    check_choice(contact, "contact", CONTACT_MODELS, error=InputError)
+    check_choice(contact, "contact", MODELS, error=InputError)
     p, v, road = prepare_case(kind, speed_kmh, params, terrain=terrain, hill_kw=hill_kw)
     if (envelope is not None or bridging is not None or contact != "linear") and road is None:
         raise InputError(f"contact, envelope, bridging: apply to hill and terrain; got {kind!r}")
     if road is not None:
         road = wheel_path(road, envelope, bridging, max_span_m=p.L[0] - p.L[-1])
     if contact == "unilateral":
-        resp = simulate_contact(p, road, v / 3.6, t_end=t_end, dt=dt)
+        resp = simulate(p, road, v / 3.6, model="unilateral", t_end=t_end, dt=dt)
         metrics = case_metrics(kind, v, p, resp, "exact", settling_band)
         metrics.update(contact_metrics(resp))
         metrics["wheel_path"] = road.meta.get("wheel_path", {}).get("kind", "point")

@@ -21,7 +21,7 @@ So the response at the grid points is exact to round-off wherever the corners fa
 complex multiply per mode and step plus one kick per corner.  Peaks between grid points are found
 by evaluating the same split inside a step: the homogeneous part decays from its stored value
 (and from the kicks of the corners passed), the particular part is linear between corners
-(:meth:`Response.extrema`, :class:`_StepEvaluator`).
+(:meth:`~trackmodel.timeresp.Response.extrema`, :class:`_StepEvaluator`).
 
 Batching and the time loop: one call simulates many speeds and/or parameter sets at once, in
 chunks of ``chunk`` cases, each chunk one call of the compiled kernel (:mod:`trackmodel._kernel`,
@@ -31,10 +31,16 @@ part through real gains, road heights evaluated from each station's knots) and k
 states only every :data:`CHECKPOINT_EVERY` grid indices; :meth:`Response.extrema` rebuilds the
 states it needs from them (bit for bit) and refines the extrema inside the steps, also compiled.
 
-Streaming: with ``reduce=Reduction(...)`` the kernel tracks the reductions itself (grid
-extremes, the best grid local maxima, sums of squares) and keeps no history, so a sweep of any
-number of cases needs the memory of one chunk's checkpoints; the candidates are refined exactly
-at the end, as :meth:`Response.extrema` does (the same values).
+Streaming (:func:`trackmodel.sweep.sweep` with a :class:`~trackmodel.timeresp.Reduction`): the
+kernel tracks the reductions itself (grid extremes, the best grid local maxima, sums of squares)
+and keeps no history, so a sweep of any number of cases needs the memory of one chunk's
+checkpoints; the candidates are refined exactly at the end, as :meth:`Response.extrema` does
+(the same values).
+
+The one entry point of both models, :func:`simulate`, is here: ``model='unilateral'`` runs the
+contact model (:mod:`trackmodel.contact`, which does not import this module), and both return
+the one :class:`~trackmodel.timeresp.Response`, to which this module hands its exact-extrema
+strategy (:class:`_LinearExact`).
 
 One call runs in one thread, its chunks one after the other; a case's numbers do not depend on
 how the cases are chunked (bit for bit).  Parallelism comes from processes (make's jobs, dask
@@ -50,19 +56,19 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 import numpy as np
 
-from . import _kernel
-from ._tools import check_number, field_error, rule_error
-from .inputs import InputError, RoadProfile, StationInputs
+from . import _kernel, contact
+from ._tools import check_choice, check_number, field_error, rule_error
+from .inputs import InputError, RoadProfile, StationInputs, wheel_path
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
-from .timeresp import OutputTable, SolverError, default_t_end
+from .timeresp import ALL_ON, MODELS, Reduction, Response, SolverError, default_t_end
 
-__all__ = ["simulate", "Response", "broadcast_cases", "Reduction", "ReducedResponse"]
+__all__ = ["simulate", "broadcast_cases"]
 
 
 def _phis(z: np.ndarray):
@@ -216,116 +222,66 @@ def broadcast_cases(plist: list, speeds) -> tuple[list, np.ndarray]:
             np.repeat(speeds, n) if speeds.size == 1 else speeds)
 
 
-@dataclass
-class Response(OutputTable):
-    """Result of :func:`simulate`.
+class _LinearExact:
+    """The linear model's exact extrema, grid inputs and modes (the strategy a
+    :class:`~trackmodel.timeresp.Response` of this solver holds): per chunk of cases, the modal
+    states kept as checkpoints (:class:`_Checkpoints`: the homogeneous part of the state) and
+    the knots of the road inputs (:class:`_Knots`)."""
 
-    Attributes
-    ----------
-    t : ndarray (n_t,)
-        Time [s], uniform from 0 with step ``dt``.
-    y : ndarray (n_cases, n_t, n_outputs)
-        Outputs named in ``output_names`` (units in :data:`trackmodel.model.OUTPUT_UNITS`), up
-        positive, measured from static equilibrium (``P_tot_*`` include the static load).
-    u : ndarray (n_cases, n_t, 10)
-        Road inputs at the grid points in the order of :data:`trackmodel.model.INPUT_NAMES`
-        (heights, and their right-hand slopes as the rate inputs), built on first access.
-    speed_mps : ndarray (n_cases,)
-        Speed of each case [m/s] (NaN where the input is not a road met at a speed).
-    params : list of VehicleParams
-        Parameter set of each case.
-    method : str
-        ``'exact'`` or ``'zoh'``.
-    """
+    def __init__(self, modal: _Modal, q: list, knots: list, chunk: int, corners: _Corners,
+                 include_rate: np.ndarray, method: str):
+        self._modal, self._q, self._h, self._chunk = modal, q, knots, chunk
+        self._corners, self._include_rate, self.method = corners, include_rate, method
 
-    t: np.ndarray
-    y: np.ndarray
-    output_names: tuple[str, ...]
-    speed_mps: np.ndarray
-    params: list
-    method: str
-    inputs: list
-    _modal: _Modal = field(repr=False)
-    # per chunk of cases: the modal states kept as checkpoints (_Checkpoints: the homogeneous
-    # part of the state), the knots of the road inputs (_Knots, twice: _h and _s)
-    _q: list = field(repr=False)
-    _h: list = field(repr=False)
-    _s: list = field(repr=False)
-    _chunk: int = field(repr=False)
-    _corners: _Corners = field(repr=False)
-    _include_rate: np.ndarray = field(repr=False)
-    _extrema_cache: dict = field(default_factory=dict, repr=False)
-
-    @property
-    def u(self) -> np.ndarray:
-        u = np.empty((self.n_cases, self.t.size, 2 * N_STATIONS))
-        for c, kn in enumerate(self._h):   # evaluated from the knots on demand
-            h, s, _ = kn.fill(0, self.t.size)
-            h = np.broadcast_to(h, (self.t.size, s.shape[1], N_STATIONS)) \
+    def u(self, resp) -> np.ndarray:
+        """Road inputs (n, n_t, 10) at the grid points, evaluated from the knots."""
+        u = np.empty((resp.n_cases, resp.t.size, 2 * N_STATIONS))
+        for c, kn in enumerate(self._h):
+            h, s, _ = kn.fill(0, resp.t.size)
+            h = np.broadcast_to(h, (resp.t.size, s.shape[1], N_STATIONS)) \
                 if s.shape[1] > h.shape[1] else h
             sl = slice(c * self._chunk, c * self._chunk + max(h.shape[1], s.shape[1]))
             u[sl, :, 0::2] = np.swapaxes(h, 0, 1)
             u[sl, :, 1::2] = np.swapaxes(s, 0, 1) * self._include_rate[sl, None, None]
         return u
 
-    @property
-    def n_cases(self) -> int:
-        return self.y.shape[0]
+    def mode(self, resp) -> np.ndarray:
+        """Every wheel on the ground at every grid point: nothing switches."""
+        return np.full((resp.n_cases, resp.t.size), ALL_ON, dtype=np.int64)
 
-    @property
-    def dt(self) -> float:
-        return float(self.t[1] - self.t[0]) if self.t.size > 1 else 0.0
-
-    # -- exact extrema ---------------------------------------------------------------------
-    def extrema(self, name: str = "y_o_ddot", n_candidates: int = 3,
-                margin: float = 0.05) -> dict[str, np.ndarray]:
-        """Exact minimum and maximum of an output over the simulated time, per case.
-
-        For outputs that depend on the states only (hull, pitch, wheels, deflections) the
-        extremum between grid points is located by evaluating the exact solution inside the
-        steps around the ``n_candidates`` largest grid local extrema and zooming in (to about
-        ``1e-10 dt``); candidates whose grid value is more than ``margin`` (relative) below the
-        best grid value are not refined.  For outputs with a direct feed-through (track forces)
-        and for the ``zoh`` method the grid extrema are returned.
-
-        Returns
-        -------
-        dict
-            ``max``, ``t_max``, ``min``, ``t_min``: arrays (n_cases,) in the output's unit and s.
-        """
-        key = (name, n_candidates, margin)
-        if key in self._extrema_cache:
-            return self._extrema_cache[key]
-        k = self.index(name)
-        n = self.n_cases
+    def extrema(self, resp, k: int, n_candidates: int, margin: float) -> dict:
+        """:meth:`Response.extrema <trackmodel.timeresp.Response.extrema>` of output column
+        ``k``, chunk by chunk of cases (each independent)."""
+        n = resp.n_cases
         out = {lab: np.empty(n) for lab in ("max", "t_max", "min", "t_min")}
-        for c0 in range(0, n, self._chunk):   # case by case independent: chunk by chunk
-            self._extrema_cases(k, c0, min(c0 + self._chunk, n), n_candidates, margin, out)
-        self._extrema_cache[key] = out
+        for c0 in range(0, n, self._chunk):
+            self._extrema_cases(resp, k, c0, min(c0 + self._chunk, n), n_candidates, margin,
+                                out)
         return out
 
-    def _extrema_cases(self, k: int, c0: int, c1: int, n_candidates: int, margin: float,
-                       out: dict) -> None:
-        """:meth:`extrema` of output column ``k`` for the cases ``c0 <= c < c1``, written in
-        their rows of ``out``."""
+    def _extrema_cases(self, resp, k: int, c0: int, c1: int, n_candidates: int,
+                       margin: float, out: dict) -> None:
+        """Extrema of output column ``k`` for the cases ``c0 <= c < c1``, written in their
+        rows of ``out``."""
         m = c1 - c0
         exact = self.method == "exact" and not np.any(self._modal.D[:, k, :])
-        n_t = self.t.size
+        t = resp.t
+        n_t = t.size
         # one compiled pass over the grid for both signs (rows 0: +y, 1: -y)
         nc = min(int(n_candidates), n_t)
         g_v = np.empty((2, m))
         g_j = np.empty((2, m), np.int64)
         c_v = np.empty((2, m, nc))
         c_j = np.empty((2, m, nc), np.int64)
-        _kernel.peaks(self.y[c0:c1], int(k), np.full(m, n_t, np.int64), g_v, g_j, c_v, c_j)
+        _kernel.peaks(resp.y[c0:c1], int(k), np.full(m, n_t, np.int64), g_v, g_j, c_v, c_j)
         for i, (sign, label) in enumerate(((1.0, "max"), (-1.0, "min"))):
             best_v, j = g_v[i].copy(), g_j[i]
-            best_t = self.t[j].copy()
+            best_t = t[j].copy()
             if exact and n_t > 2:
                 cs, st, _, _ = _refine_steps(c_j[i], c_v[i], best_v, margin, np.full(m, n_t))
                 if cs.size:
                     qh, h, s = self._stored_state(cs + c0, st)
-                    tv, vv = _zoom(self._modal, self._corners, self._include_rate, self.t,
+                    tv, vv = _zoom(self._modal, self._corners, self._include_rate, t,
                                    k, cs + c0, st, sign, qh, h, s)
                     _keep_best(cs, tv, vv, best_v, best_t)
             out[label][c0:c1] = sign * best_v
@@ -863,90 +819,33 @@ def _particular(lam: np.ndarray, fa: np.ndarray, fr: np.ndarray) -> np.ndarray:
     return -fa / lam - fr / (lam * lam)
 
 
-@dataclass(frozen=True)
-class Reduction:
-    """What :func:`simulate` keeps of each case when called with ``reduce=``.
-
-    Parameters
-    ----------
-    extrema : sequence of str
-        Outputs whose minimum and maximum over each case's time, and their times, are kept:
-        exact (between grid points, as :meth:`Response.extrema`) for state-only outputs, the
-        grid extremes for outputs with a direct feed-through (track forces).
-    minima : sequence of str
-        Outputs of which only the minimum and its time are kept (as for ``extrema``).
-    rms : sequence of str
-        Outputs whose root mean square over each case's grid points is kept.
-    n_candidates, margin : as in :meth:`Response.extrema`.
-    block : int, optional
-        Accepted and unused: the kernel runs a chunk's whole grid in one call (the block of the
-        removed numpy loop).
-    """
-
-    extrema: tuple = ("y_o_ddot",)
-    minima: tuple = ()
-    rms: tuple = ()
-    n_candidates: int = 3
-    margin: float = 0.05
-    block: int | None = None
-
-    def outputs(self) -> tuple[str, ...]:
-        out = []
-        for nm in tuple(self.extrema) + tuple(self.minima) + tuple(self.rms):
-            if nm not in out:
-                out.append(nm)
-        return tuple(out)
-
-
-@dataclass
-class ReducedResponse:
-    """Result of ``simulate(..., reduce=Reduction(...))``: only the reductions, per case.
-
-    Attributes
-    ----------
-    speed_mps : (n_cases,) [m/s];  params : list of VehicleParams;  t_end : (n_cases,) [s] the
-    time simulated for each case (its own :func:`default_t_end` unless given);  dt [s];
-    extrema : dict name -> dict ``max``, ``t_max``, ``min``, ``t_min`` (n_cases,) [unit, s]
-    (``min``, ``t_min`` only for the outputs of ``Reduction.minima``);
-    rms : dict name -> (n_cases,) [unit].
-    """
-
-    speed_mps: np.ndarray
-    params: list
-    t_end: np.ndarray
-    dt: float
-    extrema: dict
-    rms: dict
-
-    @property
-    def n_cases(self) -> int:
-        return self.speed_mps.size
-
-
 def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = None,
              road: "RoadProfile | StationInputs | None" = None,
-             speed_mps: "float | Iterable[float] | None" = None, *,
-             t_end: "float | Sequence[float] | None" = None, dt: float = 1e-3, t0: float = 0.0,
+             speed_mps: "float | Iterable[float] | None" = None, *, model: str = "linear",
+             t_end: float | None = None, dt: float = 1e-3, t0: float = 0.0,
              x0: np.ndarray | None = None, method: str = "exact",
              outputs: Sequence[str] | None = None, chunk: int = 256,
-             reduce: "Reduction | None" = None, contact: str = "linear",
-             envelope: float | None = None, bridging: float | None = None
-             ) -> "Response | ReducedResponse | OutputTable":
-    """Simulate the model for one or many cases.
+             envelope: float | None = None, bridging: float | None = None) -> Response:
+    """Simulate either model for one or many cases: the package's one entry point.
 
     Parameters
     ----------
     params : VehicleParams, name, or sequence of them
-        Parameter set(s); default the reference set.
+        Parameter set(s); default the reference set (``model='unilateral'``: one set).
     road : RoadProfile, StationInputs or None
         A road over distance (needs ``speed_mps``), time histories under the stations (speed
-        ignored), or ``None`` for the free response from ``x0``.
+        ignored), or ``None`` for the free response from ``x0`` (``'unilateral'``: a
+        continuous RoadProfile).
     speed_mps : float or sequence of float
         Vehicle speed(s) [m/s]; broadcast against ``params`` (equal lengths or length 1).
+    model : {'linear', 'unilateral'}
+        ``'linear'`` (default): every wheel held on the ground, the article's model (this
+        solver).  ``'unilateral'``: wheels may leave the ground and stops act
+        (:mod:`trackmodel.contact`; ``t0``, ``x0``, ``method`` at their defaults, ``chunk``
+        unused).
     t_end : float, optional
-        Simulated time [s] (default :func:`default_t_end` at the lowest speed).  With
-        ``reduce``, one value per case is allowed, and the default is each case's own
-        :func:`default_t_end` (what a single-case run of it simulates).
+        Simulated time [s] (default :func:`~trackmodel.timeresp.default_t_end` at the lowest
+        speed).
     dt : float
         Output step [s] (default 1 ms).  Results at the grid points are exact for any ``dt``.
     t0 : float
@@ -958,24 +857,12 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
     method : {'exact', 'zoh'}
         ``'zoh'`` holds the inputs constant over each step (the article's rectangular pulses).
     outputs : sequence of str, optional
-        Subset of :data:`trackmodel.model.OUTPUT_NAMES` to compute (default all; with
-        ``reduce``, the outputs it names).
+        Subset of :data:`trackmodel.model.OUTPUT_NAMES` to compute (default all;
+        ``'unilateral'``: of :data:`trackmodel.contact.ALL_OUTPUTS`).
     chunk : int
         At most this many cases are simulated together, in ``ceil(n / chunk)`` chunks of nearly
         equal size (each one kernel call; memory beyond the outputs: the modal states every
         :data:`CHECKPOINT_EVERY` grid points).  The results do not depend on it, bit for bit.
-    reduce : Reduction, optional
-        Stream the time loop and keep only the reductions (exact extrema with
-        their times, RMS) of each case, never the histories: memory bounded by ``chunk``, not
-        by the number of cases.  Cases of a chunk share one grid up to the longest ``t_end``
-        of the chunk; each case's reductions cover its own ``t_end`` only, so a case's result
-        does not depend on the other cases of its chunk (give cases sorted by speed so that a
-        chunk wastes little time).  ``method='exact'`` only.
-    contact : {'linear', 'unilateral'}
-        ``'linear'`` (default): every wheel held on the ground, the article's model (this
-        solver).  ``'unilateral'``: wheels may leave the ground and bump stops act
-        (:func:`trackmodel.contact.simulate_contact`, one parameter set; ``t0``, ``x0``,
-        ``method``, ``reduce`` at their defaults, ``chunk`` unused).
     envelope : float, optional
         Roll on the envelope of a wheel of this radius [m] (> 0) instead of the road itself
         (:meth:`trackmodel.inputs.RoadProfile.envelope`); needs a RoadProfile.
@@ -985,125 +872,154 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
 
     Returns
     -------
-    Response, or ReducedResponse with ``reduce``, or
-    :class:`trackmodel.contact.ContactResponse` with ``contact='unilateral'`` (the same named
-    outputs, plus the contact ones)
+    Response
+        Named outputs with exact extrema (:class:`trackmodel.timeresp.Response`); the
+        contact model's also with its switches.
     """
-    if contact != "linear" or envelope is not None or bridging is not None:
-        # imported here to break an import cycle: trackmodel.contact imports this module
-        from .contact import _simulate_entry
-        road, resp = _simulate_entry(params, road, speed_mps, contact, envelope, bridging,
-                                    t_end=t_end, dt=dt, t0=t0, x0=x0, method=method,
-                                    outputs=outputs, reduce=reduce)
-        if resp is not None:
-            return resp
+    check_choice(model, "model", MODELS, error=SolverError)
+    plist = [load_params(p) for p in _as_list(params)]
+    if envelope is not None or bridging is not None or model != "linear":
+        if not isinstance(road, RoadProfile):
+            raise InputError(f"road: model={model!r}, envelope and bridging need a "
+                             f"RoadProfile; got {type(road).__name__}")
+        road = wheel_path(road, envelope, bridging,
+                          max_span_m=min(q.L[0] - q.L[-1] for q in plist))
+    if model == "unilateral":
+        return _unilateral(plist, road, speed_mps, t_end=t_end, dt=dt, t0=t0, x0=x0,
+                           method=method, outputs=outputs)
     if method not in ("exact", "zoh"):
         raise field_error("method", method, "'exact' or 'zoh'", error=SolverError)
-    if reduce is not None and method != "exact":
-        raise SolverError("method: reduce= needs method 'exact'")
-    if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
-        raise field_error("chunk", chunk, "an integer >= 1", error=SolverError)
-    plist = [load_params(p) for p in _as_list(params)]
-    if isinstance(road, RoadProfile):
-        if speed_mps is None:
-            raise InputError("speed: required for a road profile")
-        speeds = np.atleast_1d(np.asarray(speed_mps, dtype=float))
-        for v in speeds:
-            check_number(v, "speed", lo=0.0, unit="m/s", error=InputError)
-    elif road is None or isinstance(road, StationInputs):
-        speeds = np.array([np.nan]) if speed_mps is None else np.atleast_1d(
-            np.asarray(speed_mps, dtype=float))
-    else:
-        raise InputError(f"road: expected a RoadProfile, StationInputs or None, got {type(road)}")
-    plist, speeds = broadcast_cases(plist, speeds)
-    n = len(plist)
-    check_number(dt, "dt", lo=0.0, unit="s", error=SolverError)
-    is_road = isinstance(road, RoadProfile)
-    if t_end is None:
-        if reduce is not None:
-            t_case = np.array([default_t_end(road if is_road else None,
-                                             np.array([v]) if is_road else None,
-                                             (p.L[0], p.L[-1]), t0)
-                               for p, v in zip(plist, speeds)])
-        else:
-            Ls = (max(p.L[0] for p in plist), min(p.L[-1] for p in plist))
-            t_end = default_t_end(road if is_road else None, speeds if is_road else None,
-                                  Ls, t0)
-    if t_end is not None:
-        t_case = np.atleast_1d(np.asarray(t_end, dtype=float))
-        if t_case.size != 1 and (reduce is None or t_case.size != n):
-            raise rule_error("t_end", f"got {t_case.size} values",
-                             "one" + (f" or one per case ({n})" if reduce is not None else ""),
-                             error=SolverError)
-        t_case = np.broadcast_to(t_case, (n,))
-    for te in np.unique(t_case):
-        check_number(te, "t_end", lo=0.0, unit="s", error=SolverError)
-    nt_case = np.rint(t_case / dt).astype(np.int64) + 1
-    if np.any(nt_case < 2):
-        raise SolverError(f"t_end: {t_case.min()!r} s is shorter than one step dt={dt!r} s")
-
-    if reduce is not None:
-        names = reduce.outputs()
-        if not names:
-            raise SolverError("reduce: names no output (extrema=..., rms=...)")
-    else:
-        names = OUTPUT_NAMES if outputs is None else tuple(outputs)
-    for nm in names:
-        if nm not in OUTPUT_NAMES:
-            raise rule_error("outputs", f"unknown output {nm!r}", ', '.join(OUTPUT_NAMES), error=SolverError)
-    rows = np.array([OUTPUT_NAMES.index(nm) for nm in names], dtype=int)
-
-    if x0 is not None:
-        x0 = np.asarray(x0, float)
-        if x0.shape[-1] != 14 or x0.ndim > 2 or (x0.ndim == 2 and x0.shape[0] not in (1, n)):
-            raise SolverError(f"x0: expected shape (14,) or ({n}, 14), got {x0.shape}")
-        x0 = np.broadcast_to(x0, (n, 14))
-
-    if isinstance(road, StationInputs):
-        inputs = [road] * n
-        include_rate = np.full(n, float(road.include_rate))
-    else:
-        inputs = [road] * n if road is not None else [None] * n
-        include_rate = np.ones(n)
-
-    md_all = _modal(plist, rows)
-    chunk = -(-n // -(-n // int(chunk)))       # equal chunks of at most `chunk` cases
-    if reduce is not None:
-        return _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0,
-                                 include_rate, names, chunk, reduce)
-    return _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate,
-                          names, chunk, method, inputs)
-
-
-def _simulate_full(md_all, plist, road, speeds, nt_case, dt, t0, x0, include_rate, names,
-                   chunk, method, inputs) -> "Response":
-    """The full response of :func:`simulate` (every output at every grid point), chunk by
-    chunk of cases, each chunk one kernel call."""
-    n = len(plist)
-    n_t = int(nt_case[0])
+    cs = _Cases(plist, road, speed_mps, t_end, dt, t0, x0, chunk, outputs, None)
+    n = len(cs.plist)
+    n_t = int(cs.nt_case[0])
     t = dt * np.arange(n_t)
-    Y = np.empty((n, n_t, len(names)))
+    Y = np.empty((n, n_t, len(cs.names)))
     Qs, Ks, crs = [], [], []
-    for s in range(0, n, chunk):   # the chunks are independent (each writes its rows of Y)
-        sl = slice(s, min(s + chunk, n))
-        ck, knots, corners = _run_chunk(md_all.take(sl), road, plist[sl], speeds[sl], t, t0,
-                                        None if x0 is None else x0[sl], include_rate[sl],
-                                        method, _shared_modal(plist[sl]), Y[sl])
+    for s in range(0, n, cs.chunk):   # the chunks are independent (each writes its rows of Y)
+        sl = slice(s, min(s + cs.chunk, n))
+        ck, knots, corners = _run_chunk(cs.modal.take(sl), road, cs.plist[sl], cs.speeds[sl],
+                                        t, t0, cs.x0_of(sl), cs.include_rate[sl], method,
+                                        _shared_modal(cs.plist[sl]), Y[sl])
         corners.case = corners.case + s
         Qs.append(ck)
         Ks.append(knots)
         crs.append(corners)
     corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
                          for f in ("case", "station", "t", "ds", "jump", "step")))
-    return Response(t=t, y=Y, output_names=names, speed_mps=speeds, params=plist,
-                    method=method, inputs=inputs, _modal=md_all, _q=Qs, _h=Ks, _s=Ks,
-                    _chunk=chunk, _corners=corners, _include_rate=include_rate)
+    return Response(t=t, y=Y, output_names=cs.names, speed_mps=cs.speeds, params=cs.plist,
+                    model="linear", method=method, road=road,
+                    switches=[_NO_SWITCHES] * n,
+                    _exact=_LinearExact(cs.modal, Qs, Ks, cs.chunk, corners, cs.include_rate,
+                                        method))
+
+
+_NO_SWITCHES = np.zeros((0, 4))
+_NO_SWITCHES.setflags(write=False)
+
+
+def _unilateral(plist, road, speed_mps, *, t_end, dt, t0, x0, method, outputs) -> Response:
+    """The options of :func:`simulate` that the contact model takes, checked, then its run."""
+    if len(plist) != 1:
+        raise SolverError(f"params: model='unilateral' takes one parameter set; got "
+                          f"{len(plist)} (one call per set)")
+    for name, bad, allowed in (("t0", t0 != 0.0, "0 s"), ("method", method != "exact", "'exact'"),
+                               ("x0", x0 is not None, "None (rest)")):
+        if bad:
+            raise rule_error(name, "not supported with model='unilateral'", allowed,
+                             error=SolverError)
+    if speed_mps is None:
+        raise InputError("speed: required for a road profile")
+    if t_end is not None and np.ndim(t_end) != 0:
+        raise SolverError("t_end: allowed with model='unilateral': one value [s]")
+    return contact._simulate(plist[0], road, speed_mps,
+                             t_end=None if t_end is None else float(t_end), dt=dt,
+                             outputs=outputs)
+
+
+class _Cases:
+    """The cases of a linear run, checked: parameter sets and speeds broadcast, each case's
+    grid length, the outputs, the initial states, the inputs' rate switch and the modal data.
+    ``per_case``: a :class:`~trackmodel.timeresp.Reduction` (each case may have its own
+    ``t_end``, by default its own :func:`default_t_end`), or None (one grid for all)."""
+
+    def __init__(self, plist, road, speed_mps, t_end, dt, t0, x0, chunk, outputs, per_case):
+        if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
+            raise field_error("chunk", chunk, "an integer >= 1", error=SolverError)
+        if isinstance(road, RoadProfile):
+            if speed_mps is None:
+                raise InputError("speed: required for a road profile")
+            speeds = np.atleast_1d(np.asarray(speed_mps, dtype=float))
+            for v in speeds:
+                check_number(v, "speed", lo=0.0, unit="m/s", error=InputError)
+        elif road is None or isinstance(road, StationInputs):
+            speeds = np.array([np.nan]) if speed_mps is None else np.atleast_1d(
+                np.asarray(speed_mps, dtype=float))
+        else:
+            raise InputError(f"road: expected a RoadProfile, StationInputs or None, got "
+                             f"{type(road)}")
+        self.plist, self.speeds = broadcast_cases(plist, speeds)
+        n = len(self.plist)
+        check_number(dt, "dt", lo=0.0, unit="s", error=SolverError)
+        self.t_case = self._t_case(road, t_end, dt, t0, per_case is not None)
+        self.nt_case = np.rint(self.t_case / dt).astype(np.int64) + 1
+        if np.any(self.nt_case < 2):
+            raise SolverError(f"t_end: {self.t_case.min()!r} s is shorter than one step "
+                              f"dt={dt!r} s")
+        if per_case is not None:
+            names = per_case.outputs()
+            if not names:
+                raise SolverError("reduce: names no output (extrema=..., rms=...)")
+        else:
+            names = OUTPUT_NAMES if outputs is None else tuple(outputs)
+        for nm in names:
+            if nm not in OUTPUT_NAMES:
+                raise rule_error("outputs", f"unknown output {nm!r}", ', '.join(OUTPUT_NAMES),
+                                 error=SolverError)
+        self.names = tuple(names)
+        if x0 is not None:
+            x0 = np.asarray(x0, float)
+            if x0.shape[-1] != 14 or x0.ndim > 2 or (x0.ndim == 2 and x0.shape[0] not in (1, n)):
+                raise SolverError(f"x0: expected shape (14,) or ({n}, 14), got {x0.shape}")
+            x0 = np.broadcast_to(x0, (n, 14))
+        self.x0 = x0
+        rate = float(road.include_rate) if isinstance(road, StationInputs) else 1.0
+        self.include_rate = np.full(n, rate)
+        rows = np.array([OUTPUT_NAMES.index(nm) for nm in self.names], dtype=int)
+        self.modal = _modal(self.plist, rows)
+        self.chunk = -(-n // -(-n // int(chunk)))       # equal chunks of at most `chunk` cases
+
+    def x0_of(self, sl):
+        return None if self.x0 is None else self.x0[sl]
+
+    def _t_case(self, road, t_end, dt, t0, per_case: bool) -> np.ndarray:
+        """Each case's simulated time [s]."""
+        plist, speeds, n = self.plist, self.speeds, len(self.plist)
+        is_road = isinstance(road, RoadProfile)
+        if t_end is None and per_case:
+            t_case = np.array([default_t_end(road if is_road else None,
+                                             np.array([v]) if is_road else None,
+                                             (p.L[0], p.L[-1]), t0)
+                               for p, v in zip(plist, speeds)])
+        else:
+            if t_end is None:
+                Ls = (max(p.L[0] for p in plist), min(p.L[-1] for p in plist))
+                t_end = default_t_end(road if is_road else None, speeds if is_road else None,
+                                      Ls, t0)
+            t_case = np.atleast_1d(np.asarray(t_end, dtype=float))
+            if t_case.size != 1 and (not per_case or t_case.size != n):
+                raise rule_error("t_end", f"got {t_case.size} values",
+                                 "one" + (f" or one per case ({n})" if per_case else ""),
+                                 error=SolverError)
+            t_case = np.broadcast_to(t_case, (n,))
+        for te in np.unique(t_case):
+            check_number(te, "t_end", lo=0.0, unit="s", error=SolverError)
+        return t_case
 
 
 def _run_chunk(md, road, pl, speeds, t, t0, x0, include_rate, method, shared, Y):
     """One kernel call over the whole grid ``t`` for a chunk of cases: writes the outputs in
     ``Y`` (n, n_t, ny) and returns the modal states kept as checkpoints, the knots and the
-    corners of the inputs (what :meth:`Response.extrema` and :attr:`Response.u` read)."""
+    corners of the inputs (what :class:`_LinearExact` reads)."""
     knots, corners = _chunk_knots(road, pl, speeds, t, t0)
     eng = _Engine(md, knots, corners, include_rate, t, x0, method, shared)
     K = CHECKPOINT_EVERY
@@ -1112,22 +1028,33 @@ def _run_chunk(md, road, pl, speeds, t, t0, x0, include_rate, method, shared, Y)
     return eng.checkpoints(Q, K), knots, corners
 
 
-def _simulate_reduced(md_all, plist, road, speeds, nt_case, t_case, dt, t0, x0, include_rate,
-                      names, chunk, red: Reduction) -> ReducedResponse:
-    n = len(plist)
+def _stream(params, road, speed_mps, red: Reduction, *, t_end=None, dt: float = 1e-3,
+            t0: float = 0.0, chunk: int = 256) -> dict:
+    """The linear model's streamed reductions (what :func:`trackmodel.sweep.sweep` keeps):
+    the kernel tracks them itself and keeps no history, so memory is bounded by ``chunk``,
+    not by the number of cases.  Cases of a chunk share one grid up to the longest ``t_end``
+    of the chunk; each case's reductions cover its own ``t_end`` only (by default its own
+    :func:`default_t_end`), so a case's result does not depend on the other cases.
+
+    Returns ``{"speed_mps", "t_end", "extrema", "rms"}``: arrays (n,) [m/s, s], per output
+    ``{"max", "t_max", "min", "t_min"}`` (only ``min``, ``t_min`` for the minima) and the
+    RMS per output [unit]."""
+    plist = [load_params(p) for p in _as_list(params)]
+    cs = _Cases(plist, road, speed_mps, t_end, dt, t0, None, chunk, None, red)
+    n = len(cs.plist)
     signs = {nm: ((1.0, "max"), (-1.0, "min")) for nm in red.extrema}
     for nm in red.minima:
         signs.setdefault(nm, ((-1.0, "min"),))
-    ext_out = {nm: {key: np.empty(n) for lab in (l for _, l in sg)
+    ext_out = {nm: {key: np.empty(n) for lab in (lb for _, lb in sg)
                     for key in (lab, "t_" + lab)} for nm, sg in signs.items()}
     rms_out = {nm: np.empty(n) for nm in red.rms}
-    for s in range(0, n, chunk):   # the chunks are independent
-        sl = slice(s, min(s + chunk, n))
-        _reduce_chunk(md_all.take(sl), plist[sl], road, speeds[sl], nt_case[sl], dt, t0,
-                      None if x0 is None else x0[sl], include_rate[sl], names, red, signs,
-                      sl, ext_out, rms_out)
-    return ReducedResponse(speed_mps=speeds, params=plist, t_end=np.asarray(t_case, float),
-                           dt=float(dt), extrema=ext_out, rms=rms_out)
+    for s in range(0, n, cs.chunk):   # the chunks are independent
+        sl = slice(s, min(s + cs.chunk, n))
+        _reduce_chunk(cs.modal.take(sl), cs.plist[sl], road, cs.speeds[sl], cs.nt_case[sl], dt,
+                      t0, None, cs.include_rate[sl], cs.names, red, signs, sl, ext_out,
+                      rms_out)
+    return {"speed_mps": cs.speeds, "t_end": np.asarray(cs.t_case, float), "extrema": ext_out,
+            "rms": rms_out}
 
 
 def _reduce_chunk(md, pl, road, speeds, ntc, dt, t0, x0, ir, names, red, signs, sl, ext_out,
@@ -1311,5 +1238,5 @@ def simulate_ss(sys, road: "RoadProfile | StationInputs | None" = None,
     ck, knots, corners = _run_chunk(md, road, [None], np.array([speed]), t, t0, x0,
                                     include_rate, "exact", True, Y)
     return Response(t=t, y=Y, output_names=names, speed_mps=np.array([speed]), params=[sys],
-                    method="exact", inputs=[road], _modal=md, _q=[ck], _h=[knots], _s=[knots],
-                    _chunk=1, _corners=corners, _include_rate=include_rate)
+                    model="linear", method="exact", road=road, switches=[_NO_SWITCHES],
+                    _exact=_LinearExact(md, [ck], [knots], 1, corners, include_rate, "exact"))

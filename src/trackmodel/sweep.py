@@ -1,30 +1,24 @@
-"""Speed sweeps at the machine's limit: exact hull-acceleration extrema and wheel-contact margins
-for thousands of speeds, in bounded memory, on one core, several, or a dask cluster.
+"""Speed sweeps of either model: what each case reduces to, for thousands of cases, in bounded
+memory, on one core, several, or a dask cluster.
 
 ::
 
     from trackmodel.sweep import sweep
-    df = sweep("hill", np.linspace(2, 80, 10000) / 3.6)      # pandas DataFrame, one row per speed
+    r = sweep(None, tm.hill(), np.linspace(2, 80, 10000) / 3.6)   # the reference set
+    r["extrema"]["y_o_ddot"]["max"]                                # exact, one per speed
 
-Each speed is simulated for its own :func:`trackmodel.timeresp.default_t_end` at ``dt`` = 1 ms,
-exactly as ``trackmodel run`` simulates it alone, by the streaming solver
-(``simulate(..., reduce=...)``), which keeps only the reductions, never the histories: memory is
-bounded by the chunk size (cases simulated together), not by the number of speeds.
-
-Columns (SI; speed in km/h at this edge):
-
-``speed_kmh``; ``hull_accel_min``, ``t_hull_accel_min``, ``hull_accel_max``,
-``t_hull_accel_max`` [m/s^2, s] exact extrema of the hull vertical acceleration (as
-:meth:`trackmodel.solver.Response.extrema`); ``hull_accel_rms`` [m/s^2] over the grid points;
-``min_track_force_N`` [N] the smallest total track force ``P_tot = static + dynamic`` over the
-stations and the grid points (as :func:`trackmodel.validity.check_response`), ``min_force_station``
-(1-5) where it occurs, ``t_min_track_force`` [s]; ``force_margin`` = min over stations of
-``P_tot_i / static load share_i`` (< 0: a wheel lifts off and the linear model no longer holds,
-as :func:`trackmodel.validity.validity_margins`); ``t_end_s`` [s] the time simulated.
-
-Chunks of ``chunk`` consecutive speeds are the unit of work; they depend on the speeds and the
-chunk size only, so the table is identical, bit for bit, whatever engine runs them
-(:func:`trackmodel.parallel.run_chunks`).
+:func:`sweep` takes its arguments in the order of :func:`trackmodel.simulate` (parameter sets,
+road, speeds) and runs the cases in units of work: for the linear model with a
+:class:`~trackmodel.timeresp.Reduction` and no ``settle``, chunks of ``chunk`` consecutive
+cases, each case simulated for its own :func:`trackmodel.timeresp.default_t_end` at ``dt``
+exactly as ``trackmodel run`` simulates it alone, by the streaming solver, which keeps only
+the reductions, never the histories (memory bounded by the chunk, not by the number of
+cases); otherwise groups of cases of similar speed (and, for the contact model, of one
+parameter set), each simulated for its slowest case's length (``settle`` after station 5
+leaves the road's last knot, or that speed's ``default_t_end``), whose full responses are
+reduced.  Units depend on the speeds and the options only, so the result is identical, bit
+for bit, whatever engine runs them (:func:`trackmodel.parallel.run_chunks`).
+:func:`trackmodel.validity.sweep_table` writes a result as the ``trackmodel sweep`` table.
 """
 from __future__ import annotations
 
@@ -32,81 +26,139 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._tools import check_int, check_number, rule_error
+from ._tools import check_int, check_number, field_error, rule_error
 from .inputs import InputError, RoadProfile
-from .model import static_equilibrium
-from .params import VehicleParams, load_params
+from .params import N_STATIONS, load_params
 from .parallel import run_chunks
-from .pipeline import make_road
-from .solver import Reduction, simulate
-from .validity import FORCE_OUTPUTS
+from .solver import _as_list, _stream, broadcast_cases, simulate
+from .timeresp import MODELS, Reduction, SolverError, default_t_end
 
-__all__ = ["SweepChunk", "sweep_chunk", "sweep", "COLUMNS", "DEFAULT_CHUNK"]
+__all__ = ["sweep", "DEFAULT_CHUNK", "EVENT_KEYS"]
 
 DEFAULT_CHUNK = 256
-"""Speeds per chunk (cases simulated together, and the unit of parallel work)."""
-COLUMNS = ("speed_kmh", "hull_accel_min", "t_hull_accel_min", "hull_accel_max",
-           "t_hull_accel_max", "hull_accel_rms", "min_track_force_N", "min_force_station",
-           "t_min_track_force", "force_margin", "t_end_s")
+"""Cases per unit of work (simulated together)."""
+EVENT_KEYS = ("n_switches", "lift_off", "airborne_s", "bump_stop_hits", "rebound_stop_hits",
+              "damper_limit_hits")
+"""The keys of a sweep's result that count the contact model's events (zero for the linear
+model): as the :class:`~trackmodel.timeresp.Response` properties of the same names."""
 
 
 @dataclass(frozen=True)
-class SweepChunk:
-    """One chunk of a sweep (picklable): a parameter set, a road and its speeds [m/s]."""
+class _Unit:
+    """One unit of work (picklable): cases ``sel`` of the sweep, their sets and speeds [m/s]."""
 
-    params: VehicleParams
+    sel: np.ndarray
+    params: tuple
     road: RoadProfile
-    speeds_mps: tuple
-    dt: float = 1e-3
+    speeds: np.ndarray
+    t_end: "float | None"
+    dt: float
+    model: str
+    reduce: object
+    outputs: "tuple | None"
 
 
-def sweep_chunk(ch: SweepChunk) -> dict:
-    """Evaluate one chunk: a dict of the :data:`COLUMNS` arrays (pure function of ``ch``).
+def _run_unit(u: _Unit):
+    """The reductions of one unit: a dict (a Reduction) or an array (a callable)."""
+    if u.model == "linear" and isinstance(u.reduce, Reduction):
+        r = _stream(list(u.params), u.road, u.speeds, u.reduce, t_end=u.t_end, dt=u.dt,
+                    chunk=max(u.speeds.size, 1))
+        n = u.speeds.size
+        r.update({"n_switches": np.zeros(n, int), "lift_off": np.zeros(n, bool),
+                  "airborne_s": np.zeros((n, N_STATIONS))})
+        for key in EVENT_KEYS[3:]:
+            r[key] = np.zeros((n, N_STATIONS), int)
+        return r
+    params = u.params[0] if u.model == "unilateral" else list(u.params)
+    outputs = u.reduce.outputs() if isinstance(u.reduce, Reduction) else u.outputs
+    resp = simulate(params, u.road, u.speeds, model=u.model, t_end=u.t_end, dt=u.dt,
+                    outputs=None if outputs is None else list(outputs),
+                    chunk=max(u.speeds.size, 1))
+    if not isinstance(u.reduce, Reduction):
+        return np.asarray(u.reduce(resp), float)
+    red = u.reduce
+    ext = {}
+    for nm in red.outputs():
+        if nm in red.extrema or nm in red.minima:
+            e = resp.extrema(nm, n_candidates=red.n_candidates, margin=red.margin)
+            keys = ("max", "t_max", "min", "t_min") if nm in red.extrema else ("min", "t_min")
+            ext[nm] = {k: e[k] for k in keys}
+    out = {"speed_mps": resp.speed_mps, "t_end": np.full(resp.n_cases, float(u.t_end)),
+           "extrema": ext, "rms": {nm: np.sqrt(np.mean(resp[nm] ** 2, axis=1))
+                                   for nm in red.rms}}
+    out.update({key: getattr(resp, key) for key in EVENT_KEYS})
+    return out
 
-    Parameters
-    ----------
-    ch : SweepChunk
-        The parameter set, the road [m], the speeds [m/s] and the output step [s].
 
-    Returns
-    -------
-    dict of ndarray
-        One array per column of :data:`COLUMNS` (units in the module docstring).
-    """
-    V = np.asarray(ch.speeds_mps, float)
-    red = Reduction(extrema=("y_o_ddot",), minima=FORCE_OUTPUTS, rms=("y_o_ddot",))
-    r = simulate(ch.params, ch.road, V, dt=ch.dt, reduce=red, chunk=max(V.size, 1))
-    a = r.extrema["y_o_ddot"]
-    Pmin = np.stack([r.extrema[nm]["min"] for nm in FORCE_OUTPUTS], axis=1)     # (n, 5)
-    tP = np.stack([r.extrema[nm]["t_min"] for nm in FORCE_OUTPUTS], axis=1)
-    static = np.asarray(static_equilibrium(ch.params)["track_load_N"], float)  # (5,)
-    i = np.argmin(Pmin, axis=1)
-    rows = np.arange(V.size)
-    return {"speed_kmh": V * 3.6, "hull_accel_min": a["min"], "t_hull_accel_min": a["t_min"],
-            "hull_accel_max": a["max"], "t_hull_accel_max": a["t_max"],
-            "hull_accel_rms": r.rms["y_o_ddot"], "min_track_force_N": Pmin[rows, i],
-            "min_force_station": i + 1, "t_min_track_force": tP[rows, i],
-            "force_margin": (Pmin / static[None, :]).min(axis=1), "t_end_s": r.t_end}
+def _units(plist, road, V, *, model, reduce, settle, dt, max_ratio, chunk, outputs):
+    """The units of work of a sweep (the module docstring)."""
+    n = V.size
+    if model == "linear" and isinstance(reduce, Reduction) and settle is None:
+        return [_Unit(np.arange(s, min(s + chunk, n)), tuple(plist[s:s + chunk]), road,
+                      V[s:s + chunk], None, dt, model, reduce, outputs)
+                for s in range(0, n, chunk)]
+    Ls = (max(p.L[0] for p in plist), min(p.L[-1] for p in plist))
+    span = float(road.x[-1]) + Ls[0] - Ls[1]
+
+    def t_end(v):
+        return default_t_end(road, np.array([v]), Ls) if settle is None else span / v + settle
+
+    # the contact model takes one set per run: the cases of one set (object) together
+    keys = [id(p) for p in plist] if model == "unilateral" else [0] * n
+    units = []
+    for key in dict.fromkeys(keys):
+        idx = np.array([j for j in range(n) if keys[j] == key])
+        order = idx[np.argsort(V[idx], kind="stable")]
+        s = 0
+        while s < order.size:
+            v0 = V[order[s]]
+            e = s + 1
+            while e < order.size and e - s < chunk and t_end(v0) <= max_ratio * t_end(V[order[e]]):
+                e += 1
+            sel = order[s:e]
+            units.append(_Unit(sel, tuple(plist[j] for j in sel), road, V[sel], t_end(v0), dt,
+                               model, reduce, outputs))
+            s = e
+    return units
 
 
-def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | None" = None, *,
-          dt: float = 1e-3, chunk: int = DEFAULT_CHUNK, workers: int = 1,
+def sweep(params, road: RoadProfile, speeds_mps, *, model: str = "linear",
+          reduce=None, outputs=None, settle: float | None = None, dt: float = 1e-3,
+          max_ratio: float = 1.5, chunk: int = DEFAULT_CHUNK, workers: int = 1,
           scheduler: str | None = None, progress: bool = False,
           connect_timeout_s: float | None = None):
-    """Sweep a road over many speeds; one row per speed (see the module docstring).
+    """Simulate many cases and keep what each reduces to (see the module docstring).
 
     Parameters
     ----------
-    road : RoadProfile, 'hill' or 'terrain'
-        Road height over distance [m], or the name of a study road (:func:`make_road`).
+    params : VehicleParams, shipped set name or file, or sequence of them
+        Parameter set(s) (``None``: the reference set), broadcast against ``speeds_mps``
+        (equal lengths or length 1).
+    road : RoadProfile
+        Road height over distance [m] (continuous for the contact model).
     speeds_mps : array_like
-        Speeds [m/s], each finite and > 0 (sorted ascending keeps chunks' run lengths alike).
-    params : VehicleParams, shipped set name or file, optional
-        The parameter set (default: the reference set).
+        Speeds [m/s], each finite and > 0 (sorted ascending keeps units' run lengths alike).
+    model : {'linear', 'unilateral'}
+        The model (as :func:`trackmodel.simulate`).
+    reduce : Reduction or callable, optional
+        What is kept of each case: a :class:`~trackmodel.timeresp.Reduction` (default
+        ``Reduction()``: the hull acceleration's exact extrema), or ``reduce(resp) -> array
+        (n_cases, ...)`` applied to each group's :class:`~trackmodel.timeresp.Response` (any
+        trailing shape, the same for all; run in this process).
+    outputs : sequence of str, optional
+        With a callable ``reduce``: the outputs simulated (default all).
+    settle : float, optional
+        Each group is simulated until ``settle`` [s] after station 5 leaves the road's last
+        knot at the group's lowest speed.  ``None`` (default): each case its own
+        :func:`~trackmodel.timeresp.default_t_end` where the linear model streams a
+        Reduction, else the group's lowest speed's.
     dt : float
         Output step [s] (default 1 ms, as ``trackmodel run``).
+    max_ratio : float
+        Largest ratio of simulated lengths within one group (>= 1; ``inf``: one group).
     chunk : int
-        Speeds per chunk (memory and unit of work; results do not depend on the engine).
+        Largest number of cases in one unit of work (memory; results do not depend on the
+        engine).
     workers : int
         Local worker processes (see :func:`trackmodel.parallel.run_chunks`; default 1).
     scheduler : str, optional
@@ -118,25 +170,61 @@ def sweep(road: "RoadProfile | str", speeds_mps, params: "VehicleParams | str | 
 
     Returns
     -------
-    pandas.DataFrame
-        One row per speed, the :data:`COLUMNS` (units in the module docstring).
+    dict or ndarray
+        With a Reduction, a dict in the order of the cases: ``speed_mps`` (n,) [m/s],
+        ``t_end`` (n,) the time simulated [s], ``extrema`` (per output a dict of arrays (n,)
+        ``max``, ``t_max``, ``min``, ``t_min`` [unit, s]; only ``min``, ``t_min`` for the
+        minima), ``rms`` (per output (n,) [unit]), and the event counts of
+        :data:`EVENT_KEYS` (``n_switches`` (n,), ``lift_off`` (n,), ``airborne_s`` (n, 5) [s],
+        ``bump_stop_hits``, ``rebound_stop_hits``, ``damper_limit_hits`` (n, 5)).  With a
+        callable, its values (n, ...) in the order of the cases.
     """
-    # local import, measured: pandas adds about 0.6 s to `import trackmodel.cli` (python -X
-    # importtime), which every command pays and only the sweep's table needs
-    import pandas as pd
-
-    if isinstance(road, str):
-        road = make_road(road)
-    p = load_params(params)
+    if not isinstance(model, str) or model not in MODELS:
+        raise field_error("model", model, ", ".join(MODELS), error=SolverError)
+    plist = [load_params(q) for q in _as_list(params)]
     V = np.atleast_1d(np.asarray(speeds_mps, float))
     if V.ndim != 1 or V.size == 0 or not np.all(np.isfinite(V) & (V > 0)):
         raise rule_error("speeds", None, "one or more finite speeds > 0", error=InputError)
+    plist, V = broadcast_cases(plist, V)
     check_int(chunk, "chunk", lo=1, integral_float=False)
     check_number(dt, "dt", lo=0.0, unit="s")
-    chunks = [SweepChunk(p, road, tuple(float(v) for v in V[s:s + chunk]), float(dt))
-              for s in range(0, V.size, chunk)]
-    parts = run_chunks(sweep_chunk, chunks, workers=workers, scheduler=scheduler,
-                       progress=progress, desc=f"sweep {road.name} ({V.size} speeds)",
-                       connect_timeout_s=connect_timeout_s)
-    return pd.DataFrame({c: np.concatenate([np.asarray(pt[c]) for pt in parts])
-                         for c in COLUMNS})
+    if settle is not None:
+        check_number(settle, "settle", lo=0.0, lo_open=False, unit="s")
+    if not max_ratio >= 1:            # inf allowed: one group
+        raise field_error("max_ratio", max_ratio, ">= 1 (inf: one group)")
+    red = Reduction() if reduce is None else reduce
+    units = _units(plist, road, V, model=model, reduce=red, settle=settle, dt=float(dt),
+                   max_ratio=max_ratio, chunk=int(chunk),
+                   outputs=None if outputs is None else tuple(outputs))
+    if workers == 1 and scheduler is None or not isinstance(red, Reduction):
+        parts = [_run_unit(u) for u in units]
+    else:
+        parts = run_chunks(_run_unit, units, workers=workers, scheduler=scheduler,
+                           progress=progress, desc=f"sweep {road.name} ({V.size} speeds)",
+                           connect_timeout_s=connect_timeout_s)
+    return _gather(units, parts, V.size)
+
+
+def _gather(units, parts, n):
+    """The units' results scattered back into the order of the cases."""
+    if not isinstance(parts[0], dict):
+        out = np.empty((n,) + parts[0].shape[1:])
+        for u, r in zip(units, parts):
+            out[u.sel] = r
+        return out
+
+    def alloc(x):
+        return {k: alloc(v) for k, v in x.items()} if isinstance(x, dict) else \
+            np.empty((n,) + np.shape(x)[1:], np.asarray(x).dtype)
+
+    def fill(dst, src, sel):
+        for k, v in src.items():
+            if isinstance(v, dict):
+                fill(dst[k], v, sel)
+            else:
+                dst[k][sel] = v
+
+    out = alloc(parts[0])
+    for u, r in zip(units, parts):
+        fill(out, r, u.sel)
+    return out

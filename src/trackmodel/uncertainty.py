@@ -7,7 +7,7 @@ parameter sets from it and propagates them to the book's headline numbers:
 
 * the Table 1 peaks: minimum and maximum hull vertical acceleration on the hill at each article
   speed (10, 25, 30, 40 km/h), exact between grid points
-  (:meth:`trackmodel.solver.Response.extrema`);
+  (:meth:`trackmodel.timeresp.Response.extrema`);
 * the critical speeds at 3.2 g and 4 g: lowest speed at which the exact peak ``|hull
   acceleration|`` on the hill reaches the limit (as :func:`trackmodel.metrics.critical_speed`);
 * the lift-off speed: 0 where a wheel lifts even at rest on the hill
@@ -73,7 +73,7 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from . import censored, contact
+from . import censored
 from .constants import ACCEL_LIMITS_G, LIFT_OFF_FLOOR_KMH
 from .frequency import ride_limited_speed
 from .inputs import RoadProfile, hill
@@ -83,7 +83,9 @@ from .params import (FIELDS, G, N_STATIONS, PER_STATION, SCALARS, VehicleParams,
                      params_from_dict, reference_params)
 from ._tools import TrackmodelError, field_error, rule_error
 from .search import first_crossing
-from .validity import FORCE_OUTPUTS, rest_minimum, simulate_reduce
+from .solver import simulate
+from .sweep import sweep
+from .validity import FORCE_OUTPUTS, rest_minimum
 
 __all__ = ["PriorError", "Factor", "Priors", "load_priors", "available_priors", "default_priors",
            "UQSettings", "censor", "censored_quantiles", "censored_columns", "search_range",
@@ -603,7 +605,7 @@ class LinearModel:
             Speed of each case [m/s], > 0.
         s : UQSettings
             The settings; used: ``dt`` [s], ``settle`` [s] and ``n_candidates`` (of
-            :meth:`trackmodel.solver.Response.extrema`).
+            :meth:`trackmodel.timeresp.Response.extrema`).
 
         Returns
         -------
@@ -615,8 +617,8 @@ class LinearModel:
             e = resp.extrema("y_o_ddot", n_candidates=s.n_candidates)
             return np.stack([e["min"], e["max"]], axis=1)
 
-        return simulate_reduce(plist, road, speeds, red, ["y_o_ddot"], settle=s.settle,
-                               dt=s.dt)
+        return sweep(plist, road, speeds, reduce=red, outputs=["y_o_ddot"], settle=s.settle,
+                     dt=s.dt)
 
     def force_margin(self, plist, road, speeds, s: UQSettings) -> np.ndarray:
         """(n,): min over stations and time of ``P_tot_i`` / static load share (< 0: lift-off).
@@ -645,8 +647,8 @@ class LinearModel:
             st = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
             return (P / st[:, :, None]).min(axis=(1, 2))
 
-        return simulate_reduce(plist, road, speeds, red, list(FORCE_OUTPUTS), settle=s.settle,
-                               dt=s.dt_force)
+        return sweep(plist, road, speeds, reduce=red, outputs=list(FORCE_OUTPUTS),
+                     settle=s.settle, dt=s.dt_force)
 
     def ride_limited_speed(self, plist, s: UQSettings) -> np.ndarray:
         """(n,): NRMM ride-limited speed [m/s] on the ISO 8608 road ``s.ride_class``.
@@ -673,7 +675,7 @@ class LinearModel:
 
 
 class ContactModel:
-    """The contact model (:func:`trackmodel.contact.simulate_contact`: wheels may leave the
+    """The contact model (``trackmodel.simulate(..., model='unilateral')``: wheels may leave the
     ground, bump stops; issue 11): the Table 1 peaks and the critical speeds only.
 
     Not computed for this model (``computes`` lists what is):
@@ -686,7 +688,7 @@ class ContactModel:
       needs a linear model (a transfer function).
 
     Every method is batched over pairs ``(plist[j], speeds[j])`` [m/s]; the cases that share a
-    parameter set go to one :func:`~trackmodel.contact.simulate_contact` call (it takes one set
+    parameter set go to one :func:`~trackmodel.solver.simulate` call (the contact model takes one set
     and many speeds).
     """
 
@@ -715,7 +717,7 @@ class ContactModel:
         numpy.ndarray, shape (n, 2)
             Column 0 the minimum, column 1 the maximum of ``y_o_ddot`` [m/s^2], refined
             between the output grid points (step ``contact_dt``) on the exact solution
-            (:meth:`~trackmodel.contact.ContactResponse.extrema`; the compiled refinement adds
+            (:meth:`~trackmodel.timeresp.Response.extrema`; the compiled refinement adds
             about half the cost of the run; measured on 8 speeds of the reference set: the
             1 ms grid values are up to 0.6 % smaller in magnitude).
         """
@@ -729,8 +731,8 @@ class ContactModel:
             # the last station leaves the road, at least 6 s), not ``settle``: after a flight
             # the wheels land and hit the bump stops, and the peaks can come seconds after the
             # block (measured: a draw's 40 km/h maximum 0.7 s, its minimum 1.9 s after it)
-            r = contact.simulate_contact(plist[idx[0]], road, speeds[idx], dt=s.contact_dt,
-                                         outputs=["y_o_ddot"])
+            r = simulate(plist[idx[0]], road, speeds[idx], model="unilateral",
+                         dt=s.contact_dt, outputs=["y_o_ddot"])
             e = r.extrema("y_o_ddot")
             out[idx, 0], out[idx, 1] = e["min"], e["max"]
         return out

@@ -43,15 +43,17 @@ from typing import Sequence
 
 import numpy as np
 
-from ._tools import check_choice, check_number, field_error, rule_error
+from ._tools import check_choice, check_number, rule_error
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
 from .params import N_STATIONS, VehicleParams, load_params
 from .search import Crossing, first_crossing
-from .solver import broadcast_cases, simulate
+from .solver import _as_list, broadcast_cases, simulate
+from .sweep import sweep
+from .timeresp import Reduction
 
 __all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
-           "ValidityReport", "check_response", "simulate_reduce",
+           "ValidityReport", "check_response", "sweep_table", "SWEEP_COLUMNS", "SWEEP_REDUCTION",
            "validity_margins", "LimitSpeed", "validity_limit_speed", "CRITERIA",
            "quasi_static_track_force", "rest_minimum", "onset_forces"]
 
@@ -151,7 +153,7 @@ def _first_time(t: np.ndarray, mask: np.ndarray) -> np.ndarray:
 
 def check_response(resp, travel_m: float | None = None,
                    rebound_m: float | None = None) -> ValidityReport:
-    """Check lift-off and bump-stop travel on a :class:`~trackmodel.solver.Response`.
+    """Check lift-off and bump-stop travel on a :class:`~trackmodel.timeresp.Response`.
 
     Parameters
     ----------
@@ -186,82 +188,59 @@ def check_response(resp, travel_m: float | None = None,
         travel_m=travel, rebound_m=rebound)
 
 
-# -- batched simulation of many (params, speed) pairs ----------------------------------------
-def simulate_reduce(params: Sequence[VehicleParams], road: RoadProfile, speeds, reducer,
-                    outputs: Sequence[str], settle: float = 1.5, dt: float = 1e-3,
-                    max_ratio: float = 1.5, chunk: int = 256, reduction=None) -> np.ndarray:
-    """Simulate pairs ``(params[j], speeds[j])`` and reduce each response to one number.
+# -- the table of a sweep (trackmodel sweep) -------------------------------------------------
+SWEEP_COLUMNS = ("speed_kmh", "hull_accel_min", "t_hull_accel_min", "hull_accel_max",
+                 "t_hull_accel_max", "hull_accel_rms", "min_track_force_N", "min_force_station",
+                 "t_min_track_force", "force_margin", "t_end_s")
+"""The columns of :func:`sweep_table` (SI; speed in km/h at this edge): ``speed_kmh``;
+``hull_accel_min``, ``t_hull_accel_min``, ``hull_accel_max``, ``t_hull_accel_max`` [m/s^2, s]
+exact extrema of the hull vertical acceleration (as
+:meth:`trackmodel.timeresp.Response.extrema`); ``hull_accel_rms`` [m/s^2] over the grid points;
+``min_track_force_N`` [N] the smallest total track force ``P_tot = static + dynamic`` over the
+stations and the grid points (as :func:`check_response`), ``min_force_station`` (1-5) where it
+occurs, ``t_min_track_force`` [s]; ``force_margin`` = min over stations of ``P_tot_i / static
+load share_i`` (< 0: a wheel lifts off and the linear model no longer holds, as
+:func:`validity_margins`); ``t_end_s`` [s] the time simulated."""
+SWEEP_REDUCTION = Reduction(extrema=("y_o_ddot",), minima=FORCE_OUTPUTS, rms=("y_o_ddot",))
+"""What :func:`sweep_table` needs of :func:`trackmodel.sweep.sweep`: the hull acceleration's
+exact extrema and RMS, each station's smallest total track force."""
 
-    Cases are sorted by speed and grouped so that, within a group, the simulated length
-    ``t_end = (x_end + L_1 - L_5) / V_group_min + settle`` is at most ``max_ratio`` times what
-    the fastest case needs (one :func:`~trackmodel.solver.simulate` call per group, at most
-    ``chunk`` cases each), then ``reducer(resp) -> (n_group,)`` is applied.
+
+def sweep_table(result: dict, params):
+    """A sweep's result as the ``trackmodel sweep`` table (:data:`SWEEP_COLUMNS`), one row per case.
 
     Parameters
     ----------
-    params : sequence of VehicleParams (n,)
-        One parameter set per case.
-    road : RoadProfile
-        Road height over distance [m].
-    speeds : array (n,)
-        One speed per case [m/s], finite and > 0.
-    reducer : callable
-        ``reducer(resp)`` -> array (n_cases, ...) (any trailing shape, the same for all).
-    outputs : sequence of str
-        Outputs to simulate.
-    settle : float
-        Time simulated after station 5 leaves the road's last knot [s].
-    dt : float
-        Output step [s] (default 1 ms).
-    max_ratio : float
-        Largest ratio of simulated length to the fastest case's need within a group [-]
-        (>= 1; ``inf``: one group).
-    chunk : int
-        Largest number of cases simulated together.
-    reduction : trackmodel.solver.Reduction, optional
-        Simulate with ``simulate(..., reduce=reduction)`` (streaming, no histories held) and
-        hand ``reducer`` the :class:`~trackmodel.solver.ReducedResponse`.
+    result : dict
+        A result of :func:`trackmodel.sweep.sweep` with :data:`SWEEP_REDUCTION`.
+    params : VehicleParams, name, or sequence of them
+        The parameter set(s) swept (their static track loads give the force margin).
 
     Returns
     -------
-    ndarray (n, ...)
-        ``reducer``'s values, in the order of the cases (its unit).
+    pandas.DataFrame
+        One row per case, the :data:`SWEEP_COLUMNS` (units there).
     """
-    plist = list(params)
-    V = np.asarray(speeds, float)
-    if V.shape != (len(plist),):
-        raise ValueError(f"speeds: expected {len(plist)} speeds (one per params), got shape "
-                         f"{V.shape}")
-    check_number(settle, "settle", lo=0.0, lo_open=False, unit="s")
-    if not max_ratio >= 1:            # inf allowed: one group
-        raise field_error("max_ratio", max_ratio, ">= 1 (inf: one group)")
-    span = float(road.x[-1]) + max(p.L[0] - p.L[-1] for p in plist)
+    # local import, measured: pandas adds about 0.6 s to `import trackmodel.cli` (python -X
+    # importtime), which every command pays and only the sweep's table needs
+    import pandas as pd
 
-    def t_end(v):
-        return span / v + settle
-
-    order = np.argsort(V, kind="stable")
-    out = None
-    s = 0
-    while s < order.size:
-        v0 = V[order[s]]
-        e = s + 1
-        while (e < order.size and e - s < chunk
-               and t_end(v0) <= max_ratio * t_end(V[order[e]])):
-            e += 1
-        sel = order[s:e]
-        if reduction is not None:
-            resp = simulate([plist[j] for j in sel], road, V[sel], t_end=t_end(v0), dt=dt,
-                            reduce=reduction, chunk=chunk)
-        else:
-            resp = simulate([plist[j] for j in sel], road, V[sel], t_end=t_end(v0), dt=dt,
-                            outputs=list(outputs))
-        r = np.asarray(reducer(resp), float)
-        if out is None:
-            out = np.empty((V.size,) + r.shape[1:])
-        out[sel] = r
-        s = e
-    return out
+    V = result["speed_mps"]
+    plist, _ = broadcast_cases([load_params(q) for q in _as_list(params)], V)
+    a = result["extrema"]["y_o_ddot"]
+    Pmin = np.stack([result["extrema"][nm]["min"] for nm in FORCE_OUTPUTS], axis=1)  # (n, 5)
+    tP = np.stack([result["extrema"][nm]["t_min"] for nm in FORCE_OUTPUTS], axis=1)
+    cache: dict = {}
+    static = np.array([cache.setdefault(id(p), static_equilibrium(p)["track_load_N"])
+                       for p in plist], float)                                     # (n, 5)
+    i = np.argmin(Pmin, axis=1)
+    rows = np.arange(V.size)
+    cols = {"speed_kmh": V * 3.6, "hull_accel_min": a["min"], "t_hull_accel_min": a["t_min"],
+            "hull_accel_max": a["max"], "t_hull_accel_max": a["t_max"],
+            "hull_accel_rms": result["rms"]["y_o_ddot"], "min_track_force_N": Pmin[rows, i],
+            "min_force_station": i + 1, "t_min_track_force": tP[rows, i],
+            "force_margin": (Pmin / static).min(axis=1), "t_end_s": result["t_end"]}
+    return pd.DataFrame(cols)
 
 
 def _plist(params) -> list[VehicleParams]:
@@ -319,7 +298,7 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
                                d.max(axis=-1), d.min(axis=(1, 2))[:, None]],      # 6:11, 11
                               axis=1)
 
-    r = simulate_reduce(plist, road, V, reducer, VALIDITY_OUTPUTS, settle=settle, dt=dt)
+    r = sweep(plist, road, V, reduce=reducer, outputs=VALIDITY_OUTPUTS, settle=settle, dt=dt)
     ns = N_STATIONS
     minF, fm, dmax_st, dmin = r[:, :ns], r[:, ns], r[:, ns + 1:2 * ns + 1], r[:, 2 * ns + 1]
     tm = (travel - dmax_st).min(axis=1)

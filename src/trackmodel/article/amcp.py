@@ -302,7 +302,7 @@ class _PiecewiseInputs:
 # -- simulation -------------------------------------------------------------------------------
 @dataclass
 class AmcpResponse(OutputTable):
-    """Result of :func:`simulate_amcp`, shaped like :class:`trackmodel.solver.Response` for one
+    """Result of :func:`simulate_amcp`, shaped like :class:`trackmodel.timeresp.Response` for one
     case: ``t`` (n_t,) [s], ``y`` (1, n_t, n_outputs) named by ``output_names``."""
 
     t: np.ndarray
@@ -513,7 +513,7 @@ def compare_models(p: "VehicleParams | str | None" = None, speeds_kmh: Sequence[
                    outputs: Sequence[str] = SIX_OUTPUTS, return_responses: bool = False):
     """Extrema of the six hull outputs: TOSAN (exact linear solver) against the AMCP model.
 
-    With ``return_responses=True`` also returns the TOSAN :class:`~trackmodel.solver.Response`
+    With ``return_responses=True`` also returns the TOSAN :class:`~trackmodel.timeresp.Response`
     (one case per speed) and a dict ``{(speed_kmh, gravity): AmcpResponse}``.
 
     Parameters

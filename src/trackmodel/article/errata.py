@@ -18,9 +18,9 @@ import pandas as pd
 from .._tools import rule_error
 from ..inputs import hill, reference_terrain
 from ..params import G
-from ..solver import simulate
+from ..solver import simulate, simulate_ss
 from .printed import (ERRATA_A, consistent_state_space, instability, literal_effect,
-                      printed_state_space, simulate_lti)
+                      printed_state_space)
 from .tables import (CRITICAL_SPEED_CLAIMS, HILL_TEXT, MPH, TABLE1, TABLE2,
                      TABLE2_TEXT_SPEEDS_KMH, table3_difference_assignment, table_critical_speed)
 
@@ -331,8 +331,9 @@ def printed_models_series(p, road, speed_kmh: float = 25.0):
                                     (0.15, 1e-4, "b", "printed_1_3")):
         t = np.arange(0, t_end + 1e-9, dt)
         out.append(pd.DataFrame({
-            "t": t, "consistent": simulate_lti(consistent_state_space(p), inp, t)[:, 2],
-            col: simulate_lti(printed_state_space(p, variant), inp, t)[:, 2]}))
+            "t": t,
+            "consistent": simulate_ss(consistent_state_space(p), inp, t_end=t_end, dt=dt).y[0, :, 2],
+            col: simulate_ss(printed_state_space(p, variant), inp, t_end=t_end, dt=dt).y[0, :, 2]}))
     return tuple(out)
 
 

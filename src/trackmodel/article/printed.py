@@ -7,8 +7,8 @@ in a few places (:data:`ERRATA_A`, :data:`ERRATA_B`).  Here:
 * :func:`printed_state_space`: the two printed forms, (a) eqs. (6)-(14) and (b) eqs. (1)-(3),
   with each printed difference from the consistent model as a switch, so each can be turned on
   alone; :func:`consistent_state_space`: the consistent model in the same form.
-* :func:`simulate_lti`: their exact response to station inputs, on the library's one solver
-  (:func:`trackmodel.solver.simulate_ss`, which takes any ``(A, B, C, D)``, stable or not).
+* their exact response to station inputs is the library's one solver's,
+  :func:`trackmodel.solver.simulate_ss`, which takes any ``(A, B, C, D)``, stable or not.
 * :func:`literal_effect`: the printed model against the consistent one on the hill: peak
   differences where the literal model is stable, growth rate where it is not
   (:func:`instability`).
@@ -25,14 +25,14 @@ import numpy as np
 import pandas as pd
 
 from .._tools import field_error, rule_error
-from ..inputs import RoadProfile, StationInputs, hill
+from ..inputs import RoadProfile, hill
 from ..model import OUTPUT_NAMES, state_space
 from ..params import N_STATIONS, VehicleParams, load_params
 from ..solver import simulate_ss
 
 __all__ = [
     "HULL_OUTPUTS", "ERRATA_A", "ERRATA_B", "PrintedModel", "printed_state_space",
-    "consistent_state_space", "instability", "simulate_lti", "literal_effect",
+    "consistent_state_space", "instability", "literal_effect",
 ]
 
 
@@ -233,7 +233,8 @@ def printed_state_space(p: "VehicleParams | str | None" = None, variant: str = "
 
 def consistent_state_space(p: "VehicleParams | str | None" = None) -> PrintedModel:
     """The consistent model's hull outputs in :class:`PrintedModel` form (from
-    :func:`trackmodel.model.state_space`, for running on :func:`simulate_lti`).
+    :func:`trackmodel.model.state_space`, for running on
+    :func:`trackmodel.solver.simulate_ss`).
 
     Parameters
     ----------
@@ -275,41 +276,6 @@ def instability(model: PrintedModel) -> dict:
             "n_unstable": int(np.count_nonzero(lam.real >= 0))}
 
 
-# -- the exact response, on the library's solver -------------------------------------------------
-def simulate_lti(model: PrintedModel, inputs: StationInputs, t: np.ndarray,
-                 x0: np.ndarray | None = None) -> np.ndarray:
-    r"""Exact response of ``x' = A x + B u``, ``y = C x + D u`` to piecewise-linear station inputs.
-
-    Runs :func:`trackmodel.solver.simulate_ss`, the library's exact method (modal, first-order
-    hold with every corner of every station's input placed exactly), on the model's matrices;
-    unstable models are integrated just as exactly (they grow).
-
-    Parameters
-    ----------
-    model : PrintedModel
-        The LTI model (``A``, ``B``, ``C``, ``D``; states and inputs in the order of the
-        article's eqs. (4)-(5), SI units).
-    inputs : StationInputs
-        Piecewise-linear heights under the stations [m] over time [s].
-    t : array (n_t,)
-        Output times [s]: a uniform grid from 0, ``dt * arange(n_t)``.
-    x0 : array (14,), optional
-        Initial state in the order of eq. (4) [m, m/s, rad, rad/s, m, m/s...] (default rest).
-
-    Returns
-    -------
-    ndarray (n_t, n_outputs)
-        ``C x + D u`` at ``t`` (rates are right-hand slopes).
-    """
-    t = np.asarray(t, float)
-    dt = float(t[1] - t[0]) if t.size > 1 else math.nan
-    if not (t.size > 1 and t[0] == 0 and dt > 0
-            and np.allclose(t, dt * np.arange(t.size), rtol=0, atol=1e-9 * dt)):
-        raise rule_error("t", None, "a uniform grid from 0 (dt * arange(n_t)), at least 2 points")
-    resp = simulate_ss(model, inputs, t_end=dt * (t.size - 1), dt=dt, x0=x0)
-    return resp.y[0]
-
-
 # -- numerical effect of each printed difference ------------------------------------------------
 def literal_effect(p: "VehicleParams | str | None" = None, variant: str = "a",
                    errata: Iterable[str] | None = None, speeds_kmh: Sequence[float] = (10, 25),
@@ -317,7 +283,8 @@ def literal_effect(p: "VehicleParams | str | None" = None, variant: str = "a",
                    output: str = "y_o_ddot"):
     """The hill response of a literal printed model against the consistent one.
 
-    Both are run on the same exact integrator (:func:`simulate_lti`) and grid, so every
+    Both are run on the same exact integrator (:func:`trackmodel.solver.simulate_ss`) and
+    grid, so every
     difference is the model's.  Where the literal model is unstable, no peak is meaningful: the
     row reports the growth rate instead (and NaN peaks).
 
@@ -357,14 +324,13 @@ def literal_effect(p: "VehicleParams | str | None" = None, variant: str = "a",
     cons = consistent_state_space(p)
     inst = instability(lit)
     k = HULL_OUTPUTS.index(output)
-    t = np.arange(int(round(t_end / dt)) + 1) * dt
     rows = []
     for v in speeds_kmh:
         inp = road.at_speed(v / 3.6, p.L)
-        yc = simulate_lti(cons, inp, t)[:, k]
+        yc = simulate_ss(cons, inp, t_end=t_end, dt=dt).y[0, :, k]
         row = {"speed_kmh": float(v), "consistent_min": yc.min(), "consistent_max": yc.max()}
         if inst["stable"]:
-            yl = simulate_lti(lit, inp, t)[:, k]
+            yl = simulate_ss(lit, inp, t_end=t_end, dt=dt).y[0, :, k]
             peak = np.abs(yc).max()
             row.update(literal_min=yl.min(), literal_max=yl.max(),
                        d_min_pct=100 * (yl.min() / yc.min() - 1),
