@@ -19,7 +19,7 @@ from scipy import linalg, signal
 
 import trackmodel as tm
 from conftest import ivp_response
-from trackmodel import solver
+from trackmodel import _exact
 from trackmodel.inputs import StationInputs
 from trackmodel.model import OUTPUT_NAMES
 from trackmodel.solver import _stream, simulate_ss
@@ -237,8 +237,8 @@ def test_checkpoint_states_rebuilt(monkeypatch, ref, soft):
     V = np.array([5.0, 23.0, 61.0]) / 3.6
     plist = [ref, soft, ref]
     a = tm.simulate(plist, tm.hill(), V, t_end=2.0, chunk=2)
-    K = solver.CHECKPOINT_EVERY
-    monkeypatch.setattr(solver, "CHECKPOINT_EVERY", 1)
+    K = _exact.CHECKPOINT_EVERY
+    monkeypatch.setattr(_exact, "CHECKPOINT_EVERY", 1)
     b = tm.simulate(plist, tm.hill(), V, t_end=2.0, chunk=2)
     assert np.array_equal(a.y, b.y)
     n_t = a.t.size

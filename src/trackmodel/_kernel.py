@@ -10,7 +10,7 @@ complex mode as two reals):
 
 ``method='exact'`` and ``'zoh'`` and :func:`trackmodel.solver.simulate_ss` all run this loop,
 with their own coefficients ``K_S``, ``K_J``, ``G_R`` and corner times
-(:class:`trackmodel.solver._Engine`).
+(:class:`trackmodel._exact._Engine`).
 
 Layout (``recur``): the step loop outside, the cases innermost and contiguous (the state is
 ``[re/im of mode, case]``), so that the decay, the outputs ``W^T q`` (summed over the modes in
@@ -32,7 +32,7 @@ refines from the checkpoint before (``restate``), with the kernel's own operatio
 order, so with the same numbers, bit for bit.  Streaming: grid extremes, sums of squares
 and the ``nc`` largest grid local maxima per case are tracked in the same loop.
 ``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
-refinement inside steps, :func:`trackmodel.solver._zoom`) are compiled as well, and ``ride``
+refinement inside steps, :func:`trackmodel._exact._zoom`) are compiled as well, and ``ride``
 (the spectral ride sum of :class:`trackmodel.frequency.SpectralRide`).
 
 The loop takes its data as a few tuples of arrays (running state, modal coefficients, corners,
