@@ -230,9 +230,11 @@ def sweep_table(result: dict, params):
     a = result["extrema"]["y_o_ddot"]
     Pmin = np.stack([result["extrema"][nm]["min"] for nm in FORCE_OUTPUTS], axis=1)  # (n, 5)
     tP = np.stack([result["extrema"][nm]["t_min"] for nm in FORCE_OUTPUTS], axis=1)
-    cache: dict = {}
-    static = np.array([cache.setdefault(id(p), static_equilibrium(p)["track_load_N"])
-                       for p in plist], float)                                     # (n, 5)
+    cache: dict = {}                  # one static equilibrium per distinct set
+    for p in plist:
+        if id(p) not in cache:
+            cache[id(p)] = static_equilibrium(p)["track_load_N"]
+    static = np.array([cache[id(p)] for p in plist], float)                         # (n, 5)
     i = np.argmin(Pmin, axis=1)
     rows = np.arange(V.size)
     cols = {"speed_kmh": V * 3.6, "hull_accel_min": a["min"], "t_hull_accel_min": a["t_min"],
