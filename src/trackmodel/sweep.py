@@ -97,17 +97,19 @@ def _units(plist, road, V, *, model, reduce, settle, dt, max_ratio, chunk, outpu
         return [_Unit(np.arange(s, min(s + chunk, n)), tuple(plist[s:s + chunk]), road,
                       V[s:s + chunk], None, dt, model, reduce, outputs)
                 for s in range(0, n, chunk)]
-    Ls = (max(p.L[0] for p in plist), min(p.L[-1] for p in plist))
-    span = float(road.x[-1]) + Ls[0] - Ls[1]
+    base = max(p.L[0] - p.L[-1] for p in plist)           # the longest wheelbase [m]
+    span = float(road.x[-1]) + base
 
     def t_end(v):
-        return default_t_end(road, np.array([v]), Ls) if settle is None else span / v + settle
+        return default_t_end(road, np.array([v]), (base, 0.0)) if settle is None \
+            else span / v + settle
 
     # the contact model takes one set per run: the cases of one set (object) together
-    keys = [id(p) for p in plist] if model == "unilateral" else [0] * n
+    groups: dict = {}
+    for j, p in enumerate(plist):
+        groups.setdefault(id(p) if model == "unilateral" else 0, []).append(j)
     units = []
-    for key in dict.fromkeys(keys):
-        idx = np.array([j for j in range(n) if keys[j] == key])
+    for idx in map(np.array, groups.values()):
         order = idx[np.argsort(V[idx], kind="stable")]
         s = 0
         while s < order.size:
@@ -196,7 +198,7 @@ def sweep(params, road: RoadProfile, speeds_mps, *, model: str = "linear",
     units = _units(plist, road, V, model=model, reduce=red, settle=settle, dt=float(dt),
                    max_ratio=max_ratio, chunk=int(chunk),
                    outputs=None if outputs is None else tuple(outputs))
-    if workers == 1 and scheduler is None or not isinstance(red, Reduction):
+    if (workers == 1 and scheduler is None) or not isinstance(red, Reduction):
         parts = [_run_unit(u) for u in units]
     else:
         parts = run_chunks(_run_unit, units, workers=workers, scheduler=scheduler,
