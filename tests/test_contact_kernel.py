@@ -48,7 +48,7 @@ def test_mode_table_finds_every_mode_after_growing(ref):
                     damper_blowoff_ratio=0.5)
     tab = ct._Tables(p, 1e-3, capacity=1)
     rng = np.random.default_rng(3)
-    modes = sorted({int(m) for m in rng.integers(1, 1 << 25, size=40)} | {ct.ALL_ON})
+    modes = sorted({int(m) for m in rng.integers(1, 1 << 25, size=40)} | {tm.timeresp.ALL_ON})
     want = {}
     for m in modes:
         m |= 0b11                      # two wheels down: a basis exists
