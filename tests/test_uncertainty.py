@@ -176,7 +176,7 @@ def test_contact_model_computes_peaks_and_critical_speeds_only():
 
 def test_contact_model_peaks_are_the_contact_solvers(priors):
     """Two draws at two speeds in one batch: each case's peaks are those of a separate
-    contact.simulate_contact run of that set and speed alone, refined between grid points (the
+    simulate(..., model="unilateral") run of that set and speed alone, refined between grid points (the
     exact solution does not depend on the batch), over the hill pages' default length; and the
     refined peaks are at least the grid ones in magnitude."""
 
@@ -303,7 +303,7 @@ def test_contact_monte_carlo_reproducible_any_chunking_and_workers(priors, conta
 
 def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
     """Independent path: the draw's parameter set rebuilt from its samples row
-    (params_from_row), run alone through contact.simulate_contact.  Its 25 km/h extrema
+    (params_from_row), run alone through simulate(..., model="unilateral").  Its 25 km/h extrema
     (refined between grid points) are the study's; its 3.2 g critical speed, found by Brent's
     method on the peak of separate runs (to 1e-3 km/h), is the study's to the study's
     tolerance (0.25 km/h), and the peak stays below 3.2 g at 10 km/h and 1 km/h below the

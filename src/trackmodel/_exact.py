@@ -3,9 +3,9 @@ the modal recurrence's data for the compiled kernel (:mod:`trackmodel._kernel`),
 checkpoints it keeps, and the exact extrema between grid points (the zoom inside a step).
 
 Private: :mod:`trackmodel.solver` (the method is in its docstring) builds its responses and
-streamed reductions on it.  The modal data (``md``: eigenvalues, modal input and output
-matrices, one row per case, from the solver's modal core) and, for the zero-order hold, its
-``phi1(z) = (e^z - 1)/z`` are handed in, so that this module imports no model.
+streamed reductions on it, from the modal data of the cases (``md``, a
+:class:`trackmodel.modal.ModalBatch`: eigenvalues, modal input and output matrices, one row per
+case); it imports no model.
 """
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ import numpy as np
 
 from . import _kernel
 from .inputs import RoadProfile
+from .modal import phis
 from .params import N_STATIONS, VehicleParams
 from .timeresp import ALL_ON
 
@@ -452,7 +453,7 @@ class _Engine:
     """
 
     def __init__(self, md, knots: _Knots, corners: _Corners, include_rate, t, x0,
-                 method: str, shared: bool, phi1=None):
+                 method: str, shared: bool):
         n, nx = md.lam.shape
         self.knots, self.t, self.n = knots, t, n
         dt = float(t[1] - t[0])
@@ -487,7 +488,7 @@ class _Engine:
         else:
             # zero-order hold: the particular part of the sampled recurrence (class docstring);
             # a corner acts at the grid point after it, with the height change there
-            l2p = lam * lam * phi1(lam * dt)
+            l2p = lam * lam * phis(lam * dt)[1]
             q = q + fa0 / lam + fr0 / l2p
             KS = BvE / lam[:, :, None] + md.Ba / l2p[:, :, None]
             KJ = md.Ba / lam[:, :, None]
@@ -625,12 +626,12 @@ def _particular(lam: np.ndarray, fa: np.ndarray, fr: np.ndarray) -> np.ndarray:
     return -fa / lam - fr / (lam * lam)
 
 
-def _run_chunk(md, road, pl, speeds, t, t0, x0, include_rate, method, shared, Y, phi1=None):
+def _run_chunk(md, road, pl, speeds, t, t0, x0, include_rate, method, shared, Y):
     """One kernel call over the whole grid ``t`` for a chunk of cases: writes the outputs in
     ``Y`` (n, n_t, ny) and returns the modal states kept as checkpoints, the knots and the
     corners of the inputs (what :class:`_LinearExact` reads)."""
     knots, corners = _chunk_knots(road, pl, speeds, t, t0)
-    eng = _Engine(md, knots, corners, include_rate, t, x0, method, shared, phi1)
+    eng = _Engine(md, knots, corners, include_rate, t, x0, method, shared)
     K = CHECKPOINT_EVERY
     Q = np.empty(((t.size - 1) // K + 1, len(pl), md.lam.shape[1]), complex)
     eng.run(Y, 0, Q, K)
