@@ -49,7 +49,7 @@ def test_mode_table_finds_every_mode_after_growing(ref):
                     damper_blowoff_ratio=0.5)
     tab = cm._Tables(p, 1e-3, capacity=1)
     rng = np.random.default_rng(3)
-    modes = sorted({int(m) for m in rng.integers(1, 1 << 25, size=40)} | {ct.ALL_ON})
+    modes = sorted({int(m) for m in rng.integers(1, 1 << 25, size=40)} | {tm.timeresp.ALL_ON})
     want = {}
     for m in modes:
         m |= 0b11                      # two wheels down: a basis exists
@@ -69,6 +69,6 @@ def test_a_mode_without_modal_basis_is_one_line(ref, monkeypatch):
     monkeypatch.setattr(modal, "CONDITION_MAX", 0.0)   # no basis passes the test
     p = ref.replace(D_w=[2001.0] * 5)          # a set whose tables are not cached yet
     with pytest.raises(tm.TrackmodelError) as exc:
-        ct.simulate_contact(p, tm.hill(), 10 / 3.6, t_end=0.1)
+        tm.simulate(p, tm.hill(), 10 / 3.6, t_end=0.1, model="unilateral")
     msg = str(exc.value)
     assert "\n" not in msg and msg.startswith("contact:") and "modal basis" in msg

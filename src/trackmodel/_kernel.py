@@ -10,7 +10,7 @@ complex mode as two reals):
 
 ``method='exact'`` and ``'zoh'`` and :func:`trackmodel.solver.simulate_ss` all run this loop,
 with their own coefficients ``K_S``, ``K_J``, ``G_R`` and corner times
-(:class:`trackmodel.solver._Engine`).
+(:class:`trackmodel._exact._Engine`).
 
 Layout (``recur``): the step loop outside, the cases innermost and contiguous (the state is
 ``[re/im of mode, case]``), so that the decay, the outputs ``W^T q`` (summed over the modes in
@@ -27,12 +27,12 @@ Outputs are staged for 32 steps and written case by case (writing each step's va
 into ``y``, whose case rows are ``n_t * n_outputs`` apart, thrashed the caches).  States are
 kept every step (``qmode = 1``), every ``qmode`` steps or not at all.  A full response keeps
 them every 64 grid points (2.7 MB for the 200-speed hill sweep instead of the 173 MB of a state
-at every point); :meth:`trackmodel.solver.Response.extrema` rebuilds the state at the steps it
+at every point); :meth:`trackmodel.timeresp.Response.extrema` rebuilds the state at the steps it
 refines from the checkpoint before (``restate``), with the kernel's own operations in the same
 order, so with the same numbers, bit for bit.  Streaming: grid extremes, sums of squares
 and the ``nc`` largest grid local maxima per case are tracked in the same loop.
 ``peaks`` (grid extremes and local maxima of a stored response) and ``zoom`` (the exact
-refinement inside steps, :func:`trackmodel.solver._zoom`) are compiled as well, and ``ride``
+refinement inside steps, :func:`trackmodel._exact._zoom`) are compiled as well, and ``ride``
 (the spectral ride sum of :class:`trackmodel.frequency.SpectralRide`).
 
 The loop takes its data as a few tuples of arrays (running state, modal coefficients, corners,

@@ -19,21 +19,15 @@ import numpy as np
 from .model import _second_order_to_states, mass_damping_stiffness, static_equilibrium
 from .modal import augmented, decompose, step_matrices
 from .params import N_STATIONS, VehicleParams
+from .timeresp import SWITCH_KINDS
 
-__all__ = ["SWITCH_KINDS", "ALL_ON", "SIGMA_TOL", "SIGMA_TOL_VELOCITY", "mode_matrices",
+__all__ = ["SIGMA_TOL", "SIGMA_TOL_VELOCITY", "mode_matrices",
            "mode_basis"]
 
 NS = N_STATIONS
 NX = 2 * (2 + NS)
 NW = 2 * NS + 1
-SWITCH_KINDS = ("track contact", "bump stop", "rebound stop", "damper limit (jounce)",
-                "damper limit (rebound)")
-"""What each kind of switch is (the ``kind`` column of
-:attr:`trackmodel.contact.ContactResponse.switches`: bit ``b`` of a mode is station
-``b % 5 + 1``, kind ``b // 5``)."""
 NB = len(SWITCH_KINDS) * NS
-ALL_ON = (1 << NS) - 1
-"""Mode of every wheel on the ground and no stop or limit engaged (bits 0-4: contact)."""
 SIGMA_TOL = 1e-13
 """Threshold of the switching functions of the contacts and stops [m] (module docstring)."""
 SIGMA_TOL_VELOCITY = 1e-10
