@@ -44,7 +44,7 @@ import numpy as np
 import trackmodel as tm
 from trackmodel import design
 from trackmodel import sweep as sw
-from trackmodel import uncertainty as uq
+from trackmodel import priors as tp, propagation as pg, uncertainty as uq
 
 ENV = "TRACKMODEL_THREADS"
 
@@ -120,7 +120,7 @@ def main(argv=None) -> int:
             k, D, "critical_speed", road=terr, peak="grid", dt=2e-3, v_min=20 / 3.6,
             n_sweep=5, max_step=None, base=p, progress=False, design_point=None).speed_mps))
     if "uq" not in a.skip:
-        pr, s = uq.load_priors(), uq.UQSettings()
+        pr, s = tp.load_priors(), pg.UQSettings()
         runs.append((f"uncertainty {a.draws} draws",
                      lambda: uq.monte_carlo(a.draws, 0, pr, s).results))
     try:

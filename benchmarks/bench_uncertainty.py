@@ -35,10 +35,10 @@ import time
 
 import numpy as np
 
-from trackmodel import uncertainty as uq
+from trackmodel import priors as tp, propagation as pg, uncertainty as uq
 
 
-def scalar_loop(priors, values, s: uq.UQSettings) -> dict:
+def scalar_loop(priors, values, s: pg.UQSettings) -> dict:
     from trackmodel.frequency import ride_limited_speed
     from trackmodel.metrics import critical_speed
     from trackmodel.solver import simulate
@@ -78,8 +78,8 @@ def main(argv=None) -> int:
         print("bench_uncertainty: samples, workers, chunk >= 1 and scalar, contact >= 0",
               file=sys.stderr)
         return 2
-    pr = uq.load_priors()
-    s = uq.UQSettings()
+    pr = tp.load_priors()
+    s = pg.UQSettings()
     print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}; "
           f"{a.samples} samples, {a.workers} worker(s), chunks of {a.chunk}")
     import resource
@@ -127,7 +127,7 @@ def main(argv=None) -> int:
 def contact_part(pr, a, t_linear_per_draw: float) -> None:
     from trackmodel.contact import simulate_contact
 
-    cs = uq.UQSettings(model="unilateral", xtol_kmh=0.25)
+    cs = pg.UQSettings(model="unilateral", xtol_kmh=0.25)
     print(f"contact model: load average {os.getloadavg()[0]:.1f}", flush=True)
     t0 = time.perf_counter()
     mcc = uq.monte_carlo(a.contact, 0, pr, cs, chunk_size=1,

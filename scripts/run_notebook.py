@@ -17,7 +17,7 @@ What it does, in order:
    folder, so every file the notebook writes lands beside the executed notebook), injecting the
    parameters that its ``parameters`` cell declares: ``speed_kmh`` (km/h), ``params`` and
    ``priors`` (empty unless ``--priors`` names a file or a shipped name: the notebook then
-   chooses, :func:`trackmodel.uncertainty.default_priors`);
+   chooses, :func:`trackmodel.priors.default_priors`);
 4. on success records every file of the run (name, size, sha256) in ``_manifest.json``
    (the book build checks it) and replaces ``--out`` by the new folder in one rename; on
    failure removes the temporary folder (the previous good run stays), names the notebook, the
@@ -160,7 +160,7 @@ def check_priors(value: str, params: str) -> str:
     return what the notebook gets (a file as its absolute path, '' for none)."""
     if not value:
         return ""
-    from trackmodel.uncertainty import PriorError, load_priors
+    from trackmodel.priors import PriorError, load_priors
 
     path = Path(value)
     arg = str(path.resolve()) if path.is_file() else value

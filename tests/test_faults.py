@@ -426,12 +426,13 @@ def test_a_worker_killed_mid_uncertainty_run_changes_nothing(tmp_path, local_clu
     the LocalCluster, one worker killed by its pid mid-run: the samples file is byte-identical
     to the one of a one-process run."""
     import trackmodel.uncertainty as uq
+    from trackmodel import priors as tp, propagation as pg
     from trackmodel._tools import atomic_write_text
     from trackmodel.params import load_params
 
     cluster, client = local_cluster
-    priors = uq.load_priors("reference", base=load_params("reference"))
-    settings = uq.UQSettings()
+    priors = tp.load_priors("reference", base=load_params("reference"))
+    settings = pg.UQSettings()
 
     def samples(map_fn, path):
         mc = uq.monte_carlo(16, 7, priors, settings, map_fn=map_fn, chunk_size=2)

@@ -27,7 +27,7 @@ def test_information_criteria_closed_form():
 
 
 def test_prior_bounds_are_the_priors():
-    from trackmodel.uncertainty import load_priors
+    from trackmodel.priors import load_priors
     b = ii.prior_bounds()
     pr = {f.name: f for f in load_priors().factors}
     for n in ("M_o", "M_w", "K_w", "D_w", "span"):

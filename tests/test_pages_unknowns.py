@@ -11,7 +11,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "notebooks"))
 from pages import uncertainty as mp  # noqa: E402
-from trackmodel import uncertainty as uq  # noqa: E402
+from trackmodel import priors as tp, propagation as pg, uncertainty as uq  # noqa: E402
 from trackmodel.inputs import hill  # noqa: E402
 from trackmodel.metrics import critical_speed  # noqa: E402
 from trackmodel.params import load_params  # noqa: E402
@@ -20,8 +20,8 @@ from trackmodel.params import load_params  # noqa: E402
 @pytest.fixture(scope="module")
 def alts():
     p = load_params("reference")
-    pr = uq.load_priors("reference", base=p)
-    s = uq.UQSettings()
+    pr = tp.load_priors("reference", base=p)
+    s = pg.UQSettings()
     ref = uq.reference_values(pr, s)
     return p, s, ref, mp.uq_alternatives(p, pr, s, ref)
 

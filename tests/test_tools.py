@@ -62,7 +62,7 @@ def test_rule_error_states_the_problem_or_only_what_is_allowed():
 
 def test_one_exception_base_for_the_package_and_it_is_a_value_error():
     import trackmodel as tm
-    from trackmodel.uncertainty import PriorError
+    from trackmodel.priors import PriorError
     assert tm.TrackmodelError is tl.TrackmodelError and issubclass(tl.TrackmodelError, ValueError)
     for cls in (tm.ParameterError, tm.InputError, tm.SolverError, PriorError):
         assert issubclass(cls, tl.TrackmodelError), cls

@@ -11,13 +11,13 @@ import pytest
 from scipy import stats
 
 from trackmodel import hill, reference_params, simulate
-from trackmodel import uncertainty as uq
-from trackmodel.params import VehicleParams
+from trackmodel import priors as tp, propagation as pg, uncertainty as uq
+from trackmodel.params import VehicleParams, load_params
 
 
 @pytest.fixture(scope="module")
 def priors():
-    return uq.load_priors()
+    return tp.load_priors()
 
 
 def test_priors_are_documented_and_contain_the_reference(priors):
@@ -68,8 +68,8 @@ def test_samples_seeded_valid_and_distributed(priors):
 
 
 def test_bad_priors_name():
-    with pytest.raises(uq.PriorError, match="no shipped priors"):
-        uq.load_priors("nonexistent")
+    with pytest.raises(tp.PriorError, match="no shipped priors"):
+        tp.load_priors("nonexistent")
 
 
 # -- propagation against the library's scalar routines ---------------------------------------
@@ -167,11 +167,11 @@ def test_param_columns_are_the_params_json_keys_per_station():
 
 # -- the contact model ------------------------------------------------------------------------
 def test_contact_model_computes_peaks_and_critical_speeds_only():
-    s = uq.UQSettings(model="unilateral")
+    s = pg.UQSettings(model="unilateral")
     assert "lift_off_kmh" not in s.names and "ride_limited_kmh" not in s.names
     assert [k for k in s.names if k.startswith("critical")] == [
         "critical_speed_3p2g_kmh", "critical_speed_4g_kmh"]
-    assert uq.UQSettings().names == uq.quantity_names()
+    assert pg.UQSettings().names == pg.quantity_names()
 
 
 def test_contact_model_peaks_are_the_contact_solvers(priors):
@@ -183,8 +183,8 @@ def test_contact_model_peaks_are_the_contact_solvers(priors):
 
     ps = priors.to_params(priors.sample(2, np.random.default_rng(3)))
     V = np.array([25.0, 40.0]) / 3.6
-    got = uq.ContactModel().hull_peaks([ps[0], ps[1], ps[0]], hill(), V[[0, 0, 1]],
-                                       uq.UQSettings(model="unilateral"))
+    got = pg.ContactModel().hull_peaks([ps[0], ps[1], ps[0]], hill(), V[[0, 0, 1]],
+                                       pg.UQSettings(model="unilateral"))
     for (p, v), row in zip(((ps[0], V[0]), (ps[1], V[0]), (ps[0], V[1])), got):
         r = simulate_contact(p, hill(), [v], outputs=["y_o_ddot"])
         e, y = r.extrema("y_o_ddot"), r.y[0, :, 0]
@@ -241,7 +241,7 @@ class _Scaled:
         self.factor, self.low_boost = factor, low_boost
 
     def hull_peaks(self, plist, road, speeds, s):
-        r = uq.LinearModel().hull_peaks(plist, road, speeds, s)
+        r = pg.LinearModel().hull_peaks(plist, road, speeds, s)
         f = self.factor * np.where(np.asarray(speeds) < 12 / 3.6, self.low_boost, 1.0)
         return r * f[:, None]
 
@@ -252,12 +252,12 @@ def test_another_models_critical_speed_is_the_linear_one_at_the_scaled_limit(pri
     """peak_model(v) = factor peak_linear(v) reaches L where peak_linear reaches L / factor:
     the model's search agrees with the linear model's at the limits divided by the factor (a
     finer tolerance), to the model's tolerance."""
-    monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(factor))
+    monkeypatch.setitem(pg.MODELS, "scaled", _Scaled(factor))
     vals = priors.sample(3, np.random.default_rng(4))
-    s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
-    got = uq.evaluate(vals, priors, s, chunk_size=3)
-    lin = uq.UQSettings(limits_g=tuple(g / factor for g in s.limits_g), xtol_kmh=0.01)
-    want = uq.evaluate(vals, priors, lin, chunk_size=3)
+    s = pg.UQSettings(model="scaled", xtol_kmh=0.25)
+    got = pg.evaluate(vals, priors, s, chunk_size=3)
+    lin = pg.UQSettings(limits_g=tuple(g / factor for g in s.limits_g), xtol_kmh=0.01)
+    want = pg.evaluate(vals, priors, lin, chunk_size=3)
     want_keys = [k for k in want if k.startswith("critical_speed_")]   # in limit order
     assert np.isfinite(want[want_keys[0]]).sum() >= 2     # most draws reach the limit
     for lg, wk in zip(s.limits_g, want_keys):
@@ -268,10 +268,10 @@ def test_another_models_critical_speed_is_the_linear_one_at_the_scaled_limit(pri
 def test_search_keeps_the_first_crossing(priors, monkeypatch):
     """A model whose 10 km/h peak is 5x the linear one reaches 3.2 g already at 10 km/h (the
     grid's lowest speed), far below the linear speed: the search reports 10 km/h."""
-    monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(1.0005, low_boost=5.0))
+    monkeypatch.setitem(pg.MODELS, "scaled", _Scaled(1.0005, low_boost=5.0))
     vals = priors.sample(2, np.random.default_rng(4))
-    s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
-    got = uq.evaluate(vals, priors, s, chunk_size=1)
+    s = pg.UQSettings(model="scaled", xtol_kmh=0.25)
+    got = pg.evaluate(vals, priors, s, chunk_size=1)
     pk10 = np.maximum(np.abs(got["hull_accel_min_v10"]), got["hull_accel_max_v10"]) / 9.80665
     assert np.all(pk10 > 4.0)                       # both limits reached at 10 km/h
     np.testing.assert_array_equal(got["critical_speed_3p2g_kmh"], 10.0)
@@ -280,7 +280,7 @@ def test_search_keeps_the_first_crossing(priors, monkeypatch):
 
 def _cheap_contact_settings():
     # two Table 1 speeds keep the test short (each contact case costs about a second)
-    return uq.UQSettings(model="unilateral", speeds_kmh=(10.0, 25.0), xtol_kmh=0.25)
+    return pg.UQSettings(model="unilateral", speeds_kmh=(10.0, 25.0), xtol_kmh=0.25)
 
 
 @pytest.fixture(scope="module")
@@ -338,16 +338,16 @@ def test_contact_draw_agrees_with_separate_contact_runs(priors, contact_mc):
 def test_critical_on_a_prefix_of_the_draws(priors, monkeypatch):
     """critical_on=2 of 3 draws: the critical speeds of the first two only, equal to those of
     the run over all three; the peaks of all three (a draw's chunk is split where needed)."""
-    monkeypatch.setitem(uq.MODELS, "scaled", _Scaled(1.0005))
+    monkeypatch.setitem(pg.MODELS, "scaled", _Scaled(1.0005))
     vals = priors.sample(3, np.random.default_rng(4))
-    s = uq.UQSettings(model="scaled", xtol_kmh=0.25)
-    full = uq.evaluate(vals, priors, s, chunk_size=2)
-    part = uq.evaluate(vals, priors, s, chunk_size=2, critical_on=2)
+    s = pg.UQSettings(model="scaled", xtol_kmh=0.25)
+    full = pg.evaluate(vals, priors, s, chunk_size=2)
+    part = pg.evaluate(vals, priors, s, chunk_size=2, critical_on=2)
     for k in full:
         want = full[k][:2] if k.startswith("critical") else full[k]
         np.testing.assert_allclose(part[k], want, rtol=1e-12, err_msg=k)
     with pytest.raises(ValueError, match="critical_on"):
-        uq.evaluate(vals, priors, s, critical_on=4)
+        pg.evaluate(vals, priors, s, critical_on=4)
 
 
 # -- an asymmetric vehicle (issue 24: a bug hidden by the reference set's symmetry) ---------
@@ -361,7 +361,7 @@ def _asym_base():
 def test_to_params_at_the_base_values_is_the_base_set_on_an_asymmetric_vehicle():
     """Invariant: every factor at the base set's own value gives back the base set, stations
     included (the old ``L + (L1 + L5)/2`` moved them by twice the offset, 7 cm here)."""
-    pr = uq.load_priors(base=_asym_base())
+    pr = tp.load_priors(base=_asym_base())
     got = pr.to_params(pr.reference_values()[None])[0]
     np.testing.assert_allclose(got.L, ASYM_L, rtol=0, atol=1e-12)
     assert got.replace(name="asym") == _asym_base().replace(L=got.L)
@@ -370,7 +370,7 @@ def test_to_params_at_the_base_values_is_the_base_set_on_an_asymmetric_vehicle()
 def test_to_params_offset_and_span_on_an_asymmetric_vehicle():
     """Hand-worked: span 2.68 m -> 2.68 * 1.1, offset -0.035 -> +0.1 m: the stations keep
     their relative spacing about the mid-running-gear point and that point sits at -offset."""
-    pr = uq.load_priors(base=_asym_base())
+    pr = tp.load_priors(base=_asym_base())
     vals = pr.reference_values()
     j_span, j_off = pr.names.index("span"), pr.names.index("x_c")
     assert vals[j_span] == pytest.approx(2.68) and vals[j_off] == pytest.approx(-0.035)
@@ -397,8 +397,8 @@ def test_relative_priors_are_centred_on_the_set(tmp_path):
     import tomllib
     from importlib import resources
 
-    base = uq.load_params(_write_set(tmp_path / "apc.toml"))
-    pr = uq.load_priors("relative", base=base)
+    base = load_params(_write_set(tmp_path / "apc.toml"))
+    pr = tp.load_priors("relative", base=base)
     raw = tomllib.loads(resources.files("trackmodel.data.priors").joinpath(
         "relative.toml").read_text())["factors"]
     own = {"M_o": 4800.0, "J_o": math.sqrt(11900.0 / 4800.0), "M_w": 110.0, "K_w": 2e6,
@@ -418,16 +418,16 @@ def test_relative_priors_are_centred_on_the_set(tmp_path):
 
 def test_all_stations_factor_keeps_the_sets_station_ratios():
     base = reference_params().replace(M_w=[60.0, 60.0, 90.0, 60.0, 120.0])
-    pr = uq.load_priors("relative", base=base)
+    pr = tp.load_priors("relative", base=base)
     v = pr.reference_values()
     v[pr.names.index("M_w")] = 30.0                   # station 1 halved: every station halved
     np.testing.assert_allclose(pr.to_params(v[None])[0].M_w, [30, 30, 45, 30, 60])
 
 
 def test_default_priors_reference_only_for_the_reference_values(tmp_path):
-    assert uq.default_priors("reference") == "reference"
-    assert uq.default_priors(reference_params().replace(name="copy")) == "reference"
-    assert uq.default_priors(_write_set(tmp_path / "apc.toml")) == "relative"
+    assert tp.default_priors("reference") == "reference"
+    assert tp.default_priors(reference_params().replace(name="copy")) == "reference"
+    assert tp.default_priors(_write_set(tmp_path / "apc.toml")) == "relative"
 
 
 @pytest.mark.parametrize("body, field", [
@@ -443,8 +443,8 @@ def test_bad_priors_file_names_file_and_field(tmp_path, capsys, monkeypatch, bod
     f = tmp_path / "my_priors.toml"
     f.write_text('[factors.M_o]\nparam = "M_o"\napply = "scalar"\nunit = "kg"\n'
                  f'dist = "uniform"\nsource = "a reason"\n{body}\n')
-    with pytest.raises(uq.PriorError, match=f"my_priors.toml: {field}"):
-        uq.load_priors(f)
+    with pytest.raises(tp.PriorError, match=f"my_priors.toml: {field}"):
+        tp.load_priors(f)
     out = tmp_path / "out"
     out.mkdir()
     monkeypatch.chdir(out)
@@ -488,7 +488,7 @@ def test_cli_params_priors_strict_json_and_censored_csv(tmp_path, capsys):
 
 def test_censor_and_censored_quantiles_by_hand():
     import dataclasses
-    s = dataclasses.replace(uq.UQSettings(), lift_v=(1.0, 64.0))   # lift-off: 1 .. 64 km/h
+    s = dataclasses.replace(pg.UQSettings(), lift_v=(1.0, 64.0))   # lift-off: 1 .. 64 km/h
     v = np.array([1.0, 1.0, 1.3, 2.0, np.nan])
     flags = [c.flag for c in uq.censor("lift_off_kmh", v, s)]
     assert flags == ["below", "below", "exact", "exact", "above"]
@@ -515,7 +515,7 @@ def test_censored_columns_put_no_inf_in_a_file():
     import pandas as pd
 
     from trackmodel.pipeline import format_frame
-    s = uq.UQSettings()
+    s = pg.UQSettings()
     top, floor = float(s.crit_v[-1]), float(s.lift_v[0])
     t = pd.DataFrame({"q5": [20.0, floor, -12.0], "q95": [math.inf, 3.0, -8.0]},
                      index=pd.Index(["critical_speed_3p2g_kmh", "lift_off_kmh",
@@ -539,15 +539,15 @@ def test_lift_off_is_zero_exactly_where_a_wheel_lifts_at_rest(ref):
     gets lift-off speed 0; the reference set, whose wheels keep a load at rest, is searched
     and lifts above the floor of the search."""
     from trackmodel.validity import rest_minimum
-    road = uq.UQSettings().road
+    road = pg.UQSettings().road
     soft = ref.replace(K_w=[0.3e6] * 5, k=[400e3] * 5)
     assert rest_minimum(soft, road)["margin"] < 0 <= rest_minimum(ref, road)["margin"]
-    s = uq.UQSettings(speeds_kmh=(25.0,), limits_g=(3.2,))
+    s = pg.UQSettings(speeds_kmh=(25.0,), limits_g=(3.2,))
 
     class Given:                     # priors that turn row j into the j-th of the two sets
         def to_params(self, values):
             return [[soft, ref][int(j)] for j in np.asarray(values)[:, 0]]
 
-    out = uq.evaluate_chunk(uq.SampleChunk(np.array([[0.0], [1.0]]), Given(), s))
+    out = pg.evaluate_chunk(pg.SampleChunk(np.array([[0.0], [1.0]]), Given(), s))
     assert out["lift_off_kmh"][0] == 0.0
     assert out["lift_off_kmh"][1] > s.lift_v[0]

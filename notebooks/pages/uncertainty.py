@@ -17,7 +17,8 @@ __all__ = ["uq_intervals_table", "uq_figure_rows", "uq_intervals_figure", "sobol
            "uq_sobol_summary", "uq_contact_table", "convergence_figure", "uq_quantiles_json",
            "uq_contact_json", "uq_paired_convergence", "uq_paired", "uq_shift", "uq_paired_frame",
            "READINGS", "uq_alternatives", "uq_alternatives_table", "uq_alternatives_frame",
-           "uq_alternatives_json"]
+           "uq_alternatives_json", "LIMITS_SHOWN", "uq_limits_compare", "uq_limits_table",
+           "uq_limits_rows", "uq_limits_json"]
 
 
 def _speed_or_accel(keys) -> list[str]:
@@ -296,16 +297,16 @@ def uq_alternatives(p, pr, settings, ref: dict) -> dict:
     -------
     dict
         Per key of :data:`READINGS`, per quantity of ``ref`` a value as
-        :func:`trackmodel.uncertainty.evaluate` gives it ([m/s^2]; [km/h], NaN not reached).
+        :func:`trackmodel.propagation.evaluate` gives it ([m/s^2]; [km/h], NaN not reached).
     """
     from dataclasses import replace
-    from trackmodel import uncertainty as uq
+    from trackmodel import propagation as pg, uncertainty as uq
     from trackmodel.article.identify import candidate_road, model_peaks
 
     road45 = candidate_road("beta45")
     up = {"": ref, "hill45": uq.reference_values(pr, replace(settings, road=road45))}
     out = {"hill45": up["hill45"]}
-    keys = uq.quantity_names(settings.speeds_kmh, ())[:2 * len(settings.speeds_kmh)]
+    keys = pg.quantity_names(settings.speeds_kmh, ())[:2 * len(settings.speeds_kmh)]
     for name, road, base in (("down", settings.road, up[""]), ("hill45_down", road45, up["hill45"])):
         pk = model_peaks([p], road, settings.speeds_kmh, sign="down")[0]   # (2, n): min, max
         d = dict(base)
@@ -372,3 +373,86 @@ def uq_alternatives_json(alts: dict, settings) -> dict:
 
     return {r: {k: uq.censor(k, [v], settings)[0].to_json() for k, v in alts[r].items()
                 if k in _headline(alts[r])} for r in READINGS}
+
+
+LIMITS_SHOWN = ("hull_accel_max_v25", "hull_accel_min_v25", "hull_accel_min_v40",
+                "critical_speed_3p2g_kmh", "critical_speed_4g_kmh")
+"""The headline quantities whose change with the assumed limits the page states in words."""
+
+
+def uq_limits_compare(nolim: dict, lim: dict, csettings, lsettings) -> dict:
+    """Per quantity of ``lim`` (the study with assumed limits), the censored quantiles of both
+    studies over the same draws (:func:`trackmodel.uncertainty.censored_quantiles`: ``from``
+    without the limits, the first draws of ``nolim``; ``to`` with them) and the paired
+    counts of the draws (:func:`trackmodel.reporting.paired_counts`, ``pc``); draws [km/h] or
+    [m/s²]."""
+    from trackmodel import reporting as rp, uncertainty as uq
+
+    out = {}
+    for k, v in lim.items():
+        a = nolim[k][:len(v)]
+        out[k] = {"from": uq.censored_quantiles(k, a, csettings),
+                  "to": uq.censored_quantiles(k, v, lsettings),
+                  "pc": rp.paired_counts(uq.censor(k, a, csettings), uq.censor(k, v, lsettings))}
+    return out
+
+
+def uq_limits_table(cmp: dict):
+    """The two contact studies side by side (``cmp``: :func:`uq_limits_compare`): per quantity
+    its draws, both 5-95 % intervals, the change of each end
+    (:func:`trackmodel.reporting.uq_end_change_cell`), the draws not reached in each and the
+    per-draw change with the censored pairs counted."""
+    import pandas as pd
+    from trackmodel import reporting as rp
+
+    keys = list(cmp)
+    q = {k: (cmp[k]["from"]["quantiles"], cmp[k]["to"]["quantiles"]) for k in keys}
+    return pd.DataFrame({
+        "quantity": [bt.quantity_words(k) for k in keys], "unit": _speed_or_accel(keys),
+        "draws": [cmp[k]["pc"]["n"] for k in keys],
+        "contact, no limits (5-95 %)": [rp.uq_interval_cell(k, cmp[k]["from"]) for k in keys],
+        "with assumed limits (5-95 %)": [rp.uq_interval_cell(k, cmp[k]["to"]) for k in keys],
+        "5 % end": [rp.uq_end_change_cell(q[k][0][0.05], q[k][1][0.05]) for k in keys],
+        "95 % end": [rp.uq_end_change_cell(q[k][0][0.95], q[k][1][0.95]) for k in keys],
+        "not reached (no limits / limits)": [
+            f"{cmp[k]['from']['n_above']} / {cmp[k]['to']['n_above']}" if "kmh" in k else ""
+            for k in keys],
+        "per draw [%]": [rp.paired_change_cell(cmp[k]["pc"],
+                                               labels=("reached with limits only",
+                                                       "reached without limits only"))
+                         for k in keys]})
+
+
+def uq_limits_rows(cmp: dict, keys=LIMITS_SHOWN) -> list[dict]:
+    """The rows :func:`trackmodel.reporting.uq_limits_change_text` reads, for the quantities
+    ``keys`` that the study computed."""
+    rows = []
+    for k in (k for k in keys if k in cmp):
+        a, b = cmp[k]["from"], cmp[k]["to"]
+        rows.append({"label": bt.quantity_words(k), "unit": "km/h" if "kmh" in k else "m/s²",
+                     "lo_from": a["quantiles"][0.05], "hi_from": a["quantiles"][0.95],
+                     "lo_to": b["quantiles"][0.05], "hi_to": b["quantiles"][0.95],
+                     "n_above_from": a["n_above"] if "kmh" in k else 0,
+                     "n_above_to": b["n_above"] if "kmh" in k else 0, "n": cmp[k]["pc"]["n"]})
+    return rows
+
+
+def uq_limits_json(cmp: dict) -> dict:
+    """The study with assumed limits for ``metrics.json``: per quantity both studies' 5, 50 and
+    95 % quantiles (:meth:`trackmodel.censored.Censored.to_json`), their draws censored on each
+    side, and the paired pairs counted (``n_both``, ``n_limits_only``, ``n_nolimits_only``,
+    ``n_neither``, the change range [%] over the exact pairs)."""
+    def qj(qs):
+        return {**{f"q{100 * x:g}": c.to_json() for x, c in qs["quantiles"].items()},
+                "n_above": qs["n_above"], "n_below": qs["n_below"]}
+
+    out = {}
+    for k, c in cmp.items():
+        pc = c["pc"]
+        out[k] = {"no_limits": qj(c["from"]), "limits": qj(c["to"]),
+                  "paired": {"n": pc["n"], "n_both": pc["n_exact"],
+                             "n_limits_only": pc["other_only"],
+                             "n_nolimits_only": pc["linear_only"], "n_neither": pc["neither"],
+                             "change_lo_pct": float(pc["pct"].min()) if pc["n_exact"] else None,
+                             "change_hi_pct": float(pc["pct"].max()) if pc["n_exact"] else None}}
+    return out

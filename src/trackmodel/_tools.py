@@ -199,7 +199,7 @@ class TrackmodelError(ValueError):
 
     The base of the package's exceptions (:class:`trackmodel.params.ParameterError`,
     :class:`trackmodel.inputs.InputError`, :class:`trackmodel.timeresp.SolverError`,
-    :class:`trackmodel.uncertainty.PriorError`); a :class:`ValueError`, so ``except ValueError``
+    :class:`trackmodel.priors.PriorError`); a :class:`ValueError`, so ``except ValueError``
     catches it too.
     """
 

@@ -304,7 +304,7 @@ def _cmd_uncertainty(a) -> int:
     if a.samples_out is not None and Path(a.samples_out).suffix.lower() == ".csv":
         check_writable(a.samples_out, "--samples-out", error=InputError)
     timeout = _cluster(a)                           # the scheduler first, before the imports
-    from . import uncertainty as uq                  # lazy: see the note at the imports
+    from . import priors as tp, propagation as pg, uncertainty as uq  # lazy: see the note at the imports
 
     check_int(a.samples, "--samples", lo=1, hi=1_000_000, error=InputError)
     check_int(a.seed, "--seed", lo=0, error=InputError)
@@ -320,18 +320,18 @@ def _cmd_uncertainty(a) -> int:
         check_writable(out, "--samples-out", error=InputError)
     base = load_params(a.params)
     try:
-        priors = uq.load_priors(a.priors or uq.default_priors(base), base=base)
-    except uq.PriorError as exc:
+        priors = tp.load_priors(a.priors or tp.default_priors(base), base=base)
+    except tp.PriorError as exc:
         raise InputError(str(exc)) from None
     # chunks of a fixed size: the engine (in-process, LocalCluster, a scheduler) changes the
     # time, never a bit of the result
     map_fn = uq.chunk_map(a.workers, a.scheduler, connect_timeout_s=timeout)
 
     # the contact model (--contact unilateral) computes the peaks and the critical speeds only
-    # (trackmodel.uncertainty.ContactModel says why); one sample per chunk, as it is slow
+    # (trackmodel.propagation.ContactModel says why); one sample per chunk, as it is slow
     road = wheel_path(hill(), a.envelope, a.bridging,
                       max_span_m=priors.base.L[0] - priors.base.L[-1])
-    settings = uq.UQSettings(road=road, model=a.contact)
+    settings = pg.UQSettings(road=road, model=a.contact)
     chunk = 1 if a.contact == "unilateral" else 100
     mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn, chunk_size=chunk)
     cq = {k: uq.censored_quantiles(k, v, settings) for k, v in mc.results.items()}

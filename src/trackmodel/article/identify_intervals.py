@@ -19,7 +19,7 @@ so least squares is maximum likelihood, and every comparison below is a function
 Bounds
 ------
 The fitted quantities are bounded by the ranges of the priors (``data/priors/reference.toml``,
-:func:`trackmodel.uncertainty.load_priors`), which are those of :data:`trackmodel.article.identify.BOUNDS`.
+:func:`trackmodel.priors.load_priors`), which are those of :data:`trackmodel.article.identify.BOUNDS`.
 
 Intervals
 ---------
@@ -48,7 +48,7 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from ..uncertainty import load_priors
+from ..priors import load_priors
 from . import identify as idf
 from .identify_checks import plausibility
 from .tables import TABLE1

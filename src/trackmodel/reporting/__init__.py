@@ -38,6 +38,8 @@ is the one address of each (the conventions of a relative difference are in
   fine search, windows, dampers switched off
 - :mod:`trackmodel.reporting.paired` - paired contact-against-linear changes over the draws,
   censored draws counted, the lift-off floor
+- :mod:`trackmodel.reporting.uq_limits` - the uncertainty page's contact study with assumed damper
+  limits and rebound stops
 - :mod:`trackmodel.reporting.unknowns` - what the pages leave open: the Sobol ranks, the discrete
   alternatives, the envelope over radii
 - :mod:`trackmodel.reporting.assumed_limits` - damper force limits and rebound stops: which a set
@@ -105,6 +107,9 @@ from .unknowns import (
 from .assumed_limits import (
     limit_variant_label, limit_assumptions, limits_assumed_text, limits_basis_text, limit_change_text,
     limits_unchanged_clause, limits_range_text, remaining_assumptions_text, limits_claim_text)
+from .uq_limits import (
+    uq_limits_assumed_text, uq_limits_bases_text, uq_end_change_cell, uq_limits_change_text,
+    uq_limits_sobol_text)
 
 __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text", "reproduced", "size_word",
            "limit_word", "compare_printed", "speed_text", "diffs_of", "model_gap", "crit_text",
@@ -149,4 +154,6 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "envelope_radius_verdict", "envelope_radius_text", "envelope_radii_clause",
            "limit_variant_label", "limit_assumptions", "limits_assumed_text", "limits_basis_text",
            "limit_change_text", "limits_unchanged_clause", "limits_range_text",
-           "remaining_assumptions_text", "limits_claim_text"]
+           "remaining_assumptions_text", "limits_claim_text",
+           "uq_limits_assumed_text", "uq_limits_bases_text", "uq_end_change_cell",
+           "uq_limits_change_text", "uq_limits_sobol_text"]

@@ -60,7 +60,8 @@ def _bounds_text(cs: Sequence[Censored], unit: str, digits: int) -> str:
     return " or ".join(texts)
 
 
-def paired_change_cell(pc: Mapping, digits: int = 1) -> str:
+def paired_change_cell(pc: Mapping, digits: int = 1,
+                       labels: tuple[str, str] = ("contact only", "linear only")) -> str:
     """A table cell of paired changes: their range over the pairs both models give, then the
     censored pairs counted.
 
@@ -70,6 +71,9 @@ def paired_change_cell(pc: Mapping, digits: int = 1) -> str:
         :func:`paired_counts`.
     digits : int
         Decimals (default 1).
+    labels : tuple of str
+        The words of the censored pairs in which only the second model's value is exact, and
+        only the first's (default ``'contact only'``, ``'linear only'``).
 
     Returns
     -------
@@ -79,8 +83,8 @@ def paired_change_cell(pc: Mapping, digits: int = 1) -> str:
     """
     head = (f"{pct_range(pc['pct'], digits)} ({pc['n_exact']} draws)" if pc["n_exact"] else
             "no draw both reach")
-    rest = [f"{pc[k]} {w}" for k, w in (("other_only", "contact only"),
-                                       ("linear_only", "linear only"), ("neither", "neither"))
+    rest = [f"{pc[k]} {w}" for k, w in (("other_only", labels[0]),
+                                       ("linear_only", labels[1]), ("neither", "neither"))
             if pc[k]]
     return head + ("; " + ", ".join(rest) if rest else "")
 

@@ -97,7 +97,7 @@ def uq_factors_inside(frame: pd.DataFrame) -> str:
     Parameters
     ----------
     frame : pandas.DataFrame
-        :meth:`trackmodel.uncertainty.Priors.frame`: ``factor``, ``unit``, ``low``, ``high``
+        :meth:`trackmodel.priors.Priors.frame`: ``factor``, ``unit``, ``low``, ``high``
         and ``reference`` (the set's own value), in the factor's unit.
 
     Returns
