@@ -43,7 +43,9 @@ Beyond the article
 - :mod:`trackmodel.comfort`     - ISO 2631-1 weightings, VDV, absorbed power, NRMM limits
 - :mod:`trackmodel.frequency`   - modes, transmissibility, spectral ride metrics
 - :mod:`trackmodel.design`      - critical-speed and ride-limited-speed maps over k and D
-- :mod:`trackmodel.uncertainty` - priors, Monte Carlo and Sobol indices of the headline numbers
+- :mod:`trackmodel.priors`      - the documented distributions of the unpublished parameters
+- :mod:`trackmodel.propagation` - the uncertainty study's settings, models and chunked evaluation
+- :mod:`trackmodel.uncertainty` - Monte Carlo and Sobol indices of the headline numbers
 
 The article's own studies: the subpackage :mod:`trackmodel.article`
 

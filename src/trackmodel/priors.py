@@ -276,12 +276,13 @@ class Priors:
             If the bases differ or a factor name is in both.
         """
         if other.base.digest() != self.base.digest():
-            raise PriorError(f"priors {other.name}: base set {other.base.name!r} is not "
-                             f"{self.base.name!r}; allowed: priors on the same base set")
+            raise rule_error(f"priors {other.name}: base", f"set {other.base.name!r}, not "
+                             f"{self.base.name!r}", "priors on the same base set",
+                             error=PriorError)
         both = sorted(set(self.names) & set(other.names))
         if both:
-            raise PriorError(f"priors {other.name}: factors.{both[0]}: also in {self.name}; "
-                             "allowed: factor names of its own")
+            raise rule_error(f"priors {other.name}: factors.{both[0]}", f"also in {self.name}",
+                             "factor names of its own", error=PriorError)
         return Priors(f"{self.name}+{other.name}", self.factors + other.factors, self.base,
                       self.fixed, self.fixed_source)
 

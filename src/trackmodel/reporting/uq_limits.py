@@ -7,14 +7,11 @@ from __future__ import annotations
 from typing import Mapping, Sequence
 
 from ..censored import Censored
+from .assumed_limits import _not_set
 from .censoring import censored_text
 
 __all__ = ["uq_limits_assumed_text", "uq_limits_bases_text", "uq_end_change_cell",
            "uq_limits_change_text", "uq_limits_sobol_text"]
-
-
-def _not_set(note: str | None) -> bool:
-    return note is not None and str(note).strip().upper().startswith("NOT SET")
 
 
 def uq_limits_assumed_text(set_name: str, has_damper_limit: bool, has_rebound_stop: bool,
