@@ -62,7 +62,8 @@ from .params import G, VehicleParams
 from .priors import Priors, load_priors
 from ._tools import field_error
 from .search import first_crossing
-from .validity import rest_minimum, simulate_reduce, station_travel, validity_margins
+from .validity import (FORCE_OUTPUTS, force_margin, rest_minimum, simulate_reduce,
+                       station_travel)
 
 __all__ = ["UQSettings", "quantity_names", "QUANTITY_LABELS", "LinearModel", "ContactModel",
            "MODELS", "SampleChunk", "evaluate_chunk", "evaluate", "contact_run", "limit_bases",
@@ -213,12 +214,12 @@ class LinearModel:
         numpy.ndarray, shape (n,)
             The smallest total track force of any station over the run divided by that
             station's static load [-]: 1 at rest, negative where a station would pull on the
-            ground (lift-off); the ``force_margin`` of
-            :func:`trackmodel.validity.validity_margins` (its one definition) at ``dt_force``
-            and ``settle``.
+            ground (lift-off): :func:`trackmodel.validity.force_margin` (its one definition,
+            also that of :func:`trackmodel.validity.validity_margins`) of runs at ``dt_force``
+            and ``settle``, the track forces alone simulated.
         """
-        return validity_margins(list(plist), road, speeds, dt=s.dt_force,
-                                settle=s.settle)["force_margin"]
+        return simulate_reduce(plist, road, speeds, force_margin, list(FORCE_OUTPUTS),
+                               settle=s.settle, dt=s.dt_force)
 
     def ride_limited_speed(self, plist, s: UQSettings) -> np.ndarray:
         """(n,): NRMM ride-limited speed [m/s] on the ISO 8608 road ``s.ride_class``.

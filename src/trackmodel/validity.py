@@ -50,7 +50,8 @@ from .params import N_STATIONS, VehicleParams, load_params
 from .search import Crossing, first_crossing
 from .solver import broadcast_cases, simulate
 
-__all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
+__all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "force_margin", "FORCE_OUTPUTS", "DEFL_OUTPUTS",
+           "VALIDITY_OUTPUTS",
            "ValidityReport", "check_response", "simulate_reduce",
            "validity_margins", "LimitSpeed", "validity_limit_speed", "CRITERIA",
            "quasi_static_track_force", "rest_minimum", "onset_forces"]
@@ -270,6 +271,27 @@ def _plist(params) -> list[VehicleParams]:
     return [load_params(p) for p in params]
 
 
+def force_margin(resp) -> np.ndarray:
+    """The lift-off margin of each case of a response: min over stations and time of
+    ``P_tot_i / static load share_i`` (the one definition; < 0: lift-off).
+
+    Parameters
+    ----------
+    resp : trackmodel.solver.Response
+        A linear-model response holding :data:`FORCE_OUTPUTS` (one set per case in
+        ``resp.params``).
+
+    Returns
+    -------
+    ndarray (n_cases,)
+        The smallest total track force of any station on the output grid over that station's
+        static load (:func:`trackmodel.model.static_equilibrium`) [-]: 1 at rest.
+    """
+    P = _stack(resp, FORCE_OUTPUTS)
+    static = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
+    return (P / static[:, :, None]).min(axis=(1, 2))
+
+
 def validity_margins(params, road: RoadProfile, speeds_mps,
                      travel_m: float | None = None, rebound_m: float | None = None,
                      dt: float = 1e-3, settle: float = 1.5) -> dict:
@@ -297,7 +319,7 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
     -------
     dict of arrays (n,)
         ``force_margin`` = min over stations and time of ``P_tot_i / static load share_i``
-        (< 0: lift-off; 1 would mean no dynamic unloading); ``min_force_N`` [N];
+        (:func:`force_margin`; < 0: lift-off; 1 would mean no dynamic unloading); ``min_force_N`` [N];
         ``travel_margin_m`` = min over stations of ``travel_i - max defl_i`` (and
         ``rebound_m + min defl`` if given; the smaller) [m] (< 0: bump stop);
         ``travel_margin_frac`` the same with each station's margin divided by its travel [-];
@@ -313,9 +335,7 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
     def reducer(resp):
         P = _stack(resp, FORCE_OUTPUTS)
         d = _stack(resp, DEFL_OUTPUTS)
-        static = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
-        return np.concatenate([P.min(axis=-1),                                   # 0:5
-                               (P / static[:, :, None]).min(axis=(1, 2))[:, None],  # 5
+        return np.concatenate([P.min(axis=-1), force_margin(resp)[:, None],       # 0:5, 5
                                d.max(axis=-1), d.min(axis=(1, 2))[:, None]],      # 6:11, 11
                               axis=1)
 
