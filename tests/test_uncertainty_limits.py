@@ -159,7 +159,10 @@ def test_bases_text_numbers():
     t = rp.uq_limits_bases_text({"damper_velocity": 5.7346, "travel": 0.2, "k": 1.1e5}, 25.0,
                                 0.305)
     assert "5.73 m/s" in t and "25 km/h" in t and "0.2 m" in t and "110 kN/m" in t
-    assert "0.305 m" in t
+    assert "0.305 m" in t and "travel to the bump stop" in t
+    t = rp.uq_limits_bases_text({"damper_velocity": 5.0, "travel": 0.2, "k": 1e5}, 25.0, 0.3,
+                                has_bump_stop=False)
+    assert "the 0.2 m suspension travel the book assumes for a set without a bump stop" in t
 
 
 def test_end_change_cell_branches():

@@ -54,7 +54,7 @@ def uq_limits_assumed_text(set_name: str, has_damper_limit: bool, has_rebound_st
 
 
 def uq_limits_bases_text(bases: Mapping[str, float], basis_speed_kmh: float,
-                         wheel_radius_m: float) -> str:
+                         wheel_radius_m: float, has_bump_stop: bool = True) -> str:
     """What the assumed ranges are relative to, with the set's values.
 
     Parameters
@@ -66,6 +66,9 @@ def uq_limits_bases_text(bases: Mapping[str, float], basis_speed_kmh: float,
         The speed of the damper velocity [km/h].
     wheel_radius_m : float
         The set's own wheel radius [m].
+    has_bump_stop : bool
+        Whether the set has a bump stop (its travel is then the set's own; else the default
+        travel :func:`trackmodel.validity.station_travel` assumes).
 
     Returns
     -------
@@ -75,8 +78,11 @@ def uq_limits_bases_text(bases: Mapping[str, float], basis_speed_kmh: float,
     return (f"The ranges are relative to the set, so that they mean the same for any vehicle: "
             f"the knee is a fraction of {bases['damper_velocity']:.2f} m/s, the largest damper "
             f"velocity of the set's damped stations at {basis_speed_kmh:g} km/h on the hill "
-            f"(contact model, without limits); the rebound travel a fraction of its "
-            f"{bases['travel']:.3g} m suspension travel to the bump stop; the stop's stiffness a "
+            f"(contact model, without limits); the rebound travel a fraction of "
+            + (f"its {bases['travel']:.3g} m suspension travel to the bump stop" if has_bump_stop
+               else f"the {bases['travel']:.3g} m suspension travel the book assumes for a set "
+               "without a bump stop")
+            + "; the stop's stiffness a "
             f"multiple of its mean spring stiffness, {bases['k'] / 1e3:.4g} kN/m; and the "
             f"radius of the wheel envelope a fraction of its own {wheel_radius_m:.3g} m.")
 
