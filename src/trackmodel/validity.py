@@ -52,7 +52,8 @@ from .solver import _as_list, broadcast_cases, simulate
 from .sweep import sweep
 from .timeresp import Reduction
 
-__all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "FORCE_OUTPUTS", "DEFL_OUTPUTS", "VALIDITY_OUTPUTS",
+__all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "force_margin", "FORCE_OUTPUTS", "DEFL_OUTPUTS",
+           "VALIDITY_OUTPUTS",
            "ValidityReport", "check_response", "sweep_table", "SWEEP_COLUMNS", "SWEEP_REDUCTION",
            "validity_margins", "LimitSpeed", "validity_limit_speed", "CRITERIA",
            "quasi_static_track_force", "rest_minimum", "onset_forces"]
@@ -251,6 +252,27 @@ def _plist(params) -> list[VehicleParams]:
     return [load_params(p) for p in params]
 
 
+def force_margin(resp) -> np.ndarray:
+    """The lift-off margin of each case of a response: min over stations and time of
+    ``P_tot_i / static load share_i`` (the one definition; < 0: lift-off).
+
+    Parameters
+    ----------
+    resp : trackmodel.solver.Response
+        A linear-model response holding :data:`FORCE_OUTPUTS` (one set per case in
+        ``resp.params``).
+
+    Returns
+    -------
+    ndarray (n_cases,)
+        The smallest total track force of any station on the output grid over that station's
+        static load (:func:`trackmodel.model.static_equilibrium`) [-]: 1 at rest.
+    """
+    P = _stack(resp, FORCE_OUTPUTS)
+    static = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
+    return (P / static[:, :, None]).min(axis=(1, 2))
+
+
 def validity_margins(params, road: RoadProfile, speeds_mps,
                      travel_m: float | None = None, rebound_m: float | None = None,
                      dt: float = 1e-3, settle: float = 1.5) -> dict:
@@ -278,7 +300,7 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
     -------
     dict of arrays (n,)
         ``force_margin`` = min over stations and time of ``P_tot_i / static load share_i``
-        (< 0: lift-off; 1 would mean no dynamic unloading); ``min_force_N`` [N];
+        (:func:`force_margin`; < 0: lift-off; 1 would mean no dynamic unloading); ``min_force_N`` [N];
         ``travel_margin_m`` = min over stations of ``travel_i - max defl_i`` (and
         ``rebound_m + min defl`` if given; the smaller) [m] (< 0: bump stop);
         ``travel_margin_frac`` the same with each station's margin divided by its travel [-];
@@ -294,9 +316,7 @@ def validity_margins(params, road: RoadProfile, speeds_mps,
     def reducer(resp):
         P = _stack(resp, FORCE_OUTPUTS)
         d = _stack(resp, DEFL_OUTPUTS)
-        static = np.array([static_equilibrium(p)["track_load_N"] for p in resp.params])
-        return np.concatenate([P.min(axis=-1),                                   # 0:5
-                               (P / static[:, :, None]).min(axis=(1, 2))[:, None],  # 5
+        return np.concatenate([P.min(axis=-1), force_margin(resp)[:, None],       # 0:5, 5
                                d.max(axis=-1), d.min(axis=(1, 2))[:, None]],      # 6:11, 11
                               axis=1)
 
