@@ -20,9 +20,15 @@ from trackmodel import contact as ct, contact_modes as cm, modal
 
 @pytest.mark.parametrize("mode", [0, 1, 4, 16, 0b1000000000 | 2, 0b0010000000, 0b1111100100])
 def test_rigid_body_modes_propagate_like_expm(ref, mode):
-    # with one wheel or none on the ground the mode's A has no accurate eigen-decomposition
-    with pytest.raises(tm.SolverError, match="no accurate modal basis"):
-        modal.decompose(ct.mode_matrices(ref, mode)[0])
+    # with one wheel or none on the ground the zero eigenvalue of the mode's A is defective:
+    # the basis of eig is refused or worse conditioned than modal.JORDAN_PREFERRED, so the
+    # contact model takes the Jordan basis
+    try:
+        d = modal.decompose(ct.mode_matrices(ref, mode)[0])
+    except tm.SolverError as e:
+        assert "no accurate modal basis" in str(e)
+    else:
+        assert d.cond > modal.JORDAN_PREFERRED and d.pairs.shape[0] == 0
     md = cm.mode_basis(ref, mode)
     assert md[4].shape[0] == (2 if mode & 0b11111 == 0 else 1)
     lam, V, Vinv, VG, pairs = md

@@ -340,7 +340,7 @@ def test_digest_covers_every_key(ref, changes):
     """A set that differs from the reference in an optional key only (its stops, damper
     limits or driver seat) is another vehicle: another digest, so the pages that tell the
     article's vehicle by its digest (the priors, the AMCP page) do not take it for it."""
-    from trackmodel.uncertainty import default_priors
+    from trackmodel.priors import default_priors
     other = ref.replace(**changes)
     assert other.digest() != ref.digest()
     assert default_priors(other) == "relative" and default_priors(ref) == "reference"
