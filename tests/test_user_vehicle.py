@@ -198,10 +198,27 @@ def test_a_crossing_counts_the_rebound_and_damper_limit_engagements_of_a_set_wit
     ((True, True, True), "wheels may leave the ground; the set's bump and rebound stops and its "
      "dampers' blow-off knee act"),
     ((False, True, False), "wheels may leave the ground; the set's rebound stops act"),
-    ((False, False, True), "wheels may leave the ground; the set's dampers' blow-off knee act"),
+    ((False, False, True), "wheels may leave the ground; the set's dampers' blow-off knee acts"),
 ])
 def test_the_contact_map_caption_names_what_acts_in_the_sets_contact_model(flags, text):
     assert rp.contact_model_terms_text(*flags) == text
+
+
+def test_the_model_is_named_by_what_acts_in_the_sets_contact_model(ref, fv432):
+    # hand-written: the reference set has bump stops only; the FV432 file also a rebound stop
+    # and a damper knee; a set with none of them says so
+    assert rp.model_text("linear", fv432) == ("the article's linear model (every wheel held on "
+                                              "the ground)")
+    assert rp.model_text("unilateral", ref) == ("the contact model (wheels may leave the ground, "
+                                                "bump stops act)")
+    assert rp.model_text("unilateral", fv432) == (
+        "the contact model (wheels may leave the ground; the set's bump and rebound stops and "
+        "its dampers' blow-off knee act)")
+    bare = tm.VehicleParams(**{f: getattr(ref, f) for f in ("M_o", "J_o", "M_w", "K_w", "D_w",
+                                                             "k", "D", "L")})
+    assert rp.model_text("unilateral", bare).endswith("the set has no stops and linear dampers)")
+    with pytest.raises(ValueError, match="model: got 'rigid'"):
+        rp.model_text("rigid", ref)
 
 
 def test_the_contact_maps_difference_says_none_and_all_in_words():

@@ -107,11 +107,8 @@ from .reporting import pct_diff
 from .timeresp import ALL_ON, SWITCH_KINDS, Response, SolverError, default_t_end
 
 __all__ = ["EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "contact_metrics", "mode_matrices",
-           "compare_phrase", "MODEL_TEXT"]
+           "compare_phrase"]
 
-MODEL_TEXT = {"linear": "the article's linear model (every wheel held on the ground)",
-              "unilateral": "the contact model (wheels may leave the ground, bump stops act)"}
-"""How the book names each model of :data:`trackmodel.timeresp.MODELS`."""
 _ST = range(1, NS + 1)
 EXTRA_OUTPUTS: tuple[str, ...] = (tuple(f"a_{i}" for i in _ST) + tuple(f"c_{i}" for i in _ST)
                                   + tuple(f"F_bump_{i}" for i in _ST)

@@ -857,7 +857,7 @@ def map_model(m: DesignMap) -> str:
     Returns
     -------
     str
-        A key of :data:`trackmodel.contact.MODEL_TEXT`.
+        ``'linear'`` or ``'unilateral'`` (named by :func:`trackmodel.reporting.model_text`).
     """
     return m.settings.get("model", "linear")
 

@@ -66,7 +66,8 @@ from .ride import (
     origin_text, key_origin_text, ride_modes_text, band_text, hop_weighting_text, seat_text, times_text,
     driver_peak_text, vdv_ratio_text, lift_off_runs_text, shaded_text, road_limits_text)
 from .contact_validity import (
-    set_stops_text, more_terms_text, contact_terms_text, contact_model_terms_text, switches_text,
+    set_stops_text, more_terms_text, contact_terms_text, contact_model_terms_text, model_text,
+    switches_text,
     contact_effects_text, onset_text,
     article_speeds_text, onset_span_text,
     unloading_text, rest_text, bump_stop_text, offaxis_text, tensile_text, critical_pair_text,
@@ -159,6 +160,6 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "limit_variant_label", "limit_assumptions", "limits_assumed_text", "limits_basis_text",
            "limit_change_text", "limits_unchanged_clause", "limits_range_text",
            "remaining_assumptions_text", "limits_claim_text", "contact_terms_text", "switches_text",
-           "more_terms_text", "contact_model_terms_text",
+           "more_terms_text", "contact_model_terms_text", "model_text",
            "uq_limits_assumed_text", "uq_limits_bases_text", "uq_end_change_cell",
            "uq_limits_change_text", "uq_limits_sobol_text"]

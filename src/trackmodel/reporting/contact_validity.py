@@ -518,7 +518,8 @@ def contact_model_terms_text(has_bump_stop: bool, has_rebound_stop: bool,
     terms = [f"{_join(stops)} stops"] if stops else []
     if has_damper_limit:
         terms.append("its dampers' blow-off knee" if stops else "dampers' blow-off knee")
-    return f"wheels may leave the ground; the set's {_join(terms)} act"
+    verb = "act" if stops else "acts"          # "the set's dampers' blow-off knee acts"
+    return f"wheels may leave the ground; the set's {_join(terms)} {verb}"
 
 
 def switches_text(n_switches: int, bump_hits: int = 0, rebound_hits: int = 0,
@@ -684,3 +685,29 @@ def accel_look_text(n_switches: int) -> str:
     if n_switches:
         return "Look at where the two curves part: from the first switch on."
     return "Nothing switches at this speed, so the two models give one curve."
+
+
+def model_text(model: str, params) -> str:
+    """How the book names a model of :data:`trackmodel.timeresp.MODELS` for a set.
+
+    Parameters
+    ----------
+    model : {'linear', 'unilateral'}
+        The model.
+    params : VehicleParams
+        The set the model runs (what acts in its contact model: its stops and damper limits).
+
+    Returns
+    -------
+    str
+        ``"the article's linear model (every wheel held on the ground)"``, or ``'the contact
+        model (' + contact_model_terms_text(...) + ')'``, e.g. ``'the contact model (wheels may
+        leave the ground, bump stops act)'`` for a set with bump stops only.
+    """
+    if model == "linear":
+        return "the article's linear model (every wheel held on the ground)"
+    if model != "unilateral":
+        raise ValueError(f"model: got {model!r}; allowed: 'linear' or 'unilateral'")
+    terms = contact_model_terms_text(params.has_bump_stop, params.has_rebound_stop,
+                                     params.has_damper_limit)
+    return f"the contact model ({terms})"
