@@ -51,3 +51,14 @@ def test_frame_and_json_are_strict(alts):
     assert len(f) == 10 * 4 and set(f.reading) == {"single", *mp.READINGS}
     assert np.isfinite(f.value.dropna()).all()
     json.dumps(mp.uq_alternatives_json(a, s), allow_nan=False)
+
+
+def test_sobol_bullets_name_the_quantity_in_words_not_its_key():
+    # a hand-made index table: K_w clearly first; the bullet starts with the quantity's words
+    import pandas as pd
+    si = pd.DataFrame({"quantity": ["hull_accel_max_v25"] * 2, "factor": ["K_w", "M_o"],
+                       "ST": [0.8, 0.1], "ST_conf": [0.05, 0.05]})
+    text = mp.uq_sobol_summary(si, ["hull_accel_max_v25"], {"hull_accel_max_v25": [30.0, 31.0]},
+                               {}, pg.UQSettings(), ["K_w", "M_o"])
+    assert text.startswith("* Maximum hull acceleration at 25 km/h: first K_w (ST 0.80 ± 0.05)")
+    assert "hull_accel_max_v25" not in text

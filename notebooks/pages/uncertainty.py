@@ -136,8 +136,9 @@ def uq_sobol_summary(si, show: list[str], results: dict, counts: dict, settings,
         c = uq.censor(k, results[k], settings)
         const = rp.censored_text(c[0]) if len({x.number for x in c}) == 1 else None
         rows = si[si.quantity == k].set_index("factor").loc[names].reset_index()
-        lines.append(rp.sobol_rank_line(k, rows.to_dict("records"), qs=counts.get(k),
-                                        constant=const))
+        words = bt.quantity_words(k)                     # the quantity in words, not its key
+        lines.append(rp.sobol_rank_line(words[:1].upper() + words[1:], rows.to_dict("records"),
+                                        qs=counts.get(k), constant=const))
     return "\n".join(lines)
 
 
