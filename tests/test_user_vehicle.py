@@ -217,7 +217,7 @@ def test_the_model_is_named_by_what_acts_in_the_sets_contact_model(ref, fv432):
     bare = tm.VehicleParams(**{f: getattr(ref, f) for f in ("M_o", "J_o", "M_w", "K_w", "D_w",
                                                              "k", "D", "L")})
     assert rp.model_text("unilateral", bare).endswith("the set has no stops and linear dampers)")
-    with pytest.raises(ValueError, match="model: got 'rigid'"):
+    with pytest.raises(ValueError, match="model: got 'rigid'; allowed: linear, unilateral"):
         rp.model_text("rigid", ref)
 
 

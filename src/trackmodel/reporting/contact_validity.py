@@ -9,6 +9,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from .._tools import check_choice
 from ._common import _join
 from .compare import pct_diff
 from .censoring import censored_text
@@ -706,8 +707,7 @@ def model_text(model: str, params) -> str:
     """
     if model == "linear":
         return "the article's linear model (every wheel held on the ground)"
-    if model != "unilateral":
-        raise ValueError(f"model: got {model!r}; allowed: 'linear' or 'unilateral'")
+    check_choice(model, "model", ("linear", "unilateral"))
     terms = contact_model_terms_text(params.has_bump_stop, params.has_rebound_stop,
                                      params.has_damper_limit)
     return f"the contact model ({terms})"
