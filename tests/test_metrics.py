@@ -102,3 +102,32 @@ def test_critical_speed_outcomes_and_strict_json(ref):
     assert d["critical_speed_kmh"]["censored"] is None
     assert d["critical_speed_kmh"]["value"] == pytest.approx(ok.speed_mps * 3.6, abs=1e-6)
     assert d["bracket_kmh"][0] <= d["critical_speed_kmh"]["value"] <= d["bracket_kmh"][1]
+
+
+def test_progressive_sweep_finds_the_same_first_crossing(monkeypatch, ref):
+    """progressive=True runs the sweep one speed at a time from the lowest and stops at the
+    first that reaches the limit: on a peak curve with two windows over the limit (10-20 and
+    from 30 m/s, hand-made) the same first crossing and bracket as the whole sweep, with the
+    speeds after it not run (NaN) and none run above the crossing's sweep point."""
+    from trackmodel import metrics
+
+    asked = []
+
+    def fake_peak(params, road, speeds, output="y_o_ddot", **kw):
+        v = np.asarray(speeds, float)
+        asked.extend(v.tolist())
+        return 1.0 + np.sin(np.pi * (v - 5.0) / 10.0) * (v < 20) + (v >= 20) * (v - 29.0)
+
+    monkeypatch.setattr(metrics, "peak_abs_accel", fake_peak)
+    kw = dict(v_min=0.5, v_max=40.0, n_sweep=80)
+    full = metrics.critical_speed(ref, tm.hill(), 1.5, **kw)
+    n_full = len(asked)
+    asked.clear()
+    prog = metrics.critical_speed(ref, tm.hill(), 1.5, progressive=True, **kw)
+    # sin(pi (v - 5)/10) = 0.5 first at v = 5 + 10/6 m/s
+    assert prog.speed_mps == pytest.approx(5.0 + 10.0 / 6.0, abs=1e-4)
+    assert prog.speed_mps == full.speed_mps and prog.bracket == full.bracket
+    j = int(np.searchsorted(full.sweep_speed_mps, prog.bracket[1]))
+    np.testing.assert_array_equal(prog.sweep_peak[:j + 1], full.sweep_peak[:j + 1])
+    assert np.all(np.isnan(prog.sweep_peak[j + 1:]))
+    assert max(asked) <= prog.bracket[1] and len(asked) < n_full

@@ -726,8 +726,9 @@ def evaluate_contact_chunk(chunk: ContactMapChunk) -> dict:
 
     Each point is :func:`trackmodel.metrics.critical_speed` (``model='unilateral'``) of
     :func:`grid_params` with the chunk's settings: a sweep of ``n_sweep`` evenly spaced speeds
-    (exact peaks, refined between grid points), then false position inside the first sweep
-    interval that reaches the limit.
+    (exact peaks, refined between grid points) run from the lowest, one speed at a time, up to
+    the first that reaches the limit (``progressive=True``: the speeds above it, which cannot
+    change the result, are not run), then false position inside that sweep interval.
 
     Parameters
     ----------
@@ -739,11 +740,13 @@ def evaluate_contact_chunk(chunk: ContactMapChunk) -> dict:
     dict
         Arrays (m,) as :func:`evaluate_chunk`: ``speed_mps`` [m/s] (NaN: not reached by
         ``v_max``), ``found``, ``below_at_v_min``, ``sweep_v`` (n_s,) [m/s], ``sweep_value``
-        (m, n_s) peak hull acceleration [m/s^2].
+        (m, n_s) peak hull acceleration [m/s^2] (NaN above the first speed that reaches the
+        limit).
     """
     out = [critical_speed(grid_params(k, D, chunk.base), chunk.road, chunk.limit,
                           v_min=chunk.v_min, v_max=chunk.v_max, n_sweep=chunk.n_sweep,
-                          xtol=chunk.xtol, model="unilateral", dt=chunk.dt, settle=chunk.settle)
+                          xtol=chunk.xtol, model="unilateral", dt=chunk.dt, settle=chunk.settle,
+                          progressive=True)
            for k, D in zip(chunk.k, chunk.D)]
     return {"speed_mps": np.array([c.speed_mps for c in out]),
             "found": np.array([c.found for c in out]),
@@ -765,8 +768,8 @@ def contact_critical_speed_map(k_values, D_values, *, base: "VehicleParams | str
     set), where :func:`design_map` uses the linear model.  Same grid convention
     (:func:`grid_params`) and the same :class:`DesignMap`; the chunks run on
     :func:`trackmodel.parallel.run_chunks` like :func:`design_map`'s.  A contact critical speed
-    costs far more than a linear one (the switching solve runs case by case; about 0.5 s per
-    grid point with the defaults, ``benchmarks/bench_contact.py``), so maps are coarser.
+    costs far more than a linear one (the switching solve runs case by case; about 0.15 s per
+    grid point of the book's 9 x 9 map, ``benchmarks/bench_pages.py``), so maps are coarser.
 
     Parameters
     ----------

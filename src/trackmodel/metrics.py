@@ -200,7 +200,7 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
                    limit_mps2, v_min: float | None = None, v_max: float = 100.0 / 3.6,
                    n_sweep: int | None = None, output: str = "y_o_ddot",
                    xtol: float | None = None, *, model: str = "linear",
-                   **sim_kw) -> "CriticalSpeed | list[CriticalSpeed]":
+                   progressive: bool = False, **sim_kw) -> "CriticalSpeed | list[CriticalSpeed]":
     """Lowest speed at which the exact peak ``|output|`` reaches ``limit_mps2``, for either model.
 
     A batched sweep of ``n_sweep`` speeds (uniform in ``[v_min, v_max]``, m/s) finds the first
@@ -236,6 +236,11 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
     model : {'linear', 'unilateral'}
         The article's linear model (:func:`trackmodel.solver.simulate`, exact extrema) or the
         contact model (:func:`trackmodel.contact.sweep`, refined extrema).
+    progressive : bool
+        Run the sweep one speed at a time, from the lowest, and stop at the first that reaches
+        every limit (:func:`trackmodel.search.first_crossing`): the same crossing, bracket and
+        sweep values up to it, for fewer runs; the sweep's peaks after it are NaN.  Worth it
+        where a run is dear (the contact model); default False.
     **sim_kw
         Further keyword arguments of :func:`trackmodel.solver.simulate` (``t_end`` [s],
         ``dt`` [s], ``method``, ...) or, for the contact model, of
@@ -270,6 +275,7 @@ def critical_speed(params: "VehicleParams | str | None", road: RoadProfile,
         u, inv = np.unique(v, return_inverse=True)
         return peaks(u)[inv] - lims[idx]
 
-    r = first_crossing(g, lims.size, v_min, v_max, n_sweep=int(n_sweep), xtol=xtol)
+    r = first_crossing(g, lims.size, v_min, v_max, n_sweep=int(n_sweep), xtol=xtol,
+                       progressive=progressive)
     out = [CriticalSpeed.from_crossing(r, j, float(lim)) for j, lim in enumerate(lims)]
     return out if np.ndim(limit_mps2) else out[0]

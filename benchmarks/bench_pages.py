@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The book pages' heavy steps, each timed the old way and the new way side by side (issue 21,
+"Speed": the clean book within 150 s on 2 cores).
+
+    .venv/bin/python benchmarks/bench_pages.py [--repeat 2] [--only contact_map ...]
+
+Each case is one step of a page (e.g. the design-maps page's 9 x 9 contact-model map) computed
+by the path the page used before a speed-up (``old``) and by the path it uses now (``new``), in
+one process, alternating old/new ``--repeat`` times (the machine is shared: alternating keeps a
+load change from favouring one side), each cold: the library's in-memory caches (modal data of
+parameter sets, the contact model's mode tables) are emptied before every run, as in a fresh
+page run.  It prints, per case, the best wall time and the best CPU time of this process of each
+path (on a loaded machine the CPU time is the steadier measure), their ratio, and the largest
+difference of the results (the speed-ups must not move a number beyond
+round-off: ``0`` means bit for bit).  The load average is printed before and after.  Not a
+test; nothing is asserted.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+import numpy as np
+
+
+def _contact_map(progressive: bool):
+    """The design-maps page's 9 x 9 contact-model map (``design.contact_critical_speed_map``),
+    its per-point sweep run all at once (old) or one speed at a time up to the crossing (new)."""
+    from trackmodel import design, metrics
+
+    k, D = design.default_grid(9, 9)
+    orig = metrics.critical_speed
+
+    def cs(*a, **kw):
+        kw["progressive"] = progressive
+        return orig(*a, **kw)
+
+    design.critical_speed = cs
+    try:
+        m = design.contact_critical_speed_map(k, D, road="hill")
+    finally:
+        design.critical_speed = orig
+    return np.concatenate([m.speed_mps.ravel(), m.found.ravel(), m.below_at_v_min.ravel()])
+
+
+CASES = {
+    "contact_map": (lambda: _contact_map(False), lambda: _contact_map(True)),
+}
+
+
+def _clear_caches() -> None:
+    """Empty every ``functools.lru_cache`` of the library's modules (a fresh page run's state)."""
+    import sys
+
+    for name, mod in list(sys.modules.items()):
+        if not name.startswith("trackmodel"):
+            continue
+        for obj in list(vars(mod).values()):
+            if callable(getattr(obj, "cache_clear", None)):
+                obj.cache_clear()
+
+
+def _diff(a, b) -> float:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    if a.shape != b.shape:
+        return float("inf")
+    same_nan = np.isnan(a) == np.isnan(b)
+    if not same_nan.all():
+        return float("inf")
+    ok = ~np.isnan(a)
+    return float(np.max(np.abs(a[ok] - b[ok]), initial=0.0))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--only", nargs="*", choices=sorted(CASES), default=sorted(CASES))
+    a = ap.parse_args(argv)
+    print(f"[before] load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f} on "
+          f"{os.cpu_count()} cores")
+    for name in a.only:
+        old, new = CASES[name]
+        new()                                   # warm-up: compiled kernels, caches of data
+        wall = {"old": [], "new": []}
+        cpu = {"old": [], "new": []}
+        res = {}
+        for _ in range(a.repeat):
+            for key, f in (("old", old), ("new", new)):
+                _clear_caches()
+                t, c = time.perf_counter(), time.process_time()
+                res[key] = f()
+                wall[key].append(time.perf_counter() - t)
+                cpu[key].append(time.process_time() - c)
+        wo, wn, co, cn = (min(x[k]) for x in (wall, cpu) for k in ("old", "new"))
+        print(f"{name:16s} wall old {wo:6.2f} s new {wn:6.2f} s ({wo / wn:4.2f}x)  cpu old "
+              f"{co:6.2f} s new {cn:6.2f} s ({co / cn:4.2f}x)  largest difference "
+              f"{_diff(res['old'], res['new']):.3g}", flush=True)
+    print(f"[after]  load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
