@@ -44,7 +44,34 @@ def _contact_map(progressive: bool):
     return np.concatenate([m.speed_mps.ravel(), m.found.ravel(), m.below_at_v_min.ravel()])
 
 
+def _limits_study(new: bool, params: str = "reference"):
+    """The contact page's limits study (``limits.limits_study`` on the hill at 10, 25 and 40
+    km/h): old, the set as it is run again as the study's first variant and each variant's
+    contact critical speed swept over all 30 speeds; new, the basis run reused and the sweeps
+    stopped at the first speed over the limit."""
+    from trackmodel import inputs, limits
+
+    speeds = (10.0, 25.0, 40.0)
+    orig_cs, orig_take = limits.critical_speed, limits._take
+    if not new:
+        def cs(*a, **kw):
+            kw["progressive"] = False
+            return orig_cs(*a, **kw)
+
+        def take(r, idx):                       # run the set again instead
+            return limits._run(r["resp"].params, r["resp"].road, [speeds[i] for i in idx])
+
+        limits.critical_speed, limits._take = cs, take
+    try:
+        st = limits.limits_study(params, inputs.hill(), speeds_kmh=speeds)
+    finally:
+        limits.critical_speed, limits._take = orig_cs, orig_take
+    t = st.table.drop(columns=["variant", "kind", "censored", "c"])
+    return t.to_numpy(float).ravel()
+
+
 CASES = {
+    "limits_study": (lambda: _limits_study(False), lambda: _limits_study(True)),
     "contact_map": (lambda: _contact_map(False), lambda: _contact_map(True)),
 }
 

@@ -132,6 +132,23 @@ def test_a_set_without_bump_stop_takes_its_travel_from_its_extension():
     assert s.travel_m == pytest.approx(s.row("set").extension_v25)
 
 
+def test_the_set_as_it_is_row_is_its_own_run_at_the_speeds_in_their_order():
+    """The study's 'set' row (taken from its basis run, speeds sorted there) is a run of the set
+    itself at the study's speeds in the order given: peaks, extensions and hit counts."""
+    p = load_params("reference")
+    road = hill()
+    speeds = (40.0, 10.0, 25.0)
+    s = lm.limits_study(p, road, speeds_kmh=speeds, variants=[lm.LimitVariant("set",
+                                                                              lm.KINDS[0])],
+                        n_sweep=4)
+    resp = ct.simulate_contact(p, road, np.array(speeds) / 3.6)
+    row = s.row("set")
+    np.testing.assert_array_equal([row[f"peak_v{v:g}"] for v in speeds], _peaks(resp))
+    np.testing.assert_array_equal([row[f"extension_v{v:g}"] for v in speeds],
+                                  lm.largest_extension(resp))
+    assert row.bump_stop_hits == int(resp.bump_stop_hits.sum())
+
+
 # -- words -------------------------------------------------------------------------------------
 def test_variant_labels():
     assert rp.limit_variant_label() == "the set as it is"

@@ -244,6 +244,13 @@ def _run(q: VehicleParams, road: RoadProfile, speeds_kmh) -> dict:
             "ext": largest_extension(resp)}
 
 
+def _take(r: dict, idx: list) -> dict:
+    """The cases of a :func:`_run` in the order ``idx`` (a permutation: the response is kept
+    whole, and only its hit counts summed over the cases are read from it)."""
+    return {"resp": r["resp"], **{k: np.asarray(r[k])[idx] for k in ("min", "max", "peak",
+                                                                       "ext")}}
+
+
 def limits_study(params: "VehicleParams | str", road: RoadProfile, speeds_kmh=(10.0, 25.0, 40.0),
                  limit_g: float = 3.2, *, variants=None, n_sweep: int = 30,
                  v_max: float = 100.0 / 3.6) -> LimitsStudy:
@@ -293,7 +300,10 @@ def limits_study(params: "VehicleParams | str", road: RoadProfile, speeds_kmh=(1
     rows = []
     for var in variants:
         q = var.apply(p)
-        r = _run(q, road, speeds)
+        # the set as it is, at the same speeds, was the basis run (in another order: a case
+        # does not depend on the others of its run, whose length the slowest speed sets)
+        r = (_take(base, [vs.index(v) for v in speeds]) if q is p and sorted(speeds) == vs
+             else _run(q, road, speeds))
         resp = r["resp"]
         row = {"variant": var.name, "kind": var.kind, "knee_mps": var.knee_mps,
                "blowoff_ratio": var.blowoff_ratio, "rebound_travel_m": var.rebound_travel_m,
@@ -304,7 +314,7 @@ def limits_study(params: "VehicleParams | str", road: RoadProfile, speeds_kmh=(1
         for key in ("damper_limit_hits", "rebound_stop_hits", "bump_stop_hits"):
             row[key] = int(getattr(resp, key).sum())
         c = critical_speed(q, road, limit_g * G, v_max=v_max, n_sweep=n_sweep,
-                           model="unilateral").outcome_kmh
+                           model="unilateral", progressive=True).outcome_kmh
         row.update({"critical_kmh": c.value, "bound_kmh": c.bound,
                     "censored": c.flag if c.censored else "", "c": c})
         rows.append(row)
