@@ -70,7 +70,50 @@ def _limits_study(new: bool, params: str = "reference"):
     return t.to_numpy(float).ravel()
 
 
+BEFORE = "00d682c"
+"""The commit before these speed-ups: its modules are the ``old`` paths that :func:`_old_module`
+loads beside the current ones."""
+
+
+def _old_module(name: str, rev: str = BEFORE):
+    """Module ``name`` (e.g. ``'trackmodel.article.identify'``) as it was at commit ``rev``,
+    loaded from git beside the current one (same package, so its relative imports resolve to
+    the current library; only the module itself is old)."""
+    import importlib.util
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    path = "src/" + name.replace(".", "/") + ".py"
+    src = subprocess.run(["git", "-C", str(root), "show", f"{rev}:{path}"], check=True,
+                         capture_output=True, text=True).stdout
+    pkg, _, leaf = name.rpartition(".")
+    full = f"{pkg}._old_{leaf}"
+    if full in sys.modules:
+        return sys.modules[full]
+    spec = importlib.util.spec_from_loader(full, loader=None, origin=str(root / path))
+    mod = importlib.util.module_from_spec(spec)
+    mod.__package__ = pkg
+    sys.modules[full] = mod
+    exec(compile(src, str(root / path), "exec"), mod.__dict__)
+    return mod
+
+
+def _fits(new: bool):
+    """The identification page's eight two-quantity fits (``identify.compare_candidates``,
+    one start each): old, every Jacobian re-ran the point ``fun`` had just run and the fit's
+    end point was run once more; new, those peaks are kept from ``fun``."""
+    from trackmodel.article import identify
+
+    mod = identify if new else _old_module("trackmodel.article.identify")
+    fits, _ = mod.compare_candidates(n_starts=1, free=identify.IDENTIFIABLE)
+    return np.concatenate([np.concatenate([list(f.values.values()), f.model.ravel(),
+                                           [f.nfev]]) for f in fits])
+
+
 CASES = {
+    "fits": (lambda: _fits(False), lambda: _fits(True)),
     "limits_study": (lambda: _limits_study(False), lambda: _limits_study(True)),
     "contact_map": (lambda: _contact_map(False), lambda: _contact_map(True)),
 }

@@ -30,6 +30,26 @@ def test_fit_recovers_known_parameters(road, sign):
     assert not any(fit.at_bound.values())
 
 
+def test_fit_runs_each_point_once_and_its_model_is_its_end_points_run(road, monkeypatch):
+    """fit_peaks keeps the peaks of every point it ran: no set of a run is a set already run
+    (the Jacobian's base point, the end point), and the fit's model is what a fresh run of the
+    fitted set gives, bit for bit."""
+    truth = {"M_o": 3500.0, "K_w": 1.6e6}
+    speeds = (10.0, 25.0)
+    target = idf.model_peaks([idf.params_from_values(truth)], road, speeds)[0]
+    runs, orig = [], idf.model_peaks
+
+    def counted(sets, *a, **kw):
+        runs.extend((s.M_o, s.K_w) for s in sets)
+        return orig(sets, *a, **kw)
+
+    monkeypatch.setattr(idf, "model_peaks", counted)
+    fit = idf.fit_peaks(target, speeds, road, free=("M_o", "K_w"))
+    monkeypatch.undo()
+    assert len(runs) == len(set(runs)) > 3
+    np.testing.assert_array_equal(fit.model, orig([fit.params], road, speeds)[0])
+
+
 def test_fit_recovers_three_parameters(road):
     truth = {"M_o": 3900.0, "K_w": 3.0e6, "M_w": 90.0}
     speeds = (10.0, 25.0, 30.0, 40.0)

@@ -382,19 +382,29 @@ def fit_peaks(target: np.ndarray, speeds_kmh: Sequence[float], road: RoadProfile
     def sets(thetas):
         return [params_from_values(dict(zip(free, np.exp(th))), base) for th in thetas]
 
-    def resid_many(thetas):
-        m = model_peaks(sets(thetas), road, speeds_kmh, sign, t_end, dt)
-        return m / target[None] - 1.0
+    def peaks_many(thetas):
+        return model_peaks(sets(thetas), road, speeds_kmh, sign, t_end, dt)
 
     h = 1e-5
+    # the model's peaks at every point fun was run at: least_squares asks for the Jacobian
+    # where it has just run fun, and the fit ends at one of those points (a case's peaks do
+    # not depend on the other cases of its batch, so these are the same numbers)
+    seen: dict = {}
 
     def fun(th):
-        return resid_many([th])[0].ravel()
+        m = peaks_many([th])[0]
+        seen[np.asarray(th, float).tobytes()] = m
+        return (m / target - 1.0).ravel()
 
     def jac(th):
-        ths = [th] + [th + h * np.eye(len(free))[j] for j in range(len(free))]
-        r = resid_many(ths).reshape(len(ths), -1)
-        return ((r[1:] - r[0]) / h).T
+        ths = [th + h * np.eye(len(free))[j] for j in range(len(free))]
+        m0 = seen.get(np.asarray(th, float).tobytes())
+        m = peaks_many(ths if m0 is not None else [th] + ths)
+        if m0 is None:
+            m0, m = m[0], m[1:]
+        r0 = (m0 / target - 1.0).ravel()
+        r = (m / target[None] - 1.0).reshape(len(ths), -1)
+        return ((r - r0) / h).T
 
     v0 = values_of(base, free)
     start_list = ([v0] if include_base else []) + [dict(v0, **s) for s in (starts or [])]
@@ -410,7 +420,9 @@ def fit_peaks(target: np.ndarray, speeds_kmh: Sequence[float], road: RoadProfile
             best = r
     vals = dict(zip(free, np.exp(best.x).tolist()))
     p = params_from_values(vals, base, name=label)
-    model = model_peaks([p], road, speeds_kmh, sign, t_end, dt)[0]
+    model = seen.get(np.asarray(best.x, float).tobytes())
+    if model is None:
+        model = model_peaks([p], road, speeds_kmh, sign, t_end, dt)[0]
     at = {}
     for j, n in enumerate(free):
         if best.x[j] <= lo[j] + 1e-6:
