@@ -112,7 +112,25 @@ def _fits(new: bool):
                                            [f.nfev]]) for f in fits])
 
 
+def _ride_map(new: bool, n: int = 40):
+    """The design-maps page's 40 x 40 ride-limited-speed map (class D, 6 W): old, the spectral
+    weight row computed for every case of a batch; new, once per distinct speed."""
+    from trackmodel import design, frequency
+
+    old_mod = None if new else _old_module("trackmodel.frequency")
+    k, D = design.default_grid(n, n)
+    orig = frequency.SpectralRide.evaluate
+    if old_mod is not None:
+        frequency.SpectralRide.evaluate = old_mod.SpectralRide.evaluate
+    try:
+        m = design.design_map(k, D, "ride_limited_speed", road_class="D", progress=False)
+    finally:
+        frequency.SpectralRide.evaluate = orig
+    return np.concatenate([m.speed_mps.ravel(), [m.design["speed_mps"]]])
+
+
 CASES = {
+    "ride_map": (lambda: _ride_map(False), lambda: _ride_map(True)),
     "fits": (lambda: _fits(False), lambda: _fits(True)),
     "limits_study": (lambda: _limits_study(False), lambda: _limits_study(True)),
     "contact_map": (lambda: _contact_map(False), lambda: _contact_map(True)),

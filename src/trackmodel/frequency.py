@@ -497,10 +497,13 @@ class SpectralRide:
             Hr, Hi, dl = self._HriD
             for s0 in range(0, idx.size, step):
                 ii, vv = idx[s0:s0 + step], VV[s0:s0 + step]
+                # one weight row per distinct speed (a sweep's cases share their speeds; the
+                # rows are computed row by row, so the same numbers)
+                u, inv = np.unique(vv, return_inverse=True)
                 # the sum compiled: no (cases, 5, n_f) phase table
                 _kernel.ride_power(Hr, Hi, np.ascontiguousarray(ii, dtype=np.int64), dl,
                                    np.ascontiguousarray(vv, dtype=float), w,
-                                   spectral_weight(vv), out[s0:s0 + step])
+                                   spectral_weight(u)[inv.ravel()], out[s0:s0 + step])
         if weighting != "absorbed":
             out = np.sqrt(out)
         return out.reshape(len(self.params), V.size) if cases is None else out
