@@ -59,7 +59,7 @@ def _limits_study(new: bool, params: str = "reference"):
             return orig_cs(*a, **kw)
 
         def take(r, idx):                       # run the set again instead
-            return limits._run(r["resp"].params, r["resp"].road, [speeds[i] for i in idx])
+            return limits._run(r["resp"].params[0], r["resp"].road, [speeds[i] for i in idx])
 
         limits.critical_speed, limits._take = cs, take
     try:

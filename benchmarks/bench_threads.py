@@ -43,8 +43,9 @@ import numpy as np
 
 import trackmodel as tm
 from trackmodel import design
-from trackmodel import sweep as sw
-from trackmodel import uncertainty as uq
+from trackmodel.sweep import sweep
+from trackmodel.validity import SWEEP_REDUCTION, sweep_table
+from trackmodel import priors as tp, propagation as pg, uncertainty as uq
 
 ENV = "TRACKMODEL_THREADS"
 
@@ -108,7 +109,8 @@ def main(argv=None) -> int:
         runs.append(("200 speeds + extrema", batch))
     if "sweep" not in a.skip:
         Vs = np.linspace(2, 80, a.sweep_n) / 3.6
-        runs.append((f"sweep {a.sweep_n}", lambda: sw.sweep("hill", Vs).to_dict("list")))
+        runs.append((f"sweep {a.sweep_n}", lambda: sweep_table(
+            sweep(p, hill, Vs, reduce=SWEEP_REDUCTION), p).to_dict("list")))
     k, D = design.default_grid(a.map_n, a.map_n, base=p)
     if "hill" not in a.skip:
         runs.append((f"hill map {a.map_n}x{a.map_n}", lambda: design.design_map(
@@ -120,7 +122,7 @@ def main(argv=None) -> int:
             k, D, "critical_speed", road=terr, peak="grid", dt=2e-3, v_min=20 / 3.6,
             n_sweep=5, max_step=None, base=p, progress=False, design_point=None).speed_mps))
     if "uq" not in a.skip:
-        pr, s = uq.load_priors(), uq.UQSettings()
+        pr, s = tp.load_priors(), pg.UQSettings()
         runs.append((f"uncertainty {a.draws} draws",
                      lambda: uq.monte_carlo(a.draws, 0, pr, s).results))
     try:

@@ -20,7 +20,7 @@ The contact part: the first ``--contact`` of the same draws through the contact 
 critical speeds refined to 0.25 km/h by the same search as the linear model's), one draw per
 chunk on the same engine; prints the time, draws per second, the ratio of the time per draw to
 the linear study's, and how much the peaks of the first draw (refined between grid points,
-``ContactResponse.extrema``, as the study takes them) exceed the 1 ms grid values.  (A second
+``Response.extrema``, as the study takes them) exceed the 1 ms grid values.  (A second
 search of the contact critical speeds, started from the linear draw's answer, was removed: it
 saved no contact runs, 84 against 83 on 8 draws when measured, and where a draw's peak crosses
 a limit, falls back and crosses again inside one grid interval it returned another crossing:
@@ -35,10 +35,11 @@ import time
 
 import numpy as np
 
-from trackmodel import uncertainty as uq
+from trackmodel import simulate
+from trackmodel import priors as tp, propagation as pg, uncertainty as uq
 
 
-def scalar_loop(priors, values, s: uq.UQSettings) -> dict:
+def scalar_loop(priors, values, s: pg.UQSettings) -> dict:
     from trackmodel.frequency import ride_limited_speed
     from trackmodel.metrics import critical_speed
     from trackmodel.solver import simulate
@@ -78,8 +79,8 @@ def main(argv=None) -> int:
         print("bench_uncertainty: samples, workers, chunk >= 1 and scalar, contact >= 0",
               file=sys.stderr)
         return 2
-    pr = uq.load_priors()
-    s = uq.UQSettings()
+    pr = tp.load_priors()
+    s = pg.UQSettings()
     print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}; "
           f"{a.samples} samples, {a.workers} worker(s), chunks of {a.chunk}")
     import resource
@@ -125,9 +126,8 @@ def main(argv=None) -> int:
 
 
 def contact_part(pr, a, t_linear_per_draw: float) -> None:
-    from trackmodel.contact import simulate_contact
 
-    cs = uq.UQSettings(model="unilateral", xtol_kmh=0.25)
+    cs = pg.UQSettings(model="unilateral", xtol_kmh=0.25)
     print(f"contact model: load average {os.getloadavg()[0]:.1f}", flush=True)
     t0 = time.perf_counter()
     mcc = uq.monte_carlo(a.contact, 0, pr, cs, chunk_size=1,
@@ -138,7 +138,7 @@ def contact_part(pr, a, t_linear_per_draw: float) -> None:
           f"{t_c / a.contact / t_linear_per_draw:.0f}x the linear study's time per draw)")
     p = pr.to_params(mcc.values[:1])[0]
     V = np.asarray(cs.speeds_kmh) / 3.6
-    r = simulate_contact(p, cs.road, V, dt=cs.contact_dt, outputs=["y_o_ddot"])
+    r = simulate(p, cs.road, V, dt=cs.contact_dt, outputs=["y_o_ddot"], model="unilateral")
     grid = np.stack([r.y[:, :, 0].min(axis=1), r.y[:, :, 0].max(axis=1)], axis=1)
     e = r.extrema("y_o_ddot")
     ex = np.stack([e["min"], e["max"]], axis=1)

@@ -25,11 +25,11 @@ def save_crossings(R, LIN, speeds_kmh) -> list[SimpleNamespace]:
 
     Per speed ``v`` [km/h] (case ``k`` of the contact response ``R`` and the linear response
     ``LIN`` on the same grid): ``fig_crossing_v<v>.csv`` (road, wheel heights [m] and track
-    forces [N] of both models, 1 ms), ``switches_v<v>.csv`` (:meth:`ContactResponse.switch_table`)
+    forces [N] of both models, 1 ms), ``switches_v<v>.csv`` (:meth:`trackmodel.Response.switch_table`)
     and ``fig_hull_accel_v<v>.csv`` (hull acceleration of both models [m/s^2], 1 ms), each up to
-    :meth:`ContactResponse.crossing_end_s`. Returns one namespace per speed: ``speed_kmh``,
+    :meth:`trackmodel.Response.crossing_end_s`. Returns one namespace per speed: ``speed_kmh``,
     ``t_plot`` [s], ``cross``, ``switches``, ``acc`` (the frames) and ``air`` (the airborne spans,
-    :meth:`ContactResponse.airborne_intervals`).
+    :meth:`trackmodel.Response.airborne_intervals`).
     """
     import pandas as pd
 
@@ -112,17 +112,20 @@ def airborne_table(R, speeds_kmh):
 def crossings_words(R, crossings) -> str:
     """The switches of each crossing in words (:func:`trackmodel.reporting.crossing_switches_text`):
     their number, the first wheel to leave the ground, the summed airborne time and the bump-stop
-    hits; ``crossings`` from :func:`save_crossings`."""
+    hits (and the rebound-stop and damper-limit ones, for a set that has them); ``crossings``
+    from :func:`save_crossings`."""
     from trackmodel import reporting as rp
 
-    txt = []
+    txt, p = [], R.params
     for k, c in enumerate(crossings):
         first = c.switches[c.switches.event == "leaves the ground"].head(1)
         txt.append(rp.crossing_switches_text(
             c.speed_kmh, len(c.switches),
             (int(first.station.iloc[0]), float(first.t_s.iloc[0]),
              float(first.road_position_m.iloc[0])) if len(first) else None,
-            float(R.airborne_s[k].sum()), int(R.bump_stop_hits[k].sum())))
+            float(R.airborne_s[k].sum()), int(R.bump_stop_hits[k].sum()),
+            int(R.rebound_stop_hits[k].sum()) if p.has_rebound_stop else None,
+            int(R.damper_limit_hits[k].sum()) if p.has_damper_limit else None))
     return " ".join(txt)
 
 
@@ -133,13 +136,13 @@ def table1_both_models(p, roads: dict, speeds_kmh):
     ``t_first_switch_s`` [s]. Also returns, per speed, whether the linear model's total track
     force turns tensile on the first road."""
     import pandas as pd
-    from trackmodel import contact as ct, simulate
+    from trackmodel import simulate
     from trackmodel.metrics import settling_time
 
     V = np.asarray(speeds_kmh) / 3.6
     rows, tensile = [], None
     for path, rd in roads.items():
-        L1, C1 = simulate(p, rd, V), ct.simulate_contact(p, rd, V)
+        L1, C1 = simulate(p, rd, V), simulate(p, rd, V, model="unilateral")
         eL, eC = L1.extrema("y_o_ddot"), C1.extrema("y_o_ddot")
         sL, sC = settling_time(L1.t, L1["y_o_ddot"]), settling_time(C1.t, C1["y_o_ddot"])
         if tensile is None:

@@ -304,7 +304,7 @@ def _cmd_uncertainty(a) -> int:
     if a.samples_out is not None and Path(a.samples_out).suffix.lower() == ".csv":
         check_writable(a.samples_out, "--samples-out", error=InputError)
     timeout = _cluster(a)                           # the scheduler first, before the imports
-    from . import uncertainty as uq                  # lazy: see the note at the imports
+    from . import priors as tp, propagation as pg, uncertainty as uq  # lazy: see the note at the imports
 
     check_int(a.samples, "--samples", lo=1, hi=1_000_000, error=InputError)
     check_int(a.seed, "--seed", lo=0, error=InputError)
@@ -320,18 +320,18 @@ def _cmd_uncertainty(a) -> int:
         check_writable(out, "--samples-out", error=InputError)
     base = load_params(a.params)
     try:
-        priors = uq.load_priors(a.priors or uq.default_priors(base), base=base)
-    except uq.PriorError as exc:
+        priors = tp.load_priors(a.priors or tp.default_priors(base), base=base)
+    except tp.PriorError as exc:
         raise InputError(str(exc)) from None
     # chunks of a fixed size: the engine (in-process, LocalCluster, a scheduler) changes the
     # time, never a bit of the result
     map_fn = uq.chunk_map(a.workers, a.scheduler, connect_timeout_s=timeout)
 
     # the contact model (--contact unilateral) computes the peaks and the critical speeds only
-    # (trackmodel.uncertainty.ContactModel says why); one sample per chunk, as it is slow
+    # (trackmodel.propagation.ContactModel says why); one sample per chunk, as it is slow
     road = wheel_path(hill(), a.envelope, a.bridging,
                       max_span_m=priors.base.L[0] - priors.base.L[-1])
-    settings = uq.UQSettings(road=road, model=a.contact)
+    settings = pg.UQSettings(road=road, model=a.contact)
     chunk = 1 if a.contact == "unilateral" else 100
     mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn, chunk_size=chunk)
     cq = {k: uq.censored_quantiles(k, v, settings) for k, v in mc.results.items()}
@@ -393,9 +393,10 @@ def _dispatch(args) -> int:
 def _cmd_sweep(a) -> int:
     check_writable(a.out, "--out", error=InputError)  # the destination first, before any work
     timeout = _cluster(a)                           # the scheduler, before the imports
-    from .contact import sweep as contact_sweep      # lazy: see the note at the imports
+    from .parallel import scheduler_address
     from .pipeline import check_speed_kmh, format_frame, make_road
     from .sweep import DEFAULT_CHUNK, sweep
+    from .validity import SWEEP_REDUCTION, sweep_table
 
     speeds = {}
     for opt, v in (("--speed-min", a.speed_min), ("--speed-max", a.speed_max)):
@@ -420,15 +421,18 @@ def _cmd_sweep(a) -> int:
     kmh = np.linspace(lo, hi, a.n)
     if a.contact == "unilateral":
         import pandas as pd                          # lazy: see the note at the imports
-        r = contact_sweep(p, road, kmh / 3.6, refine=True)
-        df = pd.DataFrame({"speed_kmh": kmh, "hull_accel_min": r["min"],
-                           "hull_accel_max": r["max"], "n_switches": r["n_switches"],
+        r = sweep(p, road, kmh / 3.6, model="unilateral", settle=1.5)
+        acc = r["extrema"]["y_o_ddot"]
+        df = pd.DataFrame({"speed_kmh": kmh, "hull_accel_min": acc["min"],
+                           "hull_accel_max": acc["max"], "n_switches": r["n_switches"],
                            "lift_off": r["lift_off"].astype(int),
                            "airborne_s_total": r["airborne_s"].sum(axis=1),
                            "t_end_s": r["t_end"]})
     else:
-        df = sweep(road, kmh / 3.6, p, chunk=chunk, workers=a.workers, scheduler=a.scheduler,
-                   progress=not a.quiet, connect_timeout_s=timeout)
+        r = sweep(p, road, kmh / 3.6, reduce=SWEEP_REDUCTION, chunk=chunk, workers=a.workers,
+                  scheduler=scheduler_address(a.scheduler), progress=not a.quiet,
+                  connect_timeout_s=timeout)
+        df = sweep_table(r, p)
     df["speed_kmh"] = kmh            # the speeds as asked (not round-tripped through m/s)
     atomic_write_text(Path(a.out), format_frame(df, "%.17g"))
     if not a.quiet:

@@ -11,9 +11,9 @@ a_i`, the response of an output to a unit harmonic height under station *i* alon
           + D_{a,i} + j\omega D_{v,i},
 
 evaluated through the eigen-decomposition :math:`A = V\Lambda V^{-1}` (exact to round-off; a
-direct solve is used when ``A`` is nearly defective).  A road met at constant speed ``V``
-reaches station *i* ``(L_1 - L_i)/V`` after station 1, so the response to the road height under
-station 1 is
+direct solve where the basis fails the accuracy test of :func:`trackmodel.modal.decompose`).
+A road met at constant speed ``V`` reaches station *i* ``(L_1 - L_i)/V`` after station 1, so the
+response to the road height under station 1 is
 
 .. math:: H(j\omega; V) = \sum_i H_i(j\omega)\,e^{-j\omega (L_1 - L_i)/V}
 
@@ -32,7 +32,7 @@ over the band ``V n_min <= f <= V n_max``.  The integral is evaluated on one log
 frequency grid shared by all speeds (the exact integral of the piecewise-linear interpolant of
 the integrand, band edges included; ``n_per_decade`` points per decade, default 400, which
 resolves the least-damped wheel-hop resonance (zeta ~ 0.09) with about 8 points across its
-half-power band).  :func:`simulated_ride` computes the same quantities from the exact time
+half-power band).  :func:`time_domain_ride` computes the same quantities from the exact time
 response to a synthesised profile; ``tests/test_frequency.py`` checks that the two agree.
 """
 from __future__ import annotations
@@ -47,14 +47,16 @@ import pandas as pd
 from . import _kernel, comfort
 from ._tools import check_number, field_error, rule_error
 from .constants import MAX_SPEED_MPS
+from .modal import decompose
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
 from .roughness import N_BAND, gd_n0, road_psd
 from .search import first_crossing
+from .timeresp import SolverError
 
 __all__ = ["modes", "mode_table", "mode_shape_on_vehicle", "overdamped_stations",
            "station_responses", "transmissibility",
-           "SpectralRide", "spectral_ride", "ride_limited_speed", "simulated_ride",
+           "SpectralRide", "spectral_ride", "ride_limited_speed", "time_domain_ride",
            "HULL_HALF_LENGTH_M"]
 
 HULL_HALF_LENGTH_M = 2.2
@@ -278,14 +280,11 @@ def station_responses(params, f, outputs: Sequence[str] = ("y_o_ddot",)) -> np.n
             continue
         ss = state_space(p)
         C, D = ss.C[rows], ss.D[rows]
-        lam, V = np.linalg.eig(ss.A)
-        ok = False
-        try:
-            Vinv = np.linalg.inv(V)
-            err = np.abs(V @ (lam[:, None] * Vinv) - ss.A).max() / np.abs(ss.A).max()
-            ok = err < 1e-9
-        except np.linalg.LinAlgError:
-            pass
+        try:                          # the one accuracy test of a modal basis
+            lam, V, Vinv = decompose(ss.A)[:3]
+            ok = True
+        except SolverError:
+            ok = False
         if ok:
             CV = C @ V                            # (n_out, nx)
             Bm = Vinv @ ss.B                      # (nx, 10)
@@ -609,7 +608,7 @@ def ride_limited_speed(params, road_class: "str | float" = "D",
 
 
 # -- the time-domain route -------------------------------------------------------------------
-def simulated_ride(params, road, speed_mps, t_settle: float = 5.0, t_measure: float = 20.0,
+def time_domain_ride(params, road, speed_mps, t_settle: float = 5.0, t_measure: float = 20.0,
                    dt: float = 2e-3, x_d: float | None = None, method: str = "fft") -> dict:
     """Ride metrics from the exact time response to a road profile (batched over speeds).
 

@@ -38,6 +38,8 @@ is the one address of each (the conventions of a relative difference are in
   fine search, windows, dampers switched off
 - :mod:`trackmodel.reporting.paired` - paired contact-against-linear changes over the draws,
   censored draws counted, the lift-off floor
+- :mod:`trackmodel.reporting.uq_limits` - the uncertainty page's contact study with assumed damper
+  limits and rebound stops
 - :mod:`trackmodel.reporting.unknowns` - what the pages leave open: the Sobol ranks, the discrete
   alternatives, the envelope over radii
 - :mod:`trackmodel.reporting.assumed_limits` - damper force limits and rebound stops: which a set
@@ -64,7 +66,9 @@ from .ride import (
     origin_text, key_origin_text, ride_modes_text, band_text, hop_weighting_text, seat_text, times_text,
     driver_peak_text, vdv_ratio_text, lift_off_runs_text, shaded_text, road_limits_text)
 from .contact_validity import (
-    set_stops_text, contact_effects_text, onset_text, article_speeds_text, onset_span_text,
+    set_stops_text, more_terms_text, contact_terms_text, contact_model_terms_text, switches_text,
+    contact_effects_text, onset_text,
+    article_speeds_text, onset_span_text,
     unloading_text, rest_text, bump_stop_text, offaxis_text, tensile_text, critical_pair_text,
     count_text, crossing_switches_text, crossing_look_text, landing_look_text, accel_look_text)
 from .amcp import (
@@ -97,7 +101,8 @@ from .lift_off import (
     block_position_word, onset_where_text, onset_positions_text, fine_sweep_text, lift_windows,
     lift_windows_text, censored_order, damper_off_text, unloading_shares_text, dampers_windows_text)
 from .paired import (
-    ONE_PCT, paired_counts, paired_change_cell, paired_change_text, uq_model_vs_unknowns_text,
+    ONE_PCT, paired_counts, paired_change_cell, paired_change_clause, paired_change_text,
+    uq_model_vs_unknowns_text,
     uq_lift_floor_text, uq_contact_paired_text, floor_note_text, uq_lift_rest_text)
 from .unknowns import (
     SOBOL_RANKS, sobol_rank_line, uq_quantity_label, alternative_move, uq_alternative_text,
@@ -105,6 +110,9 @@ from .unknowns import (
 from .assumed_limits import (
     limit_variant_label, limit_assumptions, limits_assumed_text, limits_basis_text, limit_change_text,
     limits_unchanged_clause, limits_range_text, remaining_assumptions_text, limits_claim_text)
+from .uq_limits import (
+    uq_limits_assumed_text, uq_limits_bases_text, uq_end_change_cell, uq_limits_change_text,
+    uq_limits_sobol_text)
 
 __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text", "reproduced", "size_word",
            "limit_word", "compare_printed", "speed_text", "diffs_of", "model_gap", "crit_text",
@@ -142,11 +150,15 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "uq_settled_text", "uq_contact_settled_text", "block_position_word", "onset_where_text",
            "onset_positions_text", "ONE_PCT", "fine_sweep_text", "lift_windows", "lift_windows_text",
            "censored_order", "damper_off_text", "unloading_shares_text", "paired_counts",
-           "paired_change_cell", "paired_change_text", "uq_model_vs_unknowns_text", "uq_lift_floor_text",
+           "paired_change_cell", "paired_change_clause", "paired_change_text",
+           "uq_model_vs_unknowns_text", "uq_lift_floor_text",
            "uq_contact_paired_text", "floor_note_text", "uq_lift_rest_text", "dampers_windows_text",
            "SOBOL_RANKS",
            "sobol_rank_line", "uq_quantity_label", "alternative_move", "uq_alternative_text",
            "envelope_radius_verdict", "envelope_radius_text", "envelope_radii_clause",
            "limit_variant_label", "limit_assumptions", "limits_assumed_text", "limits_basis_text",
            "limit_change_text", "limits_unchanged_clause", "limits_range_text",
-           "remaining_assumptions_text", "limits_claim_text"]
+           "remaining_assumptions_text", "limits_claim_text", "contact_terms_text", "switches_text",
+           "more_terms_text", "contact_model_terms_text",
+           "uq_limits_assumed_text", "uq_limits_bases_text", "uq_end_change_cell",
+           "uq_limits_change_text", "uq_limits_sobol_text"]
