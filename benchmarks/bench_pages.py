@@ -28,6 +28,7 @@ def _contact_map(progressive: bool):
     """The design-maps page's 9 x 9 contact-model map (``design.contact_critical_speed_map``),
     its per-point sweep run all at once (old) or one speed at a time up to the crossing (new)."""
     from trackmodel import design, metrics
+    from trackmodel.design import maps
 
     k, D = design.default_grid(9, 9)
     orig = metrics.critical_speed
@@ -36,11 +37,11 @@ def _contact_map(progressive: bool):
         kw["progressive"] = progressive
         return orig(*a, **kw)
 
-    design.critical_speed = cs
+    maps.critical_speed = cs             # the name the contact map calls
     try:
         m = design.contact_critical_speed_map(k, D, road="hill")
     finally:
-        design.critical_speed = orig
+        maps.critical_speed = orig
     return np.concatenate([m.speed_mps.ravel(), m.found.ravel(), m.below_at_v_min.ravel()])
 
 

@@ -65,7 +65,9 @@ MODULES = [
     "trackmodel._tools",
     "trackmodel.contact",
     "trackmodel.modal",
-    "trackmodel.design",
+    "trackmodel.design.grid",
+    "trackmodel.design.maps",
+    "trackmodel.design.figures",
     "trackmodel.solver",
     "trackmodel.timeresp",
 ]

@@ -116,7 +116,7 @@ def crossings_words(R, crossings) -> str:
     from :func:`save_crossings`."""
     from trackmodel import reporting as rp
 
-    txt, p = [], R.params
+    txt, p = [], R.params[0]                  # one set, at every speed
     for k, c in enumerate(crossings):
         first = c.switches[c.switches.event == "leaves the ground"].head(1)
         txt.append(rp.crossing_switches_text(
