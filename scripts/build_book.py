@@ -43,6 +43,7 @@ import argparse
 import json
 import os
 import platform
+import re
 import shutil
 import subprocess
 import sys
@@ -402,6 +403,29 @@ extensions = [e for e in extensions if e != "sphinx_thebe"]
 """
 
 
+ROOT_REDIRECT = """<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>trackride</title>
+<link rel="icon" href="_static/favicon.svg" type="image/svg+xml">
+<meta http-equiv="Refresh" content="0; url={page}">
+</head>
+<body><p><a href="{page}">trackride</a></p></body>
+</html>
+"""
+
+
+def write_root_redirect(html: Path) -> None:
+    """The book's root ``index.html``: the redirect to the first page that Sphinx's external
+    TOC writes, with the book's icon and a title, so that a browser opening the root asks for
+    nothing the book does not have (without an icon link it asks for ``/favicon.ico``)."""
+    index = html / "index.html"
+    m = re.search(r'url=([^"\s;]+)', index.read_text(encoding="utf-8")) if index.exists() else None
+    page = m.group(1) if m else "intro.html"
+    index.write_text(ROOT_REDIRECT.format(page=page), encoding="utf-8")
+
+
 def write_sphinx_conf(src: Path, toc: Path) -> Path:
     """``<src>/conf.py`` by the public route, ``jupyter-book config sphinx``, plus CONF_EXTRA."""
     conf = src / "conf.py"
@@ -469,6 +493,7 @@ def html(src: Path, params: str, diff: str = "") -> int:
         sys.stderr.write(f"[book] FAILED: the Sphinx build had warnings or errors (see above and "
                          f"{_rel(log_path)}); the last good book is left in {_rel(out_html)}\n")
         return 1
+    write_root_redirect(work / "html")
     # publish a copy taken after the runs were checked again (nothing changed them meanwhile)
     stale = unwritten_downloads(work / "html", check_runs(src, runs))
     if stale:

@@ -15,6 +15,7 @@ from .compare import pct_diff
 from .censoring import censored_text
 
 __all__ = ["set_stops_text", "more_terms_text", "contact_terms_text", "contact_model_terms_text",
+           "model_text",
            "switches_text", "contact_effects_text",
            "onset_text", "article_speeds_text", "onset_span_text",
            "unloading_text", "rest_text", "bump_stop_text", "offaxis_text", "tensile_text",
