@@ -167,10 +167,10 @@ def test_bases_text_numbers():
 def test_end_change_cell_branches():
     assert rp.uq_end_change_cell(exact(40.0), exact(30.0)) == "-25.0 %"
     assert rp.uq_end_change_cell(exact(-20.0), exact(-30.0)) == "+50.0 %"   # magnitude grows
-    assert rp.uq_end_change_cell(exact(0.0), exact(1.0)) == "0.0 to 1.0"
+    assert rp.uq_end_change_cell(exact(0.0), exact(1.0)) == "from 0.0 to 1.0"
     assert rp.uq_end_change_cell(above(60.0), above(60.0)) == "not reached up to 60 (both)"
-    assert rp.uq_end_change_cell(exact(42.1), above(60.0)) == "42.1 to not reached up to 60"
-    assert rp.uq_end_change_cell(below(10.0), exact(12.0)).startswith("at or below 10")
+    assert rp.uq_end_change_cell(exact(42.1), above(60.0)) == "from 42.1 to not reached up to 60"
+    assert rp.uq_end_change_cell(below(10.0), exact(12.0)).startswith("from at or below 10")
 
 
 def test_change_text_branches():

@@ -104,17 +104,17 @@ def uq_end_change_cell(a: Censored, b: Censored, digits: int = 1) -> str:
     Returns
     -------
     str
-        ``'-12.3 %'`` (both exact; the book's convention, ``100 (b - a) / a``), ``'42.1 to not
-        reached up to 60'`` where either is censored, ``'not reached up to 60 (both)'`` where
-        both are the same bound.
+        ``'-12.3 %'`` (both exact; the book's convention, ``100 (b - a) / a``), ``'from 42.1 to
+        not reached up to 60'`` where either is censored (or the first is 0), ``'not reached up
+        to 60 (both)'`` where both are the same bound.
     """
     if a.flag == b.flag == "exact":
         if a.value == 0:
-            return f"{_txt(a, digits)} to {_txt(b, digits)}"
+            return f"from {_txt(a, digits)} to {_txt(b, digits)}"
         return f"{100.0 * (b.value - a.value) / a.value:+.{digits}f} %"
     if a.flag == b.flag and a.bound == b.bound:
         return f"{_txt(a, digits)} (both)"
-    return f"{_txt(a, digits)} to {_txt(b, digits)}"
+    return f"from {_txt(a, digits)} to {_txt(b, digits)}"
 
 
 def uq_limits_change_text(rows: Sequence[Mapping]) -> str:
