@@ -160,6 +160,13 @@ def test_lift_off_text_every_branch():
         "At the design point a wheel lifts off the hill already at 0.5 km/h, the lowest speed "
         "searched (validity page), below its critical speed of 23.6 km/h: the map compares "
         "designs by the article's criterion rather than predicting the vehicle's limits.")
+    # a wheel that lifts at rest (the m113 on the block): no speed is searched for it
+    assert rp.design_lift_off_text(exact(0.0), above(150.0)) == (
+        "At the design point a wheel lifts off the hill even at rest on the block, from its "
+        "geometry alone (validity page), while 3.2 g is not reached up to 150 km/h: at every "
+        "speed the map's values there belong to a model that no longer describes the vehicle.")
+    assert rp.design_lift_off_text(exact(0.0), exact(23.6)).startswith(
+        "At the design point a wheel lifts off the hill even at rest on the block")
     # the lift-off (30) above the critical speed (23.6)
     assert rp.design_lift_off_text(exact(30.0), exact(23.6)) == (
         "At the design point a wheel lifts off the hill from 30.0 km/h (validity page), at or "
@@ -202,3 +209,9 @@ def test_model_difference_text_every_branch():
         "km/h, the lowest speed searched); the linear model does not. At 2 points both reach it "
         "but at least one model already at its lowest speed searched, so no difference is given "
         "there.")
+
+
+def test_model_difference_text_never_prints_minus_zero():
+    # the m113 map: the smallest difference is -0.01 km/h, which rounds to 0.0, not -0.0
+    text = rp.model_difference_text([-0.01, 67.9], [], 0, 81, 100.0)
+    assert "by 0.0 to +67.9 km/h" in text and "-0.0" not in text

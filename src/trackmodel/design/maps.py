@@ -573,8 +573,11 @@ def peak_slices(m: DesignMap, point: tuple[float, float], scale: float = 1.0) ->
 
 def lift_off_speed(base: "VehicleParams | str | None" = None) -> Censored:
     """The speed from which a wheel of the set lifts off the hill, searched as the validity page
-    does (:func:`trackmodel.validity.validity_limit_speed`, criterion ``'lift_off'``, 0.5 to
-    100 km/h, 25 sweep speeds).
+    does: 0 (exact) where a wheel lifts even at rest on the block
+    (:func:`trackmodel.validity.rest_minimum`), else
+    :func:`trackmodel.validity.validity_limit_speed`, criterion ``'lift_off'``, from the one
+    lift-off floor :data:`trackmodel.constants.LIFT_OFF_FLOOR_KMH` to 100 km/h, 25 sweep
+    speeds.
 
     Parameters
     ----------
@@ -584,9 +587,13 @@ def lift_off_speed(base: "VehicleParams | str | None" = None) -> Censored:
     Returns
     -------
     Censored
-        The lift-off speed [m/s], or the searched range's end it lies beyond.
+        The lift-off speed [m/s] (0 at rest), or the searched range's end it lies beyond.
     """
-    from ..validity import validity_limit_speed
+    from ..constants import LIFT_OFF_FLOOR_KMH
+    from ..validity import rest_minimum, validity_limit_speed
 
-    return validity_limit_speed(load_params(base), hill(), "lift_off", v_min=0.5 / 3.6,
+    p, road = load_params(base), hill()
+    if rest_minimum(p, road)["margin"] < 0:
+        return exact(0.0)
+    return validity_limit_speed(p, road, "lift_off", v_min=LIFT_OFF_FLOOR_KMH / 3.6,
                                 v_max=100.0 / 3.6, n_sweep=25).outcome()

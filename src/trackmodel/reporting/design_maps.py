@@ -30,6 +30,12 @@ def _num_text(x: float, digits: int) -> str:
     return t.rstrip("0").rstrip(".") if "." in t else t
 
 
+def _signed1(x: float) -> str:
+    """A difference with one decimal and its sign; ``0.0`` without one (never ``-0.0``)."""
+    t = f"{x:+.1f}"
+    return "0.0" if float(t) == 0 else t
+
+
 def station_values_text(values: Sequence[float], unit: str, digits: int = 1) -> str:
     """A per-station suspension element in words, already in the unit printed.
 
@@ -343,7 +349,8 @@ def design_lift_off_text(lift, crit) -> str:
     Parameters
     ----------
     lift : Censored
-        The speed from which a wheel lifts off the hill at the design point [km/h].
+        The speed from which a wheel lifts off the hill at the design point [km/h] (exactly 0:
+        even at rest).
     crit : Censored
         The design point's critical speed on the hill [km/h].
 
@@ -356,12 +363,18 @@ def design_lift_off_text(lift, crit) -> str:
         return (f"At the design point no wheel lifts off the hill up to "
                 f"{_num_text(lift.bound, 1)} km/h (validity page), so the linear model holds "
                 "over the speeds searched there.")
-    when = (f"from {censored_text(lift)}" if lift.flag == "exact" else
-            f"already at {_num_text(lift.bound, 1)} km/h, the lowest speed searched")
+    if lift.flag == "exact" and lift.value == 0:
+        when = "even at rest on the block, from its geometry alone"
+    elif lift.flag == "exact":
+        when = f"from {censored_text(lift)}"
+    else:
+        when = f"already at {_num_text(lift.bound, 1)} km/h, the lowest speed searched"
     head = f"At the design point a wheel lifts off the hill {when} (validity page)"
+    above = ("at every speed" if lift.flag == "exact" and lift.value == 0 else
+             "above the lift-off speed")
     if crit.flag == "above":
-        return (f"{head}, while 3.2 g is {censored_text(crit)}: above the lift-off speed the "
-                "map's values there belong to a model that no longer describes the vehicle.")
+        return (f"{head}, while 3.2 g is {censored_text(crit)}: {above} the map's values there "
+                "belong to a model that no longer describes the vehicle.")
     if lift.number < crit.number:
         return (f"{head}, below its critical speed of {censored_text(crit)}: the map compares "
                 "designs by the article's criterion rather than predicting the vehicle's limits.")
@@ -443,8 +456,8 @@ def model_difference_text(diff_kmh: Sequence[float], only_contact: Sequence, n_o
         where = ("none" if n_close == 0 else "all" if n_close == len(d) > 1 else str(n_close))
         out = (f"Both models find the 3.2 g speed below {top} km/h at {len(d)} of {n} points; "
                f"there the contact model's critical speed differs from the linear model's by "
-               f"{min(d):+.1f} to {max(d):+.1f} km/h, by less than {close_kmh:g} km/h at "
-               f"{where} of them.")
+               f"{_signed1(min(d))} to {_signed1(max(d))} km/h, by less than {close_kmh:g} km/h "
+               f"at {where} of them.")
     else:
         out = f"No point has a 3.2 g speed found below {top} km/h by both models."
     c = list(only_contact)
