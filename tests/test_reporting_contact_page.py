@@ -17,7 +17,7 @@ def test_crossing_switches_text_without_a_lift_off():
     t = rp.crossing_switches_text(25.0, 2, None, 0.0, 1)
     assert t == ("At 25 km/h the crossing has **2 switches**; no wheel leaves the ground. The "
                  "wheels are off the ground for 0.000 s in total (summed over the stations); the "
-                 "bump stops engage 1 times.")
+                 "bump stops engage once.")
 
 
 def test_crossing_switches_text_negative_position_keeps_its_sign():

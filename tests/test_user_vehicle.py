@@ -184,12 +184,12 @@ def test_the_contact_page_names_every_stop_and_limit_the_set_has():
 def test_a_crossing_counts_the_rebound_and_damper_limit_engagements_of_a_set_with_them():
     tail = "The wheels are off the ground for 0.998 s in total (summed over the stations); "
     assert rp.crossing_switches_text(25, 64, None, 0.998, 2).endswith(
-        tail + "the bump stops engage 2 times.")
+        tail + "the bump stops engage twice.")
     assert rp.crossing_switches_text(25, 64, None, 0.998, 2, 0, 30).endswith(
-        tail + "the bump stops engage 2 times, the rebound stops 0 times and the damper limits "
+        tail + "the bump stops engage twice, the rebound stops 0 times and the damper limits "
         "30 times.")
     assert rp.crossing_switches_text(25, 64, None, 0.998, 2, None, 30).endswith(
-        tail + "the bump stops engage 2 times and the damper limits 30 times.")
+        tail + "the bump stops engage twice and the damper limits 30 times.")
 
 
 @pytest.mark.parametrize("flags, text", [

@@ -614,7 +614,7 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         station 1, at t = 0.2000 s, +0.300 m from the foot of the block. The wheels are off the
         ground for 0.400 s in total (summed over the stations); the bump stops engage 0
         times.'``, or ``'...; no wheel leaves the ground. ...'``; with ``rebound_hits`` and
-        ``damper_hits`` the last clause reads ``'the bump stops engage 2 times, the rebound
+        ``damper_hits`` the last clause reads ``'the bump stops engage twice, the rebound
         stops 0 times and the damper limits 30 times.'``
     """
     head = f"At {speed_kmh:g} km/h the crossing has **{n_switches} switches**"
@@ -624,9 +624,13 @@ def crossing_switches_text(speed_kmh: float, n_switches: int, first, airborne_s:
         st, t, x = first
         head += (f"; the first wheel to leave the ground is station {int(st)}, at t = {t:.4f} s, "
                  f"{x:+.3f} m from the foot of the block")
-    hits = [f"the bump stops engage {int(bump_hits)} times"]
-    hits += [f"the {w} {int(h)} times" for w, h in (("rebound stops", rebound_hits),
-                                                    ("damper limits", damper_hits)) if h is not None]
+    def times(n):
+        n = int(n)
+        return {1: "once", 2: "twice"}.get(n, f"{n} times")
+
+    hits = [f"the bump stops engage {times(bump_hits)}"]
+    hits += [f"the {w} {times(h)}" for w, h in (("rebound stops", rebound_hits),
+                                                ("damper limits", damper_hits)) if h is not None]
     return (head + f". The wheels are off the ground for {airborne_s:.3f} s in total (summed "
             f"over the stations); {_join(hits)}.")
 
