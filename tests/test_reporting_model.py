@@ -282,6 +282,7 @@ def test_lift_off_text():
     assert rp.lift_off_text(below(1.0)) == ("at every speed shown (already at 1 km/h, the lowest "
                                             "speed searched)")
     assert rp.lift_off_text(above(60.0)) == "at no speed up to 60 km/h"
+    assert rp.lift_off_text(exact(0.0)) == "at every speed, even at rest on it (its geometry alone)"
     assert rp.lift_off_text(exact(23.41)) == "above 23.4 km/h"
 
 

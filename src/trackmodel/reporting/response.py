@@ -155,11 +155,14 @@ def lift_off_text(c) -> str:
     Returns
     -------
     str
-        ``'at every speed shown (already at 1 km/h, the lowest speed searched)'``, ``'above
-        23.4 km/h'`` or ``'at no speed up to 60 km/h'``.
+        ``'at every speed shown (already at 1 km/h, the lowest speed searched)'``, ``'at every
+        speed, even at rest on it (its geometry alone)'`` (exactly 0), ``'above 23.4 km/h'`` or
+        ``'at no speed up to 60 km/h'``.
     """
     if c.flag == "below":
         return f"at every speed shown (already at {_g(c.bound)} km/h, the lowest speed searched)"
+    if c.flag == "exact" and c.value == 0:
+        return "at every speed, even at rest on it (its geometry alone)"
     if c.flag == "above":
         return f"at no speed up to {_g(c.bound)} km/h"
     return f"above {_g(c.value)} km/h"
