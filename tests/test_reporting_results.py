@@ -79,11 +79,11 @@ def test_uq_interval_text_every_form():
         "from at or below 1 km/h (the lowest speed searched) to beyond the searched speeds")
     # exactly 0 is a value, not the floor: a wheel lifts at rest (the m113 on the block)
     assert rp.uq_interval_text({"q5": 0.0, "q95": 0.0}, floor=0.2) == (
-        "0 (at rest) in at least 95 % of the draws")
+        "at rest (0 km/h) in at least 95 % of the draws")
     assert rp.uq_interval_text({"q5": 0.0, "q95": 0.93}, floor=0.2) == (
-        "from 0 (at rest) to 0.9 km/h")
+        "from rest (0 km/h) to 0.9 km/h")
     assert rp.uq_interval_text({"q5": 0.0, "q95": 0.1}, floor=0.2) == (
-        "from 0 (at rest) to at or below 0.2 km/h (the lowest speed searched)")
+        "from rest (0 km/h) to at or below 0.2 km/h (the lowest speed searched)")
     # the strict-JSON form of each end
     q = {"q5": {"value": 20.0, "bound": None, "censored": None},
          "q95": {"value": None, "bound": 60.0, "censored": "above"}}

@@ -215,9 +215,9 @@ def uq_interval_text(q: Mapping | None, unit: str = "km/h", digits: int = 1,
         ``'between 19.3 and 26.1 km/h'``, ``'from 19.3 km/h to beyond the searched speeds (14
         draws not reached)'``, ``'beyond the searched speeds in at least 95 % of the draws'``,
         ``'at or below 1 km/h (the lowest speed searched) in at least 95 % of the draws'``,
-        ``'from at or below 1 km/h (the lowest speed searched) to 3.5 km/h'``, ``'0 (at rest) in
-        at least 95 % of the draws'`` (an exact 0: a wheel lifts at rest, whatever ``floor``),
-        ``'from 0 (at rest) to 3.5 km/h'`` or ``'not computed'``.
+        ``'from at or below 1 km/h (the lowest speed searched) to 3.5 km/h'``, ``'at rest (0 km/h)
+        in at least 95 % of the draws'`` (an exact 0: a wheel lifts at rest, whatever
+        ``floor``), ``'from rest (0 km/h) to 3.5 km/h'`` or ``'not computed'``.
     """
     if q is None:
         return "not computed"
@@ -247,12 +247,12 @@ def uq_interval_text(q: Mapping | None, unit: str = "km/h", digits: int = 1,
     if b is None:
         return f"from {censored_text(a, unit, digits)} to beyond the searched speeds" + tail
     def rest_or(c):
-        return "0 (at rest)" if c.flag == "exact" and c.value == 0 else censored_text(c, unit, digits)
+        return "rest (0 km/h)" if c.flag == "exact" and c.value == 0 else censored_text(c, unit, digits)
 
     if a.flag == b.flag == "exact" and a.value == b.value == 0:
-        return "0 (at rest) in at least 95 % of the draws" + tail
+        return "at rest (0 km/h) in at least 95 % of the draws" + tail
     if a.flag == "exact" and a.value == 0:
-        return f"from 0 (at rest) to {rest_or(b)}" + tail
+        return f"from rest (0 km/h) to {rest_or(b)}" + tail
     if a.flag == b.flag == "exact":
         return f"between {a.value:.{digits}f} and {b.value:.{digits}f}{u}" + tail
     return f"from {censored_text(a, unit, digits)} to {censored_text(b, unit, digits)}" + tail
