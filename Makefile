@@ -129,6 +129,7 @@ book: $(STAMP) $(KERNEL_SPEC)
 
 _book-locked:
 	@$(PY) scripts/build_book.py plan --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(STRICT)
+	@$(MAKE) --no-print-directory -j$(JOBS) warm
 	@$(MAKE) --no-print-directory -j$(JOBS) _book-html BOOK_PHASE=1
 	@echo "[book] $(abspath $(HTML_INDEX))"
 
@@ -137,6 +138,7 @@ sweep: $(STAMP) $(KERNEL_SPEC)
 
 _sweep-locked:
 	@$(PY) scripts/build_book.py plan --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(PRIORS_ARG),--priors $(PRIORS_ARG)) $(STRICT)
+	@$(MAKE) --no-print-directory -j$(JOBS) warm
 	@$(MAKE) --no-print-directory -j$(JOBS) _book-runs BOOK_PHASE=1
 	@echo "[sweep] figure data and metrics in $(GEN)/<notebook>/<tag>/ (see book/LAYOUT.md)"
 
@@ -148,12 +150,23 @@ $(HTML_INDEX): $(BOOK_RUNS) $(BOOK_PAGES) $(GEN)/.make/runs.json scripts/build_b
 	@$(PY) scripts/build_book.py html --src $(BOOK_SRC) --params $(PARAMS_ARG) $(if $(DIFF),--diff $(DIFF))
 endif
 
+# numba's kernels compiled once into its on-disk cache before the runs, the two models at once
+# (scripts/warm_kernels.py): otherwise every page starting before the cache is written compiles
+# them again (about 11 s of CPU per model and page on a fresh clone)
+WARM := $(foreach m,linear contact,build/.make/warm-$(m).stamp)
+.PHONY: warm
+warm: $(WARM)
+build/.make/warm-%.stamp: $(MODEL_SRC) scripts/warm_kernels.py $(STAMP)
+	@mkdir -p $(@D)
+	@$(PY) scripts/warm_kernels.py $*
+	@touch $@
+
 run: $(STAMP) $(KERNEL_SPEC)
 	@test -n "$(NOTEBOOK)" || { echo "make run: error: NOTEBOOK is required, e.g. make run NOTEBOOK=hill SPEED=35" >&2; exit 2; }
 	@$(RUN_NOTEBOOK) $(NOTEBOOK) $(if $(SPEED),--speed $(SPEED)) --out-root $(RUNS_DIR)
 
 clean:
-	rm -rf book/generated book/_build build/params-* runs
+	rm -rf book/generated book/_build build/params-* build/.make runs
 	find . -path ./.venv -prune -o \( -name __pycache__ -o -name .ipynb_checkpoints -o -name .pytest_cache \) -type d -prune -exec rm -rf {} +
 
 

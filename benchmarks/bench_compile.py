@@ -53,38 +53,24 @@ class L(event.Listener):
         k[1] += total - inner
 
 event.register("numba:compile", L())
-import trackmodel as tm
-from trackmodel import metrics
-from trackmodel.sweep import sweep
-from trackmodel.validity import SWEEP_REDUCTION
-ref = tm.reference_params()
-lim = ref.replace(damper_knee_velocity=1.0, damper_blowoff_ratio=0.2, rebound_travel=0.12,
-                  rebound_stiffness=2e6)
-entries = [
-    ("linear simulate, hill 25 km/h", lambda: tm.simulate(ref, tm.hill(), 25 / 3.6)),
-    ("exact peak |a| (metrics.peak_abs_accel)",
-     lambda: metrics.peak_abs_accel(ref, tm.hill(), [25 / 3.6])),
-    ("streaming sweep + reductions", lambda: sweep(None, tm.hill(), np.linspace(5, 40, 8) / 3.6,
-                                                   reduce=SWEEP_REDUCTION)),
-    ("contact simulate, hill 25 km/h", lambda: tm.simulate(ref, tm.hill(), 25 / 3.6,
-                                                           model="unilateral")),
-    ("contact simulate with limits", lambda: tm.simulate(lim, tm.hill(), 25 / 3.6,
-                                                         model="unilateral")),
-]
-only = os.environ.get("BENCH_ONLY")         # "linear" or "contact": that model's entries only
-for name, f in entries:
-    if only and (only == "contact") != ("contact" in name):
+sys.path.insert(0, os.environ["BENCH_SCRIPTS"])
+from warm_kernels import MODELS, cases    # the cases make book's warm-up runs
+only = os.environ.get("BENCH_ONLY")         # "linear" or "contact": that model's cases only
+for model in MODELS:
+    if only and only != model:
         continue
-    t = time.process_time()
-    f()
-    out["entries"][name] = time.process_time() - t
+    for name, f in cases(model):
+        t = time.process_time()
+        f()
+        out["entries"][name] = time.process_time() - t
 out["total"] = time.process_time() - t0
 print("JSON" + json.dumps(out))
 """
 
 
 def _child(src: Path, cache: str, env_extra=None) -> subprocess.Popen:
-    env = dict(os.environ, PYTHONPATH=str(src), NUMBA_CACHE_DIR=cache, OPENBLAS_NUM_THREADS="1")
+    env = dict(os.environ, PYTHONPATH=str(src), NUMBA_CACHE_DIR=cache, OPENBLAS_NUM_THREADS="1",
+               BENCH_SCRIPTS=str(ROOT / "scripts"))
     env.update(env_extra or {})
     return subprocess.Popen([sys.executable, "-c", CHILD], env=env, stdout=subprocess.PIPE,
                             text=True)

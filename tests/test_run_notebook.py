@@ -134,6 +134,8 @@ def plan(tmp_path: Path, config_text: str, *extra):
     ("[hill]\nspeed = [10]\n", "speed"),
     ("[results]\nneeds = [\"hill\"]\n", "needs"),
     ("[hill\n", "not valid TOML"),
+    ("[hill]\nslow = -5\n", "slow"),
+    ("[hill]\nslow = \"yes\"\n", "slow"),
 ])
 def test_bad_config_is_one_line_exit_2(tmp_path, text, field):
     r, src = plan(tmp_path, text)
@@ -157,6 +159,19 @@ def test_plan_writes_one_rule_per_run_and_missing_notebooks_fail_in_strict_mode(
     assert "hill/v10/hill.ipynb" in results_rule and "hill/v8p5/hill.ipynb" in results_rule
     r2, _ = plan(tmp_path, text, "--strict")
     assert r2.returncode == 2 and "not_written_yet" in r2.stderr
+
+
+def test_plan_starts_the_longest_runs_first(tmp_path):
+    # make -j starts BOOK_RUNS in list order: runs with a time (s) longest first, then the
+    # slow = true ones (counted as 10 s), then the rest, each group in config order
+    text = ("[hill]\nspeeds_kmh = [10, 25]\n[results]\nslow = true\n"
+            "[terrain]\nslow = 12\n[amcp]\nslow = 50\n")
+    r, src = plan(tmp_path, text)
+    assert r.returncode == 0, r.stderr
+    mk = (src / "generated" / ".make" / "runs.mk").read_text()
+    order = next(ln for ln in mk.splitlines() if ln.startswith("BOOK_RUNS")).split()[2:]
+    assert [x.split("/")[-3] + "/" + x.split("/")[-2] for x in order] == [
+        "amcp/once", "terrain/once", "results/once", "hill/v10", "hill/v25"]
 
 
 def test_spec_of_one_notebook_changes_only_when_its_entry_changes(tmp_path):
@@ -299,3 +314,10 @@ def test_api_page_is_reread_when_the_library_is_newer(tmp_path, monkeypatch):
     os.utime(api, (3000, 3000))
     bb._refresh_api_page()
     assert api.stat().st_mtime == 3000                 # already newer: left alone
+
+
+def test_warm_kernels_refuses_an_unknown_model_in_one_line():
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "warm_kernels.py"), "nonlinear"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert "model" in r.stderr and "nonlinear" in r.stderr and "linear, contact" in r.stderr
