@@ -94,6 +94,23 @@ def test_damper_off_text_forward_equal_and_single():
     assert rp.damper_off_text(exact(1.0), {}, None) == "The set has no damper to switch off."
 
 
+def test_damper_off_text_at_rest():
+    z = exact(0.0)
+    t = rp.damper_off_text(z, {"station 1": z, "station 2": z, "all stations": z}, "all stations")
+    assert t == ("With every damper a wheel lifts at rest (0 km/h), and so it does with the "
+                 "damper at any one of stations 1 or 2, or every damper switched off: at rest "
+                 "nothing moves, so no damper carries a force and the dampers cannot move this "
+                 "onset.")
+    # a set with one damper: its label is the set without any damper
+    assert rp.damper_off_text(z, {"station 1": z}, "station 1").startswith(
+        "With every damper a wheel lifts at rest (0 km/h), and so it does with every damper "
+        "switched off:")
+    # at rest with the dampers but not without one: the ordinary comparison, no at-rest claim
+    t = rp.damper_off_text(z, {"station 1": exact(0.3)}, None)
+    assert t == ("With every damper the onset is 0.000 km/h; switching off the damper at station "
+                 "1 raises it to 0.300 km/h.")
+
+
 # -- unloading_shares_text ---------------------------------------------------------------------
 def test_unloading_shares_text_branches():
     # 7852.2 -> -1.7 N: lost 7853.9; geometry 7852.2 - 1596.3 = 6255.9 (80 %), motion 1598.0
@@ -106,6 +123,19 @@ def test_unloading_shares_text_branches():
                  "not split the loss into shares.")
     assert rp.unloading_shares_text(5000.0, 5500.0, 6000.0).startswith(
         "The station is not unloaded: it carries 6.00 kN")
+
+
+def test_unloading_shares_text_at_rest():
+    # 11767.2 -> -3949.7 N: all 15716.9 N from the geometry, 3949.7 N beyond the static load
+    t = rp.unloading_shares_text(11767.2, -3949.7, -3949.7, at_rest=True)
+    assert t == ("At rest all of the 15.72 kN the station loses from its static load is the "
+                 "road's geometry (quasi-static), 3.95 kN more than its static load of 11.77 kN: "
+                 "at 0 km/h there is no dynamic part.")
+    t = rp.unloading_shares_text(7852.2, 1596.3, 1596.3, at_rest=True)      # 6255.9 N, no more
+    assert t == ("At rest all of the 6.26 kN the station loses from its static load is the "
+                 "road's geometry (quasi-static): at 0 km/h there is no dynamic part.")
+    assert rp.unloading_shares_text(5000.0, 5500.0, 5500.0, at_rest=True) == (
+        "The station is not unloaded: it carries 5.50 kN, its static load is 5.00 kN.")
 
 
 # -- paired_counts / paired_change_cell / paired_change_text -----------------------------------

@@ -80,3 +80,14 @@ def test_onset_where_and_positions():
                  "rise (+0.010 m). ")
     t = rp.onset_positions_text(2, 0.5, {1: 0.9, 2: 0.2, 3: -0.6}, 1.0)
     assert "(on the top), while no other station is on the block. " in t
+
+
+def test_onset_where_and_positions_at_rest():
+    assert rp.onset_where_text(0.0, "exact") == (
+        "0 km/h: a wheel lifts at rest, so these are the forces of the vehicle standing on the "
+        "block where its track force is smallest; nothing moves, so the damper terms and the "
+        "wheel's inertia term are zero")
+    t = rp.onset_positions_text(1, None, {1: 0.817, 2: 0.15, 3: -0.517}, 0.0)
+    assert t == ("At rest the most tensile position puts **station 1** +0.817 m from the foot of "
+                 "the block (past the block), while station 2 is on the top (+0.150 m). ")
+    assert "t = " not in t

@@ -134,8 +134,8 @@ def test_bump_stop_text_branches():
 def test_rest_text_both_branches():
     assert rp.rest_text(-10413.6, 1) == (
         "Even at rest on the block a wheel would pull on the ground (station 1: -10.41 kN at its "
-        "worst position), so a wheel lifts at any speed however low: the search's lowest speed "
-        "is a floor, not a resolution limit.")
+        "worst position), so a wheel lifts at any speed however low: the lift-off onset is "
+        "0 km/h, exact, and the searches' lowest speeds are floors, not resolution limits.")
     assert rp.rest_text(1203.0, 2) == (
         "At rest every wheel keeps at least 1.20 kN on the block (station 2), so the lift-off "
         "needs the motion.")
@@ -284,3 +284,118 @@ def test_amcp_conclusion_text_article_and_other():
     assert "of `apc` by at most 2.0e-02 % (its own layout) or 0.3 %" in b
     assert "Table 3 (0.3 % to 2 %) belongs to the article's vehicle" in b
     assert "numerics" not in b and "held-out" not in b and b.count("\n* ") == 1
+
+
+# -- a set that lifts a wheel at rest (onset exactly 0 km/h) ------------------------------------
+def test_onset_text_exact_zero_is_at_rest():
+    assert rp.onset_text(exact(0.0)) == "a wheel lifts already at rest: the onset is 0 km/h, exact"
+    assert rp.onset_text(exact(0.0), "the stop is met", "the stop is not met") == (
+        "the stop is met already at rest: the onset is 0 km/h, exact")
+    # an exact onset above zero is still a speed from which it happens
+    assert rp.onset_text(exact(0.004)) == "a wheel lifts from 0.00 km/h on"
+    # the article's speeds all lie above an onset at rest
+    assert rp.article_speeds_text(exact(0.0)).startswith("every hill speed of the article")
+
+
+def test_onset_span_text_at_rest_is_not_a_spread_of_zero():
+    rest = [exact(0.0)] * 3
+    txt = rp.onset_span_text({"D": rest, "M_w": rest})
+    assert txt == ("Halving or doubling any of `D`, `M_w` leaves it at 0 km/h (a wheel lifts at "
+                   "rest) at every factor.")
+    assert "0.000" not in txt
+    txt = rp.onset_span_text({"D": rest, "J_o": [exact(0.3), exact(0.4), exact(0.6)]})
+    # J_o by hand: 0.6 - 0.3 = 0.300, the only measured spread (not ranked)
+    assert txt == ("Halving and doubling moves the onset by 0.300 km/h for `J_o` (from 0.300 to "
+                   "0.600 km/h). `D` leaves it at 0 km/h (a wheel lifts at rest) at every factor.")
+    # one factor at rest and one not: both exact, a measured spread from 0
+    assert rp.onset_span_text({"M_w": [exact(0.0), exact(0.0), exact(0.5)]}) == (
+        "Halving and doubling moves the onset by 0.500 km/h for `M_w` (from 0.000 to 0.500 km/h).")
+
+
+def test_unloading_text_at_rest_every_branch():
+    # the m113's station 1: static 11767.2 N, preload 11103.3 N (weight 663.9 N), -3949.7 N
+    txt = rp.unloading_text(1, 11767.2, -3949.7, -3949.7, 11103.3, at_rest=True)
+    assert txt == ("In that position at rest station 1 would already pull on the ground (-3.95 kN "
+                   "of a static load of 11.77 kN): the road's geometry alone lifts this wheel; "
+                   "nothing moves at rest, so that is its whole force. The static load it starts "
+                   "from is the suspension spring's static preload, 11.10 kN, plus the wheel's "
+                   "weight, 0.66 kN: a load the wheel carries at rest, stated apart from the "
+                   "parts that unload it.")
+    assert "motion changes" not in txt
+    txt = rp.unloading_text(2, 7852.2, 1596.3, 1596.3, 7256.9, at_rest=True)
+    assert txt.startswith("In that position at rest station 2 would carry 1.60 kN of its static "
+                          "load of 7.85 kN (the geometry alone unloads it by 6.26 kN); nothing "
+                          "moves at rest, so that is its whole force.")
+    txt = rp.unloading_text(3, 5000.0, 6000.0, 6000.0, 4000.0, at_rest=True)
+    assert txt.startswith("In that position at rest station 3 would carry 6.00 kN, more than "
+                          "its static load of 5.00 kN; nothing moves at rest, so that is its "
+                          "whole force.")
+
+
+def test_is_at_rest_only_an_exact_zero():
+    assert rp.is_at_rest(exact(0.0))
+    assert not rp.is_at_rest(exact(0.2))
+    assert not rp.is_at_rest(below(0.2))
+    assert not rp.is_at_rest(above(100.0))
+
+
+def test_onset_source_text_both_branches():
+    assert rp.onset_source_text(False, 2, 1596.3, 7852.2) == (
+        "The fine onset replaces the coarse one on the rest of the page.")
+    # 11767.2 - (-3949.7) = 15716.9 N unloaded, 3949.7 N beyond the static load
+    assert rp.onset_source_text(True, 1, -3949.7, 11767.2) == (
+        "On this set neither search decides the onset: a wheel (station 1) lifts off the hill at "
+        "rest, 0 km/h; with the vehicle at its worst position on the block the hill's geometry "
+        "alone unloads it by 15.72 kN, 3.95 kN more than its static load of 11.77 kN (the "
+        "zero-speed limit, computed exactly at the end of the section on the forces below). The "
+        "onset is 0 km/h, exact, on the rest of the page, in place of both searches' bounds; the "
+        "fine sweep below still shows how the margin changes with speed.")
+    # a force of exactly 0 at rest: unloaded by the whole static load, nothing beyond it
+    t = rp.onset_source_text(True, 3, 0.0, 5000.0)
+    assert "unloads it by 5.00 kN of its static load of 5.00 kN (the zero-speed" in t
+    assert "more than" not in t
+
+
+def test_searched_onsets_text_both_branches():
+    assert rp.searched_onsets_text(exact(1.0554), exact(1.0551), False) == (
+        "1.055 km/h by the coarse search above, 1.055 km/h by the fine one")
+    assert rp.searched_onsets_text(below(0.5), exact(0.3), False) == (
+        "at or below 0.5 km/h (the lowest speed searched) by the coarse search above, "
+        "0.300 km/h by the fine one")
+    assert rp.searched_onsets_text(below(0.5), below(0.2), True) == (
+        "0 km/h, exact, since a wheel lifts at rest; the searches start above zero: the coarse "
+        "one above finds at or below 0.5 km/h (the lowest speed searched), the fine one at or "
+        "below 0.2 km/h (the lowest speed searched)")
+
+
+def test_bracket_and_onset_cells():
+    assert rp.bracket_text(exact(1.0554), (1.0512, 1.0893)) == "1.05-1.09"
+    assert rp.bracket_text(exact(1.0554), (1.0512, 1.0893), digits=3) == "1.051-1.089"
+    assert rp.bracket_text(exact(0.0), None) == "none: a wheel lifts at rest"
+    assert rp.bracket_text(below(0.2), None, digits=3) == (
+        "at or below 0.2 km/h (the lowest speed searched)")
+    assert rp.bracket_text(above(100.0), (60.0, 100.0)) == "not reached up to 100 km/h"
+    assert rp.onset_cell_text(exact(0.0)) == "0 km/h (at rest)"
+    assert rp.onset_cell_text(exact(1.0554)) == "1.055 km/h"
+    assert rp.onset_cell_text(below(0.2)) == "at or below 0.2 km/h (the lowest speed searched)"
+
+
+def test_rest_sets_text_none_some_every():
+    assert rp.rest_sets_text(0, 8, "scaled sets") == ""
+    assert rp.rest_sets_text(3, 8, "scaled sets") == (
+        "At 3 of the 8 scaled sets a wheel lifts at rest: there the onset is 0 km/h, exact (the "
+        "zero-speed limit, not the sweep).")
+    assert rp.rest_sets_text(8, 8, "scaled sets").startswith(
+        "At every one of the 8 scaled sets a wheel lifts at rest")
+
+
+def test_lift_off_rest_words_both_branches():
+    assert rp.lift_off_rest_words(False) == {
+        "limits": "Each limit as the search found it", "when": "at that instant",
+        "found": "What the search found, in words:"}
+    words = rp.lift_off_rest_words(True)
+    assert words == {
+        "limits": "Each limit as the search found it, the hill's lift-off excepted (0 km/h, "
+                  "exact: a wheel lifts at rest)",
+        "when": "in that position at rest", "found": "In words:"}
+    assert "search found, in words" not in words["found"]

@@ -265,3 +265,36 @@ def test_rest_minimum_is_the_minimum_over_every_position(ref, change):
     assert dense.min(axis=0)[r["station"] - 1] == pytest.approx(dense.min(), abs=1e-3 * scale)
     static = tm.static_equilibrium(p)["track_load_N"]
     assert r["margin"] == pytest.approx((dense / static).min(), abs=1e-3)
+
+
+# -- the onset of a set that lifts a wheel at rest: the forces at 0 km/h ---------------------------
+def test_onset_forces_at_rest_is_the_vehicle_standing_at_its_worst_position():
+    """At 0 km/h nothing is simulated: the station, position and force are rest_minimum's, the
+    damper terms are zero, and the wheel stands in equilibrium: its suspension spring's total
+    force plus its weight M_w g equals the track force found from the track side (K_w), an
+    identity of the static solution that the two sides satisfy only if the terms are right."""
+    from trackmodel.params import G, load_params
+    for p in (load_params("m113"), P):
+        rest = va.rest_minimum(p, hill())
+        of = va.onset_forces(p, hill(), 0.0)
+        i = of["station"] - 1
+        assert of["station"] == rest["station"] and of["t_s"] is None
+        assert of["position_m"][1] == pytest.approx(rest["x_front_m"], abs=1e-12)
+        assert of["total_N"] == pytest.approx(rest["force_N"], abs=1e-6)
+        assert of["quasi_static_N"] == of["total_N"] and of["dynamic_N"] == 0.0
+        assert of["wheel_terms"]["suspension damper D"] == 0.0
+        assert of["track_terms"]["track damper D_w"] == 0.0
+        assert of["wheel_terms"]["inertia and weight M_w (y_w'' + g)"] == pytest.approx(
+            p.M_w[i] * G)
+        spring = of["wheel_terms"]["suspension spring k (static + dynamic)"]
+        assert spring + p.M_w[i] * G == pytest.approx(of["total_N"], abs=1e-6 * of["static_N"])
+        # the station's position relative to station 1 is the wheelbase offset
+        assert of["position_m"][5] == pytest.approx(rest["x_front_m"] - (p.L[0] - p.L[4]))
+    # the shipped APC lifts station 1 at rest (margin < 0); the reference set does not
+    assert va.rest_minimum(load_params("m113"), hill())["margin"] < 0 < va.rest_minimum(
+        P, hill())["margin"]
+
+
+def test_onset_forces_rejects_a_negative_speed():
+    with pytest.raises(ValueError, match="speed_mps"):
+        va.onset_forces(P, hill(), -1.0)

@@ -102,17 +102,16 @@ def margins_figure(key: str, df, onset: dict, travel, y_min: float):
 def limits_table(brackets: dict, onset: dict):
     """The limit speeds as a table: per ``(road, criterion)`` the speed found [km/h] (empty
     where censored), its bracket or its censored text, the bound and the flag; ``brackets``:
-    per key the sweep interval ``(lo, hi)`` [km/h] of the crossing, ``onset``: the outcome in
-    km/h."""
+    per key the sweep interval ``(lo, hi)`` [km/h] of the crossing (None for an onset at rest),
+    ``onset``: the outcome in km/h."""
     import pandas as pd
     from trackmodel import reporting as rp
 
     rows = []
-    for (name, crit), (b_lo, b_hi) in brackets.items():
+    for name, crit in brackets:
         o = onset[(name, crit)]
         rows.append({"road": name, "criterion": crit.replace("_", "-"), "speed_kmh": o.value,
-                     "bracket_kmh": f"{b_lo:.2f}-{b_hi:.2f}"
-                     if o.flag == "exact" else rp.censored_text(o, digits=2),
+                     "bracket_kmh": rp.bracket_text(o, brackets[(name, crit)], digits=2),
                      "bound_kmh": o.bound, "censored": o.flag if o.censored else ""})
     return pd.DataFrame(rows)
 
@@ -182,18 +181,26 @@ def damper_off_sets(p):
 
 def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
                   step_kmh: float = FINE_STEP_KMH, n_geometric: int = 16, xtol_mps: float = 1e-3):
-    """The lowest lift-off speed of each set on a sweep from near zero (one batched search).
+    """The lowest lift-off speed of each set on a sweep from near zero (one batched search), or
+    0 (exact) for a set that lifts a wheel at rest.
 
-    The sweep is :func:`trackmodel.search.first_crossing`'s geometric grid of ``n_geometric``
-    speeds from ``floor_kmh`` to ``top_kmh`` with points added wherever two are more than
-    ``step_kmh`` apart; the criterion is that of :func:`trackmodel.validity.validity_limit_speed`
-    (the smallest track force over its static share below zero). Returns a namespace:
+    A set whose vehicle at rest on ``road`` already has a negative margin
+    (:func:`trackmodel.validity.rest_minimum`, ``margin < 0``) lifts a wheel at any speed
+    however low: its onset is ``exact(0.0)`` and its bracket None; it stays in the sweep, whose
+    margins still show how it changes with speed. The sweep is
+    :func:`trackmodel.search.first_crossing`'s geometric grid of ``n_geometric`` speeds from
+    ``floor_kmh`` to ``top_kmh`` with points added wherever two are more than ``step_kmh``
+    apart; the criterion is that of :func:`trackmodel.validity.validity_limit_speed` (the
+    smallest track force over its static share below zero). Returns a namespace:
     ``sweep_kmh`` (speeds), ``fails`` (sets x speeds, a wheel lifts), ``outcome`` (one
     :class:`~trackmodel.censored.Censored` per set [km/h]), ``windows`` (per set,
     :func:`trackmodel.reporting.lift_windows`), ``bracket_kmh`` (per set, the sweep interval
-    of the first crossing), ``margin`` (sets x speeds, the force margin [-]), ``xtol_kmh``,
-    ``floor_kmh``, ``top_kmh``."""
+    of the first crossing; None at rest), ``margin`` (sets x speeds, the force margin [-]),
+    ``searched`` (per set, the search's own outcome, at rest too), ``rest`` (per set,
+    :func:`trackmodel.validity.rest_minimum`), ``at_rest`` (per set, its margin < 0),
+    ``xtol_kmh``, ``floor_kmh``, ``top_kmh``."""
     from trackmodel import reporting as rp, validity as va
+    from trackmodel.censored import exact
     from trackmodel.search import first_crossing
 
     def g(idx, v):
@@ -204,10 +211,15 @@ def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
                        max_step=step_kmh / 3.6, xtol=xtol_mps)
     V = r.sweep_v * 3.6
     fails = r.sweep_g >= 0
-    outs = [r.outcome(j).scaled(3.6) for j in range(len(sets))]
+    rest = [va.rest_minimum(q, road) for q in sets]
+    at_rest = [m["margin"] < 0 for m in rest]
+    searched = [r.outcome(j).scaled(3.6) for j in range(len(sets))]
+    outs = [exact(0.0) if still else o for still, o in zip(at_rest, searched)]
+    brackets = [None if still else b
+                for still, b in zip(at_rest, zip(r.bracket_lo * 3.6, r.bracket_hi * 3.6))]
     return SimpleNamespace(sweep_kmh=V, fails=fails, outcome=outs, margin=-r.sweep_g,
-                           windows=[rp.lift_windows(V, f) for f in fails],
-                           bracket_kmh=list(zip(r.bracket_lo * 3.6, r.bracket_hi * 3.6)),
+                           windows=[rp.lift_windows(V, f) for f in fails], bracket_kmh=brackets,
+                           searched=searched, rest=rest, at_rest=at_rest,
                            xtol_kmh=xtol_mps * 3.6, floor_kmh=floor_kmh, top_kmh=top_kmh)
 
 
@@ -231,16 +243,16 @@ def fine_sweep_frame(fine, labels):
 
 
 def fine_onset_table(fine, labels):
-    """One row per set of the fine search: ``set``, ``lift_off_kmh`` (empty where censored),
-    ``bound_kmh``, ``censored``, ``bracket_kmh`` (the sweep interval of the first crossing,
-    or the bound in words) and ``windows`` (lift-off windows on the sweep)."""
+    """One row per set of the fine search: ``set``, ``lift_off_kmh`` (empty where censored; 0
+    at rest), ``bound_kmh``, ``censored``, ``bracket_kmh`` (the sweep interval of the first
+    crossing, the bound in words, or that a wheel lifts at rest) and ``windows`` (lift-off
+    windows on the sweep)."""
     import pandas as pd
     from trackmodel import reporting as rp
 
     return pd.DataFrame([{"set": lab, "lift_off_kmh": o.value, "bound_kmh": o.bound,
                           "censored": o.flag if o.censored else "",
-                          "bracket_kmh": f"{b[0]:.3f}-{b[1]:.3f}" if o.flag == "exact"
-                          else rp.censored_text(o, digits=3),
+                          "bracket_kmh": rp.bracket_text(o, b, digits=3),
                           "windows": len(w)}
                          for lab, o, b, w in zip(labels, fine.outcome, fine.bracket_kmh,
                                                  fine.windows)])

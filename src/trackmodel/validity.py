@@ -46,7 +46,7 @@ import numpy as np
 from ._tools import check_choice, check_number, rule_error
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
-from .params import N_STATIONS, VehicleParams, load_params
+from .params import G, N_STATIONS, VehicleParams, load_params
 from .search import Crossing, first_crossing
 from .solver import _as_list, broadcast_cases, simulate
 from .sweep import sweep
@@ -422,7 +422,13 @@ def quasi_static_track_force(params: VehicleParams, road: RoadProfile, x_front) 
     ndarray (n, 5)
         Track force of stations 1-5 at each position [N].
     """
-    p = params
+    return _quasi_static(params, road, x_front)[2]
+
+
+def _quasi_static(p: VehicleParams, road: RoadProfile, x_front):
+    """The vehicle at rest at positions ``x_front`` [m]: the road heights under the stations
+    ``a`` (n, 5) [m], the static solution ``q`` (n, 7) of ``K q = F(a)`` from the static
+    equilibrium [m, rad] and the total track forces (n, 5) [N]."""
     x = np.atleast_1d(np.asarray(x_front, float))
     _, _, K = mass_damping_stiffness(p)
     L, Kw = np.asarray(p.L, float), np.asarray(p.K_w, float)
@@ -430,7 +436,7 @@ def quasi_static_track_force(params: VehicleParams, road: RoadProfile, x_front) 
     F = np.zeros((x.size, 2 + N_STATIONS))
     F[:, 2:] = Kw * a
     q = np.linalg.solve(K, F.T).T
-    return static_equilibrium(p)["track_load_N"] + Kw * (a - q[:, 2:])
+    return a, q, static_equilibrium(p)["track_load_N"] + Kw * (a - q[:, 2:])
 
 
 def rest_minimum(params: VehicleParams, road: RoadProfile) -> dict:
@@ -477,6 +483,11 @@ def onset_forces(params: VehicleParams, road: RoadProfile, speed_mps: float,
     the quasi-static part (:func:`quasi_static_track_force` at the same position) and the
     dynamic rest.
 
+    At ``speed_mps = 0`` (the onset of a set that lifts a wheel at rest) nothing is simulated:
+    the vehicle stands at the position of :func:`rest_minimum`, the smallest track force at
+    rest, so the damper terms are zero, the inertia term is the wheel's weight ``M_w g``, the
+    whole force is quasi-static and the dynamic part is zero.
+
     Parameters
     ----------
     params : VehicleParams
@@ -484,20 +495,23 @@ def onset_forces(params: VehicleParams, road: RoadProfile, speed_mps: float,
     road : RoadProfile
         Road height over distance [m].
     speed_mps : float
-        Speed [m/s], > 0.
+        Speed [m/s], >= 0 (0: the vehicle at rest).
     dt : float
         Output step [s] (default 0.25 ms).
 
     Returns
     -------
     dict
-        ``station`` (1-5), ``t_s`` [s], ``position_m`` {station i: distance from the road's
+        ``station`` (1-5), ``t_s`` [s] (None at rest), ``position_m`` {station i: distance from the road's
         start [m]}, ``wheel_terms`` {name: force [N]}, ``track_terms`` {name: force [N]},
         ``total_N``, ``static_N`` (the station's static load), ``preload_N`` (the spring's
         static force), ``quasi_static_N`` (at rest at the same position) and ``dynamic_N``
         (``total_N - quasi_static_N``) [N].
     """
     p = params
+    speed_mps = check_number(speed_mps, "speed_mps", lo=0.0, lo_open=False, unit="m/s")
+    if speed_mps == 0:
+        return _rest_forces(p, road)
     rr = simulate(p, road, speed_mps, dt=dt)
     P = np.stack([rr[f"P_tot_{i}"][0] for i in range(1, N_STATIONS + 1)])
     ist, jt = np.unravel_index(np.argmin(P), P.shape)
@@ -523,3 +537,26 @@ def onset_forces(params: VehicleParams, road: RoadProfile, speed_mps: float,
             "static_N": float(ss["track_load_N"][ist]),
             "preload_N": float(ss["spring_load_N"][ist]), "quasi_static_N": qs,
             "dynamic_N": total - qs}
+
+
+def _rest_forces(p: VehicleParams, road: RoadProfile) -> dict:
+    """:func:`onset_forces` at rest: the terms of the smallest track force of the vehicle
+    standing on the road (:func:`rest_minimum`'s position), from the static solution there."""
+    rest = rest_minimum(p, road)
+    ist, x1 = rest["station"] - 1, rest["x_front_m"]
+    _, q, P = _quasi_static(p, road, x1)
+    ss = static_equilibrium(p)
+    dd = q[0, 2 + ist] - q[0, 0] - p.L[ist] * q[0, 1]
+    total = float(P[0, ist])
+    spring = float(ss["spring_load_N"][ist] + p.k[ist] * dd)
+    # at rest y_w'' = 0 and every velocity is 0: the wheel's equation P_tot = M_w g + k delta_tot
+    # holds with the track force from the track side (K_w), to round-off
+    terms = {"suspension spring k (static + dynamic)": spring, "suspension damper D": 0.0,
+             "inertia and weight M_w (y_w'' + g)": float(p.M_w[ist]) * G}
+    track = {"track spring K_w (static + dynamic)": total, "track damper D_w": 0.0}
+    return {"station": ist + 1, "t_s": None,
+            "position_m": {i: x1 - (p.L[0] - p.L[i - 1]) for i in range(1, N_STATIONS + 1)},
+            "wheel_terms": terms, "track_terms": track, "total_N": total,
+            "static_N": float(ss["track_load_N"][ist]),
+            "preload_N": float(ss["spring_load_N"][ist]), "quasi_static_N": total,
+            "dynamic_N": 0.0}

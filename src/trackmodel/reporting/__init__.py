@@ -100,7 +100,9 @@ from .terrain import (
     band_trend_text, _lift_order as _lift_order)
 from .lift_off import (
     block_position_word, onset_where_text, onset_positions_text, fine_sweep_text, lift_windows,
-    lift_windows_text, censored_order, damper_off_text, unloading_shares_text, dampers_windows_text)
+    lift_windows_text, censored_order, damper_off_text, unloading_shares_text, dampers_windows_text,
+    is_at_rest, onset_source_text, searched_onsets_text, bracket_text, onset_cell_text, rest_sets_text,
+    lift_off_rest_words)
 from .paired import (
     ONE_PCT, paired_counts, paired_change_cell, paired_change_clause, paired_change_text,
     uq_model_vs_unknowns_text,
@@ -154,6 +156,8 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "paired_change_cell", "paired_change_clause", "paired_change_text",
            "uq_model_vs_unknowns_text", "uq_lift_floor_text",
            "uq_contact_paired_text", "floor_note_text", "uq_lift_rest_text", "dampers_windows_text",
+           "is_at_rest", "onset_source_text", "searched_onsets_text", "bracket_text", "onset_cell_text",
+           "rest_sets_text", "lift_off_rest_words",
            "SOBOL_RANKS",
            "sobol_rank_line", "uq_quantity_label", "alternative_move", "uq_alternative_text",
            "envelope_radius_verdict", "envelope_radius_text", "envelope_radii_clause",

@@ -45,9 +45,12 @@ def onset_text(c, event: str = "a wheel lifts", none_event: str = "no wheel lift
     str
         ``'a wheel lifts from 1.06 km/h on'``; ``'no wheel lifts up to 100 km/h'``; ``'a wheel
         lifts already at the lowest speed searched: the onset is at or below 0.5 km/h (the lowest
-        speed searched)'``.
+        speed searched)'``; an exact 0 (a wheel lifts at rest): ``'a wheel lifts already at
+        rest: the onset is 0 km/h, exact'``.
     """
     u = f" {unit}" if unit else ""
+    if c.flag == "exact" and c.value == 0:
+        return f"{event} already at rest: the onset is 0{u}, exact"
     if c.flag == "exact":
         return f"{event} from {c.value:.{digits}f}{u} on"
     if c.flag == "above":
@@ -100,7 +103,8 @@ def onset_span_text(outcomes: Mapping[str, Sequence], unit: str = "km/h", digits
     A parameter moves the onset by the spread of its exact values only when all are exact; a
     censored value (at a search floor or not reached) makes the spread a bound, said as such.
     The words "largest" and "smallest" are used only among parameters whose spread is measured,
-    and only where at least two are.
+    and only where at least two are. A parameter whose onset is 0 at every factor (a wheel lifts
+    at rest) leaves it there, said as such, not as a spread of zero.
 
     Parameters
     ----------
@@ -120,7 +124,9 @@ def onset_span_text(outcomes: Mapping[str, Sequence], unit: str = "km/h", digits
     exact_span, other = {}, []
     for name, cs in outcomes.items():
         cs = list(cs)
-        if all(c.flag == "exact" for c in cs):
+        if all(c.flag == "exact" and c.value == 0 for c in cs):
+            other.append(f"`{name}` leaves it at 0 {unit} (a wheel lifts at rest) at every factor")
+        elif all(c.flag == "exact" for c in cs):
             vals = [c.value for c in cs]
             exact_span[name] = (max(vals) - min(vals), min(vals), max(vals))
         else:
@@ -159,7 +165,7 @@ def onset_span_text(outcomes: Mapping[str, Sequence], unit: str = "km/h", digits
 
 
 def unloading_text(station: int, static_N: float, quasi_static_N: float, total_N: float,
-                   preload_N: float) -> str:
+                   preload_N: float, at_rest: bool = False) -> str:
     """The unloading of the most tensile station split into its quasi-static and dynamic parts.
 
     States what the numbers show and no cause: the force the station would carry at rest in
@@ -178,6 +184,9 @@ def unloading_text(station: int, static_N: float, quasi_static_N: float, total_N
         Its track force in the crossing [N].
     preload_N : float
         The static force of its suspension spring [N].
+    at_rest : bool
+        Whether these are the forces of the vehicle at rest (the onset of a set that lifts a
+        wheel at rest): then the quasi-static force is the whole force, and nothing moves.
 
     Returns
     -------
@@ -187,18 +196,21 @@ def unloading_text(station: int, static_N: float, quasi_static_N: float, total_N
     def kn(x):
         return f"{x / 1e3:.2f} kN" if abs(x) >= 50 else f"{x:.1f} N"
     dyn = total_N - quasi_static_N
+    where = ("in that position at rest" if at_rest
+             else "at rest in the same position on the road")
     if quasi_static_N < 0:
-        geo = (f"at rest in the same position on the road station {station} would already pull "
+        geo = (f"{where} station {station} would already pull "
                f"on the ground ({kn(quasi_static_N)} of a static load of {kn(static_N)}): the "
                "road's geometry alone lifts this wheel")
     elif quasi_static_N < static_N:
-        geo = (f"at rest in the same position on the road station {station} would carry "
+        geo = (f"{where} station {station} would carry "
                f"{kn(quasi_static_N)} of its static load of {kn(static_N)} (the geometry alone "
                f"unloads it by {kn(static_N - quasi_static_N)})")
     else:
-        geo = (f"at rest in the same position on the road station {station} would carry "
+        geo = (f"{where} station {station} would carry "
                f"{kn(quasi_static_N)}, more than its static load of {kn(static_N)}")
-    dyn_txt = (f"the motion changes the force by {'+' if dyn >= 0 else '-'}{kn(abs(dyn))}, to "
+    dyn_txt = ("nothing moves at rest, so that is its whole force" if at_rest else
+               f"the motion changes the force by {'+' if dyn >= 0 else '-'}{kn(abs(dyn))}, to "
                f"{kn(total_N)}")
     return (geo[0].upper() + geo[1:] + "; " + dyn_txt + ". The static load it starts from is "
             f"the suspension spring's static preload, {kn(preload_N)}, plus the wheel's weight, "
@@ -384,14 +396,16 @@ def rest_text(min_force_N: float, station: int) -> str:
     -------
     str
         ``'Even at rest on the block a wheel would pull on the ground (station 1: -10.41 kN at
-        its worst position), so a wheel lifts at any speed however low: the search's lowest
-        speed is a floor, not a resolution limit.'`` or ``'At rest every wheel keeps at least
-        1.20 kN on the block (station 1), so the lift-off comes from the motion.'``.
+        its worst position), so a wheel lifts at any speed however low: the lift-off onset is
+        0 km/h, exact, and the searches' lowest speeds are floors, not resolution limits.'``
+        or ``'At rest every wheel keeps at least 1.20 kN on the block (station 1), so the
+        lift-off needs the motion.'``.
     """
     if min_force_N < 0:
         return (f"Even at rest on the block a wheel would pull on the ground (station {station}: "
                 f"{min_force_N / 1e3:.2f} kN at its worst position), so a wheel lifts at any speed "
-                "however low: the search's lowest speed is a floor, not a resolution limit.")
+                "however low: the lift-off onset is 0 km/h, exact, and the searches' lowest speeds "
+                "are floors, not resolution limits.")
     return (f"At rest every wheel keeps at least {min_force_N / 1e3:.2f} kN on the block (station "
             f"{station}), so the lift-off needs the motion.")
 

@@ -11,10 +11,29 @@ import numpy as np
 
 from ..censored import Censored
 from .censoring import censored_text
+from .contact_validity import count_text
 
 __all__ = ["block_position_word", "onset_where_text", "onset_positions_text", "fine_sweep_text",
            "lift_windows", "lift_windows_text", "censored_order", "damper_off_text", "unloading_shares_text",
-           "dampers_windows_text"]
+           "dampers_windows_text", "is_at_rest", "onset_source_text", "searched_onsets_text",
+           "bracket_text", "onset_cell_text", "rest_sets_text", "lift_off_rest_words"]
+
+
+def is_at_rest(c: Censored) -> bool:
+    """Whether a lift-off onset is the exact 0 of a set that lifts a wheel at rest.
+
+    Parameters
+    ----------
+    c : Censored
+        A lift-off onset (the validity page sets it to ``exact(0.0)`` where
+        :func:`trackmodel.validity.rest_minimum` gives a negative margin; a search never
+        returns 0, its lowest speed is above it).
+
+    Returns
+    -------
+    bool
+    """
+    return c.flag == "exact" and c.value == 0
 
 
 def block_position_word(x_m: float, rise_m: float = 0.15, top_m: float = 0.30,
@@ -52,15 +71,20 @@ def onset_where_text(v_kmh: float, flag: str) -> str:
     Returns
     -------
     str
-        ``'1.061 km/h, just above the onset found'`` and the like.
+        ``'1.061 km/h, just above the onset found'`` and the like; at 0 km/h with an exact onset
+        (a wheel lifts at rest), that the forces are those of the vehicle standing still.
     """
+    if flag == "exact" and v_kmh == 0:
+        return ("0 km/h: a wheel lifts at rest, so these are the forces of the vehicle standing "
+                "on the block where its track force is smallest; nothing moves, so the damper "
+                "terms and the wheel's inertia term are zero")
     return f"{v_kmh:.3f} km/h, " + (
         "just above the onset found" if flag == "exact" else
         "just above the speed at which the search starts" if flag == "below" else
         "the top of the searched range, where no wheel lifts")
 
 
-def onset_positions_text(station: int, t_s: float, positions_m: Mapping[int, float],
+def onset_positions_text(station: int, t_s: float | None, positions_m: Mapping[int, float],
                          v_kmh: float) -> str:
     """Where the most tensile station and the other stations on the block are at that instant.
 
@@ -68,8 +92,8 @@ def onset_positions_text(station: int, t_s: float, positions_m: Mapping[int, flo
     ----------
     station : int
         The most tensile station (1-based).
-    t_s : float
-        The instant [s].
+    t_s : float or None
+        The instant [s]; None for the vehicle at rest (no instant, a position).
     positions_m : mapping of int to float
         Per station, its distance from the foot of the block [m].
     v_kmh : float
@@ -80,13 +104,17 @@ def onset_positions_text(station: int, t_s: float, positions_m: Mapping[int, flo
     str
         One sentence, e.g. ``'At 1.061 km/h the most tensile station is **station 1**, at
         t = 0.523 s, +0.160 m from the foot of the block (on the top), while station 2 is on
-        the rise (+0.010 m). '`` (with a trailing space, for the next sentence).
+        the rise (+0.010 m). '`` (with a trailing space, for the next sentence); at rest
+        ``'At rest the most tensile position puts **station 1** +0.817 m from the foot ...'``.
     """
     where = {i: block_position_word(x) for i, x in positions_m.items()}
     others = [i for i in where
               if i != station and where[i] not in ("before the block", "past the block")]
-    return (f"At {v_kmh:.3f} km/h the most tensile station is **station {station}**, at "
-            f"t = {t_s:.3f} s, {positions_m[station]:+.3f} m from the foot of the block "
+    head = (f"At rest the most tensile position puts **station {station}** "
+            if t_s is None else
+            f"At {v_kmh:.3f} km/h the most tensile station is **station {station}**, at "
+            f"t = {t_s:.3f} s, ")
+    return (head + f"{positions_m[station]:+.3f} m from the foot of the block "
             f"({where[station]}), while "
             + (", ".join(f"station {i} is {where[i]} ({positions_m[i]:+.3f} m)" for i in others)
                or "no other station is on the block") + ". ")
@@ -252,16 +280,11 @@ def damper_off_text(base: Censored, off: Mapping[str, Censored], all_label: str 
         One sentence per label and a verdict: ``'the dampers delay lift-off'`` where the onset
         without any damper is decidably lower, ``'the dampers bring lift-off forward'`` where it
         is decidably higher, ``'the dampers do not move the onset'`` where it is equal within
-        ``tol``, else that the search cannot tell.
+        ``tol``, else that the search cannot tell. Where every onset is 0 (a wheel lifts at
+        rest with and without the dampers, :func:`is_at_rest`), that no damper can move it.
     """
     if not off:
         return "The set has no damper to switch off."
-    said = {-1: "lowers it to {t}", 1: "raises it to {t}", 0: "leaves it at {t}",
-            None: "gives {t}, which the search cannot order against the onset with every damper"}
-    groups: dict = {}
-    for lab, c in off.items():
-        groups.setdefault((censored_order(c, base, tol), censored_text(c, unit, digits)),
-                          []).append(lab)
 
     def who(labs):
         nums = [lab.removeprefix("station ") for lab in labs if lab != all_label]
@@ -269,6 +292,16 @@ def damper_off_text(base: Censored, off: Mapping[str, Censored], all_label: str 
                    "the damper at any one of stations ") + ", ".join(nums[:-1])
                   + (" or " if len(nums) > 1 else "") + nums[-1]] if nums else [])
         return ", or ".join(parts + (["every damper"] if all_label in labs else []))
+    if is_at_rest(base) and all(is_at_rest(c) for c in off.values()):
+        return (f"With every damper a wheel lifts at rest (0 {unit}), and so it does with "
+                f"{who(list(off))} switched off: at rest nothing moves, so no damper carries a "
+                "force and the dampers cannot move this onset.")
+    said = {-1: "lowers it to {t}", 1: "raises it to {t}", 0: "leaves it at {t}",
+            None: "gives {t}, which the search cannot order against the onset with every damper"}
+    groups: dict = {}
+    for lab, c in off.items():
+        groups.setdefault((censored_order(c, base, tol), censored_text(c, unit, digits)),
+                          []).append(lab)
     parts = [f"switching off {who(labs)} " + said[o].format(t=t)
              for (o, t), labs in groups.items()]
     txt = (f"With every damper the onset is {censored_text(base, unit, digits)}; "
@@ -286,7 +319,8 @@ def damper_off_text(base: Censored, off: Mapping[str, Censored], all_label: str 
     return txt + " " + verdict
 
 
-def unloading_shares_text(static_N: float, quasi_static_N: float, total_N: float) -> str:
+def unloading_shares_text(static_N: float, quasi_static_N: float, total_N: float,
+                          at_rest: bool = False) -> str:
     """How the unloading of a station at the onset splits into geometry and motion, in shares.
 
     Parameters
@@ -296,19 +330,31 @@ def unloading_shares_text(static_N: float, quasi_static_N: float, total_N: float
     quasi_static_N : float
         Its track force at rest in the same position on the road [N].
     total_N : float
-        Its track force in the crossing [N].
+        Its track force in the crossing [N] (at rest: ``quasi_static_N``).
+    at_rest : bool
+        Whether these are the forces of the vehicle at rest (the onset of a set that lifts a
+        wheel at rest): then the whole unloading is the geometry's, and there is no motion.
 
     Returns
     -------
     str
         ``'Of the 7.85 kN the station loses from its static load, the road's geometry alone
         takes 6.26 kN (80 %) and the motion 1.60 kN (20 %).'``; where one part adds load
-        instead, the signed parts without shares; where the station is not unloaded, that.
+        instead, the signed parts without shares; where the station is not unloaded, that; at
+        rest ``'At rest all of the 15.72 kN the station loses from its static load is the
+        road's geometry (quasi-static), 3.95 kN more than its static load of 11.77 kN: at
+        0 km/h there is no dynamic part.'``.
     """
     lost, geo, dyn = static_N - total_N, static_N - quasi_static_N, quasi_static_N - total_N
     if lost <= 0:
         return (f"The station is not unloaded: it carries {total_N / 1e3:.2f} kN, its static "
                 f"load is {static_N / 1e3:.2f} kN.")
+    if at_rest:
+        beyond = (f", {-total_N / 1e3:.2f} kN more than its static load of "
+                  f"{static_N / 1e3:.2f} kN" if total_N < 0 else "")
+        return (f"At rest all of the {lost / 1e3:.2f} kN the station loses from its static load "
+                f"is the road's geometry (quasi-static){beyond}: at 0 km/h there is no dynamic "
+                "part.")
     if geo >= 0 and dyn >= 0:
         return (f"Of the {lost / 1e3:.2f} kN the station loses from its static load, the road's "
                 f"geometry alone takes {geo / 1e3:.2f} kN ({100 * geo / lost:.0f} %) and the "
@@ -341,3 +387,179 @@ def dampers_windows_text(windows: Mapping[str, Sequence[tuple]], all_label: str 
     return " ".join(f"With the damper{'s' if lab == all_label else ''} at {lab} off, "
                     f"{lift_windows_text(w, floor_kmh, top_kmh)}."
                     for lab, w in windows.items() if len(w) > 1)
+
+
+def onset_source_text(at_rest: bool, station: int, min_force_N: float, static_N: float,
+                      unit: str = "km/h") -> str:
+    """Which onset the validity page uses on the rest of the page: the fine search's, or the
+    exact 0 of a set that lifts a wheel at rest.
+
+    Parameters
+    ----------
+    at_rest : bool
+        Whether a wheel lifts at rest (``rest_minimum(p, road)["margin"] < 0``,
+        :func:`trackmodel.validity.rest_minimum`).
+    station : int
+        The station of the smallest track force at rest (1-5).
+    min_force_N : float
+        That force, at its worst position on the road [N].
+    static_N : float
+        That station's static track load [N].
+    unit : str
+        Unit printed (text only).
+
+    Returns
+    -------
+    str
+        ``'The fine onset replaces the coarse one on the rest of the page.'``, or, at rest,
+        ``'On this set neither search decides the onset: a wheel (station 1) lifts off the
+        hill at rest, 0 km/h; with the vehicle at its worst position on the block the hill's
+        geometry alone unloads it by 15.72 kN, 3.95 kN more than its static load of 11.77 kN
+        ...'``.
+    """
+    if not at_rest:
+        return "The fine onset replaces the coarse one on the rest of the page."
+    lost = static_N - min_force_N
+    beyond = (f", {-min_force_N / 1e3:.2f} kN more than its static load of {static_N / 1e3:.2f} kN"
+              if min_force_N < 0 else f" of its static load of {static_N / 1e3:.2f} kN")
+    return (f"On this set neither search decides the onset: a wheel (station {station}) lifts off "
+            f"the hill at rest, 0 {unit}; with the vehicle at its worst position on the block "
+            f"the hill's geometry alone unloads it by {lost / 1e3:.2f} kN{beyond} (the zero-speed "
+            "limit, computed exactly at the end of the section on the forces below). The onset "
+            f"is 0 {unit}, exact, on the rest of the page, in place of both searches' bounds; the "
+            "fine sweep below still shows how the margin changes with speed.")
+
+
+def searched_onsets_text(coarse: Censored, fine: Censored, at_rest: bool, unit: str = "km/h",
+                         digits: int = 3) -> str:
+    """The hill's lift-off onset as the two searches found it, and, at rest, the exact 0.
+
+    Parameters
+    ----------
+    coarse, fine : Censored
+        The onsets of the coarse and the fine search [``unit``].
+    at_rest : bool
+        Whether a wheel lifts at rest (then the onset is 0, whatever the searches found).
+    unit : str
+        Unit printed.
+    digits : int
+        Decimals (default 3).
+
+    Returns
+    -------
+    str
+        ``'at or below 0.5 km/h (the lowest speed searched) by the coarse search above,
+        1.055 km/h by the fine one'``, or, at rest, ``'0 km/h, exact, since a wheel lifts at
+        rest; the searches start above zero: the coarse one above finds at or below 0.5 km/h
+        (the lowest speed searched), the fine one ...'``.
+    """
+    c, f = censored_text(coarse, unit, digits), censored_text(fine, unit, digits)
+    if at_rest:
+        return (f"0 {unit}, exact, since a wheel lifts at rest; the searches start above zero: "
+                f"the coarse one above finds {c}, the fine one {f}")
+    return f"{c} by the coarse search above, {f} by the fine one"
+
+
+def bracket_text(c: Censored, bracket: tuple | None, unit: str = "km/h", digits: int = 2) -> str:
+    """A table cell for a lift-off onset: the sweep interval of its crossing, its bound in words,
+    or that a wheel lifts at rest.
+
+    Parameters
+    ----------
+    c : Censored
+        The onset [``unit``].
+    bracket : tuple of float or None
+        ``(lo, hi)``, the sweep interval the refinement closed on [``unit``]; None where there
+        is none (an onset at rest).
+    unit : str
+        Unit printed (for a bound).
+    digits : int
+        Decimals (default 2).
+
+    Returns
+    -------
+    str
+        ``'1.05-1.09'``, ``'at or below 0.2 km/h (the lowest speed searched)'`` or ``'none: a
+        wheel lifts at rest'``.
+    """
+    if is_at_rest(c):
+        return "none: a wheel lifts at rest"
+    if c.flag == "exact":
+        return f"{bracket[0]:.{digits}f}-{bracket[1]:.{digits}f}"
+    return censored_text(c, unit, digits)
+
+
+def onset_cell_text(c: Censored, unit: str = "km/h", digits: int = 3) -> str:
+    """A lift-off onset as a table cell: :func:`~trackmodel.reporting.censoring.censored_text`,
+    or an exact 0 (:func:`is_at_rest`) as a wheel lifting at rest.
+
+    Parameters
+    ----------
+    c : Censored
+        The onset [``unit``].
+    unit : str
+        Unit printed.
+    digits : int
+        Decimals (default 3).
+
+    Returns
+    -------
+    str
+        ``'1.055 km/h'``, ``'at or below 0.2 km/h (the lowest speed searched)'`` or ``'0 km/h
+        (at rest)'``.
+    """
+    return f"0 {unit} (at rest)" if is_at_rest(c) else censored_text(c, unit, digits)
+
+
+def rest_sets_text(n_rest: int, n_sets: int, what: str, unit: str = "km/h") -> str:
+    """How many of a group of sets lift a wheel at rest, whose onset is then 0 and not the
+    sweep's.
+
+    Parameters
+    ----------
+    n_rest : int
+        Sets that lift a wheel at rest.
+    n_sets : int
+        Sets in the group.
+    what : str
+        The group's name, plural (``'scaled sets'``).
+    unit : str
+        Unit printed.
+
+    Returns
+    -------
+    str
+        ``''`` where none does; else e.g. ``'At every one of the 8 scaled sets a wheel lifts at
+        rest: there the onset is 0 km/h, exact (the zero-speed limit, not the sweep).'``.
+    """
+    if n_rest == 0:
+        return ""
+    who = count_text(n_rest, n_sets, what)
+    return (f"{who[0].upper()}{who[1:]} a wheel lifts at rest: there the onset is 0 {unit}, "
+            "exact (the zero-speed limit, not the sweep).")
+
+
+def lift_off_rest_words(at_rest: bool) -> dict[str, str]:
+    """The validity page's fixed phrases about the hill's onset, for a set that lifts a wheel at
+    rest (no search decides its onset, and its forces belong to a position, not an instant).
+
+    Parameters
+    ----------
+    at_rest : bool
+        Whether a wheel lifts at rest (``rest_minimum(p, road)["margin"] < 0``,
+        :func:`trackmodel.validity.rest_minimum`).
+
+    Returns
+    -------
+    dict of str
+        ``limits``: how the limits table's values were found (``'Each limit as the search found
+        it'``, at rest with the hill's lift-off excepted); ``when``: when the forces are taken
+        (``'at that instant'``, at rest ``'in that position at rest'``); ``found``: the lead of
+        the sensitivity's words (``'What the search found, in words:'``, at rest ``'In words:'``).
+    """
+    if not at_rest:
+        return {"limits": "Each limit as the search found it", "when": "at that instant",
+                "found": "What the search found, in words:"}
+    return {"limits": "Each limit as the search found it, the hill's lift-off excepted (0 km/h, "
+                      "exact: a wheel lifts at rest)",
+            "when": "in that position at rest", "found": "In words:"}
