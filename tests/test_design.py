@@ -344,22 +344,3 @@ def test_map_words_and_summary_read_the_map():
     assert s["hill_design_point_kmh"] == {"value": pytest.approx(20.0), "bound": None,
                                           "censored": None}
     assert s["hill_best_on_grid"]["k"] == 1e5 and s["hill_found_points"] == 3
-
-
-def test_design_lift_off_is_zero_where_a_wheel_lifts_at_rest_and_searched_from_the_one_floor():
-    # the m113 on the block: the quasi-static track force at rest is already negative, so its
-    # lift-off speed is 0 (exact), not the lowest speed searched; the reference set lifts only
-    # when moving, found by the validity page's search from the one floor (0.2 km/h)
-    from trackmodel.constants import LIFT_OFF_FLOOR_KMH
-    from trackmodel.inputs import hill
-    from trackmodel.params import load_params
-    from trackmodel.validity import rest_minimum, validity_limit_speed
-
-    m = de.lift_off_speed("m113")
-    assert rest_minimum(load_params("m113"), hill())["margin"] < 0
-    assert (m.flag, m.value) == ("exact", 0.0)
-    r = de.lift_off_speed("reference")
-    want = validity_limit_speed(load_params("reference"), hill(), "lift_off",
-                                v_min=LIFT_OFF_FLOOR_KMH / 3.6, v_max=100 / 3.6,
-                                n_sweep=25).outcome()
-    assert r.flag == "exact" and r.value == want.value > LIFT_OFF_FLOOR_KMH / 3.6

@@ -115,6 +115,10 @@ def test_lift_off_runs_text_every_branch():
         "A wheel lifts off at or below 0.5 km/h (the lowest speed searched) on the hill; on the "
         "terrain no wheel lifts off (not reached up to 60 km/h) (validity page): above that "
         "speed the ride numbers are those of a model that holds the wheels down.")
+    # the hill's geometry alone unloads a wheel at rest (the m113): exactly 0, not "from 0"
+    assert rp.lift_off_runs_text({"hill": exact(0.0), "terrain": exact(19.31)}) == (
+        "A wheel lifts off already at rest (0 km/h) on the hill and from 19.3 km/h on the "
+        "terrain" + tail)
     assert rp.lift_off_runs_text({"hill": above(60), "terrain": above(60)}) == (
         "No wheel lifts off on the hill or the terrain (not reached up to 60 km/h): the linear "
         "model holds at every speed shown.")

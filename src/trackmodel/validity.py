@@ -44,6 +44,7 @@ from typing import Sequence
 import numpy as np
 
 from ._tools import check_choice, check_number, rule_error
+from .censored import Censored, exact
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
 from .params import G, N_STATIONS, VehicleParams, load_params
@@ -56,7 +57,7 @@ __all__ = ["BUMP_STOP_TRAVEL_M", "station_travel", "force_margin", "FORCE_OUTPUT
            "VALIDITY_OUTPUTS",
            "ValidityReport", "check_response", "sweep_table", "SWEEP_COLUMNS", "SWEEP_REDUCTION",
            "validity_margins", "LimitSpeed", "validity_limit_speed", "CRITERIA",
-           "quasi_static_track_force", "rest_minimum", "onset_forces"]
+           "quasi_static_track_force", "rest_minimum", "lift_off_speed", "onset_forces"]
 
 BUMP_STOP_TRAVEL_M = 0.20
 """Jounce travel from the static position to the bump stop [m] (an assumption, see above)."""
@@ -470,6 +471,41 @@ def rest_minimum(params: VehicleParams, road: RoadProfile) -> dict:
     static = static_equilibrium(params)["track_load_N"]
     return {"force_N": float(P[k, i]), "station": int(i) + 1, "x_front_m": float(x[k]),
             "margin": float((P / static).min())}
+
+
+def lift_off_speed(params: "VehicleParams | str | None", road: RoadProfile,
+                   v_min: float | None = None, v_max: float = 100.0 / 3.6,
+                   n_sweep: int = 25) -> Censored:
+    """The speed from which a wheel of the set lifts off ``road``: 0 (exact) where a wheel
+    lifts even at rest (:func:`rest_minimum`, margin < 0: the road's geometry alone unloads
+    it), else the search of :func:`validity_limit_speed`, criterion ``'lift_off'``.
+
+    Parameters
+    ----------
+    params : VehicleParams, name or path, or None
+        The set (``None``: the reference set).
+    road : RoadProfile
+        Road height over distance [m].
+    v_min, v_max : float
+        Searched speeds [m/s] (default from the lift-off floor
+        :data:`trackmodel.constants.LIFT_OFF_FLOOR_KMH` to 100 km/h).
+    n_sweep : int
+        Uniform sweep points of the search.
+
+    Returns
+    -------
+    Censored
+        The lift-off speed [m/s]: exact (0 at rest), at or below ``v_min``, or not reached up
+        to ``v_max``.
+    """
+    from .constants import LIFT_OFF_FLOOR_KMH
+
+    p = load_params(params)
+    if rest_minimum(p, road)["margin"] < 0:
+        return exact(0.0)
+    return validity_limit_speed(p, road, "lift_off",
+                                v_min=LIFT_OFF_FLOOR_KMH / 3.6 if v_min is None else v_min,
+                                v_max=v_max, n_sweep=n_sweep).outcome()
 
 
 def onset_forces(params: VehicleParams, road: RoadProfile, speed_mps: float,

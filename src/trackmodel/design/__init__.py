@@ -66,7 +66,7 @@ from __future__ import annotations
 from .grid import (DESIGN_POINT, QUANTITIES, CRITICAL_LIMIT_MPS2, RESULTS_SEARCH, grid_params, design_point,
                    is_article_pattern, article_point_on_map, design_critical_speed, default_grid, peak_accel)
 from .maps import (map_slices, MapChunk, evaluate_chunk, DesignMap, design_map, make_chunks, ContactMapChunk,
-                   evaluate_contact_chunk, contact_critical_speed_map, map_model, lift_off_speed, peak_slices)
+                   evaluate_contact_chunk, contact_critical_speed_map, map_model, peak_slices)
 from .figures import (axis_labels, map_words, contact_comparison, contact_frame, draw_contact_panels,
                       map_summary, log_ticks, draw_map)
 
@@ -75,7 +75,7 @@ __all__ = ["DESIGN_POINT", "QUANTITIES", "CRITICAL_LIMIT_MPS2", "RESULTS_SEARCH"
            "map_slices", "MapChunk",
            "evaluate_chunk", "DesignMap", "design_map", "default_grid", "make_chunks",
            "peak_accel", "ContactMapChunk", "evaluate_contact_chunk",
-           "contact_critical_speed_map", "map_model", "lift_off_speed", "axis_labels",
+           "contact_critical_speed_map", "map_model", "axis_labels",
            "peak_slices", "map_words", "contact_comparison", "contact_frame",
            "draw_contact_panels", "map_summary",
            "log_ticks", "draw_map"]

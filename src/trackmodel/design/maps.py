@@ -14,7 +14,7 @@ from typing import Callable
 import numpy as np
 
 from ..comfort import RIDE_LIMIT_W
-from ..inputs import RoadProfile, hill
+from ..inputs import RoadProfile
 from ..constants import MAX_SPEED_KMH
 from ..censored import Censored, exact, from_search
 from ..metrics import critical_speed
@@ -28,7 +28,7 @@ from .grid import (CRITICAL_LIMIT_MPS2, QUANTITIES, RESULTS_SEARCH, default_grid
 
 __all__ = ["map_slices", "MapChunk", "evaluate_chunk", "DesignMap", "design_map", "make_chunks",
            "ContactMapChunk", "evaluate_contact_chunk", "contact_critical_speed_map", "map_model",
-           "lift_off_speed", "peak_slices"]
+           "peak_slices"]
 @dataclass(frozen=True)
 class MapChunk:
     """One chunk of a design map: everything :func:`evaluate_chunk` needs (picklable).
@@ -569,31 +569,3 @@ def peak_slices(m: DesignMap, point: tuple[float, float], scale: float = 1.0) ->
     ok_k, ok_D = np.isfinite(row), np.isfinite(col)
     return {"k": np.asarray(m.k)[ok_k], "along_k": [exact(v) for v in row[ok_k]],
             "D": np.asarray(m.D)[ok_D], "along_D": [exact(v) for v in col[ok_D]]}
-
-
-def lift_off_speed(base: "VehicleParams | str | None" = None) -> Censored:
-    """The speed from which a wheel of the set lifts off the hill, searched as the validity page
-    does: 0 (exact) where a wheel lifts even at rest on the block
-    (:func:`trackmodel.validity.rest_minimum`), else
-    :func:`trackmodel.validity.validity_limit_speed`, criterion ``'lift_off'``, from the one
-    lift-off floor :data:`trackmodel.constants.LIFT_OFF_FLOOR_KMH` to 100 km/h, 25 sweep
-    speeds.
-
-    Parameters
-    ----------
-    base : VehicleParams, name or path, optional
-        The set (default the reference set).
-
-    Returns
-    -------
-    Censored
-        The lift-off speed [m/s] (0 at rest), or the searched range's end it lies beyond.
-    """
-    from ..constants import LIFT_OFF_FLOOR_KMH
-    from ..validity import rest_minimum, validity_limit_speed
-
-    p, road = load_params(base), hill()
-    if rest_minimum(p, road)["margin"] < 0:
-        return exact(0.0)
-    return validity_limit_speed(p, road, "lift_off", v_min=LIFT_OFF_FLOOR_KMH / 3.6,
-                                v_max=100.0 / 3.6, n_sweep=25).outcome()

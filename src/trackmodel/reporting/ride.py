@@ -279,7 +279,8 @@ def lift_off_runs_text(lift: Mapping[str, "object"], unit: str = "km/h") -> str:
         wheels down.'``; a road where no wheel lifts off is named so (``'on the terrain no
         wheel lifts off (not reached up to 60 km/h)'``); ``'No wheel lifts off on the hill or
         the terrain (not reached up to 60 km/h): the linear model holds at every speed
-        shown.'``
+        shown.'``; a road whose geometry alone unloads a wheel (exactly 0) reads ``'already at
+        rest (0 km/h) on the hill'``.
     """
     off = {n: c for n, c in lift.items() if c.flag != "above"}
     on = [n for n, c in lift.items() if c.flag == "above"]
@@ -287,7 +288,8 @@ def lift_off_runs_text(lift: Mapping[str, "object"], unit: str = "km/h") -> str:
         top = censored_text(next(iter(lift.values())), unit)
         return (f"No wheel lifts off on the {' or the '.join(lift)} ({top}): the linear model "
                 "holds at every speed shown.")
-    parts = [("from " if c.flag == "exact" else "") + f"{censored_text(c, unit)} on the {n}"
+    parts = [("already at rest (0 " + unit + ")" if c.flag == "exact" and c.value == 0 else
+              ("from " if c.flag == "exact" else "") + censored_text(c, unit)) + f" on the {n}"
              for n, c in off.items()]
     text = "A wheel lifts off " + _join(parts)
     if on:
