@@ -212,7 +212,7 @@ def fine_lift_off(sets, road, top_kmh: float, floor_kmh: float = FINE_FLOOR_KMH,
     V = r.sweep_v * 3.6
     fails = r.sweep_g >= 0
     rest = [va.rest_minimum(q, road) for q in sets]
-    at_rest = [m["margin"] < 0 for m in rest]
+    at_rest = [m["lifts_at_rest"] for m in rest]
     searched = [r.outcome(j).scaled(3.6) for j in range(len(sets))]
     outs = [exact(0.0) if still else o for still, o in zip(at_rest, searched)]
     brackets = [None if still else b

@@ -498,7 +498,7 @@ def evaluate_chunk(chunk: SampleChunk) -> dict[str, np.ndarray]:
     #    :func:`trackmodel.validity.rest_minimum`), else the search from the floor
     if "lift_off_kmh" in names:
         lift = np.zeros(m)
-        moving = [j for j, q in enumerate(plist) if rest_minimum(q, road)["margin"] >= 0]
+        moving = [j for j, q in enumerate(plist) if not rest_minimum(q, road)["lifts_at_rest"]]
         if moving:
             r = _crossings(lambda idx, v: -model.force_margin([plist[moving[i]] for i in idx],
                                                               road, v, s),

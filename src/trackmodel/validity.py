@@ -461,7 +461,8 @@ def rest_minimum(params: VehicleParams, road: RoadProfile) -> dict:
     dict
         ``force_N`` the smallest track force [N], ``station`` (1-5) and ``x_front_m`` where
         (station 1's distance along the road [m]), ``margin`` that force over the station's
-        static load [-] (< 0: a wheel lifts at rest).
+        static load [-], and ``lifts_at_rest`` (``margin < 0``: the road's geometry alone lifts
+        a wheel, at any speed however low; the one test of it).
     """
     L = np.asarray(params.L, float)
     x = np.unique(np.concatenate([np.asarray(road.x, float) + (L[0] - L[i])
@@ -469,8 +470,9 @@ def rest_minimum(params: VehicleParams, road: RoadProfile) -> dict:
     P = quasi_static_track_force(params, road, x)
     k, i = np.unravel_index(int(np.argmin(P)), P.shape)
     static = static_equilibrium(params)["track_load_N"]
+    margin = float((P / static).min())
     return {"force_N": float(P[k, i]), "station": int(i) + 1, "x_front_m": float(x[k]),
-            "margin": float((P / static).min())}
+            "margin": margin, "lifts_at_rest": margin < 0}
 
 
 def lift_off_speed(params: "VehicleParams | str | None", road: RoadProfile,
@@ -501,7 +503,7 @@ def lift_off_speed(params: "VehicleParams | str | None", road: RoadProfile,
     from .constants import LIFT_OFF_FLOOR_KMH
 
     p = load_params(params)
-    if rest_minimum(p, road)["margin"] < 0:
+    if rest_minimum(p, road)["lifts_at_rest"]:
         return exact(0.0)
     return validity_limit_speed(p, road, "lift_off",
                                 v_min=LIFT_OFF_FLOOR_KMH / 3.6 if v_min is None else v_min,

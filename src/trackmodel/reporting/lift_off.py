@@ -397,7 +397,7 @@ def onset_source_text(at_rest: bool, station: int, min_force_N: float, static_N:
     Parameters
     ----------
     at_rest : bool
-        Whether a wheel lifts at rest (``rest_minimum(p, road)["margin"] < 0``,
+        Whether a wheel lifts at rest (``rest_minimum(p, road)["lifts_at_rest"]``,
         :func:`trackmodel.validity.rest_minimum`).
     station : int
         The station of the smallest track force at rest (1-5).
@@ -546,7 +546,7 @@ def lift_off_rest_words(at_rest: bool) -> dict[str, str]:
     Parameters
     ----------
     at_rest : bool
-        Whether a wheel lifts at rest (``rest_minimum(p, road)["margin"] < 0``,
+        Whether a wheel lifts at rest (``rest_minimum(p, road)["lifts_at_rest"]``,
         :func:`trackmodel.validity.rest_minimum`).
 
     Returns
