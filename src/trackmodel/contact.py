@@ -316,31 +316,40 @@ def _advance_many_fn(p, roads, c, x0, m0, ta, dt):
 
 def _outputs(p: VehicleParams, X: np.ndarray, a: np.ndarray, s: np.ndarray, mode: np.ndarray,
              names: Sequence[str]) -> np.ndarray:
-    """Outputs (..., n_names) from states X (..., 14), road a, s (..., 5) and modes (...)."""
-    M, C, K, E, Fs = _base(p)
+    """Outputs (..., n_names) from states X (..., 14), road a, s (..., 5) and modes (...);
+    the suspension forces and track forces only where ``names`` asks for them (a study that
+    reads ``y_o_ddot`` alone skips the track forces)."""
+    Fs = _base(p)[4]
     yo, yod, th, thd = X[..., 0], X[..., 1], X[..., 2], X[..., 3]
     yw, ywd = X[..., 4::2], X[..., 5::2]
     L = np.asarray(p.L)
-    d = yw - yo[..., None] - L * th[..., None]
-    on = _mode_bits(mode).astype(float)
-    F, Fb, Fr, Fd = _suspension_forces(p, X, mode)
-    Kw, Dw = np.asarray(p.K_w), np.asarray(p.D_w)
-    c = Fs / Kw + a - yw
-    T = on * (Kw * c + Dw * (s - ywd))
-    out = {"y_o": yo, "y_o_dot": yod, "y_o_ddot": F.sum(-1) / p.M_o, "theta": th,
-           "theta_dot": thd, "theta_ddot": (F * L).sum(-1) / p.J_o}
+    wants = {n.rstrip("0123456789").rstrip("_") for n in names}
+    out = {"y_o": yo, "y_o_dot": yod, "theta": th, "theta_dot": thd}
     for i in range(NS):
         out[f"y_w{i + 1}"] = yw[..., i]
         out[f"y_w{i + 1}_dot"] = ywd[..., i]
-        out[f"defl_{i + 1}"] = d[..., i]
-        out[f"P_dyn_{i + 1}"] = T[..., i] - Fs[i]
-        out[f"P_tot_{i + 1}"] = T[..., i]
         out[f"a_{i + 1}"] = a[..., i]
-        out[f"c_{i + 1}"] = c[..., i]
-        out[f"F_bump_{i + 1}"] = Fb[..., i]
-        out[f"F_rebound_{i + 1}"] = Fr[..., i]
-        out[f"F_damper_{i + 1}"] = Fd[..., i]
-        out[f"in_contact_{i + 1}"] = on[..., i]
+    if wants & {"defl"}:
+        d = yw - yo[..., None] - L * th[..., None]
+        for i in range(NS):
+            out[f"defl_{i + 1}"] = d[..., i]
+    if wants & {"y_o_ddot", "theta_ddot", "F_bump", "F_rebound", "F_damper"}:
+        F, Fb, Fr, Fd = _suspension_forces(p, X, mode)
+        out["y_o_ddot"], out["theta_ddot"] = F.sum(-1) / p.M_o, (F * L).sum(-1) / p.J_o
+        for i in range(NS):
+            out[f"F_bump_{i + 1}"] = Fb[..., i]
+            out[f"F_rebound_{i + 1}"] = Fr[..., i]
+            out[f"F_damper_{i + 1}"] = Fd[..., i]
+    if wants & {"P_dyn", "P_tot", "c", "in_contact"}:
+        on = _mode_bits(mode).astype(float)
+        Kw, Dw = np.asarray(p.K_w), np.asarray(p.D_w)
+        c = Fs / Kw + a - yw
+        T = on * (Kw * c + Dw * (s - ywd))
+        for i in range(NS):
+            out[f"P_dyn_{i + 1}"] = T[..., i] - Fs[i]
+            out[f"P_tot_{i + 1}"] = T[..., i]
+            out[f"c_{i + 1}"] = c[..., i]
+            out[f"in_contact_{i + 1}"] = on[..., i]
     return np.stack([np.broadcast_to(out[n], X.shape[:-1]) for n in names], axis=-1)
 
 

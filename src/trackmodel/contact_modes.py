@@ -38,8 +38,10 @@ without end; 1e-10 m/s changes the damper force by at most 1e-10 D (2e-6 N at 20
 
 
 # -- mode matrices ---------------------------------------------------------------------------
+@functools.lru_cache(maxsize=256)
 def _base(p: VehicleParams):
-    """Second-order matrices without the track (suspension only) and the static loads."""
+    """Second-order matrices without the track (suspension only) and the static loads (kept
+    per set: every mode of it starts from them; read-only)."""
     n = 2 + NS
     M, C, K = mass_damping_stiffness(p)
     for i in range(NS):  # remove the track terms: they depend on the mode
@@ -49,6 +51,8 @@ def _base(p: VehicleParams):
     for i in range(NS):
         E[i, 0], E[i, 1], E[i, 2 + i] = -1.0, -p.L[i], 1.0
     Fs = static_equilibrium(p)["track_load_N"]
+    for arr in (M, C, K, E, Fs):
+        arr.setflags(write=False)
     return M, C, K, E, Fs
 
 
