@@ -130,7 +130,31 @@ def _ride_map(new: bool, n: int = 40):
     return np.concatenate([m.speed_mps.ravel(), [m.design["speed_mps"]]])
 
 
+def _contact_draws(new: bool, n: int = 20):
+    """The uncertainty page's contact study on its first ``n`` draws (Table 1 peaks and both
+    critical speeds per draw, through the contact model): old, the suspension-only matrices of
+    a set rebuilt for every mode met and every output computed (commit ``b5b73d4``); new, those
+    matrices kept per set and only ``y_o_ddot`` computed."""
+    from trackmodel import contact, contact_modes
+    from trackmodel import priors as tp, propagation as pg, uncertainty as uq
+
+    saved = contact_modes._base, contact._base, contact._outputs
+    if not new:
+        old = _old_module("trackmodel.contact", "b5b73d4")
+        raw = contact_modes._base.__wrapped__
+        contact_modes._base = contact._base = old._base = raw
+        contact._outputs = old._outputs
+    try:
+        pr = tp.load_priors("reference", base="reference")
+        m = uq.monte_carlo(n, 20241, pr, pg.UQSettings(model="unilateral", xtol_kmh=0.25),
+                           chunk_size=1, critical_on=n)
+    finally:
+        contact_modes._base, contact._base, contact._outputs = saved
+    return np.concatenate([np.asarray(v, float).ravel() for v in m.results.values()])
+
+
 CASES = {
+    "contact_draws": (lambda: _contact_draws(False), lambda: _contact_draws(True)),
     "ride_map": (lambda: _ride_map(False), lambda: _ride_map(True)),
     "fits": (lambda: _fits(False), lambda: _fits(True)),
     "limits_study": (lambda: _limits_study(False), lambda: _limits_study(True)),
