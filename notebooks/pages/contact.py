@@ -177,9 +177,11 @@ def critical_both_models(p, roads: dict):
 
     crit = []
     for path, rd in roads.items():
-        lin = [critical_speed(p, rd, lim * bt.G).outcome_kmh for lim in bt.LIMITS_G]
-        con = [cs.outcome_kmh for cs in critical_speed(p, rd, [lim * bt.G for lim in bt.LIMITS_G],
-                                                       model="unilateral")]
+        lims = [lim * bt.G for lim in bt.LIMITS_G]
+        lin = [cs.outcome_kmh for cs in critical_speed(p, rd, lims)]
+        # the contact sweep stops at the first speed over both limits: the same crossings
+        con = [cs.outcome_kmh for cs in critical_speed(p, rd, lims, model="unilateral",
+                                                       progressive=True)]
         for model, cs in (("linear", lin), ("contact", con)):
             crit += [{"road": path, "model": model, "limit_g": lim, "critical_kmh": c.value,
                       "bound_kmh": c.bound, "censored": c.flag if c.censored else "", "c": c}
