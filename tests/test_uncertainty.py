@@ -135,7 +135,40 @@ def test_cli_quantiles_and_recomputable_rows(tmp_path, capsys):
     assert out.read_text() == out2.read_text()
 
 
+@pytest.mark.slow
+def test_cli_limits_draws_the_assumed_limits_inside_their_stated_ranges(tmp_path, capsys):
+    """--limits joins the 'limits' priors: each draw's knee lies in 0.1-1 times the set's largest
+    damper velocity at 25 km/h, its rebound travel in 0.3-1 times its travel (limits.toml)."""
+    import json
+
+    import pandas as pd
+
+    from trackmodel.cli import main
+    from trackmodel.propagation import limit_bases
+
+    out = tmp_path / "s.csv"
+    assert main(["uncertainty", "hill", "--samples", "2", "--contact", "unilateral", "--limits",
+                 "--json", "--samples-out", str(out)]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["priors"] == "reference+limits" and d["wheel_path"] == "each draw's envelope"
+    df = pd.read_csv(out)
+    b = limit_bases(reference_params())
+    knee = df[[c for c in df.columns if c.startswith("damper_knee_velocity")]].to_numpy()
+    reb = df[[c for c in df.columns if c.startswith("rebound_travel")]].to_numpy()
+    assert knee.size and reb.size
+    assert np.all((knee >= 0.1 * b["damper_velocity"]) & (knee <= b["damper_velocity"]))
+    assert np.all((reb >= 0.3 * b["travel"]) & (reb <= b["travel"]))
+    # a row rebuilds its set, the drawn limits and wheel radius included
+    q = uq.params_from_row(df.iloc[1])
+    assert np.allclose(q.damper_knee_velocity, knee[1], rtol=1e-15)
+    assert np.allclose(q.rebound_travel, reb[1], rtol=1e-15)
+    assert q.wheel_radius == pytest.approx(df.iloc[1]["wheel_radius"], rel=1e-15)
+    assert q.wheel_radius != reference_params().wheel_radius
+
+
 @pytest.mark.parametrize("argv, field", [
+    (["--limits"], "--limits"), (["--contact", "unilateral", "--limits", "--envelope", "0.3"],
+                                 "--limits"),
     (["--samples", "0"], "--samples"), (["--seed", "-1"], "--seed"),
     (["--samples-out", "x.txt"], "--samples-out"), (["--priors", "nope"], "priors"),
     (["--params", "nope.toml"], "nope.toml"),

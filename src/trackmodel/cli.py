@@ -10,7 +10,8 @@
     trackmodel uncertainty hill [--samples N] [--seed S] [--workers W] [--json]
                    [--params FILE|NAME] [--priors NAME|FILE.toml]
                    [--samples-out FILE.csv] [--contact linear|unilateral]
-                   [--envelope R | --bridging SPAN] [--scheduler ADDR] [--connect-timeout S]
+                   [--envelope R | --bridging SPAN | --limits] [--scheduler ADDR]
+                   [--connect-timeout S]
     trackmodel sweep {hill,terrain} --speed-min KMH --speed-max KMH --n N --out CSV
                      [--params FILE|NAME] [--terrain CSV] [--workers N] [--scheduler ADDR]
                      [--connect-timeout S]
@@ -97,7 +98,8 @@ def _contact_options(parser: argparse.ArgumentParser) -> None:
     g = parser.add_argument_group("contact model and wheel path (hill and terrain)")
     g.add_argument("--contact", choices=["linear", "unilateral"], default="linear",
                    help="linear: the article's model, wheels held on the ground (default); "
-                        "unilateral: wheels may leave the ground, bump stops (trackmodel.contact)")
+                        "unilateral: wheels may leave the ground, and the set's stops and "
+                        "damper limits act (trackmodel.contact)")
     w = g.add_mutually_exclusive_group()
     w.add_argument("--envelope", type=float, default=None, metavar="R",
                    help="roll on the envelope of a wheel of radius R [m] (0.305: Project "
@@ -184,6 +186,11 @@ def _build_parser() -> argparse.ArgumentParser:
                          "<name>_bound)")
     pu.add_argument("--json", action="store_true", help="print the quantiles as JSON")
     _contact_options(pu)
+    pu.add_argument("--limits", action="store_true",
+                    help="with --contact unilateral: also draw the assumed damper knees, "
+                         "blow-off ratios, rebound stops and wheel radius (the priors "
+                         "'limits', relative to the set; none is published), the wheels "
+                         "rolling on each draw's envelope, as the book's uncertainty page does")
 
     ps = sub.add_parser("sweep", help="exact hull-acceleration extrema and contact margins over "
                                       "many speeds, one CSV row per speed")
@@ -318,9 +325,17 @@ def _cmd_uncertainty(a) -> int:
         if not out.parent.is_dir() and not out.parent.is_file():
             raise InputError(f"--samples-out: folder {str(out.parent)!r} does not exist")
         check_writable(out, "--samples-out", error=InputError)
+    if a.limits and a.contact != "unilateral":
+        raise InputError("--limits: the damper limits and stops act in the contact model "
+                         "only; allowed with --contact unilateral")
+    if a.limits and (a.envelope is not None or a.bridging is not None):
+        raise InputError("--limits: draws the wheel radius of the envelope itself; allowed "
+                         "without --envelope and --bridging")
     base = load_params(a.params)
     try:
         priors = tp.load_priors(a.priors or tp.default_priors(base), base=base)
+        if a.limits:
+            priors = priors.joined(pg.limit_priors(base, hill()))
     except tp.PriorError as exc:
         raise InputError(str(exc)) from None
     # chunks of a fixed size: the engine (in-process, LocalCluster, a scheduler) changes the
@@ -331,7 +346,7 @@ def _cmd_uncertainty(a) -> int:
     # (trackmodel.propagation.ContactModel says why); one sample per chunk, as it is slow
     road = wheel_path(hill(), a.envelope, a.bridging,
                       max_span_m=priors.base.L[0] - priors.base.L[-1])
-    settings = pg.UQSettings(road=road, model=a.contact)
+    settings = pg.UQSettings(road=road, model=a.contact, envelope=a.limits)
     chunk = 1 if a.contact == "unilateral" else 100
     mc = uq.monte_carlo(a.samples, a.seed, priors, settings, map_fn=map_fn, chunk_size=chunk)
     cq = {k: uq.censored_quantiles(k, v, settings) for k, v in mc.results.items()}
@@ -349,7 +364,8 @@ def _cmd_uncertainty(a) -> int:
 
     d = {"kind": a.kind, "samples": a.samples, "seed": a.seed, "priors": priors.name,
          "params": priors.base.name, "model": mc.settings.model, "contact": a.contact,
-         "wheel_path": road.meta.get("wheel_path", {}).get("kind", "point"),
+         "wheel_path": ("each draw's envelope" if a.limits else
+                        road.meta.get("wheel_path", {}).get("kind", "point")),
          "elapsed_s": round(mc.elapsed_s, 3),
          "units": "hull_accel_*: m/s^2; *_kmh: km/h; a censored quantile has value null, its "
                   "bound and censored 'above' (not reached up to bound) or 'below' (at or below "

@@ -48,7 +48,8 @@ import pandas as pd
 
 from . import censored
 from .parallel import run_chunks
-from .params import N_STATIONS, PER_STATION, SCALARS, VehicleParams, params_from_dict
+from .params import (N_STATIONS, OPTIONAL, PER_STATION, SCALAR_OPTIONAL, SCALARS, VehicleParams,
+                     params_from_dict)
 from .priors import Priors, load_priors
 from .propagation import SampleChunk, UQSettings, evaluate, evaluate_chunk
 from ._tools import field_error
@@ -76,11 +77,14 @@ def param_columns() -> list[str]:
 
 
 def _param_row(p: VehicleParams) -> dict:
-    d = p.to_dict()
+    """:func:`param_columns` of ``p``, then its optional keys that it sets (its stops, damper
+    limits and geometry: e.g. the draws of the ``limits`` priors), so that a row rebuilds it."""
+    d = p.to_dict(include_optional=True)
     row = {k: d[k] for k in SCALARS}
-    for f in PER_STATION:
-        for i, v in enumerate(d[f], 1):
+    for f in PER_STATION + OPTIONAL:
+        for i, v in enumerate(d[f] or (), 1):
             row[f"{f}_{i}"] = v
+    row.update({k: d[k] for k in SCALAR_OPTIONAL if d[k] is not None})
     return row
 
 
@@ -92,12 +96,15 @@ def params_from_row(row: Mapping, name: str = "row",
     ----------
     row : mapping of str to float
         At least every column of :func:`param_columns`, in SI units (e.g. a row of
-        :func:`sample_frame` or of ``samples.csv``); other keys are ignored.
+        :func:`sample_frame` or of ``samples.csv``); the optional keys of
+        :data:`trackmodel.params.OPTIONAL` (``<key>_1`` .. ``<key>_5``) and
+        :data:`trackmodel.params.SCALAR_OPTIONAL` are read where the row has them (not
+        empty); other keys are ignored.
     name : str
         Name of the set (free text; default ``'row'``).
     base : VehicleParams, optional
-        The set that gives the keys the samples do not vary (the optional bump-stop keys of
-        the contact model); default the reference set.
+        The set that gives the keys the row does not hold (e.g. the bump stops of the
+        contact model); default the reference set.
 
     Returns
     -------
@@ -112,6 +119,14 @@ def params_from_row(row: Mapping, name: str = "row",
     data = {k: float(row[k]) for k in SCALARS}
     for f in PER_STATION:
         data[f] = [float(row[f"{f}_{i}"]) for i in range(1, N_STATIONS + 1)]
+
+    def given(k):
+        return k in row and row[k] is not None and not (isinstance(row[k], float)
+                                                         and math.isnan(row[k]))
+    for f in OPTIONAL:
+        if all(given(f"{f}_{i}") for i in range(1, N_STATIONS + 1)):
+            data[f] = [float(row[f"{f}_{i}"]) for i in range(1, N_STATIONS + 1)]
+    data.update({k: float(row[k]) for k in SCALAR_OPTIONAL if given(k)})
     return params_from_dict(data, base=base, name=name)
 
 
