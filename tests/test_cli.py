@@ -1,4 +1,10 @@
-"""The command line: outputs, and one-line errors with exit status 2 that write nothing."""
+"""The command line: outputs, and one-line errors with exit status 2 that write nothing.
+
+The tests taking the ``cli`` fixture (``conftest.py``) run each case in this process
+(``trackmodel.cli.main``, the fast set) and, in ``make test``, again as a subprocess; the others
+run the console entry point as a subprocess (``test_version`` and ``test_closed_pipe_is_quiet``
+keep one in the fast set).
+"""
 import json
 import subprocess
 import sys
@@ -10,14 +16,14 @@ from trackmodel.cli import main
 
 
 def run(*args):
-    """Run the console entry point in a subprocess (as a user would)."""
+    """Run the console entry point in a subprocess (as a user would); see also ``cli``."""
     p = subprocess.run([sys.executable, "-m", "trackmodel.cli", *args], capture_output=True,
                        text=True, timeout=120)
     return p.returncode, p.stdout, p.stderr
 
 
-def test_params_json_round_trip(tmp_path):
-    rc, out, err = run("params", "--json")
+def test_params_json_round_trip(cli, tmp_path):
+    rc, out, err = cli("params", "--json")
     assert rc == 0
     d = json.loads(out)
     assert {k: d[k] for k in d["origin"]} == tm.reference_params().to_dict(include_optional=True)
@@ -28,7 +34,7 @@ def test_params_json_round_trip(tmp_path):
     d["M_o"] = 4000.0
     f = tmp_path / "edited.json"
     f.write_text(json.dumps(d))
-    rc, out, _ = run("params", "--params", str(f), "--json")
+    rc, out, _ = cli("params", "--params", str(f), "--json")
     assert rc == 0 and json.loads(out)["M_o"] == 4000.0
     assert json.loads(out)["sources"]["M_o"].startswith("Half sprung mass")   # the file's own
 
@@ -168,9 +174,9 @@ def test_run_hill_contact_reports_the_bump_stop_hits(ref):
     (["run", "terrain", "--speed", "10", "--terrain", "/nonexistent.csv"], "no such terrain"),
     (["critical-speed", "hill", "--limit-g", "-1"], "--limit-g"),
 ])
-def test_errors_are_one_line_exit_2(tmp_path, args, fragment):
+def test_errors_are_one_line_exit_2(cli, tmp_path, args, fragment):
     out = tmp_path / "never"
-    rc, stdout, err = run(*args, *(["--out", str(out)] if args[0] == "run" else []))
+    rc, stdout, err = cli(*args, *(["--out", str(out)] if args[0] == "run" else []))
     assert rc == 2
     lines = err.strip().splitlines()
     assert len(lines) == 1 and fragment in lines[0], err
@@ -187,11 +193,11 @@ def test_errors_are_one_line_exit_2(tmp_path, args, fragment):
     ('{"L": [1, 2, 3, 4, 5]}', ".json", "strictly decreasing"),
     ('D = [0, 0, 0, 0, 0]\nD_w = [0, 0, 0, 0, 0]\n', ".toml", "not asymptotically stable"),
 ])
-def test_bad_parameter_files(tmp_path, content, suffix, fragment):
+def test_bad_parameter_files(cli, tmp_path, content, suffix, fragment):
     f = tmp_path / f"bad{suffix}"
     f.write_text(content)
     out = tmp_path / "never"
-    rc, _, err = run("run", "hill", "--speed", "10", "--params", str(f), "--out", str(out))
+    rc, _, err = cli("run", "hill", "--speed", "10", "--params", str(f), "--out", str(out))
     assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1, err
     assert not out.exists()
 
@@ -202,10 +208,10 @@ def test_bad_parameter_files(tmp_path, content, suffix, fragment):
     ("x_m,z_m\n0,0\n1,nan\n2,0\n3,0\n", "non-finite"),
     ("x_m,z_m\n0,0\n1,0\n2,0\n", "at least 4 points"),
 ])
-def test_bad_terrain_files(tmp_path, content, fragment):
+def test_bad_terrain_files(cli, tmp_path, content, fragment):
     f = tmp_path / "t.csv"
     f.write_text(content)
-    rc, _, err = run("run", "terrain", "--speed", "10", "--terrain", str(f))
+    rc, _, err = cli("run", "terrain", "--speed", "10", "--terrain", str(f))
     assert rc == 2 and fragment in err, err
 
 
@@ -220,9 +226,9 @@ def test_version():
     assert rc == 0 and out.startswith("trackmodel ") and tm.__version__ in out
 
 
-def test_params_option_has_help():
+def test_params_option_has_help(cli):
     for cmd in ("params", "run", "critical-speed"):
-        rc, out, _ = run(cmd, "--help")
+        rc, out, _ = cli(cmd, "--help")
         assert rc == 0 and "shipped name" in out, cmd
 
 
@@ -247,8 +253,8 @@ def test_outputs_follow_the_umask(tmp_path):
         assert stat.S_IMODE(os.stat(out / f).st_mode) == 0o644, f
 
 
-def test_no_doubled_prefix_in_errors():
-    rc, _, err = run("params", "--params", "no_such_set")
+def test_no_doubled_prefix_in_errors(cli):
+    rc, _, err = cli("params", "--params", "no_such_set")
     assert rc == 2 and err.count("params:") <= 1 and len(err.strip().splitlines()) == 1
 
 
@@ -293,20 +299,20 @@ def test_run_envelope_changes_the_road_not_the_model(ref):
     (("run", "hill", "--speed", "10", "--contact", "sticky"), "--contact"),
     (("run", "step", "--contact", "unilateral"), "apply to hill and terrain"),
 ])
-def test_contact_bad_input_one_line_exit_2(args, fragment):
-    rc, out, err = run(*args)
+def test_contact_bad_input_one_line_exit_2(cli, args, fragment):
+    rc, out, err = cli(*args)
     assert rc == 2 and out == ""
     assert fragment in err and err.count("\n") == 1
 
 
-def test_bump_travel_not_positive_is_rejected(tmp_path):
+def test_bump_travel_not_positive_is_rejected(cli, tmp_path):
     f = tmp_path / "stop.json"
     f.write_text('{"bump_travel": 0}')
-    rc, out, err = run("run", "hill", "--speed", "10", "--contact", "unilateral",
+    rc, out, err = cli("run", "hill", "--speed", "10", "--contact", "unilateral",
                        "--params", str(f))
     assert rc == 2 and out == ""
     assert "bump_travel: got 0; allowed: finite and > 0 (m)" in err and err.count("\n") == 1
-    rc, out, _ = run("params", "--json")
+    rc, out, _ = cli("params", "--json")
     d = json.loads(out)
     assert d["bump_travel"] == [0.2] * 5 and d["bump_stiffness"] == [1.1e6] * 5
 
@@ -346,13 +352,13 @@ def test_compare_models_refuses_a_case_that_is_not_its_linear_variant(case):
     assert "\n" not in str(e.value)
 
 
-def test_run_contact_json_counts_the_damper_limit_and_rebound_stop_hits(tmp_path):
+def test_run_contact_json_counts_the_damper_limit_and_rebound_stop_hits(cli, tmp_path):
     """Issue 20: a set with a damper knee and a rebound stop; the JSON counts their
     engagements per station (a set without them: zeros, the same keys)."""
     f = tmp_path / "limited.toml"
     f.write_text("damper_knee_velocity = 1.0\ndamper_blowoff_ratio = 0.2\n"
                  "rebound_travel = 0.05\nrebound_stiffness = 1.1e6\n")
-    rc, out, err = run("run", "hill", "--speed", "25", "--contact", "unilateral", "--json",
+    rc, out, err = cli("run", "hill", "--speed", "25", "--contact", "unilateral", "--json",
                        "--params", str(f))
     assert rc == 0, err
     d = _strict(out)
@@ -368,11 +374,11 @@ def test_run_contact_json_counts_the_damper_limit_and_rebound_stop_hits(tmp_path
     ("damper_knee_velocity = 1.0\ndamper_blowoff_ratio = 1.2\n", "damper_blowoff_ratio: got 1.2"),
     ("rebound_travel = 0.1\n", "rebound_stiffness: required where rebound_travel is set"),
 ])
-def test_run_contact_bad_limits_one_line_exit_2(tmp_path, text, fragment):
+def test_run_contact_bad_limits_one_line_exit_2(cli, tmp_path, text, fragment):
     f = tmp_path / "bad.toml"
     f.write_text(text)
     out_file = tmp_path / "out.json"
-    rc, out, err = run("run", "hill", "--speed", "25", "--contact", "unilateral",
+    rc, out, err = cli("run", "hill", "--speed", "25", "--contact", "unilateral",
                        "--params", str(f), "--out", str(out_file))
     assert rc == 2 and fragment in err and len(err.strip().splitlines()) == 1
     assert not out_file.exists() and list(tmp_path.iterdir()) == [f]
