@@ -2,7 +2,6 @@
 line run in this process or as a subprocess (the ``cli`` fixture)."""
 from __future__ import annotations
 
-import subprocess
 import sys
 
 import numpy as np
@@ -10,6 +9,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import trackmodel as tm
+from cli_runner import IN_PROCESS, run_main, run_subprocess
 
 
 def ivp_response(p, inputs, t_eval, rtol=1e-10, atol=1e-12, x0=None):
@@ -59,57 +59,6 @@ def ref():
 
 
 # -- a command line run in this process (fast) or as a user runs it (a subprocess, slow) ----------
-def run_main(main, args, capfd) -> tuple[int, str, str]:
-    """``main(args)`` in this process: (exit status, stdout, stderr), as a subprocess would give.
-
-    ``capfd`` captures at the file descriptors; the log goes where a fresh interpreter would
-    print it: the handlers a library made at import (dask's, on its own loggers) write to the
-    captured stderr for the call, and a record no such handler takes, WARNING and above, is
-    printed as Python's last-resort handler prints it (under pytest the root logger has pytest's
-    handlers instead).  An ``argparse`` exit (``SystemExit``) is a status.
-    """
-    import logging
-
-    loggers = [logging.getLogger()] + [lg for lg in logging.Logger.manager.loggerDict.values()
-                                       if isinstance(lg, logging.Logger)]
-    capfd.readouterr()                                   # what the test printed before
-    moved = [(h, h.stream) for lg in loggers for h in lg.handlers
-             if type(h) is logging.StreamHandler]        # not a file, not pytest's capture
-    for h, stream in moved:
-        h.setStream(sys.stdout if stream in (sys.__stdout__, sys.stdout) else sys.stderr)
-    last_resort = logging.StreamHandler(sys.stderr)
-    last_resort.setLevel(logging.WARNING)
-    if not any(type(h) is logging.StreamHandler for h in logging.getLogger().handlers):
-        logging.getLogger().addHandler(last_resort)
-    try:
-        rc = main([str(a) for a in args])
-    except SystemExit as exc:                            # argparse: --help, a usage error
-        rc = exc.code if isinstance(exc.code, int) else 0 if exc.code is None else 1
-        if isinstance(exc.code, str):
-            sys.stderr.write(exc.code + "\n")
-    finally:
-        logging.getLogger().removeHandler(last_resort)
-        for h, stream in moved:
-            h.setStream(stream)
-    out, err = capfd.readouterr()
-    return rc, out, err
-
-
-def run_subprocess(argv0: list[str], args, timeout=120, **kw) -> tuple[int, str, str]:
-    """``argv0 + args`` in a fresh interpreter: (exit status, stdout, stderr)."""
-    p = subprocess.run([*argv0, *map(str, args)], capture_output=True, text=True, timeout=timeout,
-                       **kw)
-    return p.returncode, p.stdout, p.stderr
-
-
-IN_PROCESS = ["in-process", pytest.param("subprocess", marks=pytest.mark.slow)]
-"""The two ways a command-line test runs: in this process (``main(argv)``, the fast set) and,
-in ``make test`` only (marked slow: an interpreter start and the imports, about a second each),
-as a user runs it, a subprocess (its exit status, and nothing printed at the interpreter's exit).
-Each test's every case runs both ways; ``test_cli.py`` keeps a few subprocess runs in the fast
-set (``--version``, a closed pipe) so that the entry point itself is always run."""
-
-
 @pytest.fixture(params=IN_PROCESS)
 def cli(request, capfd):
     """``trackmodel ARGS`` -> (exit status, stdout, stderr), in this process or a subprocess

@@ -9,6 +9,7 @@
 """
 from __future__ import annotations
 
+import contextlib
 import errno
 import os
 import subprocess
@@ -17,7 +18,8 @@ import time
 from pathlib import Path
 
 import pytest
-from notebook_runner import needs_kernel, notebook
+from cli_runner import IN_PROCESS, run_main, run_subprocess
+from notebook_runner import RUNNER, needs_kernel, notebook
 from notebook_runner import run as run_notebook
 
 from trackmodel import _tools
@@ -27,7 +29,7 @@ ROOT = Path(__file__).resolve().parent.parent
 BUILDER = ROOT / "scripts" / "build_book.py"
 
 
-def cli(*args, timeout=120):
+def cli_subprocess(*args, timeout=120):
     p = subprocess.run([sys.executable, "-m", "trackmodel.cli", *args], capture_output=True,
                        text=True, timeout=timeout)
     return p.returncode, p.stdout, p.stderr
@@ -37,6 +39,30 @@ def one_line(err: str) -> str:
     lines = [ln for ln in err.splitlines() if ln.strip()]
     assert len(lines) == 1, err
     return lines[0]
+
+
+@pytest.fixture(params=IN_PROCESS)
+def notebook_step(request, capfd):
+    """``scripts/run_notebook.py ARGS`` -> (exit status, stdout, stderr), in this process or as
+    a subprocess (``cli_runner.IN_PROCESS``); for runs refused before any work."""
+    def run(*args, timeout=120):
+        if request.param == "in-process":
+            import run_notebook as runner
+            return run_main(runner.main, args, capfd)
+        return run_subprocess([sys.executable, str(RUNNER)], args, timeout, cwd=ROOT)
+    return run
+
+
+@pytest.fixture(params=IN_PROCESS)
+def book_step(request, capfd):
+    """``scripts/build_book.py ARGS`` -> (exit status, stdout, stderr), in this process or as a
+    subprocess (``cli_runner.IN_PROCESS``)."""
+    def run(*args, timeout=300):
+        if request.param == "in-process":
+            import build_book
+            return run_main(build_book.main, args, capfd)
+        return run_subprocess([sys.executable, str(BUILDER)], args, timeout)
+    return run
 
 
 # -- 1. outputs ------------------------------------------------------------------------------
@@ -54,7 +80,7 @@ def a_file(tmp_path):
     ["sweep", "hill", "--n", "3", "--out", "{f}/deeper/s.csv"],
     ["uncertainty", "hill", "--samples", "2", "--samples-out", "{f}/s.csv"],
 ])
-def test_an_output_that_cannot_be_written_is_one_line_exit_2(a_file, args):
+def test_an_output_that_cannot_be_written_is_one_line_exit_2(cli, a_file, args):
     rc, out, err = cli(*[x.format(f=a_file) for x in args])
     line = one_line(err)
     assert rc == 2 and "Traceback" not in err
@@ -64,13 +90,13 @@ def test_an_output_that_cannot_be_written_is_one_line_exit_2(a_file, args):
     assert a_file.read_text() == "not a folder\n"
 
 
-def test_the_parent_is_a_file_in_the_issue_words(a_file):
+def test_the_parent_is_a_file_in_the_issue_words(cli, a_file):
     rc, _, err = cli("run", "hill", "--speed", "10", "--out", f"{a_file}/x")
     assert rc == 2
     assert one_line(err) == f"trackmodel: error: --out: cannot write {a_file}/x: its parent is a file"
 
 
-def test_a_folder_where_the_csv_should_go_is_refused(tmp_path):
+def test_a_folder_where_the_csv_should_go_is_refused(cli, tmp_path):
     rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path))
     assert rc == 2 and "it is a folder, not a file" in one_line(err)
 
@@ -105,7 +131,7 @@ def test_the_destination_is_checked_before_any_work(tmp_path, monkeypatch, capsy
 
 
 @pytest.mark.skipif(os.geteuid() == 0, reason="root may write a read-only folder")
-def test_a_read_only_folder_is_refused(tmp_path):
+def test_a_read_only_folder_is_refused(cli, tmp_path):
     ro = tmp_path / "ro"
     ro.mkdir()
     ro.chmod(0o500)
@@ -168,12 +194,12 @@ def test_write_outputs_leaves_neither_file_when_the_second_cannot_be_written(tmp
                                                                      "timeseries.csv"]
 
 
-def test_make_run_output_root_that_is_a_file_is_one_line_exit_2(a_file):
-    p = run_notebook("hill", "--speed", "10", "--out-root", a_file, timeout=120)
-    assert p.returncode == 2, p.stderr
-    line = one_line(p.stderr)
+def test_make_run_output_root_that_is_a_file_is_one_line_exit_2(notebook_step, a_file):
+    rc, out, err = notebook_step("hill", "--speed", "10", "--out-root", a_file)
+    assert rc == 2, err
+    line = one_line(err)
     assert line.startswith("run_notebook: error: --out-root: cannot write ") and "is a file" in line
-    assert "[run" not in p.stdout        # refused before the run started
+    assert "[run" not in out             # refused before the run started
 
 
 def test_book_source_under_a_file_is_one_line_exit_2(a_file):
@@ -195,7 +221,7 @@ def _free_port() -> int:
     ["sweep", "hill", "--n", "3", "--out", "{d}/s.csv"],
     ["uncertainty", "hill", "--samples", "3", "--samples-out", "{d}/s.csv"],
 ])
-def test_an_unreachable_scheduler_is_one_line_within_10_s(tmp_path, command):
+def test_an_unreachable_scheduler_is_one_line_within_10_s(cli, tmp_path, command):
     address = f"tcp://127.0.0.1:{_free_port()}"      # nothing listens there
     t0 = time.monotonic()
     rc, _, err = cli(*[x.format(d=tmp_path) for x in command], "--scheduler", address,
@@ -208,20 +234,20 @@ def test_an_unreachable_scheduler_is_one_line_within_10_s(tmp_path, command):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_an_unknown_scheduler_host_names_the_host(tmp_path):
+def test_an_unknown_scheduler_host_names_the_host(cli, tmp_path):
     rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path / "s.csv"),
                      "--scheduler", "tcp://no-such-host.invalid:8786", timeout=60)
     assert rc == 2 and "unknown host 'no-such-host.invalid'" in one_line(err)
 
 
 @pytest.mark.parametrize("value", ["0", "-1", "nan", "1e9"])
-def test_bad_connect_timeout_is_one_line(tmp_path, value):
+def test_bad_connect_timeout_is_one_line(cli, tmp_path, value):
     rc, _, err = cli("sweep", "hill", "--n", "3", "--out", str(tmp_path / "s.csv"),
                      "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", value)
     assert rc == 2 and one_line(err).startswith("trackmodel: error: --connect-timeout: got")
 
 
-def test_connect_timeout_is_documented():
+def test_connect_timeout_is_documented(cli):
     rc, out, _ = cli("sweep", "--help")
     assert rc == 0 and "--connect-timeout" in out
 
@@ -239,7 +265,7 @@ def test_a_worker_killed_mid_sweep_changes_nothing(tmp_path):
 
     args = ["hill", "--speed-min", "5", "--speed-max", "60", "--n", "96", "--chunk", "4"]
     one = tmp_path / "one.csv"
-    rc, _, err = cli("sweep", *args, "--quiet", "--out", str(one), timeout=600)
+    rc, _, err = cli_subprocess("sweep", *args, "--quiet", "--out", str(one), timeout=600)
     assert rc == 0, err
     two = tmp_path / "two.csv"
     proc = subprocess.Popen([sys.executable, "-m", "trackmodel.cli", "sweep", *args,
@@ -278,7 +304,7 @@ def test_a_cluster_without_workers_fails_in_one_line_and_writes_nothing(tmp_path
 
     import trackmodel.parallel as parallel
 
-    monkeypatch.setattr(parallel, "NO_WORKER_GRACE_S", 2.0)
+    monkeypatch.setattr(parallel, "NO_WORKER_GRACE_S", 0.5)    # none will ever come
     out = tmp_path / "s.csv"
     with LocalCluster(n_workers=0, processes=True, host="127.0.0.1",
                       dashboard_address=parallel.HTTP_ADDRESS) as cluster:
@@ -326,20 +352,34 @@ def _listener(mode: str):
     return srv.getsockname()[1], stop
 
 
-@pytest.mark.parametrize("mode", ["close", "junk", "silent"])
-@pytest.mark.parametrize("command", [
+PORT_COMMANDS = [
     ["sweep", "hill", "--n", "3", "--out", "{d}/s.csv"],
     ["uncertainty", "hill", "--samples", "3", "--samples-out", "{d}/s.csv"],
-])
-def test_a_port_where_no_dask_scheduler_listens_is_one_line(tmp_path, mode, command):
+]
+
+
+@pytest.mark.parametrize("how, mode, command", [
+    # every case in this process (fast) and as a subprocess (make test); one subprocess case in
+    # the fast set: only there can the interpreter's exit print a ``Client.__del__`` traceback
+    pytest.param(how, mode, command, id=f"{how}-{mode}-{command[0]}",
+                 marks=[pytest.mark.slow] if how == "subprocess" and (mode, command[0]) != (
+                     "junk", "sweep") else [])
+    for how in ("in-process", "subprocess") for mode in ("close", "junk", "silent")
+    for command in PORT_COMMANDS])
+def test_a_port_where_no_dask_scheduler_listens_is_one_line(tmp_path, capfd, how, mode, command):
     """Something that is not dask listens: one line (no progress bar, no ``Client.__del__``
     traceback at exit), exit 2, within 10 s, nothing written."""
+    def cli(*args, timeout):
+        if how == "in-process":
+            return run_main(main, args, capfd)
+        return cli_subprocess(*args, timeout=timeout)
+
     port, stop = _listener(mode)
     address = f"tcp://127.0.0.1:{port}"
     try:
         t0 = time.monotonic()
         rc, _, err = cli(*[x.format(d=tmp_path) for x in command], "--scheduler", address,
-                         *(["--connect-timeout", "3"] if mode == "silent" else []), timeout=60)
+                         *(["--connect-timeout", "1"] if mode == "silent" else []), timeout=60)
         elapsed = time.monotonic() - t0
     finally:
         stop.set()
@@ -347,7 +387,7 @@ def test_a_port_where_no_dask_scheduler_listens_is_one_line(tmp_path, mode, comm
     line = one_line(err)
     said = {"close": "does not answer as a dask scheduler (it closed the connection)",
             "junk": "does not answer as a dask scheduler (what it sent is not dask's protocol",
-            "silent": "no answer as a dask scheduler within 3 s (--connect-timeout)"}[mode]
+            "silent": "no answer as a dask scheduler within 1 s (--connect-timeout)"}[mode]
     assert line.startswith(f"trackmodel: error: scheduler {address}: {said}"), line
     assert line.endswith("; nothing written")
     assert elapsed < 10, f"{elapsed:.1f} s"
@@ -406,13 +446,13 @@ def test_a_worker_killed_mid_sweep_on_a_local_cluster_changes_nothing(tmp_path, 
     args = ["hill", "--speed-min", "5", "--speed-max", "60", "--n", "64", "--chunk", "4",
             "--quiet"]
     one = tmp_path / "one.csv"
-    rc, _, err = cli("sweep", *args, "--out", str(one), timeout=300)
+    rc, _, err = cli_subprocess("sweep", *args, "--out", str(one), timeout=300)
     assert rc == 0, err
     done_at_kill: list = []
     watcher = _kill_one_worker_mid_run(client, 16, done_at_kill)
     two = tmp_path / "two.csv"
-    rc, _, err = cli("sweep", *args, "--scheduler", cluster.scheduler_address, "--out", str(two),
-                     timeout=300)
+    rc, _, err = cli_subprocess("sweep", *args, "--scheduler", cluster.scheduler_address,
+                                "--out", str(two), timeout=300)
     watcher.join(timeout=5)
     assert done_at_kill, "the sweep ended before a worker could be killed"
     assert done_at_kill[0][0] < 16, f"killed after {done_at_kill[0][0]} of 16 chunks"
@@ -525,7 +565,11 @@ time.sleep(3600)
 
 
 @needs_kernel
-@pytest.mark.parametrize("how", ["option", "environment"])
+@pytest.mark.parametrize("how", [
+    "option",
+    # the same run, its timeout from $CELL_TIMEOUT: in make test; in the fast set,
+    # test_the_cell_timeout_is_the_option_else_the_environment checks that reading
+    pytest.param("environment", marks=pytest.mark.slow)])
 def test_a_hanging_cell_is_reported_like_a_raised_error(tmp_path, how):
     nb = notebook(tmp_path, "hangs", HANGING)
     out = tmp_path / "gen" / "hangs" / "v30"
@@ -534,9 +578,9 @@ def test_a_hanging_cell_is_reported_like_a_raised_error(tmp_path, how):
     env = dict(os.environ)
     extra = []
     if how == "option":
-        extra = ["--cell-timeout", "4"]
+        extra = ["--cell-timeout", "2"]
     else:
-        env["CELL_TIMEOUT"] = "4"
+        env["CELL_TIMEOUT"] = "2"
     t0 = time.monotonic()
     p = run_notebook(nb, "--speed", "30", "--out", out, *extra, env=env)
     assert time.monotonic() - t0 < 200
@@ -547,20 +591,35 @@ def test_a_hanging_cell_is_reported_like_a_raised_error(tmp_path, how):
     first = err.splitlines()[0]
     assert "notebook hangs at speed 30 km/h, code cell 3" in first
     assert f"hangs.md:{line}: import time  # waits for ever" in first
-    assert "timed out after 4 s" in first and "CELL_TIMEOUT" in first
+    assert "timed out after 2 s" in first and "CELL_TIMEOUT" in first
     copy = Path(err.splitlines()[1].split(": ", 1)[1])
     assert copy.is_file() and "time.sleep(3600)" in copy.read_text()
     assert (out / "fig_x.csv").read_text() == "t,y\n0,1\n"       # untouched
     assert sorted(q.name for q in out.parent.iterdir()) == ["v30"]
 
 
+def test_the_cell_timeout_is_the_option_else_the_environment(monkeypatch):
+    """What the two ways of the hanging-cell test differ in: ``--cell-timeout`` first, then
+    ``$CELL_TIMEOUT``, then the documented default of 600 s."""
+    import run_notebook as runner
+
+    monkeypatch.setenv("CELL_TIMEOUT", "4")
+    assert runner.check_timeout(None) == runner.check_timeout("") == 4.0
+    assert runner.check_timeout("7") == 7.0
+    monkeypatch.setenv("CELL_TIMEOUT", "soon")
+    with pytest.raises(runner.BadInput, match="cell timeout: got 'soon'"):
+        runner.check_timeout(None)
+    monkeypatch.delenv("CELL_TIMEOUT")
+    assert runner.check_timeout(None) == 600.0
+
+
 @pytest.mark.parametrize("value", ["0", "-3", "soon"])
-def test_a_bad_cell_timeout_is_one_line_exit_2(tmp_path, value):
+def test_a_bad_cell_timeout_is_one_line_exit_2(notebook_step, tmp_path, value):
     nb = notebook(tmp_path, "hangs", HANGING)
-    p = run_notebook(nb, "--speed", "30", "--out", tmp_path / "o", "--cell-timeout", value,
-                     timeout=120)
-    assert p.returncode == 2
-    assert one_line(p.stderr).startswith("run_notebook: error: cell timeout: got")
+    rc, _, err = notebook_step(nb, "--speed", "30", "--out", tmp_path / "o", "--cell-timeout",
+                               value)
+    assert rc == 2
+    assert one_line(err).startswith("run_notebook: error: cell timeout: got")
 
 
 def test_make_passes_cell_timeout_to_every_run():
@@ -612,11 +671,6 @@ def _fake_book(tmp_path: Path, speeds=(25,)) -> tuple[Path, Path]:
     return config, src
 
 
-def _plan(src: Path, config: Path):
-    return subprocess.run([sys.executable, str(BUILDER), "plan", "--src", str(src), "--config",
-                           str(config)], capture_output=True, text=True, timeout=300)
-
-
 @pytest.mark.parametrize("fault, said", [
     (lambda run: (run / "metrics.json").write_bytes((run / "metrics.json").read_bytes()[:10]),
      "metrics.json changed since the run (10 bytes, the run wrote"),
@@ -627,18 +681,19 @@ def _plan(src: Path, config: Path):
      "fig_extra.csv was not written by the run"),
     (lambda run: (run / "_manifest.json").unlink(), "no _manifest.json"),
 ])
-def test_make_book_reruns_a_run_whose_outputs_changed_saying_which(tmp_path, fault, said):
+def test_make_book_reruns_a_run_whose_outputs_changed_saying_which(book_step, tmp_path, fault,
+                                                                  said):
     config, src = _fake_book(tmp_path, speeds=(25, 35))
     good = src / "generated" / "hill" / "v35"
     before = {f.name: f.read_bytes() for f in good.iterdir()}
     bad = src / "generated" / "hill" / "v25"
     fault(bad)
-    p = _plan(src, config)
-    assert p.returncode == 0, p.stderr
-    assert f"[plan] rerunning hill v25: {said}" in p.stdout, p.stdout
+    rc, out, err = book_step("plan", "--src", src, "--config", config)
+    assert rc == 0, err
+    assert f"[plan] rerunning hill v25: {said}" in out, out
     assert not bad.exists()                          # make sees its notebook missing: reruns it
     assert {f.name: f.read_bytes() for f in good.iterdir()} == before   # an intact run stays
-    assert "v35" not in p.stdout
+    assert "v35" not in out
 
 
 def test_the_html_step_refuses_a_run_changed_after_the_plan(tmp_path):
@@ -764,6 +819,26 @@ build_book.publish(build_book.Path(built), build_book.Path(out))
 """
 
 
+@contextlib.contextmanager
+def _sigint_as_at_a_terminal():
+    """The processes started inside get Ctrl-C's default action, as from an interactive shell.
+
+    A shell that starts the tests in the background (``pytest ... &``, no job control) sets
+    SIGINT to ignored, and the children inherit that: the Ctrl-C tests' children would sleep on.
+    Python's own handler in this process (reset to the default by ``exec``) gives them the
+    default; this process's handler is put back after.
+    """
+    import signal
+
+    before = signal.getsignal(signal.SIGINT)
+    if before == signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, before)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("moment", ["copy", "swap"])
 def test_sigint_to_makes_group_while_publishing_leaves_the_last_good_book(tmp_path, moment):
@@ -798,7 +873,8 @@ def test_sigint_to_makes_group_while_publishing_leaves_the_last_good_book(tmp_pa
                                 cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                 text=True, **kw)
 
-    first = build(moment, start_new_session=True)
+    with _sigint_as_at_a_terminal():
+        first = build(moment, start_new_session=True)
     deadline = time.monotonic() + 60
     while not (tmp_path / "paused").exists():
         assert first.poll() is None, first.communicate()
@@ -831,8 +907,9 @@ def test_two_builds_in_one_checkout_never_interleave(tmp_path):
     import signal
 
     lock = tmp_path / "book.lock"
+    sleeper = [sys.executable, "-c", "import time; time.sleep(30)", str(tmp_path)]   # this test's
     first = subprocess.Popen([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
-                              sys.executable, "-c", "import time; time.sleep(30)"])
+                              *sleeper])
     try:
         deadline = time.monotonic() + 60
         while not (lock.exists() and lock.read_text().startswith("pid")):
@@ -852,7 +929,7 @@ def test_two_builds_in_one_checkout_never_interleave(tmp_path):
     finally:
         import psutil
         for c in psutil.process_iter(["cmdline"]):
-            if c.info["cmdline"] == [sys.executable, "-c", "import time; time.sleep(30)"]:
+            if c.info["cmdline"] == sleeper:
                 c.kill()
                 c.wait(10)
         if first.poll() is None:
@@ -866,14 +943,17 @@ def test_sigint_to_the_build_group_passes_the_child_status_and_frees_the_lock(tm
     import signal
 
     lock = tmp_path / "book.lock"
-    first = subprocess.Popen([sys.executable, str(BUILDER), "locked", "--lock", str(lock), "--",
-                              sys.executable, "-c", "import time; time.sleep(30)"],
-                             start_new_session=True, stderr=subprocess.PIPE, text=True)
+    ready = tmp_path / "ready"                        # the child runs (its Ctrl-C handler set)
+    with _sigint_as_at_a_terminal():
+        first = subprocess.Popen([sys.executable, str(BUILDER), "locked", "--lock", str(lock),
+                                  "--", sys.executable, "-c", "import pathlib, sys, time; "
+                                  "pathlib.Path(sys.argv[1]).touch(); time.sleep(30)", str(ready)],
+                                 start_new_session=True, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60
-    while not (lock.exists() and lock.read_text().startswith("pid")):
+    while not (ready.exists() and lock.read_text().startswith("pid")):
+        assert first.poll() is None, first.communicate()
         assert time.monotonic() < deadline
-        time.sleep(0.1)
-    time.sleep(0.5)
+        time.sleep(0.02)
     os.killpg(first.pid, signal.SIGINT)               # Ctrl-C: the whole group
     first.wait(timeout=60)
     assert first.returncode == 128 + signal.SIGINT   # the child's status: stopped by SIGINT
