@@ -1,6 +1,7 @@
 """Test helpers for a command line's ``main(argv)``: run in this process with its output
 captured as a subprocess would give it, or run as a subprocess.  The ``cli`` fixture of
-``conftest.py`` runs ``trackmodel`` both ways; ``tests/test_faults.py`` uses them directly.
+``conftest.py`` runs ``trackmodel`` both ways; ``test_faults.py`` and ``test_figdata_tool.py``
+run the scripts both ways with them.
 """
 from __future__ import annotations
 
@@ -14,9 +15,10 @@ IN_PROCESS = ["in-process", pytest.param("subprocess", marks=pytest.mark.slow)]
 """The two ways a command-line test runs: in this process (``main(argv)``, the fast set) and,
 in ``make test`` only (marked slow: an interpreter start and the imports, about a second each),
 as a user runs it, a subprocess (its exit status, and nothing printed at the interpreter's exit).
-Each test's every case runs both ways; a few subprocess runs stay in the fast set so that each
-entry point itself is always run (``trackmodel --version`` and a closed pipe in ``test_cli.py``;
-``build_book.py``, ``run_notebook.py`` and one cluster fault in ``test_faults.py``)."""
+Each test's every case runs both ways.  A few subprocess runs stay in the fast set, so that the
+entry points of ``trackmodel``, ``build_book.py`` and ``run_notebook.py`` are always run
+(``trackmodel --version`` and a closed pipe in ``test_cli.py``; the lock, a hanging cell and one
+cluster fault in ``test_faults.py``)."""
 
 
 class _LastResort(logging.StreamHandler):

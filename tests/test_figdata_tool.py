@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from cli_runner import IN_PROCESS, run_main, run_subprocess
 
 from test_figure_regression import check_data_file, figdata
 
@@ -206,26 +207,33 @@ def test_regression_failure_prints_the_change_table(tmp_path, ref_tree, datafram
     assert csv.index("| `a` |") < csv.index("platform difference")
 
 
-def _diff(*args):
-    return subprocess.run([sys.executable, str(DIFF), *map(str, args)], capture_output=True,
-                          text=True, cwd=ROOT)
+@pytest.fixture(params=IN_PROCESS)
+def diff(request, capfd):
+    """``scripts/diff_figdata.py ARGS`` -> (exit status, stdout, stderr), in this process or as
+    a subprocess (``cli_runner.IN_PROCESS``)."""
+    def run(*args):
+        if request.param == "in-process":
+            import diff_figdata
+            return run_main(diff_figdata.main, args, capfd)
+        return run_subprocess([sys.executable, str(DIFF)], args, cwd=ROOT)
+    return run
 
 
-def test_diff_cli_writes_the_report(tmp_path, ref_tree):
+def test_diff_cli_writes_the_report(diff, tmp_path, ref_tree):
     _tree(tmp_path / "new", scale=1.01)
     out = tmp_path / "page" / "what_changed.md"
-    r = _diff("--new", tmp_path / "new", "--ref", ref_tree, "--out", out)
-    assert r.returncode == 0, r.stderr
-    assert r.stdout.startswith("2 column(s) of 2 of 2 files differ from the figure data in ref/; "
-                               "2 beyond the regression's tolerances")
-    assert "| `hill/v10/fig.csv` | `a` |" in r.stdout and out.read_text() == r.stdout
+    rc, stdout, stderr = diff("--new", tmp_path / "new", "--ref", ref_tree, "--out", out)
+    assert rc == 0, stderr
+    assert stdout.startswith("2 column(s) of 2 of 2 files differ from the figure data in ref/; "
+                             "2 beyond the regression's tolerances")
+    assert "| `hill/v10/fig.csv` | `a` |" in stdout and out.read_text() == stdout
     _tree(tmp_path / "same")
-    r = _diff("--new", tmp_path / "same", "--ref", ref_tree)
-    assert r.returncode == 0 and r.stdout.startswith("No figure data changed: 2 files")
+    rc, stdout, _ = diff("--new", tmp_path / "same", "--ref", ref_tree)
+    assert rc == 0 and stdout.startswith("No figure data changed: 2 files")
 
 
 @pytest.mark.parametrize("ref", ["no-such-revision-xyz", "0" * 40, "empty-dir", "root"])
-def test_diff_bad_ref_is_one_line_exit_2(tmp_path, ref):
+def test_diff_bad_ref_is_one_line_exit_2(diff, tmp_path, ref):
     _tree(tmp_path / "new")
     if ref == "empty-dir":
         (tmp_path / "empty-dir").mkdir()
@@ -237,9 +245,9 @@ def test_diff_bad_ref_is_one_line_exit_2(tmp_path, ref):
             pytest.skip("not a git checkout")
         ref = p.stdout.split()[0]
     out = tmp_path / "o.md"
-    r = _diff("--new", tmp_path / "new", "--ref", ref, "--out", out)
-    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
-    assert "REF=" in r.stderr and r.stdout == "" and not out.exists()
+    rc, stdout, stderr = diff("--new", tmp_path / "new", "--ref", ref, "--out", out)
+    assert rc == 2 and len(stderr.strip().splitlines()) == 1, stderr
+    assert "REF=" in stderr and stdout == "" and not out.exists()
 
 
 def test_diff_reads_a_revisions_committed_references(tmp_path):
