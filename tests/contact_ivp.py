@@ -80,6 +80,15 @@ def reference(p, road, V, t_eval, rtol=1e-10, atol=1e-13, method="DOP853",
         dd = ywd - z[1] - L * z[3]
         return np.concatenate([sc, d - tr, -d - sr, dd - vk, -dd - vk])
 
+    last = {}
+
+    def sig_at(t, z, seg_mid):
+        """``sig``, computed once for the n_sw event functions solve_ivp calls at one point."""
+        key = (t, seg_mid, z.tobytes())
+        if last.get("key") != key:
+            last["key"], last["sig"] = key, sig(t, z, seg_mid)
+        return last["sig"]
+
     knots = np.unique(np.concatenate([(road.x + o) / V for o in off]))
     t_end = t_eval[-1]
     bps = np.concatenate([[t_eval[0]], knots[(knots > t_eval[0]) & (knots < t_end)], [t_end]])
@@ -105,7 +114,7 @@ def reference(p, road, V, t_eval, rtol=1e-10, atol=1e-13, method="DOP853",
             evs = []
             for b in range(n_sw):
                 def f(tt, zz, *args, b=b):
-                    return (sig(tt, zz, mid)[b])
+                    return sig_at(tt, zz, mid)[b]
                 f.terminal = True
                 f.direction = -1.0 if state[b] else 1.0
                 evs.append(f)
