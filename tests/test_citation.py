@@ -71,12 +71,13 @@ SCHEMA = {"type": "object", "additionalProperties": False,
                                    "preferred-citation": _REFERENCE}}
 
 
+# made once (jsonschema.validate checks the schema against its metaschema at every call, a tenth
+# of a second; test_citation_file_is_valid_cff_1_2_0 does that check)
+VALIDATOR = jsonschema.validators.validator_for(SCHEMA)(SCHEMA)
+
+
 def _valid(doc) -> bool:
-    try:
-        jsonschema.validate(doc, SCHEMA)
-    except jsonschema.ValidationError:
-        return False
-    return True
+    return VALIDATOR.is_valid(doc)
 
 
 def test_citation_file_is_valid_cff_1_2_0():
