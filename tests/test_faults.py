@@ -6,6 +6,9 @@
   nothing; a cluster without workers fails in one line and writes nothing;
 * a cell that hangs is reported like a cell that raises (notebook, speed, cell, the limit);
 * the book's runs carry a manifest of their outputs, checked before the book is built.
+
+A case refused before any work runs in this process in the fast set and again as a subprocess in
+``make test`` (the ``cli``, ``notebook_step`` and ``book_step`` fixtures, ``tests/cli_runner.py``).
 """
 from __future__ import annotations
 
