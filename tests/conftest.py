@@ -1,11 +1,15 @@
-"""Shared test helpers: an independent reference integration of the linear model."""
+"""Shared test helpers: an independent reference integration of the linear model, and a command
+line run in this process or as a subprocess (the ``cli`` fixture)."""
 from __future__ import annotations
+
+import sys
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
 import trackmodel as tm
+from cli_runner import IN_PROCESS, run_main, run_subprocess
 
 
 def ivp_response(p, inputs, t_eval, rtol=1e-10, atol=1e-12, x0=None):
@@ -52,3 +56,17 @@ def ivp_response(p, inputs, t_eval, rtol=1e-10, atol=1e-12, x0=None):
 @pytest.fixture(scope="session")
 def ref():
     return tm.reference_params()
+
+
+# -- a command line run in this process (fast) or as a user runs it (a subprocess, slow) ----------
+@pytest.fixture(params=IN_PROCESS)
+def cli(request, capfd):
+    """``trackmodel ARGS`` -> (exit status, stdout, stderr), in this process or a subprocess
+    (``python -m trackmodel.cli``; see :data:`IN_PROCESS`).  Called ``cli(*args, timeout=120)``."""
+    from trackmodel.cli import main
+
+    def run(*args, timeout=120):
+        if request.param == "in-process":
+            return run_main(main, args, capfd)
+        return run_subprocess([sys.executable, "-m", "trackmodel.cli"], args, timeout)
+    return run
