@@ -22,8 +22,9 @@ The solver
   :func:`trackmodel.solver.simulate_ss`)
 - :mod:`trackmodel._kernel`   - the solver's time loop, compiled with numba (its only
   implementation; tested against solve_ivp, lsim and closed forms)
-- :mod:`trackmodel._contact_kernel` - the contact model's time loop compiled with numba (the
-  numpy path in :mod:`trackmodel.contact` is the reference)
+- :mod:`trackmodel._contact_kernel` - the contact model's time loop compiled with numba (its
+  only implementation; tested against an event-located solve_ivp)
+- :mod:`trackmodel._numba` - the kernels' two numba decorators (one on-disk cache rule)
 - :mod:`trackmodel.sweep`, :mod:`trackmodel.parallel` - speed sweeps of either model in bounded
   memory (:func:`trackmodel.sweep.sweep`), run in process or on a dask cluster
 

@@ -20,13 +20,14 @@ when the kernel meets a mode without a slot it returns that mode, with the case 
 the start of its step (the step is recomputed after the slot is filled, so the result does not
 depend on the order in which modes were met).
 
-Compilation is cached on disk (``cache=True``) as for :mod:`trackmodel._kernel`.
+Compiled with :mod:`trackmodel._numba`'s decorators (its on-disk cache rule).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from . import modal as _modal
+from ._numba import jit, jit_inline
 
 NEED_LOG = -1
 """Status: the case's switch log is full (the caller enlarges it and calls again)."""
@@ -39,39 +40,11 @@ NK = 5
 in rebound."""
 EPS4 = 4 * np.finfo(np.float64).eps
 
-try:
-    import numba
-except Exception:          # not installed or broken: the numpy path is the fallback
-    numba = None
-
-
-def _jit(f):
-    """``numba.njit`` with an on-disk cache, in memory where no cache location is writable;
-    ``f`` itself without numba (then :func:`get` returns None and nothing calls it)."""
-    if numba is None:
-        return f
-    try:
-        return numba.njit(cache=True, nogil=True, boundscheck=False)(f)
-    except Exception:      # no writable cache location: compile in memory
-        return numba.njit(cache=False, nogil=True, boundscheck=False)(f)
-
-
-def _jit_inline(f):
-    """:func:`_jit` inlined into its callers (numba IR inlining): the switching functions run
-    some ten times per step of every case, and a call would copy and reference-count each array
-    of their data tuple."""
-    if numba is None:
-        return f
-    try:
-        return numba.njit(cache=True, nogil=True, boundscheck=False, inline="always")(f)
-    except Exception:
-        return numba.njit(cache=False, nogil=True, boundscheck=False, inline="always")(f)
 
 
 def get():
-    """The compiled functions (``{'run': ..., 'advance_many': ...}``), or ``None`` if numba
-    cannot be imported."""
-    return None if numba is None else {"run": run, "advance_many": advance_many}
+    """The compiled functions (``{'run': ..., 'advance_many': ...}``)."""
+    return {"run": run, "advance_many": advance_many}
 
 
 def hash_of(mode: int, size: int) -> int:
@@ -80,7 +53,7 @@ def hash_of(mode: int, size: int) -> int:
     return (mode ^ (mode >> 11) ^ (mode >> 22)) & (size - 1)
 
 
-@_jit
+@jit
 def road(rx, rz, rm, V, off, t, ts, a, s):
     """Heights (5,) at ``t`` and slopes (5,) [m/s] at ``ts`` (``_Roads.w1``)."""
     nx = rx.size
@@ -101,7 +74,7 @@ def road(rx, rz, rm, V, off, t, ts, a, s):
         else:
             s[i] = 0.0
 
-@_jit_inline
+@jit_inline
 def find(keys, slots, mode):
     """Slot of ``mode`` in the open-addressing table, or -1 if it has none."""
     n = keys.size
@@ -114,7 +87,7 @@ def find(keys, slots, mode):
             return -1
         h = (h + 1) & (n - 1)
 
-@_jit_inline
+@jit_inline
 def sigma(x, a, s, c0, r, L, LV, LS, LT, b):
     """Switching function ``b`` (module docstring) [m, or m/s for a damper limit]."""
     if b < NS:
@@ -126,14 +99,14 @@ def sigma(x, a, s, c0, r, L, LV, LS, LT, b):
     # indexing, not a branch: a branch here made the step check 30 times slower (measured)
     return LS[b] * (x[4 + o + 2 * i] - x[o] - L[i] * x[2 + o]) - LT[b]
 
-@_jit_inline
+@jit_inline
 def bad(x, a, s, c0, r, L, LV, LS, LT, TB, mode, b):
     sg = sigma(x, a, s, c0, r, L, LV, LS, LT, b)
     if (mode >> b) & 1:
         return sg < -TB[b]
     return sg > TB[b]
 
-@_jit_inline
+@jit_inline
 def any_bad(x, a, s, sd, mode):
     c0, r, L, LV, LS, LT, ACT, TB = sd
     for u in range(ACT.size):
@@ -141,7 +114,7 @@ def any_bad(x, a, s, sd, mode):
             return True
     return False
 
-phi012 = _jit_inline(_modal.phi012)
+phi012 = jit_inline(_modal.phi012)
 """The functions phi_0, phi_1, phi_2 (:func:`trackmodel.modal.phi012`, compiled here)."""
 PHI012_DIGEST = "40ecda838711acc2"
 """Digest of :func:`trackmodel.modal.phi012`'s source and constants, checked by
@@ -149,7 +122,7 @@ PHI012_DIGEST = "40ecda838711acc2"
 change of ``modal.py``: updating this digest when ``phi012`` changes edits this file, which is
 what invalidates the cached kernel."""
 
-@_jit
+@jit
 def prep(VI, VG, x, a, s, qx, g0, g1):
     """Modal coordinates of ``x`` and of the affine input (``_propagator``)."""
     for k in range(NX):
@@ -165,7 +138,7 @@ def prep(VI, VG, x, a, s, qx, g0, g1):
         g0[k] = acc0
         g1[k] = acc1
 
-@_jit
+@jit
 def prop(lam, VV, JP, nj, x, qx, g0, g1, tau, q, out):
     """The exact state after ``tau`` [s] (the modal formula; a Jordan pair ``(ia, ib)``
     of a rigid-body mode adds ``tau qb + tau^2/2 gb0 + tau^3/6 gb1`` to ``qa``)."""
@@ -186,7 +159,7 @@ def prop(lam, VV, JP, nj, x, qx, g0, g1, tau, q, out):
             acc += (VV[r_, k] * q[k]).real
         out[r_] = acc
 
-@_jit
+@jit
 def fb(tau, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, sd, b, thr):
     prop(lam, VV, JP, nj, x, qx, g0, g1, tau, q, xt)
     for i in range(NS):
@@ -194,7 +167,7 @@ def fb(tau, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, sd, b, thr):
     c0, r, L, LV, LS, LT, ACT, TB = sd
     return sigma(xt, at, s, c0, r, L, LV, LS, LT, b) - thr
 
-@_jit
+@jit
 def brent(xa, xb, xtol, rtol, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, sd, b, thr):
     """scipy's brentq.c (iter 100) on ``fb``."""
     xpre = xa
@@ -253,7 +226,7 @@ def brent(xa, xb, xtol, rtol, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, s
         fcur = fb(xcur, lam, VV, JP, nj, x, qx, g0, g1, q, xt, a, s, at, sd, b, thr)
     return xcur
 
-@_jit
+@jit
 def advance(x, mode, ta, tb, kn, V, rd, sd, tabs, lt, lb, ln, nlog):
     """The exact propagation of one case from ``ta`` to ``tb`` through road corners and
     switches: ``x`` (14,) is updated in place; returns ``(mode, status)``, status 0 done,
@@ -347,7 +320,7 @@ def advance(x, mode, ta, tb, kn, V, rd, sd, tabs, lt, lb, ln, nlog):
         if guard > 10000:
             return mode, CHATTER
 
-@_jit
+@jit
 def run(c_lo, c_hi, Xg, Mg, jstart, t, Ag, Sg, corner, kn_all, kn_ptr, Vs, rd, sd, tabs,
         LT, LB, LN, NLOG):
     """The time loop of cases ``c_lo <= c < c_hi`` from their ``jstart``; ``Xg[:, 0]``,
@@ -405,7 +378,7 @@ def run(c_lo, c_hi, Xg, Mg, jstart, t, Ag, Sg, corner, kn_all, kn_ptr, Vs, rd, s
     return 0, -1
 
 
-@_jit
+@jit
 def advance_many(x0, mode0, ta, taus, X, M, kn, V, rd, sd, tabs, lt, lb, ln, nlog):
     """:func:`advance` of one case from ``(x0, mode0)`` at ``ta`` to each of ``taus``
     (independently, the switch log restarted each time); states into ``X`` (k, 14), modes into

@@ -10,8 +10,9 @@ its decay and kicks (the same :func:`_kick` for each corner), so the same number
 """
 from __future__ import annotations
 
-import numba
 import numpy as np
+
+from ._numba import jit, jit_inline
 
 FLUSH = 1e-250
 """A decayed modal state below this [state unit] is set to zero.  Without it a decaying mode
@@ -21,30 +22,10 @@ states of the 200-speed hill sweep, and most of the kernel's time.  The change i
 absolute, far below round-off of any output."""
 
 
-def _probe():   # pragma: no cover - compiled only to learn whether caching works here
-    return 0
-
-
-try:           # cached on disk where a cache location can be written, else in memory
-    numba.njit(cache=True)(_probe)
-    _CACHE = True
-except Exception:
-    _CACHE = False
-
-
-def _jit(fn):
-    return numba.njit(cache=_CACHE, nogil=True, boundscheck=False)(fn)
-
-
-def _step(fn):
-    # a step of the time loop: inlined into its caller (numba IR), so that the loop costs no
-    # call per step and the tuples are not passed by value (a call per step and helper was
-    # 0.75 us per step more, measured: 3x the kernel's time for a single case)
-    return numba.njit(cache=_CACHE, nogil=True, boundscheck=False, inline="always")(fn)
 
 
 # -- the time loop ------------------------------------------------------------------------------
-@_step
+@jit_inline
 def _decay(Q, PR, PI, cplx):
     # 1. free decay of every mode of every case (cases innermost: vectorised)
     n = Q.shape[1]
@@ -70,7 +51,7 @@ def _decay(Q, PR, PI, cplx):
                 qr_[c] = 0.0 if abs(x) < FLUSH else x
 
 
-@_step
+@jit_inline
 def _kick(p, c, m, tj, cst, cds, cjump, ctc, KSr, KSi, KJr, KJi, lamr, lami):
     # the kick of corner p of case c on mode m, propagated to t_j: (re, im) to add
     s = cst[p]
@@ -89,7 +70,7 @@ def _kick(p, c, m, tj, cst, cds, cjump, ctc, KSr, KSi, KJr, KJi, lamr, lami):
     return kr * er - ki * ei, kr * ei + ki * er
 
 
-@_step
+@jit_inline
 def _kicks(Q, ptr, j, t, cend, cstep, cst, cds, cjump, ctc, KSr, KSi, KJr, KJi, lamr, lami,
            cplx):
     # 2. corner kicks of the step (t_{j-1}, t_j]: a sparse pass, few per case
@@ -107,7 +88,7 @@ def _kicks(Q, ptr, j, t, cend, cstep, cst, cds, cjump, ctc, KSr, KSi, KJr, KJi, 
         ptr[c] = p
 
 
-@_step
+@jit_inline
 def _keep_states(Q, Qout, qmode, r, j):
     # 3. the states kept: every step (streaming blocks) or every qmode-th (checkpoints of a
     #    full response)
@@ -123,7 +104,7 @@ def _keep_states(Q, Qout, qmode, r, j):
                 Qout[row, c, m] = Q[m, c]
 
 
-@_step
+@jit_inline
 def _outputs(Y, Q, Wt, rows):
     # 4. outputs: y = W^T q (the sum over m in order), cases innermost, over the rows of W
     #    that are not zero for every output and case (``rows``: the imaginary parts of real
@@ -166,7 +147,7 @@ def _outputs(Y, Q, Wt, rows):
             i += 1
 
 
-@_step
+@jit_inline
 def _road_events(j, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL):
     # the (station, lane) pairs whose segment may change at j: events at their knots' grid
     # indices (and past the last knot), sorted by index; NX[0, 0] is the next event.  Updates
@@ -202,7 +183,7 @@ def _road_events(j, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL):
     return e0, e
 
 
-@_step
+@jit_inline
 def _refresh_all(tj, j, e0, nev, GAt, GRt, offt, Z0, SL, T0, EVL, RA, RS, TR, ACC, ACS, FL):
     # the road terms of the slots flagged (all at the first step and for shared inputs, else
     # the lanes with events), in vectorised loops over all slots that keep the others
@@ -265,7 +246,7 @@ def _refresh_all(tj, j, e0, nev, GAt, GRt, offt, Z0, SL, T0, EVL, RA, RS, TR, AC
         FL[a_] = False
 
 
-@_step
+@jit_inline
 def _refresh_lanes(tj, e0, nev, GAt, GRt, offt, Z0, SL, T0, EVL, RA, RS, TR):
     # the road terms of the slots of the lanes with events (a slot per case), one by one
     nw = GAt.shape[2]
@@ -287,7 +268,7 @@ def _refresh_lanes(tj, e0, nev, GAt, GRt, offt, Z0, SL, T0, EVL, RA, RS, TR):
             RS[k, l] = acs
 
 
-@_step
+@jit_inline
 def _offsets(Y, offt):
     # 5'. without road inputs: the offsets only
     n = Y.shape[1]
@@ -304,7 +285,7 @@ def _offsets(Y, offt):
                 yk[c] += o0
 
 
-@_step
+@jit_inline
 def _road_terms(Y, j, tj, nev, e0, GAt, GRt, offt, Z0, SL, T0, EVL, RA, RS, TR, ACC, ACS, FL):
     # 5. road terms: sum_s G_A h_s + G_R s_s, with the road height h_s piecewise linear and
     #    its right slope s_s constant between the knots' grid indices, so the whole term (and
@@ -336,7 +317,7 @@ def _road_terms(Y, j, tj, nev, e0, GAt, GRt, offt, Z0, SL, T0, EVL, RA, RS, TR, 
                 yk[c] += add
 
 
-@_step
+@jit_inline
 def _stage(Yc, Ys, r, rr):
     # the staged steps, case by case: contiguous runs of Yc (writing each step's (case,
     # output) values straight into Yc, whose rows are n_t * ny apart, thrashes the caches)
@@ -348,7 +329,7 @@ def _stage(Yc, Ys, r, rr):
                 Yc[c, r0 + q, k] = Ys[q, k, c]
 
 
-@_step
+@jit_inline
 def _reduce(Y, j, red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc):
     # 6. streaming reductions over each case's own grid: grid extremes (first occurrence)
     #    and sums of squares
@@ -370,7 +351,7 @@ def _reduce(Y, j, red_k, red_sign, best_v, best_j, rms_k, sumsq, ntc):
             sq[c] += yk[c] * yk[c] if j < ntc[c] else 0.0
 
 
-@_step
+@jit_inline
 def _track(Y, j, n_grid, ntc, trk_k, trk_sign, P1, P2, CV, CJ):
     # 7. the nc largest grid local maxima of sign * y_k per case (ends included, ties: the
     #    earlier one, as peaks): the value at j - 1 is a local maximum once the value at j is
@@ -399,7 +380,7 @@ def _track(Y, j, n_grid, ntc, trk_k, trk_sign, P1, P2, CV, CJ):
                 p1[c] = v
 
 
-@_jit
+@jit
 def recur(Yc, Qout, qmode, t, b0, nsteps, n_grid, write_y, has_input, Ys, state, md, cr, om,
           road, red, trk):
     """Advance the grid indices ``b0 .. b0 + nsteps - 1``: decay, kicks, the states kept,
@@ -441,7 +422,7 @@ def recur(Yc, Qout, qmode, t, b0, nsteps, n_grid, write_y, has_input, Ys, state,
         _track(Y, j, n_grid, ntc, trk_k, trk_sign, P1, P2, CV, CJ)
 
 
-@_jit
+@jit
 def restate(Qck, K, cs, st, t, md, cstart, cr, out):
     """The state at (case ``cs[i]``, grid index ``st[i]``): from the checkpoint at or before
     it, the same operations as :func:`recur` (decay, flush, kicks in the same order), so the
@@ -480,7 +461,7 @@ def restate(Qck, K, cs, st, t, md, cstart, cr, out):
 
 # -- extremes, refinement, spectral sum --------------------------------------------------------
 
-@_jit
+@jit
 def peaks(y, k, ntc, best_v, best_j, cand_v, cand_j):
     # per case c, for +y (row 0 of the outputs) and -y (row 1) of y[c, :ntc[c], k]:
     # the grid maximum (first occurrence) and the nc largest grid local maxima (ends
@@ -554,7 +535,7 @@ def peaks(y, k, ntc, best_v, best_j, cand_v, cand_j):
                     cv[q] = cv[0] if cj[0] >= 0 else best_v[i, c]
 
 
-@_jit
+@jit
 def zoom(lam, w, ya, yr, dt, sign, frac, n_iter, hs, he, tau_c, ga, gr, ds, jump, u,
          out_tau, out_val):
     # solver._zoom with solver._StepEvaluator, virtual case by virtual case: the
@@ -612,7 +593,7 @@ def zoom(lam, w, ya, yr, dt, sign, frac, n_iter, hs, he, tau_c, ga, gr, ds, jump
                 hi = min(centre + wd, dt[i])
 
 
-@_jit
+@jit
 def ride(Hr, Hi, idx, delays, vv, w, SW, out):
     # out[c] = sum_f SW[c, f] |sum_s H[idx[c], s, f] e^{-j w_f d_s / v_c}|^2
     n = idx.size

@@ -443,11 +443,7 @@ def _simulate(params: "VehicleParams | str | None", road: RoadProfile,
 def _contact_kernel() -> dict:
     """The compiled time loop (:mod:`trackmodel._contact_kernel`); numba is a dependency."""
     from . import _contact_kernel
-    kern = _contact_kernel.get()
-    if kern is None:
-        raise rule_error("numba", "cannot be imported", "numba installed (a dependency of "
-                         "trackmodel: pip install numba)", error=SolverError)
-    return kern
+    return _contact_kernel.get()
 
 
 def _run(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress) -> None:
