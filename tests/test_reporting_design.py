@@ -121,6 +121,15 @@ def test_dominant_text_every_branch():
     assert rp.dominant_text([above(100.0), exact(21.0)], D_line, 7.5, 15.0) == (
         "This map cannot rank k and D: over D's range (× 15) the speed changes by 78.1 km/h, "
         "over k's (× 7.5) by at least 79.0 km/h, and a censored span is only a lower bound.")
+    # the whole k line not reached (the fv432 on the hill): no span along k to quote
+    assert rp.dominant_text([above(100.0), above(100.0)], D_line, 7.5, 15.0) == (
+        "This map cannot rank k and D: over D's range (× 15) the speed changes by 78.1 km/h, "
+        "over k's (× 7.5) it is not reached up to 100 km/h at every point, and a censored span "
+        "is only a lower bound.")
+    assert rp.dominant_text(D_line, [above(100.0), above(100.0)], 7.5, 15.0) == (
+        "This map cannot rank k and D: over D's range (× 15) the speed is not reached up to "
+        "100 km/h at every point, over k's (× 7.5) by 78.1 km/h, and a censored span is only a "
+        "lower bound.")
     assert rp.dominant_text([exact(1.0), exact(2.0)], [exact(1.0), exact(1.5)], 2.0, 3.0,
                             unit="g", what="the peak") == (
         "On this map k matters more than D: over D's range (× 3) the peak changes by 0.5 g, "

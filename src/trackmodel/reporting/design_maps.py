@@ -284,16 +284,23 @@ def dominant_text(along_k: Sequence, along_D: Sequence, k_factor: float, D_facto
     -------
     str
         One sentence, e.g. ``'On this map D matters more: over its range (× 15) the speed changes
-        by at least 77.0 km/h, over k's (× 7.5) by 3.1 km/h.'``
+        by at least 77.0 km/h, over k's (× 7.5) by 3.1 km/h.'``; a line whose every cell is
+        censored at one bound reads ``'... over k's (× 7.5) it is not reached up to 100 km/h at
+        every point'``.
     """
     sk, ck = _span(along_k)
     sD, cD = _span(along_D)
 
-    def by(s, c):
-        return f"by {'at least ' if c else ''}{s:.{digits}f} {unit}"
+    def by(cells, s, c, first):
+        if len({(x.flag, x.bound) for x in cells}) == 1 and cells[0].censored:
+            # every cell of the line at one bound: no change can be measured along it
+            return (f"{what if first else 'it'} is {censored_text(cells[0], unit, digits)} "
+                    "at every point")
+        return f"{what + ' changes ' if first else ''}by {'at least ' if c else ''}" \
+               f"{s:.{digits}f} {unit}"
 
-    rng = (f"over D's range (× {_num_text(D_factor, 1)}) {what} changes {by(sD, cD)}, over k's "
-           f"(× {_num_text(k_factor, 1)}) {by(sk, ck)}")
+    rng = (f"over D's range (× {_num_text(D_factor, 1)}) {by(along_D, sD, cD, True)}, over "
+           f"k's (× {_num_text(k_factor, 1)}) {by(along_k, sk, ck, False)}")
     tiny = 10.0 ** (-digits)
     if not ck and not cD and max(sk, sD) < tiny:
         return f"On this map neither k nor D moves the value: {rng}."
