@@ -18,32 +18,17 @@ from . import _kernel
 from .inputs import RoadProfile
 from .modal import phis
 from .params import N_STATIONS, VehicleParams
+from .roadgrid import Corners, GridKnots, history_knots, knot_corners, knot_times, \
+    station_offsets
 from .timeresp import ALL_ON
-
-@dataclass
-class _Corners:
-    """Corners and jumps of the station inputs of a batch, flattened over cases."""
-
-    case: np.ndarray     # (m,) int   which case
-    station: np.ndarray  # (m,) int   which station
-    t: np.ndarray        # (m,) time [s]
-    ds: np.ndarray       # (m,) slope change [m/s]
-    jump: np.ndarray     # (m,) height jump [m]
-    step: np.ndarray     # (m,) grid step j with t in (t_j, t_{j+1}]
-
-    @classmethod
-    def empty(cls) -> "_Corners":
-        i, f = np.zeros(0, int), np.zeros(0)
-        return cls(i, i, f, f, f, i)
-
 
 class _LinearExact:
     """The linear model's exact extrema, grid inputs and modes (the strategy a
     :class:`~trackmodel.timeresp.Response` of this solver holds): per chunk of cases, the modal
     states kept as checkpoints (:class:`_Checkpoints`: the homogeneous part of the state) and
-    the knots of the road inputs (:class:`_Knots`)."""
+    the knots of the road inputs (:class:`GridKnots`)."""
 
-    def __init__(self, modal, q: list, knots: list, chunk: int, corners: _Corners,
+    def __init__(self, modal, q: list, knots: list, chunk: int, corners: Corners,
                  include_rate: np.ndarray, method: str):
         self._modal, self._q, self._h, self._chunk = modal, q, knots, chunk
         self._corners, self._include_rate, self.method = corners, include_rate, method
@@ -230,165 +215,18 @@ class _StepEvaluator:
                 self.hits = (vi, tau_c, ga[vi, st], gr[vi, st], ds, jump)
 
 
-# -- road inputs at the grid points -------------------------------------------------------------
-class _Knots:
-    """Knots of the station inputs of a chunk of cases and where they fall on the output grid.
-
-    ``TK`` (m, 5, K) knot times [s] with m = n (a road met at each case's speed) or m = 1 (time
-    histories shared by all cases), ``ZK`` (5, K) heights [m]; ``jk`` the first grid index with
-    ``t_j >= TK`` (a knot acts from that index on, as the corner kicks assume).  Values at grid
-    points are computed only inside each station's window of knots, with the arithmetic of
-    :func:`trackmodel._tools.pwl_eval` (so they do not depend on how the grid is blocked).
-    """
-
-    def __init__(self, t: np.ndarray, n: int, TK: np.ndarray | None, ZK: np.ndarray | None):
-        self.t, self.n = t, n
-        self.TK, self.ZK = TK, ZK
-        if TK is None:
-            self.m = 1
-            return
-        self.m, _, self.K = TK.shape
-        self.jk = np.searchsorted(t, TK.reshape(-1)).reshape(TK.shape)   # side='left'
-        self.j0 = self.jk[:, :, 0]
-        self.j1 = np.searchsorted(t, TK[:, :, -1].reshape(-1), side="right").reshape(
-            TK.shape[:2])
-        self.z0 = np.broadcast_to(ZK[None, :, 0], self.j0.shape)
-        self.ze = np.broadcast_to(ZK[None, :, -1], self.j0.shape)
-        self.const = bool(np.any(ZK[:, 0]) or np.any(ZK[:, -1]))
-        P = self.m * N_STATIONS
-        self._keys = (self.jk.reshape(P, self.K)
-                      + (np.arange(P) * (t.size + 1))[:, None]).reshape(-1)
-        self._TKf = TK.reshape(P, self.K)
-
-    def _eval(self, p: np.ndarray, j: np.ndarray):
-        """Value and right slope of pairs ``p`` (flat (case, station)) at grid indices ``j``
-        inside their window of knots."""
-        K = self.K
-        if K == 1:
-            zk = self.ZK[p % N_STATIONS, 0]
-            return zk, np.zeros(p.size)
-        g = np.searchsorted(self._keys, p * (self.t.size + 1) + j, side="right") - 1
-        k = g - p * K                                   # last knot <= t_j
-        inside = k < K - 1
-        kk = np.minimum(k, K - 2)
-        i = p % N_STATIONS
-        tk0, tk1 = self._TKf[p, kk], self._TKf[p, kk + 1]
-        z0, z1 = self.ZK[i, kk], self.ZK[i, kk + 1]
-        dt = tk1 - tk0
-        with np.errstate(divide="ignore", invalid="ignore"):
-            slope = np.where(dt > 0, (z1 - z0) / np.where(dt > 0, dt, 1.0), 0.0)
-        slope = np.where(inside, slope, 0.0)
-        val = np.where(inside, z0 + slope * (self.t[j] - tk0), self.ZK[i, K - 1])
-        return val, slope
-
-    def fill(self, b0: int, b1: int):
-        """Heights and right slopes (b1-b0, n, 5) at grid indices b0..b1-1 (step-major), and
-        whether any of them can be nonzero."""
-        B, n, m = b1 - b0, self.n, self.m
-        H = np.zeros((B, m, N_STATIONS))
-        S = np.zeros((B, m, N_STATIONS))
-        if self.TK is None:
-            return np.broadcast_to(H, (B, n, N_STATIONS)), S, False
-        nonzero = False
-        if self.const:
-            j = np.arange(b0, b1)[:, None, None]
-            H = np.where(j < self.j0[None], self.z0[None],
-                         np.where(j >= self.j1[None], self.ze[None], 0.0))
-            nonzero = True
-        lo = np.maximum(self.j0, b0).reshape(-1)
-        hi = np.minimum(self.j1, b1).reshape(-1)
-        cnt = np.maximum(hi - lo, 0)
-        tot = int(cnt.sum())
-        if tot:
-            p = np.repeat(np.arange(cnt.size), cnt)
-            jj = np.repeat(lo - (np.cumsum(cnt) - cnt), cnt) + np.arange(tot)
-            v, s = self._eval(p, jj)
-            c, i = np.divmod(p, N_STATIONS)
-            H[jj - b0, c, i] = v
-            S[jj - b0, c, i] = s
-            nonzero = True
-        if m == 1 and n > 1:
-            H = np.ascontiguousarray(np.broadcast_to(H, (B, n, N_STATIONS)))
-            S = np.ascontiguousarray(np.broadcast_to(S, (B, n, N_STATIONS)))
-        return H, S, nonzero
-
-    def at(self, cs: np.ndarray, js: np.ndarray):
-        """Heights and right slopes (m, 5) at (cases ``cs``, grid indices ``js``)."""
-        h = np.zeros((cs.size, N_STATIONS))
-        s = np.zeros((cs.size, N_STATIONS))
-        if self.TK is None or cs.size == 0:
-            return h, s
-        c = cs if self.m > 1 else np.zeros_like(cs)
-        p = (c[:, None] * N_STATIONS + np.arange(N_STATIONS)).reshape(-1)
-        j = np.repeat(js, N_STATIONS)
-        j0, j1 = self.j0.reshape(-1)[p], self.j1.reshape(-1)[p]
-        hf, sf = h.reshape(-1), s.reshape(-1)
-        before, after = j < j0, j >= j1
-        hf[before] = self.z0.reshape(-1)[p[before]]
-        hf[after] = self.ze.reshape(-1)[p[after]]
-        ins = ~before & ~after
-        hf[ins], sf[ins] = self._eval(p[ins], j[ins])
-        return h, s
-
-
-def _chunk_knots(road, plist, speeds, t, t0) -> tuple[_Knots, _Corners]:
+def _chunk_knots(road, plist, speeds, t, t0) -> tuple[GridKnots, Corners]:
     """Knots of the inputs of a chunk and their corners."""
     n = len(plist)
     if road is None:
-        return _Knots(t, n, None, None), _Corners.empty()
+        return GridKnots(t, n, None, None), Corners.empty()
     if isinstance(road, RoadProfile):
-        L = np.array([p.L for p in plist])                       # (n, 5)
-        d = L[:, :1] - L                                         # distance behind station 1
-        K = road.x.size
-        TK = t0 + (road.x[None, None, :] + d[:, :, None]) / speeds[:, None, None]   # (n, 5, K)
-        ZK = np.broadcast_to(road.z, (N_STATIONS, K))
-    else:
-        # shared time histories: evaluated once per station
-        TKs = [road.t[i] for i in range(N_STATIONS)]
-        ZKs = [road.z[i] for i in range(N_STATIONS)]
-        K = max(tk.size for tk in TKs)
-        TK = np.empty((1, N_STATIONS, K))
-        ZK = np.empty((N_STATIONS, K))
-        for i in range(N_STATIONS):   # pad by repeating the last knot (no corner, no jump)
-            TK[0, i] = np.concatenate([TKs[i], np.full(K - TKs[i].size, TKs[i][-1])])
-            ZK[i] = np.concatenate([ZKs[i], np.full(K - ZKs[i].size, ZKs[i][-1])])
-    return _Knots(t, n, TK, ZK), _knot_corners(TK, ZK[None], t, n)
-
-
-def _knot_corners(TK: np.ndarray, ZK: np.ndarray, t: np.ndarray, n: int) -> _Corners:
-    """Corners of piecewise-linear histories with knots TK (m, 5, K), ZK (1, 5, K)."""
-    m, _, K = TK.shape
-    if K == 1:
-        return _Corners.empty()
-    ZKb = np.broadcast_to(ZK, TK.shape)
-    # corners: slope change and jump at every knot, per (case, station)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        hk = np.diff(TK, axis=2)
-        seg = np.where(hk > 0, np.diff(ZKb, axis=2) / np.where(hk > 0, hk, 1.0), 0.0)
-    zero = np.zeros(TK.shape[:2] + (1,))
-    is_jump_seg = hk == 0
-    # left and right slope at each knot: slope of the nearest positive-length segment
-    left = np.concatenate([zero, seg], axis=2)      # segment ending at knot k
-    right = np.concatenate([seg, zero], axis=2)     # segment starting at knot k
-    jump = np.concatenate([np.where(is_jump_seg, np.diff(ZKb, axis=2), 0.0), zero], axis=2)
-    # a jump is two knots at one time: its first knot carries the jump and the left slope, its
-    # second the right slope; give the whole change to the first knot.
-    first_of_jump = np.concatenate([is_jump_seg, np.zeros_like(zero, bool)], axis=2)
-    second_of_jump = np.concatenate([np.zeros_like(zero, bool), is_jump_seg], axis=2)
-    nxt_right = np.concatenate([right[:, :, 1:], zero], axis=2)
-    ds = np.where(first_of_jump, nxt_right - left, np.where(second_of_jump, 0.0, right - left))
-    keep = (TK > t[0]) & (TK <= t[-1]) & ((ds != 0) | (jump != 0))
-    keep |= (TK == t[0]) & (jump != 0)
-    cc, ss, kk = np.nonzero(keep)
-    tc = TK[cc, ss, kk]
-    dsk = np.where(tc == t[0], 0.0, ds[cc, ss, kk])   # the slope at t = 0 is in ar already
-    jk = jump[cc, ss, kk]
-    step = np.searchsorted(t, tc, side="left") - 1
-    if m == 1 and n > 1:   # shared inputs: repeat for every case
-        reps = len(cc)
-        cc = np.repeat(np.arange(n), reps)
-        ss, tc, dsk, jk, step = (np.tile(a, n) for a in (ss, tc, dsk, jk, step))
-    return _Corners(cc, ss, tc, dsk, jk, step)
+        off = station_offsets([p.L for p in plist])                     # (n, 5)
+        TK = knot_times(road.x, off, speeds, t0)                        # (n, 5, K)
+        ZK = np.broadcast_to(road.z, (N_STATIONS, road.x.size))
+    else:   # shared time histories: evaluated once per station
+        TK, ZK = history_knots(road.t, road.z)
+    return GridKnots(t, n, TK, ZK), knot_corners(TK, ZK[None], t, n)
 
 
 # -- the recurrence ------------------------------------------------------------------------------
@@ -402,9 +240,6 @@ _NO_REDUCTION = (np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 1)),
 _NO_STATES = np.zeros((1, 1, 1))
 _NO_TRACK = (np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 1)), np.zeros((0, 1)),
              np.zeros((0, 1, 1)), np.zeros((0, 1, 1), np.int64))
-_NO_KNOTS = (np.zeros((1, N_STATIONS, 1)), np.zeros((N_STATIONS, 1)),
-             np.zeros((1, N_STATIONS, 1), np.int64), np.zeros((1, N_STATIONS), np.int64))
-
 CHECKPOINT_EVERY = 64
 """Grid indices between the modal states a response keeps (the states in between are rebuilt
 on demand by :class:`_Checkpoints`, bit for bit)."""
@@ -452,7 +287,7 @@ class _Engine:
     input is the slope, not the derivative of the held height).
     """
 
-    def __init__(self, md, knots: _Knots, corners: _Corners, include_rate, t, x0,
+    def __init__(self, md, knots: GridKnots, corners: Corners, include_rate, t, x0,
                  method: str, shared: bool):
         n, nx = md.lam.shape
         self.knots, self.t, self.n = knots, t, n
@@ -565,31 +400,9 @@ class _Engine:
         kn = self.knots
         has_input = kn.TK is not None
         if not hasattr(self, "kroad"):
-            if has_input:
-                nl, _, K = kn.TK.shape
-                ZK = np.ascontiguousarray(kn.ZK, dtype=float)
-                # events: each (station, lane) at its knots' grid indices and past its last
-                # knot, sorted by grid index (the segment can change only there)
-                evj = np.concatenate([kn.jk, kn.j1[:, :, None]], axis=2)   # (nl, 5, K + 1)
-                evl, evs, _ = np.indices(evj.shape)
-                o = np.argsort(evj.reshape(-1), kind="stable")
-                self.kroad = (np.ascontiguousarray(kn.TK, dtype=float), ZK,
-                              np.ascontiguousarray(kn.jk, dtype=np.int64),
-                              np.ascontiguousarray(kn.j1, dtype=np.int64),
-                              np.full((N_STATIONS, nl), -1, np.int64),     # knot index
-                              np.repeat(ZK[:, :1], nl, axis=1),            # z0 (before knots)
-                              np.zeros((N_STATIONS, nl)), np.zeros((N_STATIONS, nl)),  # slope, t0
-                              np.zeros((N_STATIONS, nl), np.int64),        # [0, 0]: next event
-                              np.ascontiguousarray(evj.reshape(-1)[o], dtype=np.int64),
-                              np.ascontiguousarray(evs.reshape(-1)[o], dtype=np.int64),
-                              np.ascontiguousarray(evl.reshape(-1)[o], dtype=np.int64),
-                              *self._road_terms(max(nl, self.kW.shape[2])))
-            else:
-                ev = np.zeros(0, np.int64)
-                self.kroad = _NO_KNOTS + (np.full((N_STATIONS, 1), -1, np.int64),
-                                          *np.zeros((3, N_STATIONS, 1)),
-                                          np.zeros((N_STATIONS, 1), np.int64), ev, ev, ev,
-                                          *self._road_terms(1))
+            nl = kn.m if has_input else 1
+            self.kroad = kn.kernel_road() + self._road_terms(max(nl, self.kW.shape[2])
+                                                             if has_input else 1)
         qmode = 0 if Q is None else int(every)
         Qv = _NO_STATES if Q is None else Q.view(np.float64)
         if nsteps is None:

@@ -16,8 +16,8 @@ pvlib-python ``tools`` pattern); the public modules re-export what users call:
   a function that can be evaluated anywhere goes to the one speed search,
   :func:`trackmodel.search.first_crossing`.
 * **Piecewise-linear evaluation** -- :func:`pwl_eval`, the right-continuous value and slope of a
-  piecewise-linear function with jumps (roads, station inputs; used by
-  :mod:`trackmodel.inputs` and :mod:`trackmodel.contact`).
+  piecewise-linear function with jumps, and :func:`chord_slope`, its segments' slopes (roads,
+  station inputs; used by :mod:`trackmodel.inputs` and :mod:`trackmodel.roadgrid`).
 * **Files** -- :func:`atomic_write_text`, :func:`atomic_write_texts` (several files as one),
   :func:`check_writable` (a destination checked before any work: one line naming the option),
   :func:`current_umask`.
@@ -38,7 +38,7 @@ import numpy as np
 __all__ = ["TrackmodelError", "atomic_write_text", "atomic_write_texts", "check_writable", "current_umask",
            "field_error", "rule_error", "check_number", "check_int",
            "check_range", "check_choice", "first_crossing_sampled",
-           "pwl_eval"]
+           "pwl_eval", "chord_slope"]
 
 
 def current_umask() -> int:
@@ -501,9 +501,25 @@ def pwl_eval(tk: np.ndarray, zk: np.ndarray, t: np.ndarray) -> tuple[np.ndarray,
     j = np.searchsorted(tk, t, side="right") - 1  # last knot <= t
     inside = (j >= 0) & (j < tk.size - 1)
     jj = np.clip(j, 0, tk.size - 2)
-    dt = tk[jj + 1] - tk[jj]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        slope = np.where(dt > 0, (zk[jj + 1] - zk[jj]) / np.where(dt > 0, dt, 1.0), 0.0)
-    slope = np.where(inside, slope, 0.0)
+    slope = np.where(inside, chord_slope(zk[jj + 1] - zk[jj], tk[jj + 1] - tk[jj]), 0.0)
     val = np.where(inside, zk[jj] + slope * (t - tk[jj]), np.where(j < 0, zk[0], zk[-1]))
     return val, slope
+
+
+def chord_slope(dz: np.ndarray, dh: np.ndarray) -> np.ndarray:
+    """Slope of segments, 0 for a zero-length one (a jump).
+
+    Parameters
+    ----------
+    dz : ndarray
+        Rise of each segment (any unit, e.g. m).
+    dh : ndarray
+        Length of each segment, >= 0 (s or m), broadcastable to ``dz``.
+
+    Returns
+    -------
+    ndarray
+        ``dz / dh`` where ``dh > 0``, else 0.
+    """
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(dh > 0, dz / np.where(dh > 0, dh, 1.0), 0.0)

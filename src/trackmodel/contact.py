@@ -92,18 +92,18 @@ linear solver where no switch happens.
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 import numpy as np
 
-from ._tools import check_number, pwl_eval, rule_error
+from ._tools import check_number, rule_error
 from .inputs import InputError, RoadProfile
 from .contact_modes import NS, NX, SIGMA_TOL, _base, _limits, _mode_bits, _sigma_data, \
     _tables, mode_matrices
 from .model import OUTPUT_NAMES
 from .params import VehicleParams, load_params
 from .reporting import pct_diff
+from .roadgrid import RoadGrid, station_offsets
 from .timeresp import ALL_ON, SWITCH_KINDS, Response, SolverError, default_t_end
 
 __all__ = ["EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "contact_metrics", "mode_matrices",
@@ -129,47 +129,6 @@ def _chattering() -> SolverError:
                       "a well-posed contact problem", error=SolverError)
 
 
-# -- the road of each case -------------------------------------------------------------------
-@dataclass
-class _Roads:
-    road: RoadProfile
-    V: np.ndarray        # (n,) speeds [m/s]
-    off: np.ndarray      # (5,) distance of station i behind station 1 [m]
-    knots: list          # per case: sorted knot times [s] of all stations
-
-    def w(self, t, cases=None):
-        """Heights and right slopes [m, m/s] at time ``t``: (n, 5) for a scalar ``t``,
-        (n, n_t, 5) for an array."""
-        V = self.V if cases is None else self.V[np.asarray(cases)]
-        tt = np.asarray(t, float)
-        xs = V[:, None, None] * tt.reshape(1, -1, 1) - self.off[None, None, :]
-        z, sl = pwl_eval(self.road.x, self.road.z, xs.ravel())
-        z = z.reshape(xs.shape)
-        sl = sl.reshape(xs.shape) * V[:, None, None]
-        if tt.ndim == 0:
-            return z[:, 0], sl[:, 0]
-        return z, sl
-
-    def kernel_road(self) -> tuple:
-        """``(x, z, slopes, offsets)`` as :mod:`trackmodel._contact_kernel` reads the road."""
-        return (self.road.x, self.road.z, self._m, self.off)
-
-    def __post_init__(self):
-        x, z = self.road.x, self.road.z
-        dx = np.diff(x)
-        m = np.where(dx > 0, np.diff(z) / np.where(dx > 0, dx, 1.0), 0.0)
-        self._m = np.concatenate([m, [0.0]])
-
-    def corner_steps(self, t: np.ndarray) -> np.ndarray:
-        """(n, n_t - 1) True where a road corner lies inside grid step (t_j, t_j+1) for some
-        station (a corner within round-off of a grid point counts as inside)."""
-        xs = self.V[:, None, None] * t[None, :, None] - self.off[None, None, :]
-        eps = 1e-12 * max(1.0, float(np.abs(self.road.x).max()))
-        ia = np.searchsorted(self.road.x, xs[:, :-1] - eps, side="right")
-        ib = np.searchsorted(self.road.x, xs[:, 1:] + eps, side="left")
-        return (ib > ia).any(axis=2)
-
-
 # -- response --------------------------------------------------------------------------------
 class _ContactExact:
     """The contact model's exact extrema, grid inputs and modes (the strategy a
@@ -177,7 +136,7 @@ class _ContactExact:
     n_t, 14) and modes (n, n_t) at the grid points, from which any instant is propagated
     exactly."""
 
-    def __init__(self, p: VehicleParams, roads: "_Roads", x_grid: np.ndarray,
+    def __init__(self, p: VehicleParams, roads: RoadGrid, x_grid: np.ndarray,
                  mode: np.ndarray):
         self.p, self.roads, self.x_grid, self._mode = p, roads, x_grid, mode
 
@@ -187,7 +146,7 @@ class _ContactExact:
 
     def u(self, resp) -> np.ndarray:
         """Road heights and right-hand slopes (n, n_t, 10) at the grid points."""
-        a, sl = self.roads.w(resp.t)
+        a, sl = self.roads.values(resp.t)
         u = np.empty(a.shape[:2] + (2 * NS,))
         u[:, :, 0::2], u[:, :, 1::2] = a, sl
         return u
@@ -290,7 +249,7 @@ def _advance_many_fn(p, roads, c, x0, m0, ta, dt):
     from ._contact_kernel import CHATTER, NEED_LOG
     kern = _contact_kernel()
     tab = _tables(p, float(dt))
-    fixed = (roads.knots[c], float(roads.V[c]), roads.kernel_road(), _sigma_data(p))
+    fixed = (roads.case_knots[c], float(roads.V[c]), roads.kernel_road(), _sigma_data(p))
     logs = [np.zeros(64), np.zeros(64, np.int64), np.zeros(64, np.int64)]
     x0 = np.array(x0, float)
 
@@ -353,15 +312,13 @@ def _outputs(p: VehicleParams, X: np.ndarray, a: np.ndarray, s: np.ndarray, mode
     return np.stack([np.broadcast_to(out[n], X.shape[:-1]) for n in names], axis=-1)
 
 
-def _make_roads(road: RoadProfile, p: VehicleParams, V: np.ndarray) -> _Roads:
-    z = road.z
+def _make_roads(road: RoadProfile, p: VehicleParams, V: np.ndarray) -> RoadGrid:
+    """The road under the stations of set ``p`` at speeds ``V`` [m/s], checked continuous."""
     dx = np.diff(road.x)
-    if np.any((dx == 0) & (np.diff(z) != 0)):
+    if np.any((dx == 0) & (np.diff(road.z) != 0)):
         raise rule_error(road.name, "the contact model needs a continuous road (this one has a jump)",
                          "a road without jumps, e.g. with --envelope R", error=InputError)
-    off = np.asarray(p.L[0]) - np.asarray(p.L)
-    knots = [np.unique(((road.x[None, :] + off[:, None]) / v).ravel()) for v in V]
-    return _Roads(road, np.asarray(V, float), off, knots)
+    return RoadGrid(road.x, road.z, station_offsets(p.L), V)
 
 
 def _simulate(params: "VehicleParams | str | None", road: RoadProfile,
@@ -419,7 +376,7 @@ def _simulate(params: "VehicleParams | str | None", road: RoadProfile,
     # the road under every station on the grid: heights and right-hand slopes
     # (right-hand slopes: the slope of the step that starts at t_j; a step with a corner
     # inside, or within round-off of its ends, is propagated by _advance)
-    Ag[:], Sg[:] = roads.w(t)
+    Ag[:], Sg[:] = roads.values(t)
     corner = roads.corner_steps(t)
     # resolve the initial mode (e.g. a road that starts above zero): the switches at t = 0
     for c in range(n):
@@ -453,8 +410,9 @@ def _run(p, roads, t, dt, Xg, Mg, Ag, Sg, corner, logs, progress) -> None:
     tab = _tables(p, float(dt))
     n, n_t = Mg.shape
     kn_ptr = np.zeros(n + 1, np.int64)
-    kn_ptr[1:] = np.cumsum([k.size for k in roads.knots])
-    kn_all = np.concatenate(roads.knots) if n else np.zeros(0)
+    knots = roads.case_knots
+    kn_ptr[1:] = np.cumsum([k.size for k in knots])
+    kn_all = np.concatenate(knots) if n else np.zeros(0)
     rd = roads.kernel_road()
     sd = _sigma_data(p)
     size = 256

@@ -21,6 +21,7 @@ import numpy as np
 
 from ._tools import TrackmodelError, check_number, field_error, pwl_eval
 from .params import N_STATIONS
+from .roadgrid import knot_times, station_offsets
 
 __all__ = [
     "InputError",
@@ -233,8 +234,7 @@ class RoadProfile:
         and meets every feature ``(L[0] - L[i]) / V`` seconds later (article eqs. 19-22).
         """
         V = check_number(speed_mps, "speed", lo=0.0, unit="m/s", error=InputError)
-        L = np.asarray(L, float)
-        ts = tuple(t0 + (self.x + (L[0] - L[i])) / V for i in range(N_STATIONS))
+        ts = tuple(knot_times(self.x, station_offsets(L), np.array([V]), t0)[0])
         return StationInputs(ts, tuple(self.z for _ in range(N_STATIONS)),
                              name=f"{self.name}@{V * 3.6:g}km/h")
 

@@ -62,12 +62,13 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from . import contact
-from ._exact import _Corners, _LinearExact, _reduce_chunk, _run_chunk, _shared_modal
+from ._exact import _LinearExact, _reduce_chunk, _run_chunk, _shared_modal
 from ._tools import check_choice, check_number, field_error, rule_error
 from .inputs import InputError, RoadProfile, StationInputs, wheel_path
 from .modal import ModalBatch as _Modal, ModalForm, real_modes, stack
 from .model import OUTPUT_NAMES, state_space
 from .params import N_STATIONS, VehicleParams, load_params
+from .roadgrid import Corners
 from .timeresp import MODELS, Reduction, Response, SolverError, default_t_end
 
 __all__ = ["simulate", "broadcast_cases"]
@@ -216,12 +217,10 @@ def simulate(params: "VehicleParams | Sequence[VehicleParams] | str | None" = No
         ck, knots, corners = _run_chunk(cs.modal.take(sl), road, cs.plist[sl], cs.speeds[sl],
                                         t, t0, cs.x0_of(sl), cs.include_rate[sl], method,
                                         _shared_modal(cs.plist[sl]), Y[sl])
-        corners.case = corners.case + s
         Qs.append(ck)
         Ks.append(knots)
         crs.append(corners)
-    corners = _Corners(*(np.concatenate([getattr(c, f) for c in crs])
-                         for f in ("case", "station", "t", "ds", "jump", "step")))
+    corners = Corners.concat(crs, range(0, n, cs.chunk))
     return Response(t=t, y=Y, output_names=cs.names, speed_mps=cs.speeds, params=cs.plist,
                     model="linear", method=method, road=road,
                     switches=[_NO_SWITCHES] * n,
