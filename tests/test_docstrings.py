@@ -57,6 +57,7 @@ MODULES = [
     "trackmodel.article.numerics",
     "trackmodel.params",
     "trackmodel.inputs",
+    "trackmodel.roadgrid",
     "trackmodel.pipeline",
     "trackmodel.validity",
     "trackmodel.sweep",
