@@ -116,12 +116,10 @@ def history_knots(ts, zs) -> tuple[np.ndarray, np.ndarray]:
         The knots, each history padded by repeating its last knot (no corner, no jump).
     """
     K = max(tk.size for tk in ts)
-    TK = np.empty((1, N_STATIONS, K))
-    ZK = np.empty((N_STATIONS, K))
-    for i in range(N_STATIONS):
-        TK[0, i] = np.concatenate([ts[i], np.full(K - ts[i].size, ts[i][-1])])
-        ZK[i] = np.concatenate([zs[i], np.full(K - zs[i].size, zs[i][-1])])
-    return TK, ZK
+
+    def pad(a):
+        return np.concatenate([a, np.full(K - a.size, a[-1])])
+    return np.array([[pad(tk) for tk in ts]], float), np.array([pad(zk) for zk in zs], float)
 
 
 @dataclass
@@ -150,8 +148,6 @@ class Corners:
     def concat(cls, parts, first_case) -> "Corners":
         """The corners of consecutive chunks of cases, ``parts[i]``'s cases numbered from
         ``first_case[i]``."""
-        if not parts:
-            return cls.empty()
         return cls(np.concatenate([c.case + s for c, s in zip(parts, first_case)]),
                    *(np.concatenate([getattr(c, f) for c in parts])
                      for f in ("station", "t", "ds", "jump", "step")))
@@ -350,12 +346,13 @@ class RoadGrid:
         Distance of each station behind station 1 [m] (:func:`station_offsets`).
     V : ndarray (n,)
         Speeds [m/s], > 0.
+
+    ``slopes`` (K,) is the slope of the road after each knot [m/m] (0 after the last).
     """
 
     def __init__(self, x: np.ndarray, z: np.ndarray, off: np.ndarray, V: np.ndarray):
         self.x, self.z, self.off, self.V = x, z, np.asarray(off, float), np.asarray(V, float)
         self.slopes = np.concatenate([segment_slopes(x, z), [0.0]])
-        """Slope of the road after each knot [m/m] (0 after the last)."""
 
     @functools.cached_property
     def case_knots(self) -> list:
@@ -368,15 +365,14 @@ class RoadGrid:
         """(n, n_t, 5) road position [m] under each station at times ``t`` [s]."""
         return V[:, None, None] * t.reshape(1, -1, 1) - self.off[None, None, :]
 
-    def values(self, t, cases=None):
+    def values(self, t):
         """Heights and right slopes [m, m/s] at time ``t`` [s]: (n, 5) for a scalar ``t``,
-        (n, n_t, 5) for an array (``cases``: those cases only)."""
-        V = self.V if cases is None else self.V[np.asarray(cases)]
+        (n, n_t, 5) for an array."""
         tt = np.asarray(t, float)
-        xs = self._positions(tt, V)
+        xs = self._positions(tt, self.V)
         z, sl = pwl_eval(self.x, self.z, xs.ravel())
         z = z.reshape(xs.shape)
-        sl = sl.reshape(xs.shape) * V[:, None, None]
+        sl = sl.reshape(xs.shape) * self.V[:, None, None]
         if tt.ndim == 0:
             return z[:, 0], sl[:, 0]
         return z, sl
