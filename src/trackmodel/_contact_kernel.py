@@ -55,7 +55,8 @@ def hash_of(mode: int, size: int) -> int:
 
 @jit
 def road(rx, rz, rm, V, off, t, ts, a, s):
-    """Heights (5,) at ``t`` and slopes (5,) [m/s] at ``ts`` (``_Roads.w1``)."""
+    """Heights (5,) at ``t`` and slopes (5,) [m/s] at ``ts`` (as
+    :meth:`trackmodel.roadgrid.RoadGrid.values`)."""
     nx = rx.size
     for i in range(NS):
         xs = V * t - off[i]

@@ -1,6 +1,7 @@
-"""The linear model's exact engine: the station inputs' knots and corners on the output grid,
-the modal recurrence's data for the compiled kernel (:mod:`trackmodel._kernel`), the
-checkpoints it keeps, and the exact extrema between grid points (the zoom inside a step).
+"""The linear model's exact engine: the station inputs on the output grid (from
+:mod:`trackmodel.roadgrid`), the modal recurrence's data for the compiled kernel
+(:mod:`trackmodel._kernel`), the checkpoints it keeps, and the exact extrema between grid
+points (the zoom inside a step).
 
 Private: :mod:`trackmodel.solver` (the method is in its docstring) builds its responses and
 streamed reductions on it, from the modal data of the cases (``md``, a

@@ -151,7 +151,7 @@ def _outputs(Y, Q, Wt, rows):
 def _road_events(j, TK, ZK, JK, J1, G, Z0, SL, T0, NX, EVJ, EVS, EVL):
     # the (station, lane) pairs whose segment may change at j: events at their knots' grid
     # indices (and past the last knot), sorted by index; NX[0, 0] is the next event.  Updates
-    # each pair's segment (Z0 + SL (t - T0)) with the arithmetic of solver._Knots.fill;
+    # each pair's segment (Z0 + SL (t - T0)) with the arithmetic of roadgrid.GridKnots.fill;
     # returns the first and one past the last event at j
     nk = ZK.shape[1]
     e0 = NX[0, 0]
