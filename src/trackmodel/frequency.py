@@ -50,6 +50,7 @@ from .constants import MAX_SPEED_MPS
 from .modal import decompose
 from .model import OUTPUT_NAMES, canonical_shape, modal_analysis, state_space
 from .params import N_STATIONS, VehicleParams, load_params
+from .roadgrid import station_offsets
 from .roughness import N_BAND, gd_n0, road_psd
 from .search import first_crossing
 from .timeresp import SolverError
@@ -303,11 +304,6 @@ def station_responses(params, f, outputs: Sequence[str] = ("y_o_ddot",)) -> np.n
     return out
 
 
-def _delays(p: VehicleParams) -> np.ndarray:
-    L = np.asarray(p.L)
-    return L[0] - L                                    # (5,) [m]
-
-
 def _check_speeds(speed_mps) -> np.ndarray:
     v = np.atleast_1d(np.asarray(speed_mps, float))
     if v.ndim != 1 or not np.all(np.isfinite(v)) or np.any(v <= 0):
@@ -368,7 +364,7 @@ def transmissibility(params, f, speed_mps, output: str = "y_o_ddot",
     w = 2 * np.pi * f
     out = np.empty((len(plist), V.size, f.size), complex)
     for ip, p in enumerate(plist):
-        ph = np.exp(-1j * w[None, None, :] * _delays(p)[None, :, None] / V[:, None, None])
+        ph = np.exp(-1j * w[None, None, :] * station_offsets(p.L)[None, :, None] / V[:, None, None])
         out[ip] = np.einsum("sf,vsf->vf", H[ip], ph)
     return out
 
@@ -439,7 +435,7 @@ class SpectralRide:
         self.f = np.geomspace(f_lo, f_hi, n)
         outs = _outputs_for(self.output, self.x_d)
         self.H = _combine_outputs(station_responses(self.params, self.f, outs), outs, self.x_d)
-        self.delays = np.array([_delays(p) for p in self.params])            # (n_p, 5)
+        self.delays = station_offsets([p.L for p in self.params])            # (n_p, 5)
         self._gain = {None: np.ones(self.f.size),
                       "Wk": comfort.weighting_gain("Wk", self.f) ** 2,
                       "Wd": comfort.weighting_gain("Wd", self.f) ** 2,
