@@ -48,6 +48,7 @@ from .censored import Censored, exact
 from .inputs import RoadProfile
 from .model import mass_damping_stiffness, static_equilibrium
 from .params import G, N_STATIONS, VehicleParams, load_params
+from .roadgrid import station_offsets
 from .search import Crossing, first_crossing
 from .solver import _as_list, broadcast_cases, simulate
 from .sweep import sweep
@@ -432,8 +433,8 @@ def _quasi_static(p: VehicleParams, road: RoadProfile, x_front):
     equilibrium [m, rad] and the total track forces (n, 5) [N]."""
     x = np.atleast_1d(np.asarray(x_front, float))
     _, _, K = mass_damping_stiffness(p)
-    L, Kw = np.asarray(p.L, float), np.asarray(p.K_w, float)
-    a = np.stack([road.height(x - (L[0] - L[i])) for i in range(N_STATIONS)], axis=1)
+    Kw, off = np.asarray(p.K_w, float), station_offsets(p.L)
+    a = np.stack([road.height(x - off[i]) for i in range(N_STATIONS)], axis=1)
     F = np.zeros((x.size, 2 + N_STATIONS))
     F[:, 2:] = Kw * a
     q = np.linalg.solve(K, F.T).T
@@ -464,9 +465,7 @@ def rest_minimum(params: VehicleParams, road: RoadProfile) -> dict:
         static load [-], and ``lifts_at_rest`` (``margin < 0``: the road's geometry alone lifts
         a wheel, at any speed however low; the one test of it).
     """
-    L = np.asarray(params.L, float)
-    x = np.unique(np.concatenate([np.asarray(road.x, float) + (L[0] - L[i])
-                                  for i in range(N_STATIONS)]))
+    x = np.unique(np.asarray(road.x, float)[None, :] + station_offsets(params.L)[:, None])
     P = quasi_static_track_force(params, road, x)
     k, i = np.unravel_index(int(np.argmin(P)), P.shape)
     static = static_equilibrium(params)["track_load_N"]
