@@ -85,3 +85,13 @@ def test_road_in_space():
     # 0.16], 0.25 in (0.24, 0.28], ...
     assert np.flatnonzero(rg.corner_steps(T)[0]).tolist() == [0, 3, 6, 9, 12, 15]
     assert rg.kernel_road()[2].tolist() == pytest.approx([0.1, 0.0])
+
+
+def test_corners_in_steps():
+    # step 9 (0.36, 0.40] holds station 1's top and station 2's foot of the ramp (0.375 s),
+    # step 10 none, step 6 station 1's foot (0.25 s)
+    _, _, cr = _corners([0.0, 1.0], [0.0, 0.1])
+    v, c = cr.in_steps(np.array([0, 0, 0]), np.array([9, 10, 6]), T.size)
+    assert v.tolist() == [0, 0, 2]
+    assert sorted(cr.station[c[:2]].tolist()) == [0, 1] and cr.station[c[2]] == 0
+    assert cr.t[c] == pytest.approx([0.375, 0.375, 0.25], abs=1e-15)

@@ -192,28 +192,18 @@ class _StepEvaluator:
         self.ya = np.einsum("cs,cs->c", ga, h) + np.einsum("cs,cs->c", gr, s)   # at tau = 0
         self.yr = np.einsum("cs,cs->c", ga, s)                                  # d/dtau
         self.hits = None
-        if cr.case.size:
-            n_t = t.size
-            key_c = cr.case * n_t + cr.step
-            order = np.argsort(key_c, kind="stable")
-            key_sorted = key_c[order]
-            key_v = cs * n_t + step
-            lo = np.searchsorted(key_sorted, key_v, side="left")
-            hi = np.searchsorted(key_sorted, key_v, side="right")
-            cnt = hi - lo
-            if cnt.sum():
-                vi = np.repeat(np.arange(cs.size), cnt)             # virtual case of each hit
-                ci = order[np.repeat(lo - (np.cumsum(cnt) - cnt), cnt) + np.arange(cnt.sum())]
-                c_real, st = cr.case[ci], cr.station[ci]
-                lam_c = md.lam[c_real]
-                Ba_c = md.Ba[c_real, :, st]
-                Bv_c = md.Bv[c_real, :, st] * include_rate[c_real, None]
-                ds, jump = cr.ds[ci], cr.jump[ci]
-                kick = (ds[:, None] * (Bv_c / lam_c + Ba_c / (lam_c * lam_c))
-                        + jump[:, None] * (Bv_c + Ba_c / lam_c))
-                tau_c = cr.t[ci] - t[step[vi]]                      # corner inside the step
-                self.u = cv[vi] * kick * np.exp(-lam_c * tau_c[:, None])
-                self.hits = (vi, tau_c, ga[vi, st], gr[vi, st], ds, jump)
+        vi, ci = cr.in_steps(cs, step, t.size)     # the corners inside the steps
+        if vi.size:
+            c_real, st = cr.case[ci], cr.station[ci]
+            lam_c = md.lam[c_real]
+            Ba_c = md.Ba[c_real, :, st]
+            Bv_c = md.Bv[c_real, :, st] * include_rate[c_real, None]
+            ds, jump = cr.ds[ci], cr.jump[ci]
+            kick = (ds[:, None] * (Bv_c / lam_c + Ba_c / (lam_c * lam_c))
+                    + jump[:, None] * (Bv_c + Ba_c / lam_c))
+            tau_c = cr.t[ci] - t[step[vi]]                      # corner inside the step
+            self.u = cv[vi] * kick * np.exp(-lam_c * tau_c[:, None])
+            self.hits = (vi, tau_c, ga[vi, st], gr[vi, st], ds, jump)
 
 
 def _chunk_knots(road, plist, speeds, t, t0) -> tuple[GridKnots, Corners]:

@@ -152,6 +152,18 @@ class Corners:
                    *(np.concatenate([getattr(c, f) for c in parts])
                      for f in ("station", "t", "ds", "jump", "step")))
 
+    def in_steps(self, cs: np.ndarray, step: np.ndarray, n_t: int):
+        """The corners inside grid steps: for (case ``cs[v]``, step ``step[v]``) pairs on a
+        grid of ``n_t`` points, ``(v, c)``, each corner ``c`` with the pair ``v`` it lies in,
+        pairs in order, corners in order within a pair."""
+        key_c = self.case * n_t + self.step
+        order = np.argsort(key_c, kind="stable")
+        key_sorted, key_v = key_c[order], cs * n_t + step
+        lo = np.searchsorted(key_sorted, key_v, side="left")
+        cnt = np.searchsorted(key_sorted, key_v, side="right") - lo
+        vi = np.repeat(np.arange(cs.size), cnt)
+        return vi, order[np.repeat(lo - (np.cumsum(cnt) - cnt), cnt) + np.arange(cnt.sum())]
+
 
 def knot_corners(TK: np.ndarray, ZK: np.ndarray, t: np.ndarray, n: int) -> Corners:
     """Corners of piecewise-linear station histories on an output grid.
