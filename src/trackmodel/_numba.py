@@ -10,11 +10,14 @@ importing a kernel fails with one line saying so.
 """
 from __future__ import annotations
 
+from ._tools import rule_error
+
 try:
     import numba
 except Exception as exc:      # noqa: BLE001 - any failure to import is the same fault
-    raise ImportError(f"numba: cannot be imported ({type(exc).__name__}: {exc}); allowed: numba "
-                      "installed, a dependency of trackmodel (pip install numba)") from None
+    raise rule_error("numba", f"cannot be imported ({type(exc).__name__}: {exc})",
+                     "numba installed, a dependency of trackmodel (pip install numba)",
+                     error=ImportError) from None
 
 
 def _probe():   # pragma: no cover - compiled only to learn whether caching works here
