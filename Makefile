@@ -156,6 +156,7 @@ endif
 WARM := $(foreach m,linear contact,build/.make/warm-$(m).stamp)
 .PHONY: warm
 warm: $(WARM)
+	@:
 build/.make/warm-%.stamp: $(MODEL_SRC) scripts/warm_kernels.py $(STAMP)
 	@mkdir -p $(@D)
 	@$(PY) scripts/warm_kernels.py $*
