@@ -1,7 +1,7 @@
 """Wording of the contact page: every branch, against hand-written sentences."""
 from __future__ import annotations
 
-from trackmodel import contact as ct, reporting as rp
+from trackmodel import reporting as rp
 from trackmodel.params import G
 
 
@@ -36,16 +36,16 @@ def test_look_texts_both_branches():
 
 def test_peak_pair_text_equal_above_below():
     # 2 g against 2 g: equal; 11 against 10 m/s^2: 10 % above; 9 against 10: 10 % below
-    assert ct.peak_pair_text(10, 2 * G, 2 * G) == (
+    assert rp.peak_pair_text(10, 2 * G, 2 * G) == (
         "at 10 km/h the contact model's peak is 2.00 g, equal (to 0.01 %) to the linear "
         "model's 2.00 g")
-    assert ct.peak_pair_text(25, 11.0, 10.0) == (
+    assert rp.peak_pair_text(25, 11.0, 10.0) == (
         "at 25 km/h the contact model's peak is 1.12 g, 10 % above the linear model's 1.02 g")
-    assert "10 % below the linear model's 1.02 g" in ct.peak_pair_text(40, 9.0, 10.0)
+    assert "10 % below the linear model's 1.02 g" in rp.peak_pair_text(40, 9.0, 10.0)
 
 
 def test_new_words_exported():
     for name in ("crossing_switches_text", "crossing_look_text", "landing_look_text",
                  "accel_look_text"):
         assert name in rp.__all__
-    assert "peak_pair_text" in ct.__all__
+    assert "peak_pair_text" in rp.__all__ and "compare_phrase" in rp.__all__

@@ -202,14 +202,14 @@ def critical_wide(crit):
 
 def table1_words(t1, crit, speeds_kmh) -> str:
     """What Table 1 and the critical speeds of both models say, in words: per speed the contact
-    model's peak against the linear model's (:func:`trackmodel.contact.peak_pair_text`), the
+    model's peak against the linear model's (:func:`trackmodel.reporting.peak_pair_text`), the
     counted effects (:func:`trackmodel.reporting.contact_effects_text`) and per limit the
     critical speeds (:func:`trackmodel.reporting.critical_pair_text`), on the point road."""
-    from trackmodel import contact as ct, reporting as rp
+    from trackmodel import reporting as rp
 
     pk = t1.assign(peak=np.maximum(t1["max"].abs(), t1["min"].abs()))
     pt = pk[pk.road == "point"].pivot(index="speed_kmh", columns="model", values="peak")
-    lines = [ct.peak_pair_text(vk, pt.loc[vk, "contact"], pt.loc[vk, "linear"])
+    lines = [rp.peak_pair_text(vk, pt.loc[vk, "contact"], pt.loc[vk, "linear"])
              for vk in speeds_kmh]
     cc = crit.set_index(["road", "model", "limit_g"]).c
     crit_txt = "; ".join(rp.critical_pair_text(lim, cc[("point", "contact", lim)],

@@ -102,12 +102,10 @@ from .contact_modes import NS, NX, SIGMA_TOL, _base, _limits, _mode_bits, _sigma
     _tables, mode_matrices
 from .model import OUTPUT_NAMES
 from .params import VehicleParams, load_params
-from .reporting import pct_diff
 from .roadgrid import RoadGrid, station_offsets
 from .timeresp import ALL_ON, SWITCH_KINDS, Response, SolverError, default_t_end
 
-__all__ = ["EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "contact_metrics", "mode_matrices",
-           "compare_phrase"]
+__all__ = ["EXTRA_OUTPUTS", "ALL_OUTPUTS", "SIGMA_TOL", "contact_metrics", "mode_matrices"]
 
 _ST = range(1, NS + 1)
 EXTRA_OUTPUTS: tuple[str, ...] = (tuple(f"a_{i}" for i in _ST) + tuple(f"c_{i}" for i in _ST)
@@ -466,56 +464,3 @@ def contact_metrics(resp: Response, case: int = 0) -> dict:
             "rebound_stop_hits": [int(v) for v in resp.rebound_stop_hits[case]],
             "damper_limit_hits": [int(v) for v in resp.damper_limit_hits[case]],
             "n_switches": int(resp.n_switches[case])}
-
-
-def compare_phrase(ours: float, theirs: float, equal_pct: float = 0.01) -> str:
-    """How one value compares with another, as the contact page says it.
-
-    ``'equal (to 0.01 %) to'`` when the relative difference
-    (:func:`trackmodel.reporting.compare.pct_diff`) is below ``equal_pct`` in magnitude, else
-    ``'12 % above'`` or ``'3.4 % below'`` (two significant digits).
-
-    Parameters
-    ----------
-    ours : float
-        The value described, in any unit.
-    theirs : float
-        The value it is compared with, same unit.
-    equal_pct : float
-        Largest relative difference [%] called equal.
-
-    Returns
-    -------
-    str
-        The phrase, to be followed by the compared value (``'... the linear model's 2.1 g'``).
-    """
-    d = pct_diff(ours, theirs)
-    if abs(d) < equal_pct:
-        return f"equal (to {equal_pct:g} %) to"
-    return f"{abs(d):.2g} % {'above' if d > 0 else 'below'}"
-
-
-def peak_pair_text(speed_kmh: float, contact_mps2: float, linear_mps2: float) -> str:
-    """The contact model's peak hull acceleration at one speed against the linear model's.
-
-    Parameters
-    ----------
-    speed_kmh : float
-        The speed [km/h].
-    contact_mps2, linear_mps2 : float
-        The peak ``|hull acceleration|`` of the contact and the linear model [m/s^2].
-
-    Returns
-    -------
-    str
-        e.g. ``"at 10 km/h the contact model's peak is 1.12 g, equal (to 0.01 %) to the linear
-        model's 1.12 g"`` (the comparison by :func:`compare_phrase`; g = 9.80665 m/s^2).
-    """
-    from .params import G
-
-    return (f"at {speed_kmh:g} km/h the contact model's peak is {contact_mps2 / G:.2f} g, "
-            f"{compare_phrase(contact_mps2, linear_mps2)} the linear model's "
-            f"{linear_mps2 / G:.2f} g")
-
-
-__all__ += ["peak_pair_text"]

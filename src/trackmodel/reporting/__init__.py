@@ -71,7 +71,8 @@ from .contact_validity import (
     contact_effects_text, onset_text,
     article_speeds_text, onset_span_text,
     unloading_text, rest_text, bump_stop_text, offaxis_text, tensile_text, critical_pair_text,
-    count_text, crossing_switches_text, crossing_look_text, landing_look_text, accel_look_text)
+    count_text, crossing_switches_text, crossing_look_text, landing_look_text, accel_look_text,
+    compare_phrase, peak_pair_text)
 from .amcp import (
     PEAK_RESOLUTION_PCT, amcp_vehicle_text, amcp_layout_text, amcp_offset_text, table3_which_text,
     article_set_note, amcp_conclusion_text)
@@ -146,6 +147,7 @@ __all__ = ["REPRODUCED_PCT", "pct_diff", "pct_range", "worst_pct", "within_text"
            "wheel_follow_text", "mode_shapes_text", "notch_frequencies", "notches_text", "after_text",
            "limits_text", "contact_text", "road_classes_text", "seed_range_text", "seed_scatter_text",
            "interpolation_text", "lift_first_text", "band_trend_text", "crossing_switches_text",
+           "compare_phrase", "peak_pair_text",
            "crossing_look_text", "landing_look_text", "accel_look_text", "is_sourced_build",
            "build_set_words", "lift_validity_clause", "track_pull_clause", "unmatched_columns_text",
            "lift_numbers_clause", "contact_trends_text", "priors_4g_clause", "numerics_text",

@@ -20,7 +20,8 @@ __all__ = ["set_stops_text", "more_terms_text", "contact_terms_text", "contact_m
            "onset_text", "article_speeds_text", "onset_span_text",
            "unloading_text", "rest_text", "bump_stop_text", "offaxis_text", "tensile_text",
            "critical_pair_text", "count_text",
-           "crossing_switches_text", "crossing_look_text", "landing_look_text", "accel_look_text"]
+           "crossing_switches_text", "crossing_look_text", "landing_look_text", "accel_look_text",
+           "compare_phrase", "peak_pair_text"]
 
 
 def onset_text(c, event: str = "a wheel lifts", none_event: str = "no wheel lifts",
@@ -730,3 +731,53 @@ def model_text(model: str, params) -> str:
     terms = contact_model_terms_text(params.has_bump_stop, params.has_rebound_stop,
                                      params.has_damper_limit)
     return f"the contact model ({terms})"
+
+
+def compare_phrase(ours: float, theirs: float, equal_pct: float = 0.01) -> str:
+    """How one value compares with another, as the contact page says it.
+
+    ``'equal (to 0.01 %) to'`` when the relative difference
+    (:func:`trackmodel.reporting.compare.pct_diff`) is below ``equal_pct`` in magnitude, else
+    ``'12 % above'`` or ``'3.4 % below'`` (two significant digits).
+
+    Parameters
+    ----------
+    ours : float
+        The value described, in any unit.
+    theirs : float
+        The value it is compared with, same unit.
+    equal_pct : float
+        Largest relative difference [%] called equal.
+
+    Returns
+    -------
+    str
+        The phrase, to be followed by the compared value (``'... the linear model's 2.1 g'``).
+    """
+    d = pct_diff(ours, theirs)
+    if abs(d) < equal_pct:
+        return f"equal (to {equal_pct:g} %) to"
+    return f"{abs(d):.2g} % {'above' if d > 0 else 'below'}"
+
+
+def peak_pair_text(speed_kmh: float, contact_mps2: float, linear_mps2: float) -> str:
+    """The contact model's peak hull acceleration at one speed against the linear model's.
+
+    Parameters
+    ----------
+    speed_kmh : float
+        The speed [km/h].
+    contact_mps2, linear_mps2 : float
+        The peak ``|hull acceleration|`` of the contact and the linear model [m/s^2].
+
+    Returns
+    -------
+    str
+        e.g. ``"at 10 km/h the contact model's peak is 1.12 g, equal (to 0.01 %) to the linear
+        model's 1.12 g"`` (the comparison by :func:`compare_phrase`; g = 9.80665 m/s^2).
+    """
+    from ..params import G
+
+    return (f"at {speed_kmh:g} km/h the contact model's peak is {contact_mps2 / G:.2f} g, "
+            f"{compare_phrase(contact_mps2, linear_mps2)} the linear model's "
+            f"{linear_mps2 / G:.2f} g")
